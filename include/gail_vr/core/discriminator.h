@@ -1,0 +1,72 @@
+#pragma once
+// Discriminators of the adversarial family over inputs x = [normalized obs; action] (columns).
+//   gail / gail_vr: D = sigmoid(logit), expert label 1, BCE with logits, reward softplus(logit) = -log(1 - D).
+//   gail_gp: BCE + kappa * E[(|grad_x logit(x_hat)| - 1)^2] on uniform interpolates x_hat.
+//   wgail:   critic c = logit (linear), L = E_policy[c] - E_expert[c] + kappa * GP, reward c.
+// gail_vr adds -lambda * f(w), f the variance term of rollout.h (see DESIGN 4.2).
+#include <Eigen/Dense>
+#include <string>
+#include <vector>
+
+#include "gail_vr/core/mlp.h"
+#include "gail_vr/core/optimizer.h"
+
+namespace gail_vr {
+
+enum class DiscriminatorLoss { Bce, Wasserstein };
+
+struct DiscriminatorConfig {
+  DiscriminatorLoss loss = DiscriminatorLoss::Bce;
+  std::vector<int> hidden{100, 100};
+  Activation activation = Activation::Tanh;
+  OptimizerConfig optimizer{OptimizerType::Adam, 3e-4, 0.9, 0.999, 0.99, 1e-8};
+  double gp_coef = 0.0;  // kappa; 0 disables the gradient penalty
+  double max_grad_norm = 0.0;
+};
+
+// Statistics of one discriminator step (on its minibatch).
+struct DiscriminatorStepStats {
+  double loss = 0;       // BCE (or Wasserstein) part
+  double gp = 0;         // gradient penalty, before kappa
+  double expert_accuracy = 0, policy_accuracy = 0;  // logit > 0 on expert, < 0 on policy
+};
+
+double softplus(double x);
+double sigmoid(double x);
+// Mean BCE-with-logits of logits against one label (1 or 0), and its gradient dL/dlogit.
+double bceWithLogits(const Eigen::VectorXd& logits, double label, Eigen::VectorXd& dlogits);
+
+class Discriminator {
+public:
+  Discriminator() = default;
+  Discriminator(int input_dim, const DiscriminatorConfig& config, Rng& rng);
+
+  // Fake rewards of inputs (input x B).
+  Eigen::VectorXd reward(const Eigen::MatrixXd& x);
+  // dr/dlogit at the given logits.
+  Eigen::VectorXd rewardSlope(const Eigen::VectorXd& logits) const;
+  Eigen::VectorXd logits(const Eigen::MatrixXd& x) { return net_.forward(x).row(0).transpose(); }
+
+  // One optimizer step on a minibatch. With vr_weights (B, one per policy column), the term
+  // -(sum_b vr_weights_b * r(policy_b)) is added to the loss (the caller folds -lambda and n/|B| in).
+  DiscriminatorStepStats step(const Eigen::MatrixXd& expert, const Eigen::MatrixXd& policy,
+                              const Eigen::VectorXd* vr_weights, Rng& rng);
+
+  // The full minibatch loss and its gradient in net().grad(), without stepping (used by step and
+  // by the gradient tests). `interpolation` (B) fixes the GP's mixing weights.
+  double lossAndGradient(const Eigen::MatrixXd& expert, const Eigen::MatrixXd& policy,
+                         const Eigen::VectorXd* vr_weights, const Eigen::VectorXd& interpolation,
+                         DiscriminatorStepStats* stats = nullptr);
+
+  Mlp& net() { return net_; }
+  Optimizer& optimizer() { return optimizer_; }
+  const DiscriminatorConfig& config() const { return config_; }
+
+private:
+  DiscriminatorConfig config_;
+  Mlp net_;
+  Optimizer optimizer_;
+  Eigen::MatrixXd both_;
+};
+
+}  // namespace gail_vr

@@ -1,0 +1,54 @@
+#pragma once
+// First-order optimizers over one flat parameter vector. Hyperparameters (OptimizerConfig) are
+// kept apart from the per-run state (moments and the single step counter).
+#include <Eigen/Dense>
+#include <cstdint>
+#include <string>
+
+namespace gail_vr {
+
+enum class OptimizerType { Adam, RmsProp };
+OptimizerType parseOptimizerType(const std::string& name);  // "adam" | "rmsprop"
+
+struct OptimizerConfig {
+  OptimizerType type = OptimizerType::Adam;
+  double learning_rate = 3e-4;
+  double beta1 = 0.9;    // Adam
+  double beta2 = 0.999;  // Adam
+  double alpha = 0.99;   // RMSprop smoothing
+  double eps = 1e-5;
+};
+
+class Optimizer {
+public:
+  Optimizer() = default;
+  Optimizer(const OptimizerConfig& config, Eigen::Index num_params);
+
+  // One descent step: params -= update(grad). Advances the step counter once.
+  void step(Eigen::VectorXd& params, const Eigen::VectorXd& grad);
+
+  void setLearningRate(double lr) { learning_rate_ = lr; }
+  double learningRate() const { return learning_rate_; }
+  int64_t steps() const { return steps_; }
+  const OptimizerConfig& config() const { return config_; }
+
+  // Per-run state, for checkpoints: [m, v] and the step counter.
+  Eigen::VectorXd& firstMoment() { return m_; }
+  Eigen::VectorXd& secondMoment() { return v_; }
+  void setSteps(int64_t steps) { steps_ = steps; }
+
+private:
+  OptimizerConfig config_;
+  double learning_rate_ = 0.0;
+  int64_t steps_ = 0;
+  Eigen::VectorXd m_, v_;
+};
+
+// Scales grad so that its Euclidean norm is at most max_norm (no-op when max_norm <= 0).
+// Returns the norm before clipping.
+double clipGradNorm(Eigen::VectorXd& grad, double max_norm);
+
+// Linear decay from lr0 at progress 0 to 0 at progress 1.
+inline double linearDecay(double lr0, double progress) { return lr0 * std::max(0.0, 1.0 - progress); }
+
+}  // namespace gail_vr

@@ -1,0 +1,13 @@
+# The reply to one ActionBatch (or to a reset): the state of every environment after the step.
+std_msgs/Header header
+uint64 seq                 # the ActionBatch's sequence number
+bool error                 # the ActionBatch was rejected; see error_message, nothing was stepped
+string error_message
+uint32 num_envs
+uint32 obs_dim
+float64[] obs              # num_envs x obs_dim, after auto-reset
+float64[] reward           # num_envs, true reward of the step
+bool[] terminated          # num_envs
+bool[] truncated           # num_envs
+float64[] final_obs        # num_envs x obs_dim, the true last observation of an ended episode
+uint32[] diverged          # indices of envs reset because the simulation diverged

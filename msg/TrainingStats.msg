@@ -1,0 +1,30 @@
+# Statistics of one training iteration (DESIGN 4.5).
+std_msgs/Header header
+string algorithm
+int64 iteration
+int64 env_steps
+float64 env_steps_per_sec
+float64 learning_rate
+int32 episodes            # finished this iteration
+float64 true_return       # running mean of the environment return (never used for training)
+float64 d_loss            # discriminator BCE (or Wasserstein) part
+float64 disc_gp           # gradient penalty, before its coefficient
+float64 vr_term           # GAIL-VR f: mean squared deviation of the fake return from the critic
+float64 disc_expert_accuracy
+float64 disc_policy_accuracy
+float64 reward_mean
+float64 reward_std
+float64 reward_median
+float64 reward_min
+float64 reward_max
+float64[] reward_histogram  # counts in equal bins over [reward_min, reward_max]
+float64 advantage_variance  # before advantage normalization
+float64 value_loss
+float64 policy_loss
+float64 policy_grad_norm    # before clipping
+float64 entropy
+float64 approx_kl
+float64 clip_fraction
+float64 explained_variance
+float64 bc_train_nll
+float64 bc_validation_nll

@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# Installs gail_vr's Debian packages (once), creates the catkin workspace build/ws with the
+# repository as build/ws/src/gail_vr, and builds it in Release. Idempotent; run as root on a
+# fresh Debian 12 machine. Afterwards: source build/ws/devel/setup.bash
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+
+packages=(
+  build-essential cmake git
+  catkin ros-core-dev rosbash ros-message-generation ros-message-runtime
+  libroscpp-dev librosbag-dev librostest-dev python3-rostest python3-roslaunch python3-rostopic python3-rosbag
+  python3-rosmaster python3-rosnode python3-rosservice
+  libstd-msgs-dev libstd-srvs-dev libsensor-msgs-dev libgeometry-msgs-dev libvisualization-msgs-dev
+  libdiagnostic-msgs-dev libtf2-dev libtf2-ros-dev libtf2-msgs-dev
+  libmujoco-dev libmujoco-samples libqhull-dev
+  liburdfdom-dev liburdfdom-headers-dev libeigen3-dev
+  googletest libgtest-dev libbenchmark-dev
+  python3-torch gnuplot-nox
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup: installing ${#missing[@]} Debian packages: ${missing[*]}"
+  [ "$(id -u)" = 0 ] || { echo "setup: run as root to install packages" >&2; exit 1; }
+  apt-get update
+  DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends "${missing[@]}"
+fi
+
+# The machine's first python3 may be a pyenv interpreter without catkin_pkg: build with /usr/bin first.
+export PATH=/usr/bin:$PATH
+ws="$root/build/ws"
+mkdir -p "$ws/src"
+[ -L "$ws/src/gail_vr" ] || ln -sfn "$root" "$ws/src/gail_vr"
+set +u
+source /opt/ros/*/setup.bash 2>/dev/null || true
+set -u
+cd "$ws"
+catkin_make -DCMAKE_BUILD_TYPE=Release -j"$(nproc)" "$@"

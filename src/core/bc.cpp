@@ -1,0 +1,62 @@
+#include "gail_vr/core/bc.h"
+
+#include <numeric>
+#include <stdexcept>
+
+namespace gail_vr {
+
+namespace {
+void gather(const Eigen::MatrixXd& src, const std::vector<Eigen::Index>& cols, size_t begin, size_t end,
+            Eigen::MatrixXd& out) {
+  out.resize(src.rows(), Eigen::Index(end - begin));
+  for (size_t k = begin; k < end; ++k) out.col(Eigen::Index(k - begin)) = src.col(cols[k]);
+}
+}  // namespace
+
+BehaviorCloning::BehaviorCloning(const BcConfig& config, const Eigen::MatrixXd& obs, const Eigen::MatrixXd& actions,
+                                 Eigen::Index num_policy_params, Rng& rng)
+    : config_(config), obs_(obs), actions_(actions), optimizer_(config.optimizer, num_policy_params) {
+  if (obs.cols() != actions.cols() || obs.cols() < 2)
+    throw std::invalid_argument("behaviour cloning needs at least 2 expert pairs");
+  if (config.batch_size < 1) throw std::invalid_argument("bc batch_size must be >= 1");
+  if (!(config.validation_fraction >= 0 && config.validation_fraction < 1))
+    throw std::invalid_argument("bc validation_fraction must be in [0, 1)");
+  std::vector<Eigen::Index> all(obs.cols());
+  std::iota(all.begin(), all.end(), 0);
+  rng.shuffle(all);
+  const size_t num_val = size_t(config.validation_fraction * double(all.size()));
+  validation_.assign(all.begin(), all.begin() + num_val);
+  train_.assign(all.begin() + num_val, all.end());
+}
+
+double BehaviorCloning::nll(GaussianPolicy& policy, const std::vector<Eigen::Index>& columns) {
+  if (columns.empty()) return 0.0;
+  Eigen::MatrixXd o, a;
+  gather(obs_, columns, 0, columns.size(), o);
+  gather(actions_, columns, 0, columns.size(), a);
+  Eigen::VectorXd logp;
+  policy.logProb(o, a, logp);
+  return -logp.mean();
+}
+
+BcStats BehaviorCloning::epoch(GaussianPolicy& policy, Rng& rng) {
+  rng.shuffle(train_);
+  Eigen::MatrixXd o, a;
+  Eigen::VectorXd logp;
+  for (size_t begin = 0; begin < train_.size(); begin += size_t(config_.batch_size)) {
+    const size_t end = std::min(train_.size(), begin + size_t(config_.batch_size));
+    gather(obs_, train_, begin, end, o);
+    gather(actions_, train_, begin, end, a);
+    policy.logProb(o, a, logp);
+    policy.net().zeroGrad();
+    policy.backward(a, Eigen::VectorXd::Constant(logp.size(), -1.0 / double(logp.size())), 0.0);
+    optimizer_.step(policy.net().params(), policy.net().grad());
+  }
+  BcStats stats;
+  stats.epoch = ++epochs_done_;
+  stats.train_nll = nll(policy, train_);
+  stats.validation_nll = nll(policy, validation_);
+  return stats;
+}
+
+}  // namespace gail_vr

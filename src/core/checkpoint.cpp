@@ -1,0 +1,173 @@
+#include "gail_vr/core/checkpoint.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+namespace gail_vr {
+
+namespace {
+const char kMagic[8] = {'G', 'A', 'I', 'L', 'V', 'R', 'C', 'K'};
+
+template <typename T>
+void append(std::string& out, T value) {
+  out.append(reinterpret_cast<const char*>(&value), sizeof(T));
+}
+
+class Reader {
+public:
+  Reader(const std::string& data, const std::string& path) : data_(data), path_(path) {}
+  template <typename T>
+  T take(const char* what) {
+    T value;
+    std::memcpy(&value, need(sizeof(T), what), sizeof(T));
+    return value;
+  }
+  const char* need(size_t n, const char* what) {
+    if (data_.size() - pos_ < n)
+      throw CheckpointError(path_ + ": truncated checkpoint (reading " + what + " at byte " + std::to_string(pos_) +
+                            ")");
+    const char* p = data_.data() + pos_;
+    pos_ += n;
+    return p;
+  }
+  size_t pos() const { return pos_; }
+
+private:
+  const std::string& data_;
+  const std::string& path_;
+  size_t pos_ = 0;
+};
+}  // namespace
+
+uint64_t fnv1a(const char* data, size_t size) {
+  uint64_t h = 14695981039346656037ull;
+  for (size_t i = 0; i < size; ++i) {
+    h ^= static_cast<unsigned char>(data[i]);
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
+void Checkpoint::put(const std::string& name, const Eigen::VectorXd& values) {
+  entries_[name] = Entry{false, values, {}};
+}
+void Checkpoint::putBytes(const std::string& name, const std::string& bytes) {
+  entries_[name] = Entry{true, {}, bytes};
+}
+void Checkpoint::putInt(const std::string& name, int64_t value) {
+  std::string bytes;
+  append(bytes, value);
+  putBytes(name, bytes);
+}
+
+const Checkpoint::Entry& Checkpoint::entry(const std::string& name, bool is_bytes) const {
+  auto it = entries_.find(name);
+  if (it == entries_.end()) throw CheckpointError(source_ + ": no entry '" + name + "'");
+  if (it->second.is_bytes != is_bytes)
+    throw CheckpointError(source_ + ": entry '" + name + "' is " + (is_bytes ? "numeric" : "bytes") + ", expected " +
+                          (is_bytes ? "bytes" : "numeric"));
+  return it->second;
+}
+
+Eigen::VectorXd Checkpoint::get(const std::string& name, Eigen::Index expected_size) const {
+  const Entry& e = entry(name, false);
+  if (expected_size >= 0 && e.values.size() != expected_size)
+    throw CheckpointError(source_ + ": entry '" + name + "' has " + std::to_string(e.values.size()) +
+                          " values, expected " + std::to_string(expected_size) +
+                          " (was it written for another task or network size?)");
+  return e.values;
+}
+
+std::string Checkpoint::getBytes(const std::string& name) const { return entry(name, true).bytes; }
+
+int64_t Checkpoint::getInt(const std::string& name) const {
+  const std::string& b = entry(name, true).bytes;
+  if (b.size() != sizeof(int64_t)) throw CheckpointError(source_ + ": entry '" + name + "' is not an integer");
+  int64_t v;
+  std::memcpy(&v, b.data(), sizeof v);
+  return v;
+}
+
+void Checkpoint::write(const std::string& path) const {
+  std::string out(kMagic, sizeof kMagic);
+  append(out, kVersion);
+  append(out, static_cast<uint32_t>(entries_.size()));
+  for (const auto& [name, e] : entries_) {
+    append(out, static_cast<uint32_t>(name.size()));
+    out += name;
+    append(out, static_cast<uint8_t>(e.is_bytes));
+    if (e.is_bytes) {
+      append(out, static_cast<uint64_t>(e.bytes.size()));
+      out += e.bytes;
+    } else {
+      append(out, static_cast<uint64_t>(e.values.size()));
+      out.append(reinterpret_cast<const char*>(e.values.data()), e.values.size() * sizeof(double));
+    }
+  }
+  append(out, fnv1a(out.data(), out.size()));
+
+  const std::string tmp = path + ".tmp";
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (fd < 0) throw CheckpointError(path + ": cannot create " + tmp + ": " + std::strerror(errno));
+  size_t done = 0;
+  while (done < out.size()) {
+    const ssize_t n = ::write(fd, out.data() + done, out.size() - done);
+    if (n < 0) {
+      const int err = errno;
+      ::close(fd);
+      throw CheckpointError(path + ": write failed: " + std::strerror(err));
+    }
+    done += size_t(n);
+  }
+  if (::fsync(fd) != 0 || ::close(fd) != 0) throw CheckpointError(path + ": fsync/close failed");
+  if (std::rename(tmp.c_str(), path.c_str()) != 0)
+    throw CheckpointError(path + ": rename from " + tmp + " failed: " + std::strerror(errno));
+}
+
+Checkpoint Checkpoint::read(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw CheckpointError(path + ": cannot open checkpoint");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string data = ss.str();
+  if (data.size() < sizeof kMagic + 16 || std::memcmp(data.data(), kMagic, sizeof kMagic) != 0)
+    throw CheckpointError(path + ": not a gail_vr checkpoint (bad magic)");
+  uint64_t stored;
+  std::memcpy(&stored, data.data() + data.size() - 8, 8);
+  if (stored != fnv1a(data.data(), data.size() - 8))
+    throw CheckpointError(path + ": checksum mismatch: the file is corrupted");
+  Reader r(data, path);
+  r.need(sizeof kMagic, "magic");
+  const auto version = r.take<uint32_t>("version");
+  if (version != kVersion)
+    throw CheckpointError(path + ": checkpoint version " + std::to_string(version) + ", this build reads " +
+                          std::to_string(kVersion));
+  const auto count = r.take<uint32_t>("entry count");
+  Checkpoint ck;
+  ck.source_ = path;
+  for (uint32_t k = 0; k < count; ++k) {
+    const auto name_len = r.take<uint32_t>("entry name length");
+    const std::string name(r.need(name_len, "entry name"), name_len);
+    const auto kind = r.take<uint8_t>("entry kind");
+    const auto len = r.take<uint64_t>("entry length");
+    if (kind == 1) {
+      ck.entries_[name] = Entry{true, {}, std::string(r.need(len, "entry bytes"), len)};
+    } else if (kind == 0) {
+      if (len > data.size()) throw CheckpointError(path + ": entry '" + name + "' length is corrupted");
+      Eigen::VectorXd v(len);
+      std::memcpy(v.data(), r.need(len * sizeof(double), "entry values"), len * sizeof(double));
+      ck.entries_[name] = Entry{false, v, {}};
+    } else {
+      throw CheckpointError(path + ": entry '" + name + "' has unknown kind " + std::to_string(kind));
+    }
+  }
+  if (r.pos() != data.size() - 8) throw CheckpointError(path + ": trailing bytes after the last entry");
+  return ck;
+}
+
+}  // namespace gail_vr

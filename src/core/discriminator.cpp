@@ -1,0 +1,119 @@
+#include "gail_vr/core/discriminator.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace gail_vr {
+
+double softplus(double x) { return x > 0 ? x + std::log1p(std::exp(-x)) : std::log1p(std::exp(x)); }
+double sigmoid(double x) {
+  if (x >= 0) return 1.0 / (1.0 + std::exp(-x));
+  const double e = std::exp(x);
+  return e / (1.0 + e);
+}
+
+double bceWithLogits(const Eigen::VectorXd& logits, double label, Eigen::VectorXd& dlogits) {
+  const Eigen::Index B = logits.size();
+  dlogits.resize(B);
+  double loss = 0;
+  for (Eigen::Index b = 0; b < B; ++b) {
+    // label 1: softplus(-z), d = sigmoid(z) - 1; label 0: softplus(z), d = sigmoid(z).
+    const double z = logits[b];
+    loss += label * softplus(-z) + (1.0 - label) * softplus(z);
+    dlogits[b] = (sigmoid(z) - label) / double(B);
+  }
+  return loss / double(B);
+}
+
+Discriminator::Discriminator(int input_dim, const DiscriminatorConfig& config, Rng& rng) : config_(config) {
+  std::vector<int> sizes{input_dim};
+  sizes.insert(sizes.end(), config.hidden.begin(), config.hidden.end());
+  sizes.push_back(1);
+  net_ = Mlp(sizes, config.activation);
+  net_.initOrthogonal(rng, std::sqrt(2.0), 1.0);
+  optimizer_ = Optimizer(config.optimizer, net_.numParams());
+}
+
+Eigen::VectorXd Discriminator::rewardSlope(const Eigen::VectorXd& logits) const {
+  if (config_.loss == DiscriminatorLoss::Wasserstein) return Eigen::VectorXd::Ones(logits.size());
+  return logits.unaryExpr([](double z) { return sigmoid(z); });
+}
+
+Eigen::VectorXd Discriminator::reward(const Eigen::MatrixXd& x) {
+  const Eigen::VectorXd z = logits(x);
+  if (config_.loss == DiscriminatorLoss::Wasserstein) return z;
+  return z.unaryExpr([](double v) { return softplus(v); });
+}
+
+double Discriminator::lossAndGradient(const Eigen::MatrixXd& expert, const Eigen::MatrixXd& policy,
+                                      const Eigen::VectorXd* vr_weights, const Eigen::VectorXd& interpolation,
+                                      DiscriminatorStepStats* stats) {
+  const Eigen::Index BE = expert.cols(), BP = policy.cols();
+  if (vr_weights && vr_weights->size() != BP)
+    throw std::invalid_argument("Discriminator: one variance weight per policy sample expected");
+  net_.zeroGrad();
+  // One forward over [expert | policy].
+  both_.resize(expert.rows(), BE + BP);
+  both_.leftCols(BE) = expert;
+  both_.rightCols(BP) = policy;
+  const Eigen::VectorXd z = net_.forward(both_).row(0).transpose();
+  Eigen::VectorXd dz(BE + BP);
+  double loss;
+  if (config_.loss == DiscriminatorLoss::Bce) {
+    Eigen::VectorXd de, dp;
+    loss = bceWithLogits(z.head(BE), 1.0, de) + bceWithLogits(z.tail(BP), 0.0, dp);
+    dz << de, dp;
+  } else {
+    loss = z.tail(BP).mean() - z.head(BE).mean();
+    dz.head(BE).setConstant(-1.0 / double(BE));
+    dz.tail(BP).setConstant(1.0 / double(BP));
+  }
+  double total = loss;
+  if (vr_weights) {
+    const Eigen::VectorXd slope = rewardSlope(z.tail(BP));
+    const Eigen::VectorXd r = config_.loss == DiscriminatorLoss::Bce
+                                  ? Eigen::VectorXd(z.tail(BP).unaryExpr([](double v) { return softplus(v); }))
+                                  : Eigen::VectorXd(z.tail(BP));
+    total -= vr_weights->dot(r);
+    dz.tail(BP) -= vr_weights->cwiseProduct(slope);
+  }
+  net_.backward(dz.transpose());
+  if (stats) {
+    stats->loss = loss;
+    stats->expert_accuracy = (z.head(BE).array() > 0).cast<double>().mean();
+    stats->policy_accuracy = (z.tail(BP).array() < 0).cast<double>().mean();
+  }
+  if (config_.gp_coef > 0) {
+    const Eigen::Index B = std::min(BE, BP);
+    if (interpolation.size() != B) throw std::invalid_argument("Discriminator: one interpolation weight per pair");
+    Eigen::MatrixXd mixed = policy.leftCols(B);
+    for (Eigen::Index b = 0; b < B; ++b)
+      mixed.col(b) += interpolation[b] * (expert.col(b) - policy.col(b));
+    net_.forward(mixed);
+    const Eigen::MatrixXd& G = net_.inputGradient();
+    const Eigen::ArrayXd norms = G.colwise().norm().transpose().array();
+    const double gp = (norms - 1.0).square().mean();
+    // d/dG of kappa * mean (|G_b| - 1)^2 = kappa * 2/B (|G_b| - 1) G_b / |G_b|.
+    const Eigen::ArrayXd scale = config_.gp_coef * 2.0 / double(B) * (norms - 1.0) / norms.max(1e-12);
+    net_.inputGradientBackward((G.array().rowwise() * scale.transpose()).matrix());
+    total += config_.gp_coef * gp;
+    if (stats) stats->gp = gp;
+  }
+  return total;
+}
+
+DiscriminatorStepStats Discriminator::step(const Eigen::MatrixXd& expert, const Eigen::MatrixXd& policy,
+                                           const Eigen::VectorXd* vr_weights, Rng& rng) {
+  Eigen::VectorXd interpolation;
+  if (config_.gp_coef > 0) {
+    interpolation.resize(std::min(expert.cols(), policy.cols()));
+    for (Eigen::Index b = 0; b < interpolation.size(); ++b) interpolation[b] = rng.uniform();
+  }
+  DiscriminatorStepStats stats;
+  lossAndGradient(expert, policy, vr_weights, interpolation, &stats);
+  clipGradNorm(net_.grad(), config_.max_grad_norm);
+  optimizer_.step(net_.params(), net_.grad());
+  return stats;
+}
+
+}  // namespace gail_vr

@@ -1,0 +1,64 @@
+#include "gail_vr/core/gaussian_policy.h"
+
+#include <cmath>
+
+namespace gail_vr {
+
+namespace {
+const double kHalfLog2Pi = 0.5 * std::log(2.0 * M_PI);
+}
+
+GaussianPolicy::GaussianPolicy(int obs_dim, int act_dim, const std::vector<int>& hidden, Activation activation,
+                               double init_log_std) {
+  std::vector<int> sizes{obs_dim};
+  sizes.insert(sizes.end(), hidden.begin(), hidden.end());
+  sizes.push_back(act_dim);
+  net_ = Mlp(sizes, activation, act_dim);
+  net_.extra().setConstant(init_log_std);
+}
+
+void GaussianPolicy::init(Rng& rng) { net_.initOrthogonal(rng, std::sqrt(2.0), 0.01); }
+
+void GaussianPolicy::sample(const Eigen::MatrixXd& obs, Rng& rng, Eigen::MatrixXd& actions,
+                            Eigen::VectorXd& log_probs) {
+  const Eigen::MatrixXd& mu = net_.forward(obs);
+  const Eigen::VectorXd log_std = net_.extra();
+  actions.resize(mu.rows(), mu.cols());
+  log_probs.resize(mu.cols());
+  const double log_norm = log_std.sum() + actDim() * kHalfLog2Pi;
+  for (Eigen::Index j = 0; j < mu.cols(); ++j) {
+    double sq = 0.0;
+    for (Eigen::Index i = 0; i < mu.rows(); ++i) {
+      const double z = rng.normal();
+      actions(i, j) = mu(i, j) + std::exp(log_std(i)) * z;
+      sq += z * z;
+    }
+    log_probs(j) = -0.5 * sq - log_norm;
+  }
+}
+
+void GaussianPolicy::logProb(const Eigen::MatrixXd& obs, const Eigen::MatrixXd& actions,
+                             Eigen::VectorXd& log_probs) {
+  const Eigen::MatrixXd& mu = net_.forward(obs);
+  const Eigen::ArrayXd inv_std = (-net_.extra().array()).exp();
+  const double log_norm = net_.extra().sum() + actDim() * kHalfLog2Pi;
+  log_probs = -0.5 * ((actions - mu).array().colwise() * inv_std).square().colwise().sum().matrix().transpose();
+  log_probs.array() -= log_norm;
+}
+
+double GaussianPolicy::entropy() const { return logStd().sum() + actDim() * (0.5 + kHalfLog2Pi); }
+
+void GaussianPolicy::backward(const Eigen::MatrixXd& actions, const Eigen::VectorXd& dlogp, double dentropy) {
+  const Eigen::ArrayXd inv_var = (-2.0 * net_.extra().array()).exp();
+  // dlogp/dmu = (a - mu) / sigma^2; dlogp/dlog_sigma = (a - mu)^2 / sigma^2 - 1.
+  const Eigen::ArrayXXd diff = (actions - net_.output()).array();
+  const Eigen::ArrayXXd dmu = (diff.colwise() * inv_var).rowwise() * dlogp.transpose().array();
+  net_.extraGrad() += ((diff.square().colwise() * inv_var - 1.0).rowwise() * dlogp.transpose().array())
+                          .rowwise()
+                          .sum()
+                          .matrix();
+  net_.extraGrad().array() += dentropy;
+  net_.backward(dmu.matrix());
+}
+
+}  // namespace gail_vr

@@ -1,0 +1,146 @@
+#include "gail_vr/core/mlp.h"
+
+#include <stdexcept>
+
+namespace gail_vr {
+
+Activation parseActivation(const std::string& name) {
+  if (name == "tanh") return Activation::Tanh;
+  if (name == "relu") return Activation::Relu;
+  throw std::invalid_argument("unknown activation '" + name + "' (expected tanh or relu)");
+}
+
+std::string activationName(Activation a) { return a == Activation::Tanh ? "tanh" : "relu"; }
+
+Mlp::Mlp(std::vector<int> sizes, Activation activation, int extra)
+    : sizes_(std::move(sizes)), activation_(activation) {
+  if (sizes_.size() < 2) throw std::invalid_argument("Mlp needs at least an input and an output size");
+  for (int s : sizes_)
+    if (s <= 0) throw std::invalid_argument("Mlp layer sizes must be positive");
+  if (extra < 0) throw std::invalid_argument("Mlp extra parameter count must be >= 0");
+  Eigen::Index offset = 0;
+  for (int l = 0; l < numLayers(); ++l) {
+    w_offset_.push_back(offset);
+    offset += Eigen::Index(sizes_[l + 1]) * sizes_[l];
+    b_offset_.push_back(offset);
+    offset += sizes_[l + 1];
+  }
+  extra_offset_ = offset;
+  params_ = Eigen::VectorXd::Zero(offset + extra);
+  grad_ = Eigen::VectorXd::Zero(offset + extra);
+  const int L = numLayers();
+  h_.resize(L + 1);
+  delta_.resize(L);
+  a_.resize(L);
+  d_.resize(L);
+}
+
+void Mlp::initOrthogonal(Rng& rng, double hidden_gain, double output_gain) {
+  for (int l = 0; l < numLayers(); ++l) {
+    const int rows = sizes_[l + 1], cols = sizes_[l];
+    const int tall = std::max(rows, cols), wide = std::min(rows, cols);
+    Eigen::MatrixXd A(tall, wide);
+    for (Eigen::Index j = 0; j < A.cols(); ++j)
+      for (Eigen::Index i = 0; i < A.rows(); ++i) A(i, j) = rng.normal();
+    Eigen::HouseholderQR<Eigen::MatrixXd> qr(A);
+    Eigen::MatrixXd Q = qr.householderQ() * Eigen::MatrixXd::Identity(tall, wide);
+    // Fix the signs so that Q is uniformly distributed over orthogonal matrices.
+    const Eigen::MatrixXd R = qr.matrixQR().topRows(wide).triangularView<Eigen::Upper>();
+    for (int j = 0; j < wide; ++j)
+      if (R(j, j) < 0) Q.col(j) *= -1.0;
+    const double gain = (l + 1 == numLayers()) ? output_gain : hidden_gain;
+    if (rows >= cols)
+      W(params_, l) = gain * Q;
+    else
+      W(params_, l) = gain * Q.transpose();
+    b(params_, l).setZero();
+  }
+}
+
+void Mlp::activate(Eigen::MatrixXd& z) const {
+  if (activation_ == Activation::Tanh)
+    z = z.array().tanh();
+  else
+    z = z.cwiseMax(0.0);
+}
+
+Eigen::ArrayXXd Mlp::slope(const Eigen::MatrixXd& h) const {
+  if (activation_ == Activation::Tanh) return 1.0 - h.array().square();
+  return (h.array() > 0.0).cast<double>();
+}
+
+Eigen::ArrayXXd Mlp::curvature(const Eigen::MatrixXd& h) const {
+  if (activation_ == Activation::Tanh) return -2.0 * h.array() * (1.0 - h.array().square());
+  return Eigen::ArrayXXd::Zero(h.rows(), h.cols());
+}
+
+const Eigen::MatrixXd& Mlp::forward(const Eigen::MatrixXd& X) {
+  if (X.rows() != inputDim())
+    throw std::invalid_argument("Mlp::forward: input has " + std::to_string(X.rows()) + " rows, expected " +
+                                std::to_string(inputDim()));
+  h_[0] = X;
+  const int L = numLayers();
+  for (int l = 0; l < L; ++l) {
+    h_[l + 1].noalias() = W(params_, l) * h_[l];
+    h_[l + 1].colwise() += b(params_, l);
+    if (l + 1 < L) activate(h_[l + 1]);
+  }
+  return h_[L];
+}
+
+void Mlp::backward(const Eigen::MatrixXd& dOut, Eigen::MatrixXd* dX) {
+  const int L = numLayers();
+  Eigen::MatrixXd* d = &d_[L - 1];
+  *d = dOut;
+  for (int l = L - 1; l >= 0; --l) {
+    W(grad_, l).noalias() += *d * h_[l].transpose();
+    b(grad_, l) += d->rowwise().sum();
+    if (l > 0) {
+      d_[l - 1].noalias() = W(params_, l).transpose() * *d;
+      d_[l - 1].array() *= slope(h_[l]);
+      d = &d_[l - 1];
+    } else if (dX) {
+      dX->noalias() = W(params_, 0).transpose() * *d;
+    }
+  }
+}
+
+const Eigen::MatrixXd& Mlp::inputGradient() {
+  if (outputDim() != 1) throw std::logic_error("Mlp::inputGradient needs a scalar output");
+  const int L = numLayers();
+  const Eigen::Index B = h_[0].cols();
+  delta_[L - 1].setOnes(1, B);
+  for (int l = L - 1; l >= 0; --l) {
+    a_[l].noalias() = W(params_, l).transpose() * delta_[l];
+    if (l > 0) delta_[l - 1] = (a_[l].array() * slope(h_[l])).matrix();
+  }
+  return a_[0];
+}
+
+void Mlp::inputGradientBackward(const Eigen::MatrixXd& dG) {
+  const int L = numLayers();
+  // Adjoint of the input-gradient pass, from the input side up. d_[l] holds the adjoint of the
+  // pre-activation of layer l through sigma'(z_l); d2_ the running adjoint of a_l.
+  Eigen::MatrixXd abar = dG;
+  for (int l = 0; l < L; ++l) {
+    W(grad_, l).noalias() += delta_[l] * abar.transpose();
+    Eigen::MatrixXd dbar = W(params_, l) * abar;  // adjoint of delta_l
+    if (l + 1 < L) {
+      d_[l] = (dbar.array() * a_[l + 1].array() * curvature(h_[l + 1])).matrix();  // zbar_l
+      abar = (dbar.array() * slope(h_[l + 1])).matrix();
+    }
+  }
+  // The pre-activations also feed the forward pass: propagate their adjoints down through it.
+  if (L < 2) return;
+  Eigen::MatrixXd dz = d_[L - 2];
+  for (int l = L - 2; l >= 0; --l) {
+    W(grad_, l).noalias() += dz * h_[l].transpose();
+    b(grad_, l) += dz.rowwise().sum();
+    if (l > 0) {
+      Eigen::MatrixXd up = W(params_, l).transpose() * dz;
+      dz = d_[l - 1] + (up.array() * slope(h_[l])).matrix();
+    }
+  }
+}
+
+}  // namespace gail_vr

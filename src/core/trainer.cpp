@@ -1,0 +1,434 @@
+#include "gail_vr/core/trainer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+
+namespace gail_vr {
+
+Algorithm parseAlgorithm(const std::string& name) {
+  if (name == "ppo") return Algorithm::Ppo;
+  if (name == "gail_vr") return Algorithm::GailVr;
+  if (name == "gail") return Algorithm::Gail;
+  if (name == "gail_gp") return Algorithm::GailGp;
+  if (name == "wgail") return Algorithm::Wgail;
+  if (name == "bc") return Algorithm::Bc;
+  throw std::invalid_argument("unknown algorithm '" + name + "' (expected ppo, gail_vr, gail, gail_gp, wgail or bc)");
+}
+
+std::string algorithmName(Algorithm a) {
+  switch (a) {
+    case Algorithm::Ppo: return "ppo";
+    case Algorithm::GailVr: return "gail_vr";
+    case Algorithm::Gail: return "gail";
+    case Algorithm::GailGp: return "gail_gp";
+    case Algorithm::Wgail: return "wgail";
+    case Algorithm::Bc: return "bc";
+  }
+  return "?";
+}
+
+double vrScale(double gamma) { return (1.0 - gamma) * (1.0 - gamma); }
+
+bool isAdversarial(Algorithm a) { return a != Algorithm::Ppo && a != Algorithm::Bc; }
+
+RewardNormalization parseRewardNormalization(const std::string& name) {
+  if (name == "none") return RewardNormalization::None;
+  if (name == "return_std") return RewardNormalization::ReturnStd;
+  throw std::invalid_argument("unknown reward_normalization '" + name + "' (expected none or return_std)");
+}
+
+void TrainerConfig::validate() const {
+  auto require = [](bool ok, const std::string& what) {
+    if (!ok) throw std::invalid_argument("invalid trainer config: " + what);
+  };
+  require(total_env_steps > 0, "total_env_steps must be > 0");
+  require(num_steps > 0, "num_steps must be > 0");
+  require(gamma > 0 && gamma <= 1, "gamma must be in (0, 1]");
+  require(gae_lambda >= 0 && gae_lambda <= 1, "gae_lambda must be in [0, 1]");
+  require(ppo.epochs > 0, "ppo.epochs must be > 0");
+  require(ppo.minibatches > 0, "ppo.minibatches must be > 0");
+  require(ppo.clip > 0, "ppo.clip must be > 0");
+  require(ppo.value_coef >= 0, "ppo.value_coef must be >= 0");
+  require(disc_epochs > 0, "disc_epochs must be > 0");
+  require(disc_minibatches > 0, "disc_minibatches must be > 0");
+  require(vr_lambda >= 0, "vr_lambda must be >= 0");
+  require(reward_histogram_bins > 0, "reward_histogram_bins must be > 0");
+  require(return_window > 0, "return_window must be > 0");
+  require(obs_clip > 0, "obs_clip must be > 0");
+  require(algorithm != Algorithm::Bc || bc.epochs > 0, "bc.epochs must be > 0 for algorithm bc");
+  for (int h : policy_hidden) require(h > 0, "policy_hidden sizes must be > 0");
+  for (int h : value_hidden) require(h > 0, "value_hidden sizes must be > 0");
+  for (int h : discriminator.hidden) require(h > 0, "discriminator.hidden sizes must be > 0");
+}
+
+namespace {
+std::vector<int> withEnds(int in, const std::vector<int>& hidden, int out) {
+  std::vector<int> sizes{in};
+  sizes.insert(sizes.end(), hidden.begin(), hidden.end());
+  sizes.push_back(out);
+  return sizes;
+}
+
+// [normalized obs; action] columns for the discriminator.
+void stack(const Eigen::MatrixXd& obs, const Eigen::MatrixXd& actions, Eigen::MatrixXd& out) {
+  out.resize(obs.rows() + actions.rows(), obs.cols());
+  out.topRows(obs.rows()) = obs;
+  out.bottomRows(actions.rows()) = actions;
+}
+
+DiscriminatorConfig discriminatorFor(const TrainerConfig& c) {
+  DiscriminatorConfig d = c.discriminator;
+  d.loss = c.algorithm == Algorithm::Wgail ? DiscriminatorLoss::Wasserstein : DiscriminatorLoss::Bce;
+  if (c.algorithm == Algorithm::Gail || c.algorithm == Algorithm::GailVr) d.gp_coef = 0.0;
+  return d;
+}
+}  // namespace
+
+Trainer::Trainer(const TrainerConfig& config, VecEnv& env, const DemonstrationSet* demos, uint64_t seed)
+    : config_(config), env_(env), demos_(demos), rng_(seed), ppo_(config.ppo) {
+  config_.validate();
+  const int N = env.numEnvs(), od = env.obsDim(), ad = env.actDim();
+  if (config_.algorithm != Algorithm::Ppo) {
+    if (!demos_ || demos_->size() == 0)
+      throw std::invalid_argument(algorithmName(config_.algorithm) + " needs a non-empty demonstration set");
+    if (demos_->obsDim() != od || demos_->actDim() != ad)
+      throw std::invalid_argument("demonstrations have obs/act dimensions " + std::to_string(demos_->obsDim()) + "/" +
+                                  std::to_string(demos_->actDim()) + ", the environment " + std::to_string(od) +
+                                  "/" + std::to_string(ad));
+  }
+  policy_ = GaussianPolicy(od, ad, config_.policy_hidden, config_.activation, config_.init_log_std);
+  policy_.init(rng_);
+  value_ = Mlp(withEnds(od, config_.value_hidden, 1), config_.activation);
+  value_.initOrthogonal(rng_, std::sqrt(2.0), 1.0);
+  policy_opt_ = Optimizer(config_.policy_optimizer, policy_.net().numParams());
+  value_opt_ = Optimizer(config_.value_optimizer, value_.numParams());
+  if (isAdversarial(config_.algorithm)) disc_.emplace(od + ad, discriminatorFor(config_), rng_);
+
+  obs_norm_ = RunningNormalizer(od, config_.obs_clip);
+  if (!config_.normalize_obs) obs_norm_.setFrozen(true);
+  // With demonstrations, the observation statistics start from the expert's states, so the first
+  // rollout, BC and the discriminator all see normalized inputs.
+  if (demos_ && config_.algorithm != Algorithm::Ppo) obs_norm_.update(demos_->obs);
+  return_norm_ = RunningNormalizer(1);
+  running_return_ = Eigen::VectorXd::Zero(N);
+
+  if (config_.bc.epochs > 0 && config_.algorithm != Algorithm::Ppo)
+    bc_ = std::make_unique<BehaviorCloning>(config_.bc, obs_norm_.normalize(demos_->obs), demos_->actions,
+                                            policy_.net().numParams(), rng_);
+
+  buffer_ = RolloutBuffer(N, config_.num_steps, od, ad);
+  raw_obs_.resize(od, buffer_.size());
+  const int64_t per_iteration = int64_t(N) * config_.num_steps;
+  num_iterations_ = std::max<int64_t>(1, (config_.total_env_steps + per_iteration - 1) / per_iteration);
+  episode_return_ = Eigen::VectorXd::Zero(N);
+  env_.reset(obs_);
+}
+
+void Trainer::rollout(IterationStats& stats) {
+  const int N = buffer_.num_envs;
+  const Eigen::VectorXd low = env_.actionLow(), high = env_.actionHigh();
+  Eigen::MatrixXd norm_obs, actions, env_actions;
+  Eigen::VectorXd log_probs;
+  std::vector<Eigen::Index> cut_columns;
+  Eigen::MatrixXd cut_obs;
+  for (int t = 0; t < buffer_.num_steps; ++t) {
+    const Eigen::Index c0 = buffer_.index(t, 0);
+    raw_obs_.middleCols(c0, N) = obs_;
+    obs_norm_.normalize(obs_, norm_obs);
+    policy_.sample(norm_obs, rng_, actions, log_probs);
+    buffer_.obs.middleCols(c0, N) = norm_obs;
+    buffer_.actions.middleCols(c0, N) = actions;
+    buffer_.log_probs.segment(c0, N) = log_probs;
+    buffer_.values.segment(c0, N) = value_.forward(norm_obs).row(0).transpose();
+    env_actions = actions.cwiseMax(low.replicate(1, N)).cwiseMin(high.replicate(1, N));
+    buffer_.env_actions.middleCols(c0, N) = env_actions;
+
+    env_.step(env_actions, step_);
+    cut_columns.clear();
+    for (int e = 0; e < N; ++e) {
+      const Eigen::Index i = c0 + e;
+      buffer_.true_rewards[i] = step_.reward[e];
+      buffer_.terminated[i] = step_.terminated[e];
+      buffer_.truncated[i] = step_.truncated[e] && !step_.terminated[e];
+      buffer_.bootstrap_values[i] = 0.0;
+      episode_return_[e] += step_.reward[e];
+      if (step_.terminated[e] || step_.truncated[e]) {
+        finished_returns_.push_back(episode_return_[e]);
+        episode_return_[e] = 0.0;
+        ++stats.episodes;
+        if (buffer_.truncated[i]) cut_columns.push_back(e);
+      } else if (t + 1 == buffer_.num_steps) {
+        cut_columns.push_back(e);  // the rollout's end cuts the episode: bootstrap from the next obs
+      }
+    }
+    // Bootstrap values of truncated episodes (true final obs) and of the last step (next obs).
+    if (!cut_columns.empty()) {
+      cut_obs.resize(obs_.rows(), Eigen::Index(cut_columns.size()));
+      for (size_t k = 0; k < cut_columns.size(); ++k) {
+        const int e = int(cut_columns[k]);
+        cut_obs.col(Eigen::Index(k)) = (step_.terminated[e] || step_.truncated[e]) ? step_.final_obs.col(e)
+                                                                                   : step_.obs.col(e);
+      }
+      const Eigen::MatrixXd v = value_.forward(obs_norm_.normalize(cut_obs));
+      for (size_t k = 0; k < cut_columns.size(); ++k) buffer_.bootstrap_values[c0 + cut_columns[k]] = v(0, Eigen::Index(k));
+    }
+    obs_ = step_.obs;
+  }
+  if (finished_returns_.size() > size_t(config_.return_window))
+    finished_returns_.erase(finished_returns_.begin(), finished_returns_.end() - config_.return_window);
+  env_steps_ += buffer_.size();
+}
+
+void Trainer::updateDiscriminator(IterationStats& stats) {
+  Discriminator& disc = *disc_;
+  stack(obs_norm_.normalize(demos_->obs), demos_->actions, expert_x_);
+  stack(buffer_.obs, buffer_.env_actions, policy_x_);
+  const Eigen::Index n = buffer_.size(), M = expert_x_.cols();
+  const Eigen::Index mb = n / config_.disc_minibatches;
+  if (mb < 1) throw std::invalid_argument("disc_minibatches exceeds the rollout size");
+  std::vector<Eigen::Index> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  Eigen::MatrixXd mb_policy(policy_x_.rows(), mb), mb_expert(expert_x_.rows(), mb);
+  Eigen::VectorXd weights(mb);
+  const bool vr = config_.algorithm == Algorithm::GailVr && config_.vr_lambda > 0;
+  const double scale = vrScale(config_.gamma);
+  for (int epoch = 0; epoch < config_.disc_epochs; ++epoch) {
+    VarianceTerm term;
+    // The critic is held fixed; Rhat and g are recomputed from the current discriminator.
+    if (vr) term = varianceTerm(buffer_, disc.reward(policy_x_), config_.gamma);
+    rng_.shuffle(order);
+    double loss = 0, gp = 0, acc_e = 0, acc_p = 0;
+    for (int m = 0; m < config_.disc_minibatches; ++m) {
+      for (Eigen::Index k = 0; k < mb; ++k) {
+        const Eigen::Index i = order[m * mb + k];
+        mb_policy.col(k) = policy_x_.col(i);
+        mb_expert.col(k) = expert_x_.col(Eigen::Index(rng_.below(uint64_t(M))));
+        // -lambda * f estimated on the minibatch: -(lambda n / |B|) sum_b g_b r_b.
+        if (vr) weights[k] = config_.vr_lambda * scale * double(n) / double(mb) * term.g[i];
+      }
+      const DiscriminatorStepStats s = disc.step(mb_expert, mb_policy, vr ? &weights : nullptr, rng_);
+      loss += s.loss;
+      gp += s.gp;
+      acc_e += s.expert_accuracy;
+      acc_p += s.policy_accuracy;
+    }
+    const double k = config_.disc_minibatches;
+    stats.d_loss = loss / k;
+    stats.disc_gp = gp / k;
+    stats.disc_expert_accuracy = acc_e / k;
+    stats.disc_policy_accuracy = acc_p / k;
+  }
+  buffer_.rewards = disc.reward(policy_x_);
+  stats.vr_term = scale * varianceTerm(buffer_, buffer_.rewards, config_.gamma).f;
+}
+
+void Trainer::scaleRewards() {
+  // Divide by the running std of the discounted return (per env, in time order), then clip.
+  const int N = buffer_.num_envs;
+  Eigen::MatrixXd returns(1, N);
+  for (int t = 0; t < buffer_.num_steps; ++t) {
+    const Eigen::Index c0 = buffer_.index(t, 0);
+    running_return_ = running_return_ * config_.gamma + buffer_.rewards.segment(c0, N);
+    returns.row(0) = running_return_.transpose();
+    return_norm_.update(returns);
+    const double scale = 1.0 / std::sqrt(return_norm_.variance()[0] + 1e-8);
+    for (int e = 0; e < N; ++e) {
+      double& r = buffer_.rewards[c0 + e];
+      r = std::clamp(r * scale, -config_.reward_clip, config_.reward_clip);
+      if (buffer_.terminated[c0 + e] || buffer_.truncated[c0 + e]) running_return_[e] = 0.0;
+    }
+  }
+}
+
+void Trainer::fillRewardStats(IterationStats& stats) const {
+  const Eigen::VectorXd& r = buffer_.rewards;
+  std::vector<double> sorted(r.data(), r.data() + r.size());
+  std::sort(sorted.begin(), sorted.end());
+  const size_t n = sorted.size();
+  stats.reward_mean = r.mean();
+  stats.reward_std = std::sqrt(variance(r));
+  stats.reward_median = n % 2 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
+  stats.reward_min = sorted.front();
+  stats.reward_max = sorted.back();
+  stats.reward_histogram.assign(size_t(config_.reward_histogram_bins), 0.0);
+  const double width = (stats.reward_max - stats.reward_min) / config_.reward_histogram_bins;
+  for (double v : sorted) {
+    const int bin = width > 0 ? std::min(config_.reward_histogram_bins - 1, int((v - stats.reward_min) / width)) : 0;
+    stats.reward_histogram[size_t(bin)] += 1.0;
+  }
+}
+
+IterationStats Trainer::iterate() {
+  const auto start = std::chrono::steady_clock::now();
+  IterationStats stats;
+  stats.iteration = ++iteration_;
+  const double progress = double(iteration_ - 1) / double(num_iterations_);
+  const double lr = config_.anneal_learning_rate
+                        ? linearDecay(config_.policy_optimizer.learning_rate, progress)
+                        : config_.policy_optimizer.learning_rate;
+  policy_opt_.setLearningRate(lr);
+  value_opt_.setLearningRate(config_.anneal_learning_rate
+                                 ? linearDecay(config_.value_optimizer.learning_rate, progress)
+                                 : config_.value_optimizer.learning_rate);
+  stats.learning_rate = lr;
+
+  if (bc_) {
+    // bc: one epoch per iteration; warm start: all epochs before the first rollout.
+    const int epochs = config_.algorithm == Algorithm::Bc ? 1 : (iteration_ == 1 ? config_.bc.epochs : 0);
+    for (int k = 0; k < epochs; ++k) stats.bc = bc_->epoch(policy_, rng_);
+  }
+
+  rollout(stats);
+  if (config_.algorithm == Algorithm::Bc) {
+    buffer_.rewards = buffer_.true_rewards;  // monitoring only: bc does not learn from the rollout
+    fillRewardStats(stats);
+  } else {
+    if (disc_)
+      updateDiscriminator(stats);
+    else
+      buffer_.rewards = buffer_.true_rewards;
+    if (config_.reward_normalization == RewardNormalization::ReturnStd) scaleRewards();
+    fillRewardStats(stats);
+    buffer_.computeGae(config_.gamma, config_.gae_lambda);
+    stats.advantage_variance = variance(buffer_.advantages);
+    stats.ppo = ppo_.update(policy_, value_, policy_opt_, value_opt_, buffer_, rng_);
+  }
+  obs_norm_.update(raw_obs_);
+
+  stats.env_steps = env_steps_;
+  stats.true_return = finished_returns_.empty()
+                          ? std::nan("")
+                          : std::accumulate(finished_returns_.begin(), finished_returns_.end(), 0.0) /
+                                double(finished_returns_.size());
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  stats.env_steps_per_sec = double(buffer_.size()) / std::max(secs, 1e-9);
+  return stats;
+}
+
+void Trainer::train(const std::function<void(const IterationStats&)>& on_iteration) {
+  while (!done()) {
+    const IterationStats s = iterate();
+    if (on_iteration) on_iteration(s);
+  }
+}
+
+namespace {
+Eigen::VectorXd toVector(const Eigen::MatrixXd& m) { return Eigen::Map<const Eigen::VectorXd>(m.data(), m.size()); }
+Eigen::VectorXd toVector(const std::vector<double>& v) {
+  return Eigen::Map<const Eigen::VectorXd>(v.data(), Eigen::Index(v.size()));
+}
+
+void putOptimizer(Checkpoint& ck, const std::string& name, const Optimizer& opt) {
+  auto& o = const_cast<Optimizer&>(opt);
+  ck.put(name + ".m", o.firstMoment());
+  ck.put(name + ".v", o.secondMoment());
+  ck.putInt(name + ".steps", o.steps());
+  ck.putDouble(name + ".lr", o.learningRate());
+}
+void getOptimizer(const Checkpoint& ck, const std::string& name, Optimizer& opt) {
+  opt.firstMoment() = ck.get(name + ".m", opt.firstMoment().size());
+  opt.secondMoment() = ck.get(name + ".v", opt.secondMoment().size());
+  opt.setSteps(ck.getInt(name + ".steps"));
+  opt.setLearningRate(ck.getDouble(name + ".lr"));
+}
+void putNormalizer(Checkpoint& ck, const std::string& name, const RunningNormalizer& n) {
+  ck.putDouble(name + ".count", n.count());
+  ck.put(name + ".mean", n.mean());
+  ck.put(name + ".m2", n.m2());
+}
+void getNormalizer(const Checkpoint& ck, const std::string& name, RunningNormalizer& n) {
+  n.setState(ck.getDouble(name + ".count"), ck.get(name + ".mean", n.dim()), ck.get(name + ".m2", n.dim()));
+}
+}  // namespace
+
+void Trainer::save(Checkpoint& ck) const {
+  ck.putBytes("algorithm", algorithmName(config_.algorithm));
+  ck.putInt("obs_dim", env_.obsDim());
+  ck.putInt("act_dim", env_.actDim());
+  ck.putInt("num_envs", env_.numEnvs());
+  ck.putInt("iteration", iteration_);
+  ck.putInt("env_steps", env_steps_);
+  ck.putBytes("rng", rng_.state());
+  ck.put("policy", policy_.net().params());
+  ck.put("value", value_.params());
+  putOptimizer(ck, "policy_opt", policy_opt_);
+  putOptimizer(ck, "value_opt", value_opt_);
+  putNormalizer(ck, "obs_norm", obs_norm_);
+  putNormalizer(ck, "return_norm", return_norm_);
+  ck.put("running_return", running_return_);
+  if (disc_) {
+    ck.put("disc", const_cast<Discriminator&>(*disc_).net().params());
+    putOptimizer(ck, "disc_opt", const_cast<Discriminator&>(*disc_).optimizer());
+  }
+  ck.put("obs", toVector(obs_));
+  ck.put("episode_return", episode_return_);
+  ck.put("finished_returns", toVector(finished_returns_));
+  ck.putBytes("env_state", env_.saveState());
+}
+
+void Trainer::load(const Checkpoint& ck) {
+  if (ck.getBytes("algorithm") != algorithmName(config_.algorithm))
+    throw CheckpointError("checkpoint was written by algorithm '" + ck.getBytes("algorithm") + "', this run is '" +
+                          algorithmName(config_.algorithm) + "'");
+  if (ck.getInt("obs_dim") != env_.obsDim() || ck.getInt("act_dim") != env_.actDim() ||
+      ck.getInt("num_envs") != env_.numEnvs())
+    throw CheckpointError("checkpoint dimensions (obs, act, envs) differ from this environment's");
+  iteration_ = ck.getInt("iteration");
+  env_steps_ = ck.getInt("env_steps");
+  rng_.setState(ck.getBytes("rng"));
+  policy_.net().params() = ck.get("policy", policy_.net().numParams());
+  value_.params() = ck.get("value", value_.numParams());
+  getOptimizer(ck, "policy_opt", policy_opt_);
+  getOptimizer(ck, "value_opt", value_opt_);
+  getNormalizer(ck, "obs_norm", obs_norm_);
+  getNormalizer(ck, "return_norm", return_norm_);
+  running_return_ = ck.get("running_return", env_.numEnvs());
+  if (disc_) {
+    disc_->net().params() = ck.get("disc", disc_->net().numParams());
+    getOptimizer(ck, "disc_opt", disc_->optimizer());
+  }
+  const Eigen::VectorXd obs = ck.get("obs", obs_.size());
+  obs_ = Eigen::Map<const Eigen::MatrixXd>(obs.data(), obs_.rows(), obs_.cols());
+  episode_return_ = ck.get("episode_return", env_.numEnvs());
+  const Eigen::VectorXd fr = ck.get("finished_returns", -1);
+  finished_returns_.assign(fr.data(), fr.data() + fr.size());
+  env_.loadState(ck.getBytes("env_state"));
+}
+
+std::vector<double> evaluatePolicy(GaussianPolicy& policy, const RunningNormalizer& obs_norm, VecEnv& env,
+                                   int episodes, bool deterministic, Rng& rng) {
+  const int N = env.numEnvs();
+  const int per_env = (episodes + N - 1) / N;
+  const Eigen::VectorXd low = env.actionLow(), high = env.actionHigh();
+  Eigen::MatrixXd obs, norm_obs, actions;
+  Eigen::VectorXd log_probs, running = Eigen::VectorXd::Zero(N);
+  std::vector<int> done(size_t(N), 0);
+  std::vector<double> returns;
+  StepBatch step;
+  env.reset(obs);
+  while (*std::min_element(done.begin(), done.end()) < per_env) {
+    obs_norm.normalize(obs, norm_obs);
+    if (deterministic)
+      actions = policy.mean(norm_obs);
+    else
+      policy.sample(norm_obs, rng, actions, log_probs);
+    actions = actions.cwiseMax(low.replicate(1, N)).cwiseMin(high.replicate(1, N));
+    env.step(actions, step);
+    for (int e = 0; e < N; ++e) {
+      running[e] += step.reward[e];
+      if (step.terminated[e] || step.truncated[e]) {
+        if (done[size_t(e)] < per_env) returns.push_back(running[e]);
+        ++done[size_t(e)];
+        running[e] = 0;
+      }
+    }
+    obs = step.obs;
+  }
+  returns.resize(size_t(episodes));
+  return returns;
+}
+
+}  // namespace gail_vr

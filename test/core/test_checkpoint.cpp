@@ -1,0 +1,80 @@
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
+
+#include "gail_vr/core/checkpoint.h"
+#include "gail_vr/core/rng.h"
+
+using namespace gail_vr;
+
+namespace {
+
+std::string tempPath(const std::string& name) {
+  return ::testing::TempDir() + "/gail_vr_" + std::to_string(::getpid()) + "_" + name;
+}
+
+std::string readAll(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+TEST(Checkpoint, RoundTripIsBitwise) {
+  Rng rng(1);
+  Eigen::VectorXd v(1000);
+  for (Eigen::Index i = 0; i < v.size(); ++i) v[i] = rng.normal() * 1e-300 + rng.normal();
+  v[3] = -0.0;
+  Checkpoint ck;
+  ck.put("weights", v);
+  ck.putBytes("rng", rng.state());
+  ck.putInt("steps", -123456789012345);
+  const std::string path = tempPath("roundtrip.ck");
+  ck.write(path);
+  const Checkpoint back = Checkpoint::read(path);
+  const Eigen::VectorXd w = back.get("weights", 1000);
+  EXPECT_EQ(std::memcmp(w.data(), v.data(), sizeof(double) * 1000), 0);
+  EXPECT_EQ(back.getInt("steps"), -123456789012345);
+  Rng restored(0);
+  restored.setState(back.getBytes("rng"));
+  EXPECT_EQ(restored.next(), rng.next());
+  // Writing the read checkpoint again gives the same bytes.
+  back.write(path + "2");
+  EXPECT_EQ(readAll(path), readAll(path + "2"));
+  std::remove(path.c_str());
+  std::remove((path + "2").c_str());
+}
+
+TEST(Checkpoint, EveryFlippedByteIsRejected) {
+  Checkpoint ck;
+  ck.put("a", Eigen::VectorXd::LinSpaced(5, 0, 1));
+  ck.putBytes("b", "hello");
+  const std::string path = tempPath("flip.ck");
+  ck.write(path);
+  const std::string good = readAll(path);
+  for (size_t i = 0; i < good.size(); ++i) {
+    std::string bad = good;
+    bad[i] ^= 0x10;
+    std::ofstream(path, std::ios::binary | std::ios::trunc) << bad;
+    EXPECT_THROW(Checkpoint::read(path), CheckpointError) << "byte " << i;
+  }
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << good.substr(0, good.size() / 2);
+  EXPECT_THROW(Checkpoint::read(path), CheckpointError);
+  std::remove(path.c_str());
+}
+
+TEST(Checkpoint, MismatchesNameTheEntryAndSizes) {
+  Checkpoint ck;
+  ck.put("policy", Eigen::VectorXd::Zero(10));
+  try {
+    ck.get("policy", 12);
+    FAIL() << "size mismatch not detected";
+  } catch (const CheckpointError& e) {
+    EXPECT_NE(std::string(e.what()).find("'policy' has 10 values, expected 12"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(ck.get("value", 10), CheckpointError);
+  EXPECT_THROW(ck.getBytes("policy"), CheckpointError);
+  EXPECT_THROW(Checkpoint::read(tempPath("does_not_exist.ck")), CheckpointError);
+}
+
+}  // namespace

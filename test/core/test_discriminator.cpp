@@ -1,0 +1,102 @@
+#include <gtest/gtest.h>
+
+#include "gail_vr/core/discriminator.h"
+#include "gail_vr/core/rollout.h"
+#include "gradient_check.h"
+
+using namespace gail_vr;
+using gail_vr::testing::numericalGradient;
+using gail_vr::testing::randomMatrix;
+using gail_vr::testing::relativeError;
+
+namespace {
+
+DiscriminatorConfig config(DiscriminatorLoss loss, double gp) {
+  DiscriminatorConfig c;
+  c.loss = loss;
+  c.hidden = {12, 10};
+  c.gp_coef = gp;
+  return c;
+}
+
+TEST(Bce, ValuesAndGradientMatchClosedForm) {
+  const Eigen::VectorXd z = (Eigen::VectorXd(3) << -2.0, 0.0, 40.0).finished();
+  Eigen::VectorXd d;
+  const double l1 = bceWithLogits(z, 1.0, d);
+  EXPECT_NEAR(l1, (std::log1p(std::exp(2.0)) + std::log(2.0) + std::log1p(std::exp(-40.0))) / 3, 1e-12);
+  EXPECT_NEAR(d[1], (0.5 - 1.0) / 3, 1e-15);
+  Eigen::VectorXd zz = z, scratch;
+  bceWithLogits(zz, 0.0, d);
+  EXPECT_LT(relativeError(d, numericalGradient(zz, [&] { return bceWithLogits(zz, 0.0, scratch); })), 1e-8);
+  EXPECT_NEAR(softplus(1000.0), 1000.0, 1e-12);  // no overflow
+  EXPECT_NEAR(softplus(-1000.0), 0.0, 1e-300);
+}
+
+class DiscriminatorGradient : public ::testing::TestWithParam<std::tuple<DiscriminatorLoss, double>> {};
+
+// The full minibatch loss (BCE or Wasserstein, with or without the gradient penalty, plus a
+// variance-weight term) against central differences in the weights.
+TEST_P(DiscriminatorGradient, LossGradientMatchesFiniteDifferences) {
+  const auto [loss, gp] = GetParam();
+  Rng rng(11);
+  Discriminator d(5, config(loss, gp), rng);
+  const Eigen::MatrixXd expert = randomMatrix(5, 7, rng), policy = randomMatrix(5, 7, rng);
+  const Eigen::VectorXd weights = 0.3 * randomMatrix(7, 1, rng);
+  Eigen::VectorXd mix(7);
+  for (int b = 0; b < 7; ++b) mix[b] = rng.uniform();
+  d.lossAndGradient(expert, policy, &weights, mix);
+  const Eigen::VectorXd analytic = d.net().grad();
+  const Eigen::VectorXd numeric =
+      numericalGradient(d.net().params(), [&] { return d.lossAndGradient(expert, policy, &weights, mix); });
+  EXPECT_LT(relativeError(analytic, numeric), 1e-6);
+}
+
+INSTANTIATE_TEST_SUITE_P(Losses, DiscriminatorGradient,
+                         ::testing::Values(std::make_tuple(DiscriminatorLoss::Bce, 0.0),
+                                           std::make_tuple(DiscriminatorLoss::Bce, 10.0),
+                                           std::make_tuple(DiscriminatorLoss::Wasserstein, 10.0)));
+
+// The GAIL-VR term as a function of the discriminator weights: f(w) over a random rollout with
+// terminations and truncations, r = softplus(logit_w). sum_t g_t dr_t/dw must equal d f / dw.
+TEST(GailVr, VarianceTermWeightGradientMatchesFiniteDifferences) {
+  Rng rng(12);
+  Discriminator d(4, config(DiscriminatorLoss::Bce, 0.0), rng);
+  RolloutBuffer b(2, 15, 4, 1);
+  const Eigen::MatrixXd x = randomMatrix(4, b.size(), rng);
+  for (Eigen::Index i = 0; i < b.size(); ++i) {
+    b.values[i] = rng.normal();
+    b.bootstrap_values[i] = rng.normal();
+    b.terminated[i] = i == 5 || i == 20;
+    b.truncated[i] = i == 9 || i == 16;
+  }
+  const double gamma = 0.95;
+  auto f = [&] { return varianceTerm(b, d.reward(x), gamma).f; };
+  const VarianceTerm t = varianceTerm(b, d.reward(x), gamma);
+  // lossAndGradient adds -(sum_b w_b r_b): the difference with and without weights is -grad(sum g r).
+  const Eigen::MatrixXd expert = randomMatrix(4, 3, rng);
+  d.lossAndGradient(expert, x, &t.g, Eigen::VectorXd());
+  const Eigen::VectorXd with = d.net().grad();
+  d.lossAndGradient(expert, x, nullptr, Eigen::VectorXd());
+  const Eigen::VectorXd analytic = d.net().grad() - with;
+  EXPECT_LT(relativeError(analytic, numericalGradient(d.net().params(), f)), 1e-7);
+}
+
+TEST(Discriminator, LearnsToSeparateAndRewardsFollowTheLogit) {
+  Rng rng(13);
+  DiscriminatorConfig c = config(DiscriminatorLoss::Bce, 0.0);
+  c.optimizer.learning_rate = 3e-3;
+  Discriminator d(2, c, rng);
+  Eigen::MatrixXd expert = randomMatrix(2, 256, rng, 0.3), policy = randomMatrix(2, 256, rng, 0.3);
+  expert.row(0).array() += 1.0;
+  policy.row(0).array() -= 1.0;
+  DiscriminatorStepStats s;
+  for (int k = 0; k < 200; ++k) s = d.step(expert, policy, nullptr, rng);
+  EXPECT_GT(s.expert_accuracy, 0.99);
+  EXPECT_GT(s.policy_accuracy, 0.99);
+  EXPECT_LT(s.loss, 0.1);
+  const Eigen::VectorXd z = d.logits(policy.leftCols(5));
+  const Eigen::VectorXd r = d.reward(policy.leftCols(5));
+  for (int b = 0; b < 5; ++b) EXPECT_NEAR(r[b], -std::log(1 - sigmoid(z[b])), 1e-9);
+}
+
+}  // namespace

@@ -1,0 +1,107 @@
+#include <gtest/gtest.h>
+
+#include "gail_vr/core/rollout.h"
+#include "gradient_check.h"
+
+using namespace gail_vr;
+using gail_vr::testing::numericalGradient;
+using gail_vr::testing::relativeError;
+
+namespace {
+
+// One env, 5 steps: a termination at t=1, a time-limit truncation at t=3 (final-obs value 4.0),
+// and the rollout's end at t=4 (next-obs value 0.5).
+RolloutBuffer handTrajectory() {
+  RolloutBuffer b(1, 5, 1, 1);
+  b.rewards << 1, 2, 3, 4, 5;
+  b.values << 0.5, 1.0, 1.5, 2.0, 2.5;
+  b.terminated = {0, 1, 0, 0, 0};
+  b.truncated = {0, 0, 0, 1, 0};
+  b.bootstrap_values << 0, 0, 0, 4.0, 0.5;
+  return b;
+}
+
+TEST(Gae, EqualsHandComputedValuesWithTerminationAndTruncation) {
+  RolloutBuffer b = handTrajectory();
+  const double g = 0.9, l = 0.8;
+  b.computeGae(g, l);
+  // Segment [0,1] ends in a termination: delta1 = 2 - 1 = 1; delta0 = 1 + 0.9*1 - 0.5 = 1.4.
+  const double a1 = 1.0, a0 = 1.4 + g * l * a1;
+  // Segment [2,3] is truncated: delta3 = 4 + 0.9*4 - 2 = 5.6; delta2 = 3 + 0.9*2 - 1.5 = 3.3.
+  const double a3 = 5.6, a2 = 3.3 + g * l * a3;
+  // Segment [4] is cut by the rollout's end: delta4 = 5 + 0.9*0.5 - 2.5 = 2.95.
+  const double a4 = 2.95;
+  const double expected[5] = {a0, a1, a2, a3, a4};
+  for (int i = 0; i < 5; ++i) {
+    EXPECT_NEAR(b.advantages[i], expected[i], 1e-12) << i;
+    EXPECT_NEAR(b.returns[i], expected[i] + b.values[i], 1e-12) << i;
+  }
+}
+
+TEST(Gae, InterleavesEnvsTimeMajor) {
+  // Two envs; env 1 terminates at t=0. With lambda = 1, gamma = 1 the advantage is the
+  // undiscounted reward-to-go (plus bootstrap) minus the value.
+  RolloutBuffer b(2, 2, 1, 1);
+  b.rewards << 1, 10, 2, 20;  // (t0,e0) (t0,e1) (t1,e0) (t1,e1)
+  b.values << 0, 0, 0, 0;
+  b.terminated = {0, 1, 0, 0};
+  b.truncated = {0, 0, 0, 0};
+  b.bootstrap_values << 0, 0, 3, 7;
+  b.computeGae(1.0, 1.0);
+  EXPECT_DOUBLE_EQ(b.advantages[0], 1 + 2 + 3);
+  EXPECT_DOUBLE_EQ(b.advantages[1], 10);
+  EXPECT_DOUBLE_EQ(b.advantages[2], 2 + 3);
+  EXPECT_DOUBLE_EQ(b.advantages[3], 20 + 7);
+}
+
+TEST(VarianceTerm, EqualsHandComputedValue) {
+  const RolloutBuffer b = handTrajectory();
+  const double g = 0.9;
+  const VarianceTerm t = varianceTerm(b, b.rewards, g);
+  // Rhat: [1 + 0.9*2, 2, 3 + 0.9*(4 + 0.9*4), 4 + 0.9*4, 5 + 0.9*0.5]
+  const double rhat[5] = {2.8, 2.0, 3 + 0.9 * 7.6, 7.6, 5.45};
+  double f = 0, dev[5];
+  for (int i = 0; i < 5; ++i) {
+    dev[i] = rhat[i] - b.values[i];
+    f += dev[i] * dev[i] / 5.0;
+  }
+  EXPECT_NEAR(t.f, f, 1e-12);
+  EXPECT_NEAR(t.g[0], 0.4 * dev[0], 1e-12);
+  EXPECT_NEAR(t.g[1], 0.4 * (dev[1] + g * dev[0]), 1e-12);
+  EXPECT_NEAR(t.g[2], 0.4 * dev[2], 1e-12);
+  EXPECT_NEAR(t.g[3], 0.4 * (dev[3] + g * dev[2]), 1e-12);
+  EXPECT_NEAR(t.g[4], 0.4 * dev[4], 1e-12);
+}
+
+// f(w) through r = softplus(logit(w)) for a random rollout of 3 envs x 40 steps with terminations
+// and truncations: the gradient sum_t g_t dr_t/dr equals central differences of f in the rewards.
+TEST(VarianceTerm, GradientMatchesFiniteDifferencesOnRandomRollout) {
+  Rng rng(5);
+  RolloutBuffer b(3, 40, 1, 1);
+  for (Eigen::Index i = 0; i < b.size(); ++i) {
+    b.rewards[i] = rng.normal();
+    b.values[i] = rng.normal();
+    b.bootstrap_values[i] = rng.normal();
+    const double u = rng.uniform();
+    b.terminated[i] = u < 0.05;
+    b.truncated[i] = !b.terminated[i] && u < 0.1;
+  }
+  int ends = 0;
+  for (Eigen::Index i = 0; i < b.size(); ++i) ends += b.terminated[i] + b.truncated[i];
+  ASSERT_GT(ends, 4);
+  const double gamma = 0.97;
+  const VarianceTerm t = varianceTerm(b, b.rewards, gamma);
+  Eigen::VectorXd r = b.rewards;
+  const Eigen::VectorXd numeric = numericalGradient(r, [&] { return varianceTerm(b, r, gamma).f; }, 1e-5);
+  EXPECT_LT(relativeError(t.g, numeric), 1e-9);
+}
+
+TEST(Rollout, ExplainedVarianceAndVariance) {
+  const Eigen::VectorXd y = (Eigen::VectorXd(4) << 1, 2, 3, 4).finished();
+  EXPECT_DOUBLE_EQ(variance(y), 1.25);
+  EXPECT_DOUBLE_EQ(explainedVariance(y, y), 1.0);
+  EXPECT_DOUBLE_EQ(explainedVariance(Eigen::VectorXd::Constant(4, 2.5), y), 0.0);
+  EXPECT_TRUE(std::isnan(explainedVariance(y, Eigen::VectorXd::Ones(4))));
+}
+
+}  // namespace

@@ -1,0 +1,96 @@
+#pragma once
+// A 1-D point mass for learning tests: state (x, v), force a in [-1, 1],
+//   v' = v + a dt, x' = x + v' dt, dt = 0.1; reward -(x'^2 + 0.1 v'^2 + 0.01 a^2) + 1
+// (alive bonus). It terminates when |x| > 3, truncates after max_steps. Start x ~ U(-1, 1), v ~ U(-0.2, 0.2).
+// Observation layout: [0] x, [1] v.
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+#include <string>
+
+#include "gail_vr/core/rng.h"
+#include "gail_vr/core/vec_env.h"
+
+namespace gail_vr::testing {
+
+class PointMassEnv : public VecEnv {
+public:
+  PointMassEnv(int num_envs, uint64_t seed, int max_steps = 50)
+      : n_(num_envs), max_steps_(max_steps), rng_(seed), state_(2, num_envs), steps_(num_envs, 0) {}
+
+  int numEnvs() const override { return n_; }
+  int obsDim() const override { return 2; }
+  int actDim() const override { return 1; }
+  Eigen::VectorXd actionLow() const override { return Eigen::VectorXd::Constant(1, -1.0); }
+  Eigen::VectorXd actionHigh() const override { return Eigen::VectorXd::Constant(1, 1.0); }
+
+  void reset(Eigen::MatrixXd& obs) override {
+    for (int e = 0; e < n_; ++e) resetEnv(e);
+    obs = state_;
+  }
+
+  void step(const Eigen::MatrixXd& actions, StepBatch& out) override {
+    out.obs.resize(2, n_);
+    out.final_obs.resize(2, n_);
+    out.reward.resize(n_);
+    out.terminated.assign(n_, 0);
+    out.truncated.assign(n_, 0);
+    for (int e = 0; e < n_; ++e) {
+      const double a = std::max(-1.0, std::min(1.0, actions(0, e)));
+      double& x = state_(0, e);
+      double& v = state_(1, e);
+      v += a * kDt;
+      x += v * kDt;
+      out.reward[e] = 1.0 - (x * x + 0.1 * v * v + 0.01 * a * a);
+      ++steps_[e];
+      out.terminated[e] = std::abs(x) > 3.0;
+      out.truncated[e] = !out.terminated[e] && steps_[e] >= max_steps_;
+      out.final_obs.col(e) = state_.col(e);
+      if (out.terminated[e] || out.truncated[e]) resetEnv(e);
+    }
+    out.obs = state_;
+  }
+
+  std::string saveState() const override {
+    std::ostringstream out;
+    out << rng_.state() << '\n';
+    for (int e = 0; e < n_; ++e) out << hexfloat(state_(0, e)) << ' ' << hexfloat(state_(1, e)) << ' ' << steps_[e] << ' ';
+    return out.str();
+  }
+  void loadState(const std::string& s) override {
+    std::istringstream in(s);
+    std::string rng_state;
+    std::getline(in, rng_state);
+    rng_.setState(rng_state);
+    for (int e = 0; e < n_; ++e) {
+      std::string x, v;
+      in >> x >> v >> steps_[e];
+      state_(0, e) = std::strtod(x.c_str(), nullptr);
+      state_(1, e) = std::strtod(v.c_str(), nullptr);
+    }
+  }
+
+  // The scripted expert: a PD controller.
+  static Eigen::MatrixXd expertAction(const Eigen::MatrixXd& obs) {
+    return (-1.5 * obs.row(0) - 1.8 * obs.row(1)).cwiseMax(-1.0).cwiseMin(1.0);
+  }
+
+private:
+  static constexpr double kDt = 0.1;
+  static std::string hexfloat(double v) {
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%a", v);
+    return buf;
+  }
+  void resetEnv(int e) {
+    state_(0, e) = rng_.uniform(-1.0, 1.0);
+    state_(1, e) = rng_.uniform(-0.2, 0.2);
+    steps_[e] = 0;
+  }
+  int n_, max_steps_;
+  Rng rng_;
+  Eigen::MatrixXd state_;
+  std::vector<int> steps_;
+};
+
+}  // namespace gail_vr::testing
