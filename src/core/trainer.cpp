@@ -322,11 +322,10 @@ Eigen::VectorXd toVector(const std::vector<double>& v) {
 }
 
 void putOptimizer(Checkpoint& ck, const std::string& name, const Optimizer& opt) {
-  auto& o = const_cast<Optimizer&>(opt);
-  ck.put(name + ".m", o.firstMoment());
-  ck.put(name + ".v", o.secondMoment());
-  ck.putInt(name + ".steps", o.steps());
-  ck.putDouble(name + ".lr", o.learningRate());
+  ck.put(name + ".m", opt.firstMoment());
+  ck.put(name + ".v", opt.secondMoment());
+  ck.putInt(name + ".steps", opt.steps());
+  ck.putDouble(name + ".lr", opt.learningRate());
 }
 void getOptimizer(const Checkpoint& ck, const std::string& name, Optimizer& opt) {
   opt.firstMoment() = ck.get(name + ".m", opt.firstMoment().size());
@@ -360,8 +359,8 @@ void Trainer::save(Checkpoint& ck) const {
   putNormalizer(ck, "return_norm", return_norm_);
   ck.put("running_return", running_return_);
   if (disc_) {
-    ck.put("disc", const_cast<Discriminator&>(*disc_).net().params());
-    putOptimizer(ck, "disc_opt", const_cast<Discriminator&>(*disc_).optimizer());
+    ck.put("disc", disc_->net().params());
+    putOptimizer(ck, "disc_opt", disc_->optimizer());
   }
   ck.put("obs", toVector(obs_));
   ck.put("episode_return", episode_return_);

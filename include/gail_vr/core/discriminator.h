@@ -59,7 +59,9 @@ public:
                          DiscriminatorStepStats* stats = nullptr);
 
   Mlp& net() { return net_; }
+  const Mlp& net() const { return net_; }
   Optimizer& optimizer() { return optimizer_; }
+  const Optimizer& optimizer() const { return optimizer_; }
   const DiscriminatorConfig& config() const { return config_; }
 
 private:

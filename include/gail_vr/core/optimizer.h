@@ -35,6 +35,8 @@ public:
   // Per-run state, for checkpoints: [m, v] and the step counter.
   Eigen::VectorXd& firstMoment() { return m_; }
   Eigen::VectorXd& secondMoment() { return v_; }
+  const Eigen::VectorXd& firstMoment() const { return m_; }
+  const Eigen::VectorXd& secondMoment() const { return v_; }
   void setSteps(int64_t steps) { steps_ = steps; }
 
 private:

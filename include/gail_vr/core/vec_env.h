@@ -15,6 +15,7 @@ struct StepBatch {
   std::vector<uint8_t> terminated;     // (N) the episode reached a terminal state
   std::vector<uint8_t> truncated;      // (N) the episode hit its time limit
   Eigen::MatrixXd final_obs;           // (obs_dim x N) true last observation where an episode ended
+  std::vector<int> diverged;           // envs whose simulation diverged this step (reset, reported truncated)
 };
 
 class VecEnv {

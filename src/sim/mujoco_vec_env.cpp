@@ -1,0 +1,167 @@
+#include "gail_vr/sim/mujoco_vec_env.h"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "gail_vr/sim/urdf_task.h"
+
+namespace gail_vr {
+
+uint64_t envSeed(uint64_t seed, int e) {
+  uint64_t z = seed + 0x9e3779b97f4a7c15ull * uint64_t(e + 1);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+  return z ^ (z >> 31);
+}
+
+void SimConfig::validate() const {
+  auto require = [](bool ok, const std::string& what) {
+    if (!ok) throw std::invalid_argument("invalid simulator config: " + what);
+  };
+  require(num_envs >= 1 && num_envs <= 4096, "num_envs must be in [1, 4096], got " + std::to_string(num_envs));
+  require(num_threads >= 1 && num_threads <= 256, "num_threads must be in [1, 256], got " + std::to_string(num_threads));
+  require(max_episode_steps >= 0, "max_episode_steps must be >= 0 (0: the task's own), got " +
+                                      std::to_string(max_episode_steps));
+  require(frame_skip >= 1, "frame_skip must be >= 1");
+  require(task != "urdf" || !model.empty(), "task 'urdf' needs a model (the URDF file)");
+  if (task != "urdf") {
+    const auto names = taskNames();
+    bool known = false;
+    for (const auto& n : names) known |= n == task;
+    std::string list;
+    for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+    require(known, "unknown task '" + task + "' (expected one of: " + list + ", urdf)");
+    require(!model.empty() || !model_dir.empty(), "model_dir or model must be set");
+  }
+}
+
+MujocoVecEnv::MujocoVecEnv(const SimConfig& config) : config_(config) {
+  config_.validate();
+  std::shared_ptr<const Task> task;
+  std::string path = config_.model;
+  if (config_.task == "urdf") {
+    const UrdfRobot robot = readUrdf(path);
+    model_ = compileUrdf(path, robot);
+    task = std::make_shared<UrdfTask>(robot, config_.frame_skip);
+  } else {
+    if (path.empty()) path = defaultModelPath(config_.model_dir, config_.task);
+    model_ = loadModel(path);
+    task = makeTask(config_.task);
+  }
+  for (int e = 0; e < config_.num_envs; ++e)
+    envs_.push_back(std::make_unique<MujocoEnv>(model_, task, envSeed(config_.seed, e), config_.max_episode_steps));
+  pool_ = std::make_unique<ThreadPool>(std::min(config_.num_threads, config_.num_envs));
+
+  const mjModel* m = model_.get();
+  info_.task = config_.task;
+  info_.model_path = path;
+  info_.obs_dim = task->obsDim(m);
+  info_.act_dim = m->nu;
+  info_.num_envs = config_.num_envs;
+  info_.max_episode_steps = config_.max_episode_steps > 0 ? config_.max_episode_steps : task->defaultMaxEpisodeSteps();
+  info_.dt = m->opt.timestep * task->frameSkip();
+  info_.action_low.resize(m->nu);
+  info_.action_high.resize(m->nu);
+  for (int i = 0; i < m->nu; ++i) {
+    const bool limited = m->actuator_ctrllimited[i];
+    info_.action_low[i] = limited ? m->actuator_ctrlrange[2 * i] : -INFINITY;
+    info_.action_high[i] = limited ? m->actuator_ctrlrange[2 * i + 1] : INFINITY;
+  }
+  auto name = [m](int type, int id) {
+    const char* n = mj_id2name(m, type, id);
+    return std::string(n ? n : "");
+  };
+  for (int j = 0; j < m->njnt; ++j) info_.joint_names.push_back(name(mjOBJ_JOINT, j));
+  for (int b = 0; b < m->nbody; ++b) info_.body_names.push_back(name(mjOBJ_BODY, b));
+  for (int a = 0; a < m->nu; ++a) info_.actuator_names.push_back(name(mjOBJ_ACTUATOR, a));
+  obs_.resize(info_.obs_dim, config_.num_envs);
+  results_.resize(size_t(config_.num_envs));
+}
+
+void MujocoVecEnv::reset(Eigen::MatrixXd& obs) {
+  pool_->parallelFor(numEnvs(), [this](int begin, int end) {
+    for (int e = begin; e < end; ++e) envs_[size_t(e)]->reset(obs_.col(e));
+  });
+  obs = obs_;
+}
+
+std::string MujocoVecEnv::checkActions(const Eigen::MatrixXd& actions) const {
+  if (actions.rows() != actDim() || actions.cols() != numEnvs()) {
+    std::ostringstream s;
+    s << "action batch is " << actions.rows() << " x " << actions.cols() << ", expected act_dim x num_envs = "
+      << actDim() << " x " << numEnvs();
+    return s.str();
+  }
+  for (Eigen::Index e = 0; e < actions.cols(); ++e)
+    for (Eigen::Index i = 0; i < actions.rows(); ++i)
+      if (!std::isfinite(actions(i, e))) {
+        std::ostringstream s;
+        s << "action of env " << e << ", component " << i << " is " << actions(i, e) << " (must be finite)";
+        return s.str();
+      }
+  return {};
+}
+
+void MujocoVecEnv::step(const Eigen::MatrixXd& actions, StepBatch& out) {
+  const std::string problem = checkActions(actions);
+  if (!problem.empty()) throw std::invalid_argument(problem);
+  const int N = numEnvs();
+  out.obs.resize(obsDim(), N);
+  out.final_obs.resize(obsDim(), N);
+  out.reward.resize(N);
+  out.terminated.assign(size_t(N), 0);
+  out.truncated.assign(size_t(N), 0);
+  pool_->parallelFor(N, [&](int begin, int end) {
+    for (int e = begin; e < end; ++e) {
+      MujocoEnv& env = *envs_[size_t(e)];
+      results_[size_t(e)] = env.step(actions.col(e), out.final_obs.col(e));
+      const MujocoEnv::Result& r = results_[size_t(e)];
+      if (r.diverged) out.final_obs.col(e) = obs_.col(e);  // the last finite observation
+      if (r.terminated || r.truncated)
+        env.reset(obs_.col(e));
+      else
+        obs_.col(e) = out.final_obs.col(e);
+    }
+  });
+  out.diverged.clear();
+  for (int e = 0; e < N; ++e) {
+    const MujocoEnv::Result& r = results_[size_t(e)];
+    out.reward[e] = r.diverged ? 0.0 : r.reward;
+    out.terminated[size_t(e)] = r.terminated && !r.diverged;
+    out.truncated[size_t(e)] = r.truncated || r.diverged;
+    if (r.diverged) {
+      out.diverged.push_back(e);
+      ++diverged_count_;
+    }
+  }
+  out.obs = obs_;
+}
+
+std::string MujocoVecEnv::saveState() const {
+  std::ostringstream s;
+  for (const auto& env : envs_) {
+    const std::string one = env->saveState();
+    s << one.size() << ' ' << one;
+  }
+  const Eigen::VectorXd flat = Eigen::Map<const Eigen::VectorXd>(obs_.data(), obs_.size());
+  s.write(reinterpret_cast<const char*>(flat.data()), std::streamsize(flat.size() * sizeof(double)));
+  return s.str();
+}
+
+void MujocoVecEnv::loadState(const std::string& state) {
+  std::istringstream s(state);
+  for (auto& env : envs_) {
+    size_t size = 0;
+    s >> size;
+    s.get();
+    std::string one(size, '\0');
+    s.read(one.data(), std::streamsize(size));
+    if (!s) throw std::invalid_argument("MujocoVecEnv::loadState: state does not match this simulator");
+    env->loadState(one);
+  }
+  s.read(reinterpret_cast<char*>(obs_.data()), std::streamsize(obs_.size() * sizeof(double)));
+  if (!s) throw std::invalid_argument("MujocoVecEnv::loadState: state does not match this simulator");
+}
+
+}  // namespace gail_vr

@@ -1,0 +1,231 @@
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "gail_vr/sim/mujoco_vec_env.h"
+#include "gail_vr/sim/urdf_task.h"
+
+using namespace gail_vr;
+
+namespace {
+
+SimConfig config(const std::string& task, int num_envs, int threads, uint64_t seed = 3) {
+  SimConfig c;
+  c.task = task;
+  c.model_dir = GAIL_VR_MODEL_DIR;
+  c.num_envs = num_envs;
+  c.num_threads = threads;
+  c.seed = seed;
+  return c;
+}
+
+Eigen::MatrixXd randomActions(Rng& rng, int act, int n) {
+  Eigen::MatrixXd a(act, n);
+  for (int e = 0; e < n; ++e)
+    for (int i = 0; i < act; ++i) a(i, e) = rng.uniform(-1, 1);
+  return a;
+}
+
+bool bitwiseEqual(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), sizeof(double) * size_t(a.size())) == 0;
+}
+
+// Runs reset + K random steps and returns every observation, reward and end flag in one matrix.
+Eigen::MatrixXd trace(const SimConfig& c, int steps) {
+  MujocoVecEnv env(c);
+  Rng rng(99);
+  Eigen::MatrixXd obs;
+  env.reset(obs);
+  StepBatch s;
+  Eigen::MatrixXd out(env.obsDim() * 2 + 3, env.numEnvs() * steps);
+  for (int t = 0; t < steps; ++t) {
+    env.step(randomActions(rng, env.actDim(), env.numEnvs()), s);
+    for (int e = 0; e < env.numEnvs(); ++e) {
+      auto col = out.col(t * env.numEnvs() + e);
+      col.head(env.obsDim()) = s.obs.col(e);
+      col.segment(env.obsDim(), env.obsDim()) = s.final_obs.col(e);
+      col[2 * env.obsDim()] = s.reward[e];
+      col[2 * env.obsDim() + 1] = s.terminated[size_t(e)];
+      col[2 * env.obsDim() + 2] = s.truncated[size_t(e)];
+    }
+  }
+  return out;
+}
+
+TEST(MujocoVecEnv, SameSeedIsBitwiseEqualAndThreadCountDoesNotMatter) {
+  for (const std::string task : {"hopper", "half_cheetah", "ant"}) {
+    SimConfig c = config(task, 5, 1);
+    c.max_episode_steps = 40;  // exercise auto-reset
+    const Eigen::MatrixXd one = trace(c, 120);
+    EXPECT_TRUE(bitwiseEqual(one, trace(c, 120))) << task;
+    c.num_threads = 2;
+    EXPECT_TRUE(bitwiseEqual(one, trace(c, 120))) << task << " with 2 threads";
+    c.seed = 4;
+    EXPECT_FALSE(bitwiseEqual(one, trace(c, 120))) << task << " seed must matter";
+  }
+}
+
+TEST(MujocoVecEnv, AutoResetReturnsTheTrueFinalObservationAndTruncatesAtTheLimit) {
+  SimConfig c = config("half_cheetah", 2, 1);
+  c.max_episode_steps = 7;
+  MujocoVecEnv env(c);
+  c.max_episode_steps = 0;
+  MujocoVecEnv unlimited(c);  // same seed: the same episode, without the time limit
+  Eigen::MatrixXd obs;
+  env.reset(obs);
+  unlimited.reset(obs);
+  StepBatch s, u;
+  const Eigen::MatrixXd act = Eigen::MatrixXd::Constant(6, 2, 0.5);
+  for (int t = 0; t < 6; ++t) {
+    env.step(act, s);
+    EXPECT_FALSE(s.truncated[0] || s.terminated[0]);
+    EXPECT_TRUE(bitwiseEqual(s.obs, s.final_obs));
+  }
+  for (int t = 0; t < 7; ++t) unlimited.step(act, u);
+  env.step(act, s);
+  EXPECT_EQ(s.truncated[0], 1);
+  EXPECT_EQ(s.terminated[0], 0);
+  EXPECT_EQ(env.env(0).episodeStep(), 0);  // reset
+  EXPECT_TRUE(bitwiseEqual(s.final_obs, u.obs));   // the true last observation of the episode
+  EXPECT_FALSE(bitwiseEqual(s.obs.col(0), u.obs.col(0)));  // the next episode's first
+}
+
+TEST(MujocoVecEnv, HopperTerminatesWhenItFalls) {
+  MujocoVecEnv env(config("hopper", 1, 1));
+  Eigen::MatrixXd obs;
+  env.reset(obs);
+  StepBatch s;
+  int t = 0;
+  for (; t < 1000; ++t) {
+    env.step(Eigen::MatrixXd::Zero(3, 1), s);
+    if (s.terminated[0]) break;
+  }
+  EXPECT_LT(t, 200);
+  EXPECT_EQ(s.truncated[0], 0);
+  // Unhealthy: height obs[0] <= 0.7 or |angle| obs[1] >= 0.2.
+  EXPECT_TRUE(s.final_obs(0, 0) <= 0.7 || std::abs(s.final_obs(1, 0)) >= 0.2);
+}
+
+TEST(MujocoVecEnv, BadActionsAreRefusedWithTheirPlaceAndNothingIsStepped) {
+  MujocoVecEnv env(config("hopper", 3, 1));
+  Eigen::MatrixXd obs;
+  env.reset(obs);
+  StepBatch s;
+  const std::string before = env.saveState();
+  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(3, 3);
+  a(1, 2) = std::nan("");
+  try {
+    env.step(a, s);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "action of env 2, component 1 is nan (must be finite)");
+  }
+  a(1, 2) = INFINITY;
+  EXPECT_THROW(env.step(a, s), std::invalid_argument);
+  try {
+    env.step(Eigen::MatrixXd::Zero(2, 3), s);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "action batch is 2 x 3, expected act_dim x num_envs = 3 x 3");
+  }
+  EXPECT_EQ(env.saveState(), before);
+}
+
+TEST(MujocoVecEnv, DivergingSimulationResetsThatEnvAndIsCounted) {
+  MujocoVecEnv env(config("hopper", 2, 1));
+  Eigen::MatrixXd obs;
+  env.reset(obs);
+  StepBatch s;
+  env.env(1).data()->qvel[3] = 1e30;  // MuJoCo flags qvel beyond its limit as bad
+  env.step(Eigen::MatrixXd::Zero(3, 2), s);
+  ASSERT_EQ(s.diverged.size(), 1u);
+  EXPECT_EQ(s.diverged[0], 1);
+  EXPECT_EQ(env.divergedCount(), 1);
+  EXPECT_EQ(s.truncated[1], 1);
+  EXPECT_EQ(s.terminated[1], 0);
+  EXPECT_EQ(s.reward[1], 0.0);
+  EXPECT_TRUE(s.obs.allFinite());
+  EXPECT_TRUE(s.final_obs.allFinite());
+  EXPECT_EQ(s.truncated[0], 0);
+  env.step(Eigen::MatrixXd::Zero(3, 2), s);
+  EXPECT_TRUE(s.diverged.empty());
+}
+
+TEST(MujocoVecEnv, SaveAndLoadStateContinueBitwise) {
+  SimConfig c = config("walker2d", 3, 2);
+  MujocoVecEnv a(c), b(config("walker2d", 3, 1, 77));
+  Eigen::MatrixXd obs;
+  a.reset(obs);
+  b.reset(obs);
+  Rng rng(5);
+  StepBatch sa, sb;
+  for (int t = 0; t < 30; ++t) a.step(randomActions(rng, 6, 3), sa);
+  b.loadState(a.saveState());
+  for (int t = 0; t < 30; ++t) {
+    const Eigen::MatrixXd act = randomActions(rng, 6, 3);
+    a.step(act, sa);
+    b.step(act, sb);
+    ASSERT_TRUE(bitwiseEqual(sa.obs, sb.obs)) << t;
+    ASSERT_TRUE(bitwiseEqual(sa.reward, sb.reward)) << t;
+  }
+}
+
+TEST(MujocoVecEnv, TaskInfoAndBadConfig) {
+  MujocoVecEnv env(config("inverted_pendulum", 2, 1));
+  EXPECT_EQ(env.info().obs_dim, 4);
+  EXPECT_EQ(env.info().act_dim, 1);
+  EXPECT_DOUBLE_EQ(env.info().action_high[0], 3.0);
+  EXPECT_DOUBLE_EQ(env.info().action_low[0], -3.0);
+  EXPECT_NEAR(env.info().dt, 0.04, 1e-15);
+  EXPECT_EQ(env.info().max_episode_steps, 1000);
+  SimConfig bad = config("hoper", 1, 1);
+  try {
+    MujocoVecEnv e(bad);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("unknown task 'hoper'"), std::string::npos);
+  }
+  bad = config("hopper", 0, 1);
+  EXPECT_THROW(MujocoVecEnv e(bad), std::invalid_argument);
+  bad = config("hopper", 1, 1);
+  bad.model = "/nonexistent/hopper.xml";
+  EXPECT_THROW(MujocoVecEnv e(bad), std::runtime_error);
+}
+
+TEST(UrdfTask, ArmLoadsWithTheFileJointNamesLimitsAndEffortMotors) {
+  const std::string path = std::string(GAIL_VR_URDF_DIR) + "/arm3.urdf";
+  const UrdfRobot robot = readUrdf(path);
+  ASSERT_EQ(robot.joints.size(), 3u);
+  const char* names[3] = {"shoulder_yaw", "shoulder_pitch", "elbow"};
+  const double lower[3] = {-2.6, -1.6, -2.4}, effort[3] = {10, 8, 5};
+  for (int j = 0; j < 3; ++j) {
+    EXPECT_EQ(robot.joints[size_t(j)].name, names[j]);
+    EXPECT_DOUBLE_EQ(robot.joints[size_t(j)].lower, lower[j]);
+    EXPECT_DOUBLE_EQ(robot.joints[size_t(j)].upper, -lower[j]);
+    EXPECT_DOUBLE_EQ(robot.joints[size_t(j)].effort, effort[j]);
+  }
+  SimConfig c;
+  c.task = "urdf";
+  c.model = path;
+  c.num_envs = 2;
+  MujocoVecEnv env(c);
+  EXPECT_EQ(env.obsDim(), 6);
+  EXPECT_EQ(env.actDim(), 3);
+  for (int j = 0; j < 3; ++j) {
+    EXPECT_EQ(env.info().joint_names[size_t(j)], names[j]);
+    EXPECT_DOUBLE_EQ(env.info().action_high[j], effort[j]);
+    EXPECT_DOUBLE_EQ(env.model()->jnt_range[2 * j], lower[j]);
+  }
+  Eigen::MatrixXd obs;
+  env.reset(obs);
+  StepBatch s;
+  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(3, 2);
+  a(2, 0) = 5.0;  // elbow torque moves env 0's elbow, not env 1's
+  for (int t = 0; t < 20; ++t) env.step(a, s);
+  EXPECT_GT(s.obs(2, 0), 1.0);              // the elbow swung (to its 2.4 rad limit)
+  EXPECT_LT(std::abs(s.obs(2, 1)), 0.1);    // the unactuated arm barely moved
+  EXPECT_EQ(s.reward[0], 0.0);
+  EXPECT_THROW(readUrdf("/nonexistent.urdf"), std::runtime_error);
+}
+
+}  // namespace
