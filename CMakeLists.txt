@@ -13,18 +13,20 @@ if(GAIL_VR_NATIVE)
 endif()
 
 set(ROS_DEPS roscpp rosbag std_msgs std_srvs sensor_msgs geometry_msgs visualization_msgs diagnostic_msgs tf2
-    tf2_ros)
+    tf2_ros roslib rosgraph_msgs)
 find_package(catkin REQUIRED COMPONENTS ${ROS_DEPS} message_generation)
 find_package(Eigen3 REQUIRED)
 find_package(mujoco REQUIRED)
 find_package(urdfdom REQUIRED)
 
-add_message_files(FILES ActionBatch.msg StepBatch.msg TrainingStats.msg)
+add_message_files(FILES ActionBatch.msg DemonstrationInfo.msg DemonstrationSet.msg RewardStats.msg StepBatch.msg TrainingStats.msg
+  Transition.msg)
+add_service_files(FILES GetDemonstrations.srv GetTaskInfo.srv Reset.srv)
 generate_messages(DEPENDENCIES std_msgs)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES gail_vr_core
+  LIBRARIES gail_vr_core gail_vr_sim gail_vr_ros gail_vr_demo
   CATKIN_DEPENDS ${ROS_DEPS} message_runtime
   DEPENDS EIGEN3)
 
@@ -38,12 +40,31 @@ add_library(gail_vr_core
   src/core/mlp.cpp
   src/core/normalizer.cpp
   src/core/optimizer.cpp
+  src/core/policy_io.cpp
   src/core/ppo.cpp
   src/core/rng.cpp
   src/core/rollout.cpp
+  src/core/stats_log.cpp
   src/core/trainer.cpp)
 target_include_directories(gail_vr_core PUBLIC include)
 target_link_libraries(gail_vr_core PUBLIC Eigen3::Eigen)
+
+# --- gail_vr_sim: MuJoCo and urdfdom (no ROS header) -----------------------------------------
+add_library(gail_vr_sim
+  src/sim/mujoco_env.cpp
+  src/sim/mujoco_vec_env.cpp
+  src/sim/tasks.cpp
+  src/sim/thread_pool.cpp
+  src/sim/urdf_task.cpp)
+target_include_directories(gail_vr_sim PUBLIC include ${urdfdom_INCLUDE_DIRS})
+target_link_libraries(gail_vr_sim PUBLIC gail_vr_core mujoco::mujoco ${urdfdom_LIBRARIES} pthread)
+
+# --- tools (ROS-free command-line programs) -----------------------------------------------------
+foreach(tool train_expert evaluate_policy)
+  add_executable(${tool} src/tools/${tool}.cpp)
+  target_link_libraries(${tool} gail_vr_sim)
+  target_compile_definitions(${tool} PRIVATE GAIL_VR_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+endforeach()
 
 # --- tests ------------------------------------------------------------------------------------
 if(CATKIN_ENABLE_TESTING)
@@ -60,9 +81,10 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_core gail_vr_core gtest_main)
   target_include_directories(test_core PRIVATE test)
 
-  catkin_add_gtest(test_models test/test_models.cpp)
-  target_link_libraries(test_models mujoco::mujoco gtest_main)
-  target_compile_definitions(test_models PRIVATE GAIL_VR_MODEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models")
+  catkin_add_gtest(test_sim test/test_models.cpp test/sim/test_tasks.cpp test/sim/test_vec_env.cpp)
+  target_link_libraries(test_sim gail_vr_sim gtest_main)
+  target_compile_definitions(test_sim PRIVATE GAIL_VR_MODEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models"
+                                              GAIL_VR_URDF_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models/urdf")
 endif()
 
 # --- benchmarks (not tests) -------------------------------------------------------------------
@@ -71,3 +93,52 @@ if(benchmark_FOUND)
   add_executable(bench_core bench/bench_core.cpp)
   target_link_libraries(bench_core gail_vr_core benchmark::benchmark)
 endif()
+add_executable(bench_vec_env bench/bench_vec_env.cpp)
+target_link_libraries(bench_vec_env gail_vr_sim)
+
+# --- gail_vr_demo: demonstration bags (see cmake/demo.cmake) ---
+include(cmake/demo.cmake)
+
+# --- gail_vr_ros and nodes ---
+# gail_vr_ros: the ROS wrappers (DESIGN §2); only these targets see the catkin include dirs.
+add_library(gail_vr_ros
+  src/ros/demo_ros.cpp
+  src/ros/params.cpp
+  src/ros/ros_vec_env.cpp
+  src/ros/sim_conversions.cpp
+  src/ros/sim_visualizer.cpp
+  src/ros/simulator_ros.cpp
+  src/ros/trainer_params.cpp
+  src/ros/trainer_ros.cpp)
+target_include_directories(gail_vr_ros PUBLIC include ${CATKIN_DEVEL_PREFIX}/${CATKIN_GLOBAL_INCLUDE_DESTINATION})
+target_include_directories(gail_vr_ros SYSTEM PUBLIC ${catkin_INCLUDE_DIRS})
+target_link_libraries(gail_vr_ros PUBLIC gail_vr_sim gail_vr_demo ${catkin_LIBRARIES})
+add_dependencies(gail_vr_ros ${PROJECT_NAME}_generate_messages_cpp ${catkin_EXPORTED_TARGETS})
+
+add_executable(sim_node src/nodes/sim_node.cpp)
+target_link_libraries(sim_node gail_vr_ros)
+add_executable(trainer_node src/nodes/trainer_node.cpp)
+target_link_libraries(trainer_node gail_vr_ros)
+add_executable(demo_node src/nodes/demo_node.cpp)
+target_link_libraries(demo_node gail_vr_ros)
+
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  # The node under test, a twin node with /clock, and the client (test/ros/sim_node.test).
+  add_rostest_gtest(test_sim_node test/ros/sim_node.test test/ros/test_sim_node.cpp)
+  target_link_libraries(test_sim_node gail_vr_ros)
+  target_compile_definitions(test_sim_node PRIVATE GAIL_VR_MODEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models"
+                                                   GAIL_VR_SIM_NODE="$<TARGET_FILE:sim_node>")
+  add_dependencies(test_sim_node sim_node)
+  # Conversions and markers, no master needed.
+  catkin_add_gtest(test_ros_sim test/ros/test_sim_conversions.cpp)
+  target_link_libraries(test_ros_sim gail_vr_ros gtest_main)
+  target_compile_definitions(test_ros_sim PRIVATE GAIL_VR_MODEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models")
+endif()
+
+# Lock-step through sim_node vs. in-process (bench/run_sim_bench.sh); not a test.
+add_executable(bench_sim_node bench/bench_sim_node.cpp)
+target_link_libraries(bench_sim_node gail_vr_ros)
+target_compile_definitions(bench_sim_node PRIVATE GAIL_VR_MODEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models"
+                                                  GAIL_VR_SIM_NODE="$<TARGET_FILE:sim_node>")
+add_dependencies(bench_sim_node sim_node)

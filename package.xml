@@ -24,6 +24,8 @@
   <depend>diagnostic_msgs</depend>
   <depend>tf2</depend>
   <depend>tf2_ros</depend>
+  <depend>roslib</depend>
+  <depend>rosgraph_msgs</depend>
   <depend>eigen</depend>
   <depend>urdfdom</depend>
   <!-- MuJoCo 2.2 comes from Debian's libmujoco-dev (no rosdep key). -->

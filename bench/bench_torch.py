@@ -9,9 +9,10 @@ Cases (same names as bench_core):
   DiscEpoch/gail/h100/n2048                    4 steps of 512 expert + 512 policy, BCEWithLogitsLoss
   DiscEpoch/gail_gp/h100/n2048                 the same + 10 * gradient penalty (create_graph=True)
 
-Timing: time.perf_counter, median over --runs runs of the mean per call; the PPO and discriminator
-cases restore parameters and optimizer state before each call, outside the timed region.
-Prints one JSON object: {"torch": ..., "threads": 1, "results": {dtype: {case: microseconds}}}.
+Timing: time.perf_counter (or time.thread_time with --clock cpu), median over --runs runs of the
+mean per call; the PPO and discriminator cases restore parameters and optimizer state before each
+call, outside the timed region.
+Prints one JSON object: {"torch": ..., "threads": 1, "blas": ..., "results": {dtype: {case: microseconds}}}.
 
 Run with Debian's interpreter (/usr/bin/python3), which has python3-torch.
 """
@@ -19,6 +20,7 @@ import argparse
 import copy
 import json
 import math
+import os
 import statistics
 import sys
 import time
@@ -47,6 +49,9 @@ def orthogonal_init(net, hidden_gain, output_gain):
     return net
 
 
+CLOCK = time.perf_counter  # --clock cpu: time.thread_time (robust on a machine shared with other jobs)
+
+
 def measure(fn, reset=None, runs=5, target=0.08, warmup=3):
     """Median over `runs` of the mean seconds per fn() call; reset() runs untimed before each call."""
     for _ in range(warmup):
@@ -54,11 +59,11 @@ def measure(fn, reset=None, runs=5, target=0.08, warmup=3):
             reset()
         fn()
     # Calibrate the calls per run so that one run takes about `target` seconds.
-    t0 = time.perf_counter()
+    t0 = CLOCK()
     if reset:
         reset()
     fn()
-    once = max(time.perf_counter() - t0, 1e-7)
+    once = max(CLOCK() - t0, 1e-7)
     n = max(1, int(target / once))
     per_call = []
     for _ in range(runs):
@@ -66,14 +71,14 @@ def measure(fn, reset=None, runs=5, target=0.08, warmup=3):
             total = 0.0
             for _ in range(n):
                 reset()
-                t0 = time.perf_counter()
+                t0 = CLOCK()
                 fn()
-                total += time.perf_counter() - t0
+                total += CLOCK() - t0
         else:
-            t0 = time.perf_counter()
+            t0 = CLOCK()
             for _ in range(n):
                 fn()
-            total = time.perf_counter() - t0
+            total = CLOCK() - t0
         per_call.append(total / n)
     return statistics.median(per_call)
 
@@ -217,12 +222,28 @@ def disc_cases(dtype, runs):
     return out
 
 
+def loaded_blas():
+    """The BLAS library this process actually mapped (torch's GEMMs go through it)."""
+    torch.mm(torch.ones(8, 8), torch.ones(8, 8))
+    try:
+        with open("/proc/self/maps") as maps:
+            libs = {line.split()[-1] for line in maps if ".so" in line}
+    except OSError:
+        return "unknown"
+    hits = sorted(lib for lib in libs if any(k in os.path.basename(lib) for k in ("blas", "mkl", "blis")))
+    return ", ".join(os.path.realpath(h) for h in hits) or "none"
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--dtypes", default="float32,float64", help="comma-separated: float32,float64")
     parser.add_argument("--runs", type=int, default=5, help="timed runs per case (median reported)")
     parser.add_argument("--filter", default="", help="only cases whose name contains this")
+    parser.add_argument("--clock", choices=("wall", "cpu"), default="wall",
+                        help="wall: time.perf_counter; cpu: time.thread_time (torch runs on this thread)")
     args = parser.parse_args()
+    global CLOCK
+    CLOCK = time.perf_counter if args.clock == "wall" else time.thread_time
 
     torch.set_num_threads(1)
     torch.set_num_interop_threads(1)
@@ -235,7 +256,8 @@ def main():
                 continue  # no case of this group can match
             secs.update(group(dtype, args.runs))
         results[name.strip()] = {k: v * 1e6 for k, v in secs.items() if args.filter in k}
-    json.dump({"torch": torch.__version__, "threads": torch.get_num_threads(), "results": results},
+    json.dump({"torch": torch.__version__, "threads": torch.get_num_threads(), "blas": loaded_blas(),
+               "clock": args.clock, "results": results},
               sys.stdout, indent=1)
     print()
 

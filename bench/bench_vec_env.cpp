@@ -58,7 +58,7 @@ double vecEnvLoop(const SimConfig& c, double seconds) {
   MujocoVecEnv env(c);
   Rng rng(1);
   Eigen::MatrixXd obs, act(env.actDim(), env.numEnvs());
-  StepBatch s;
+  StepResult s;
   env.reset(obs);
   long steps = 0;
   const auto start = Clock::now();

@@ -8,8 +8,12 @@
 # means. Medians throughout (bench_core: 5 repetitions; bench_torch: 5 runs). About a minute.
 #
 # Environment: BENCH_CORE (binary), BENCH_REPS (5), BENCH_MIN_TIME (0.2 s per repetition),
+# BENCH_CLOCK (wall: wall-clock times, the default; cpu: CPU times of both, for a machine shared
+# with other jobs, where wall times include the time spent waiting for a CPU),
 # TORCH_DTYPES (float32,float64), BENCH_TARGET (3), BENCH_CPU (pin both to this CPU with taskset),
-# BENCH_KEEP (directory to keep the raw core.json / torch.json in).
+# BENCH_KEEP (directory to keep the raw core.json / torch.json in), TORCH_LD_LIBRARY_PATH (for
+# the torch run only, e.g. a directory with an optimized libblas.so.3: Debian's python3-torch
+# calls the system libblas.so.3, the netlib reference BLAS unless OpenBLAS/BLIS is installed).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 bin=${BENCH_CORE:-$root/build/ws/devel/lib/gail_vr/bench_core}
@@ -31,39 +35,33 @@ echo "run_bench: $bin" >&2
   --benchmark_report_aggregates_only=true --benchmark_min_time="${BENCH_MIN_TIME:-0.2}" >"$out/core.json"
 echo "run_bench: bench_torch.py (${TORCH_DTYPES:-float32,float64})" >&2
 # The environment may tune OpenBLAS for another machine; not for the torch run.
-env -u OPENBLAS_CORETYPE -u OPENBLAS_L2_SIZE "${pin[@]}" "$py" "$root/bench/bench_torch.py" \
-  --dtypes "${TORCH_DTYPES:-float32,float64}" --runs "${BENCH_REPS:-5}" >"$out/torch.json"
+torch_env=(env -u OPENBLAS_CORETYPE -u OPENBLAS_L2_SIZE)
+[ -n "${TORCH_LD_LIBRARY_PATH:-}" ] && torch_env+=(LD_LIBRARY_PATH="$TORCH_LD_LIBRARY_PATH")
+"${torch_env[@]}" "${pin[@]}" "$py" "$root/bench/bench_torch.py" \
+  --dtypes "${TORCH_DTYPES:-float32,float64}" --runs "${BENCH_REPS:-5}" --clock "${BENCH_CLOCK:-wall}" \
+  >"$out/torch.json"
 
-"$py" - "$out/core.json" "$out/torch.json" "${BENCH_TARGET:-3}" <<'EOF'
-import json, math, os, subprocess, sys
+"$py" - "$out/core.json" "$out/torch.json" "${BENCH_TARGET:-3}" "${BENCH_CLOCK:-wall}" <<'EOF'
+import json, math, sys
 
-core_path, torch_path, target = sys.argv[1], sys.argv[2], float(sys.argv[3])
+core_path, torch_path, target, clock = sys.argv[1], sys.argv[2], float(sys.argv[3]), sys.argv[4]
+field = "cpu_time" if clock == "cpu" else "real_time"
 core = json.load(open(core_path))
 scale = {"ns": 1e-3, "us": 1.0, "ms": 1e3, "s": 1e6}
 ours = {}
 for b in core["benchmarks"]:
     if b.get("run_type") == "aggregate" and b.get("aggregate_name") == "median":
-        ours[b["run_name"]] = b["real_time"] * scale[b["time_unit"]]
+        ours[b["run_name"]] = b[field] * scale[b["time_unit"]]
 torch_res = json.load(open(torch_path))
 res = torch_res["results"]
 f32, f64 = res.get("float32", {}), res.get("float64", {})
 
-def blas_of_torch():
-    try:
-        import torch
-        lib = os.path.join(os.path.dirname(torch.__file__), "lib", "libtorch_cpu.so")
-        for line in subprocess.run(["ldd", lib], capture_output=True, text=True).stdout.splitlines():
-            if "libblas" in line or "openblas" in line or "mkl" in line:
-                return os.path.realpath(line.split("=>")[1].split("(")[0].strip())
-    except Exception:
-        pass
-    return "unknown"
-
 ctx = core.get("context", {})
 print(f"machine: {ctx.get('num_cpus', '?')} CPUs at {ctx.get('mhz_per_cpu', '?')} MHz, "
-      f"load average {' '.join('%.2f' % x for x in ctx.get('load_avg', []))}; one thread each")
+      f"load average {' '.join('%.2f' % x for x in ctx.get('load_avg', []))}; one thread each; "
+      f"{'CPU' if clock == 'cpu' else 'wall-clock'} medians")
 print(f"ours: double, {ctx.get('executable', 'bench_core')}; "
-      f"torch {torch_res['torch']} threads={torch_res['threads']}, BLAS {blas_of_torch()}")
+      f"torch {torch_res['torch']} threads={torch_res['threads']}, BLAS {torch_res.get('blas', '?')}")
 print()
 hdr = f"{'case':32} {'ours us':>10} {'torch f32 us':>13} {'f32/ours':>9} {'torch f64 us':>13} {'f64/ours':>9}  >={target:g}x"
 print(hdr)

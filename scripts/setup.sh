@@ -11,7 +11,7 @@ packages=(
   libroscpp-dev librosbag-dev librostest-dev python3-rostest python3-roslaunch python3-rostopic python3-rosbag
   python3-rosmaster python3-rosnode python3-rosservice
   libstd-msgs-dev libstd-srvs-dev libsensor-msgs-dev libgeometry-msgs-dev libvisualization-msgs-dev
-  libdiagnostic-msgs-dev libtf2-dev libtf2-ros-dev libtf2-msgs-dev
+  libdiagnostic-msgs-dev libtf2-dev libtf2-ros-dev libtf2-msgs-dev libroslib-dev libros-rosgraph-msgs-dev
   libmujoco-dev libmujoco-samples libqhull-dev
   liburdfdom-dev liburdfdom-headers-dev libeigen3-dev
   googletest libgtest-dev libbenchmark-dev

@@ -29,7 +29,7 @@ public:
     obs = state_;
   }
 
-  void step(const Eigen::MatrixXd& actions, StepBatch& out) override {
+  void step(const Eigen::MatrixXd& actions, StepResult& out) override {
     out.obs.resize(2, n_);
     out.final_obs.resize(2, n_);
     out.reward.resize(n_);

@@ -1,5 +1,7 @@
 #include "gail_vr/core/trainer.h"
 
+#include "gail_vr/core/policy_io.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -333,14 +335,6 @@ void getOptimizer(const Checkpoint& ck, const std::string& name, Optimizer& opt)
   opt.setSteps(ck.getInt(name + ".steps"));
   opt.setLearningRate(ck.getDouble(name + ".lr"));
 }
-void putNormalizer(Checkpoint& ck, const std::string& name, const RunningNormalizer& n) {
-  ck.putDouble(name + ".count", n.count());
-  ck.put(name + ".mean", n.mean());
-  ck.put(name + ".m2", n.m2());
-}
-void getNormalizer(const Checkpoint& ck, const std::string& name, RunningNormalizer& n) {
-  n.setState(ck.getDouble(name + ".count"), ck.get(name + ".mean", n.dim()), ck.get(name + ".m2", n.dim()));
-}
 }  // namespace
 
 void Trainer::save(Checkpoint& ck) const {
@@ -351,11 +345,10 @@ void Trainer::save(Checkpoint& ck) const {
   ck.putInt("iteration", iteration_);
   ck.putInt("env_steps", env_steps_);
   ck.putBytes("rng", rng_.state());
-  ck.put("policy", policy_.net().params());
+  writePolicy(ck, policy_, obs_norm_);
   ck.put("value", value_.params());
   putOptimizer(ck, "policy_opt", policy_opt_);
   putOptimizer(ck, "value_opt", value_opt_);
-  putNormalizer(ck, "obs_norm", obs_norm_);
   putNormalizer(ck, "return_norm", return_norm_);
   ck.put("running_return", running_return_);
   if (disc_) {
@@ -406,7 +399,7 @@ std::vector<double> evaluatePolicy(GaussianPolicy& policy, const RunningNormaliz
   Eigen::VectorXd log_probs, running = Eigen::VectorXd::Zero(N);
   std::vector<int> done(size_t(N), 0);
   std::vector<double> returns;
-  StepBatch step;
+  StepResult step;
   env.reset(obs);
   while (*std::min_element(done.begin(), done.end()) < per_env) {
     obs_norm.normalize(obs, norm_obs);

@@ -103,7 +103,7 @@ std::string MujocoVecEnv::checkActions(const Eigen::MatrixXd& actions) const {
   return {};
 }
 
-void MujocoVecEnv::step(const Eigen::MatrixXd& actions, StepBatch& out) {
+void MujocoVecEnv::step(const Eigen::MatrixXd& actions, StepResult& out) {
   const std::string problem = checkActions(actions);
   if (!problem.empty()) throw std::invalid_argument(problem);
   const int N = numEnvs();

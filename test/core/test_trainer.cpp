@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstring>
 
+#include "gail_vr/core/policy_io.h"
 #include "gail_vr/core/trainer.h"
 #include "point_mass_env.h"
 
@@ -18,7 +19,7 @@ DemonstrationSet expertDemos(int episodes, uint64_t seed) {
   DemonstrationSet demos;
   Eigen::MatrixXd obs;
   env.reset(obs);
-  StepBatch step;
+  StepResult step;
   std::vector<Eigen::VectorXd> o, a;
   double ret = 0;
   while (int(demos.trajectories.size()) < episodes) {
@@ -57,7 +58,7 @@ double randomReturn(uint64_t seed) {
   Rng rng(seed);
   Eigen::MatrixXd obs;
   env.reset(obs);
-  StepBatch step;
+  StepResult step;
   double total = 0;
   int episodes = 0;
   Eigen::VectorXd running = Eigen::VectorXd::Zero(8);
@@ -174,6 +175,24 @@ TEST(Trainer, ResumeFromCheckpointContinuesBitwise) {
                         sizeof(double) * size_t(straight.policy().net().numParams())),
             0);
   std::remove(path.c_str());
+}
+
+// A trainer checkpoint is also a policy checkpoint: the restored policy acts bitwise alike.
+TEST(Trainer, PolicyCheckpointRestoresTheSameMeanActions) {
+  PointMassEnv env(4, 3);
+  Trainer t(smallConfig(Algorithm::Ppo, 4 * 128), env, nullptr, 5);
+  t.iterate();
+  Checkpoint ck;
+  t.save(ck);
+  PolicySnapshot snap = readPolicy(ck);
+  const Eigen::MatrixXd raw = (Eigen::MatrixXd(2, 3) << 0.5, -1.0, 2.0, 0.1, 0.0, -0.3).finished();
+  const Eigen::MatrixXd expected = t.policy().mean(t.obsNormalizer().normalize(raw)).cwiseMax(-1.0).cwiseMin(1.0);
+  const Eigen::MatrixXd got = snap.act(raw, env.actionLow(), env.actionHigh());
+  EXPECT_EQ(std::memcmp(expected.data(), got.data(), sizeof(double) * 3), 0);
+  EXPECT_EQ(snap.policy.net().sizes(), (std::vector<int>{2, 32, 32, 1}));
+  Checkpoint broken;
+  broken.put("policy.sizes", Eigen::VectorXd::Constant(1, 2.0));
+  EXPECT_THROW(readPolicy(broken), CheckpointError);
 }
 
 TEST(Trainer, BadConfigAndDemonstrationsAreRefusedWithTheirName) {

@@ -36,7 +36,7 @@ Eigen::MatrixXd trace(const SimConfig& c, int steps) {
   Rng rng(99);
   Eigen::MatrixXd obs;
   env.reset(obs);
-  StepBatch s;
+  StepResult s;
   Eigen::MatrixXd out(env.obsDim() * 2 + 3, env.numEnvs() * steps);
   for (int t = 0; t < steps; ++t) {
     env.step(randomActions(rng, env.actDim(), env.numEnvs()), s);
@@ -74,7 +74,7 @@ TEST(MujocoVecEnv, AutoResetReturnsTheTrueFinalObservationAndTruncatesAtTheLimit
   Eigen::MatrixXd obs;
   env.reset(obs);
   unlimited.reset(obs);
-  StepBatch s, u;
+  StepResult s, u;
   const Eigen::MatrixXd act = Eigen::MatrixXd::Constant(6, 2, 0.5);
   for (int t = 0; t < 6; ++t) {
     env.step(act, s);
@@ -94,7 +94,7 @@ TEST(MujocoVecEnv, HopperTerminatesWhenItFalls) {
   MujocoVecEnv env(config("hopper", 1, 1));
   Eigen::MatrixXd obs;
   env.reset(obs);
-  StepBatch s;
+  StepResult s;
   int t = 0;
   for (; t < 1000; ++t) {
     env.step(Eigen::MatrixXd::Zero(3, 1), s);
@@ -110,7 +110,7 @@ TEST(MujocoVecEnv, BadActionsAreRefusedWithTheirPlaceAndNothingIsStepped) {
   MujocoVecEnv env(config("hopper", 3, 1));
   Eigen::MatrixXd obs;
   env.reset(obs);
-  StepBatch s;
+  StepResult s;
   const std::string before = env.saveState();
   Eigen::MatrixXd a = Eigen::MatrixXd::Zero(3, 3);
   a(1, 2) = std::nan("");
@@ -135,7 +135,7 @@ TEST(MujocoVecEnv, DivergingSimulationResetsThatEnvAndIsCounted) {
   MujocoVecEnv env(config("hopper", 2, 1));
   Eigen::MatrixXd obs;
   env.reset(obs);
-  StepBatch s;
+  StepResult s;
   env.env(1).data()->qvel[3] = 1e30;  // MuJoCo flags qvel beyond its limit as bad
   env.step(Eigen::MatrixXd::Zero(3, 2), s);
   ASSERT_EQ(s.diverged.size(), 1u);
@@ -158,7 +158,7 @@ TEST(MujocoVecEnv, SaveAndLoadStateContinueBitwise) {
   a.reset(obs);
   b.reset(obs);
   Rng rng(5);
-  StepBatch sa, sb;
+  StepResult sa, sb;
   for (int t = 0; t < 30; ++t) a.step(randomActions(rng, 6, 3), sa);
   b.loadState(a.saveState());
   for (int t = 0; t < 30; ++t) {
@@ -218,7 +218,7 @@ TEST(UrdfTask, ArmLoadsWithTheFileJointNamesLimitsAndEffortMotors) {
   }
   Eigen::MatrixXd obs;
   env.reset(obs);
-  StepBatch s;
+  StepResult s;
   Eigen::MatrixXd a = Eigen::MatrixXd::Zero(3, 2);
   a(2, 0) = 5.0;  // elbow torque moves env 0's elbow, not env 1's
   for (int t = 0; t < 20; ++t) env.step(a, s);

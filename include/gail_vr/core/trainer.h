@@ -87,7 +87,10 @@ public:
   Trainer(const TrainerConfig& config, VecEnv& env, const DemonstrationSet* demos, uint64_t seed);
 
   IterationStats iterate();
-  bool done() const { return env_steps_ >= config_.total_env_steps; }
+  // bc: after bc.epochs iterations (one epoch each); otherwise after total_env_steps.
+  bool done() const {
+    return config_.algorithm == Algorithm::Bc ? iteration_ >= config_.bc.epochs : env_steps_ >= config_.total_env_steps;
+  }
   // Iterates until done(), calling on_iteration after each iteration.
   void train(const std::function<void(const IterationStats&)>& on_iteration);
 
@@ -132,7 +135,7 @@ private:
   Eigen::VectorXd episode_return_;  // (N) true return of the running episodes
   std::vector<double> finished_returns_;  // the last return_window finished episodes
   Eigen::MatrixXd expert_x_, policy_x_;
-  StepBatch step_;
+  StepResult step_;
 };
 
 // Mean-action (deterministic) or sampled evaluation: every env runs ceil(episodes / N) episodes;

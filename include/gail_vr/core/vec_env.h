@@ -9,7 +9,8 @@
 
 namespace gail_vr {
 
-struct StepBatch {
+// What one batched step returns (the core side of the StepBatch message).
+struct StepResult {
   Eigen::MatrixXd obs;                 // (obs_dim x N) observation after the step (after auto-reset)
   Eigen::VectorXd reward;              // (N) true reward of the step
   std::vector<uint8_t> terminated;     // (N) the episode reached a terminal state
@@ -17,6 +18,8 @@ struct StepBatch {
   Eigen::MatrixXd final_obs;           // (obs_dim x N) true last observation where an episode ended
   std::vector<int> diverged;           // envs whose simulation diverged this step (reset, reported truncated)
 };
+
+using StepBatch = StepResult;  // transitional name, removed once every user says StepResult
 
 class VecEnv {
 public:
@@ -29,7 +32,7 @@ public:
   // Resets every env; obs: (obs_dim x N).
   virtual void reset(Eigen::MatrixXd& obs) = 0;
   // actions: (act_dim x N). Ended episodes are reset; their last observation is in final_obs.
-  virtual void step(const Eigen::MatrixXd& actions, StepBatch& out) = 0;
+  virtual void step(const Eigen::MatrixXd& actions, StepResult& out) = 0;
   // Full environment state (physics, RNG, step counters) for checkpoints; empty if unsupported.
   virtual std::string saveState() const { return {}; }
   virtual void loadState(const std::string& /*state*/) {}

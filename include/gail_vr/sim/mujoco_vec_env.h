@@ -44,7 +44,7 @@ public:
   void reset(Eigen::MatrixXd& obs) override;
   // Throws std::invalid_argument (nothing stepped) for a wrong shape or a non-finite value,
   // naming the env and component.
-  void step(const Eigen::MatrixXd& actions, StepBatch& out) override;
+  void step(const Eigen::MatrixXd& actions, StepResult& out) override;
   std::string saveState() const override;
   void loadState(const std::string& state) override;
 

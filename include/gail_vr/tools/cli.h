@@ -17,7 +17,8 @@ class Cli {
 public:
   Cli(std::string program, std::string summary) : program_(std::move(program)), summary_(std::move(summary)) {}
 
-  // Declare options before parse(); the returned references are filled by parse().
+  // Declare options before parse(); the returned references are filled by parse(), so bind them
+  // as references (`const std::string& task = cli.option(...)`): a copy keeps the default.
   const std::string& option(const std::string& name, const std::string& def, const std::string& help) {
     specs_.push_back({name, def, help, false});
     return values_[name] = def;

@@ -1,0 +1,3 @@
+# PPO on the environment's true reward (how the shipped experts are made).
+algorithm: ppo
+reward_normalization: return_std

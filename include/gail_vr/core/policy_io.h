@@ -1,0 +1,28 @@
+#pragma once
+// A policy checkpoint: the Gaussian policy (layer sizes, activation, parameters) and the
+// observation normalizer it was trained with. Trainer checkpoints contain the same entries, so
+// every trainer checkpoint is also a policy checkpoint.
+#include <string>
+
+#include "gail_vr/core/checkpoint.h"
+#include "gail_vr/core/gaussian_policy.h"
+#include "gail_vr/core/normalizer.h"
+
+namespace gail_vr {
+
+struct PolicySnapshot {
+  GaussianPolicy policy;
+  RunningNormalizer obs_norm;
+  std::string task;  // empty if the checkpoint does not say
+
+  // Mean (deterministic) actions of raw observations (obs x B), clipped to [low, high].
+  Eigen::MatrixXd act(const Eigen::MatrixXd& raw_obs, const Eigen::VectorXd& low, const Eigen::VectorXd& high);
+};
+
+void writePolicy(Checkpoint& ck, const GaussianPolicy& policy, const RunningNormalizer& obs_norm);
+PolicySnapshot readPolicy(const Checkpoint& ck);  // throws CheckpointError
+
+void putNormalizer(Checkpoint& ck, const std::string& name, const RunningNormalizer& n);
+void getNormalizer(const Checkpoint& ck, const std::string& name, RunningNormalizer& n);
+
+}  // namespace gail_vr

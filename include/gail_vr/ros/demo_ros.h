@@ -1,0 +1,69 @@
+#pragma once
+// DemoRos: the demonstration node (DESIGN §5). Reads expert bags (gail_vr/demo, file mode) or
+// listens to the same topics while `rosbag play` replays them (~live), validates everything
+// against the task, and serves the dataset:
+//   ~demonstrations      gail_vr/DemonstrationSet (latched): the selected trajectories
+//   ~summary             std_msgs/String (latched): the summary, or the error
+//   ~get_demonstrations  gail_vr/GetDemonstrations: ok + dataset, or the error (pending in live
+//                        mode until ~num_trajectories episodes have arrived)
+// A bad bag is reported (file, topic, message index, expected vs. actual) and nothing is served;
+// the node keeps running.
+#include "gail_vr/demo/demo_msgs.h"  // before any generated header that includes DemonstrationSet.h
+
+#include <ros/callback_queue.h>
+#include <ros/ros.h>
+
+#include <condition_variable>
+#include <deque>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include <gail_vr/GetDemonstrations.h>
+
+#include "gail_vr/demo/bag_reader.h"
+#include "gail_vr/ros/params.h"
+
+namespace gail_vr {
+
+struct DemoNodeConfig {
+  BagReadOptions read;
+  std::string task;               // checked against the bag's info and the simulator (when given)
+  std::string task_info_service;  // e.g. /sim/get_task_info: dimensions from the simulator
+  int num_trajectories = 0;       // 0: all
+  int subsample = 1;
+  uint64_t seed = 0;
+  bool live = false;
+  double connect_timeout = 30;  // [s] for task_info_service
+};
+
+// Throws ConfigError naming the parameter.
+DemoNodeConfig loadDemoNodeConfig(const ros::NodeHandle& pnh);
+
+class DemoRos {
+public:
+  DemoRos(ros::NodeHandle nh, ros::NodeHandle pnh);
+  void run();  // until shutdown
+
+private:
+  bool onGet(gail_vr::GetDemonstrations::Request& req, gail_vr::GetDemonstrations::Response& res);
+  void onTransition(const gail_vr::Transition::ConstPtr& msg);
+  // Validates and selects; publishes and stores the result or the error.
+  void serve(const std::vector<std::string>& bags, const std::string& source, bool live);
+  void fail(const std::string& error);
+
+  ros::NodeHandle nh_, pnh_;
+  DemoNodeConfig config_;
+  ros::Publisher set_pub_, summary_pub_;
+  ros::ServiceServer get_srv_;
+  ros::Subscriber transition_sub_;
+
+  std::mutex mutex_;  // guards everything below
+  std::condition_variable wake_;
+  gail_vr::GetDemonstrations::Response response_;
+  std::deque<gail_vr::Transition::ConstPtr> incoming_;  // live: from the callback to the loop
+  std::vector<gail_vr::Transition::ConstPtr> received_;  // live: loop only
+  int live_episodes_ = 0;
+};
+
+}  // namespace gail_vr

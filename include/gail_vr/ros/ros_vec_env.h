@@ -1,0 +1,73 @@
+#pragma once
+// A VecEnv whose environments live in one or more simulator nodes (sim_node), stepped in
+// lock-step: one ActionBatch to every node, then wait for every node's StepBatch with the same
+// sequence number. All nodes step concurrently; the replies are served on the caller's thread
+// from a private callback queue, so the round trip has no spinner hand-off.
+#include <ros/callback_queue.h>
+#include <ros/ros.h>
+
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "gail_vr/ros/msgs.h"
+#include "gail_vr/core/vec_env.h"
+
+namespace gail_vr {
+
+// A simulator node did not answer in time or answered with an error: training must stop
+// (never train on stale data). The message names the node's namespace and the sequence number.
+class SimulatorLost : public std::runtime_error {
+public:
+  using std::runtime_error::runtime_error;
+};
+
+struct RosVecEnvConfig {
+  std::vector<std::string> sim_namespaces{"/sim"};
+  double connect_timeout = 30.0;  // [s] wall time to wait for the nodes at start
+  double step_timeout = 10.0;     // [s] wall time to wait for one lock-step reply
+};
+
+class RosVecEnv : public VecEnv {
+public:
+  // Waits (bounded) for every node's services and topics; throws SimulatorLost if one does not
+  // come, std::invalid_argument if their tasks disagree in dimensions or bounds.
+  RosVecEnv(ros::NodeHandle nh, const RosVecEnvConfig& config);
+
+  int numEnvs() const override { return num_envs_; }
+  int obsDim() const override { return obs_dim_; }
+  int actDim() const override { return act_dim_; }
+  Eigen::VectorXd actionLow() const override { return low_; }
+  Eigen::VectorXd actionHigh() const override { return high_; }
+  void reset(Eigen::MatrixXd& obs) override;
+  void step(const Eigen::MatrixXd& actions, StepResult& out) override;
+
+  const std::string& task() const { return task_; }
+  double dt() const { return dt_; }
+
+private:
+  struct Node {
+    std::string ns;
+    int first_env = 0, num_envs = 0;
+    ros::Publisher action_pub;
+    ros::Subscriber step_sub;
+    ros::ServiceClient reset_srv, info_srv;
+    gail_vr::StepBatchMsg::ConstPtr reply;  // the reply with the awaited seq, set by the callback
+    gail_vr::ActionBatch action_msg;
+  };
+  void onStep(size_t node, const gail_vr::StepBatchMsg::ConstPtr& msg);
+
+  RosVecEnvConfig config_;
+  ros::NodeHandle nh_;
+  ros::CallbackQueue queue_;
+  std::vector<std::unique_ptr<Node>> nodes_;
+  uint64_t seq_ = 0;
+  int num_envs_ = 0, obs_dim_ = 0, act_dim_ = 0;
+  double dt_ = 0;
+  std::string task_;
+  Eigen::VectorXd low_, high_;
+  StepResult part_;
+};
+
+}  // namespace gail_vr

@@ -1,0 +1,37 @@
+#pragma once
+// Conversions between the lock-step messages and the core VecEnv types.
+//
+// Layout: every per-env array of a message is env-major ("num_envs x dim, row-major, env 0
+// first"), which is exactly the memory of the core's column-major (dim x N) matrices, so the
+// conversions are plain copies and the values are bitwise the same on both sides.
+#include "gail_vr/ros/msgs.h"
+
+#include <Eigen/Dense>
+#include <string>
+
+#include "gail_vr/core/vec_env.h"
+#include "gail_vr/sim/mujoco_vec_env.h"
+
+namespace gail_vr {
+
+// Checks the ActionBatch's declared and actual shape against (num_envs, act_dim) and copies the
+// actions into `actions` (act_dim x num_envs). Returns the problem (empty when the shape is
+// right; finiteness is MujocoVecEnv::checkActions' business). `actions` is unchanged on a problem.
+std::string actionsFromMsg(const gail_vr::ActionBatch& msg, int num_envs, int act_dim, Eigen::MatrixXd& actions);
+
+// actions: (act_dim x N) -> msg (reuses the message's capacity).
+void actionsToMsg(const Eigen::MatrixXd& actions, uint64_t seq, gail_vr::ActionBatch& msg);
+
+// A stepped batch -> msg with error = false (reuses the message's capacity; header untouched).
+void stepBatchToMsg(const StepResult& batch, uint64_t seq, gail_vr::StepBatchMsg& msg);
+
+// A rejected batch: error = true, the seq, the reason, the dimensions and empty arrays.
+void errorToMsg(uint64_t seq, const std::string& reason, int num_envs, int obs_dim, gail_vr::StepBatchMsg& msg);
+
+// msg -> batch; returns the problem (an error reply, inconsistent array sizes) or empty.
+std::string stepBatchFromMsg(const gail_vr::StepBatchMsg& msg, StepResult& batch);
+
+// The GetTaskInfo response of a simulator.
+void taskInfoToMsg(const TaskInfo& info, gail_vr::GetTaskInfo::Response& res);
+
+}  // namespace gail_vr

@@ -1,0 +1,127 @@
+#pragma once
+// SimulatorRos: N MuJoCo environments (MujocoVecEnv) behind the lock-step ROS interface of
+// DESIGN §5. Names relative to the private handle pnh unless absolute:
+//   ~action         sub  gail_vr/ActionBatch (tcpNoDelay)
+//   ~step           pub  gail_vr/StepBatch, one per ActionBatch, same seq
+//   ~reset          srv  gail_vr/Reset (observations, seq 0; optionally reseeds)
+//   ~get_task_info  srv  gail_vr/GetTaskInfo
+//   joint_states, /tf, ~markers   env 0 for rviz (~visualize), see SimVisualizer
+//   /clock          rosgraph_msgs/Clock (~publish_clock)
+//
+// Lock-step protocol: the client calls ~reset, then sends ActionBatch seq 1, 2, ... each after
+// the StepBatch of the previous one. A batch with the wrong shape, a non-finite action, or a
+// seq other than previous + 1 (stale, duplicate, skipped) is not stepped: the node answers
+// with a StepBatch error = true, the batch's seq and the reason, changes no state, and goes on.
+// Before the first ~reset (and after a MuJoCo error) every batch is rejected: the state of the
+// envs is defined by a reset only, so a node reset once with seed S is bitwise the same as
+// an in-process MujocoVecEnv(S) reset once.
+//
+// Threads: the ~action callback runs on the loop thread's own callback queue (run()), so a
+// batch goes from the socket to MujocoVecEnv::step with a single thread hand-off; it only
+// validates the batch and queues it. The services run on an AsyncSpinner thread; ~reset queues
+// a request and waits for the loop to do it. The visualizer publishes on its own thread.
+#include <ros/callback_queue.h>
+#include <ros/ros.h>
+
+#include <deque>
+#include <future>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "gail_vr/ros/msgs.h"
+
+#include "gail_vr/ros/params.h"
+#include "gail_vr/ros/sim_visualizer.h"
+#include "gail_vr/sim/mujoco_vec_env.h"
+
+namespace gail_vr {
+
+struct SimNodeOptions {
+  bool visualize = true;       // joint_states, tf and markers of env 0
+  int visualize_every = 1;     // publish the visualization every k env steps (and after a reset)
+  bool publish_clock = false;  // /clock from the simulated time; stamps then use it too
+  std::string frame_prefix;    // prepended to every tf frame (several simulator nodes in one rviz)
+};
+
+struct SimulatorRosConfig {
+  SimConfig sim;
+  SimNodeOptions node;
+};
+
+// Reads the private parameters (see DESIGN §5; defaults in SimConfig and SimNodeOptions) and
+// validates them. model_dir is where the task models live unless ~model_dir says otherwise.
+// Throws ConfigError naming the parameter and the bad value.
+SimulatorRosConfig loadSimulatorRosConfig(const ros::NodeHandle& pnh, const std::string& model_dir);
+
+class SimulatorRos {
+public:
+  // Builds the simulator from the private parameters; throws ConfigError for a bad parameter
+  // or a model that does not load.
+  SimulatorRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string& model_dir = defaultModelDir());
+  ~SimulatorRos();
+  SimulatorRos(const SimulatorRos&) = delete;
+  SimulatorRos& operator=(const SimulatorRos&) = delete;
+
+  // Serves until ros::ok() turns false.
+  void run();
+
+  // <path of package gail_vr>/models, or empty if rospack does not know the package.
+  static std::string defaultModelDir();
+
+  const SimulatorRosConfig& config() const { return config_; }
+  const TaskInfo& info() const { return env_->info(); }
+
+private:
+  struct Request {
+    enum Kind { kStep, kReset } kind = kStep;
+    uint64_t seq = 0;
+    Eigen::MatrixXd actions;  // (act_dim x N), kStep with an empty problem
+    std::string problem;      // kStep: why the batch is malformed
+    bool reseed = false;      // kReset
+    uint64_t seed = 0;
+    std::shared_ptr<std::promise<gail_vr::StepBatchMsg>> reply;  // kReset
+  };
+
+  void onAction(const gail_vr::ActionBatch::ConstPtr& msg);
+  bool onReset(gail_vr::Reset::Request& req, gail_vr::Reset::Response& res);
+  bool onGetTaskInfo(gail_vr::GetTaskInfo::Request& req, gail_vr::GetTaskInfo::Response& res);
+
+  void processRequests();
+  void doStep(Request& r);
+  void doReset(Request& r);
+  void reject(uint64_t seq, const std::string& reason);
+  // /clock and the visualization, after the StepBatch or reset reply is out.
+  void publishSideOutputs(bool force_visualization);
+  ros::Time stamp() const;
+  void failPendingResets(const std::string& why);
+
+  ros::NodeHandle nh_, pnh_;
+  SimulatorRosConfig config_;
+  std::unique_ptr<MujocoVecEnv> env_;
+  gail_vr::GetTaskInfo::Response info_msg_;  // immutable after construction
+
+  ros::CallbackQueue step_queue_;  // ~action, served by run()'s loop
+  ros::Subscriber action_sub_;
+  ros::Publisher step_pub_, clock_pub_;
+  ros::ServiceServer reset_srv_, info_srv_;
+  std::unique_ptr<SimVisualizer> viz_;
+
+  std::mutex mutex_;  // guards requests_, spare_ and stopping_
+  std::deque<Request> requests_;
+  bool stopping_ = false;
+  std::vector<Eigen::MatrixXd> spare_;  // recycled action matrices: no allocation per step
+
+  // Loop thread only.
+  bool ready_ = false;            // reset since start (or since a simulation failure)
+  uint64_t expected_seq_ = 1;     // previous accepted seq + 1
+  int64_t ticks_ = 0;             // clock: env-0 steps and resets since start, x dt
+  int viz_countdown_ = 0;
+  int64_t rejected_ = 0;
+  StepResult batch_;
+  Eigen::MatrixXd obs_;
+  gail_vr::StepBatchMsg msg_;
+};
+
+}  // namespace gail_vr

@@ -1,0 +1,81 @@
+#pragma once
+// TrainerRos: a training session as a ROS node (DESIGN §5). Gets the demonstrations from
+// demo_node, steps simulator nodes (RosVecEnv) or in-process MuJoCo envs, runs the Trainer and
+// publishes every iteration:
+//   ~stats               gail_vr/TrainingStats   everything of DESIGN §4.5
+//   ~rewards             gail_vr/RewardStats     fake-reward mean, std, median, min, max, histogram
+//   ~advantage_variance  std_msgs/Float64        (rqt_plot /trainer/advantage_variance/data)
+//   ~d_loss              std_msgs/Float64
+//   /diagnostics         diagnostic_msgs/DiagnosticArray
+//   ~save_checkpoint     std_srvs/Trigger: writes <output_dir>/checkpoint.ck after the current iteration
+// and writes <output_dir>/progress.csv, checkpoints, and at the end PNG plots and result.txt.
+#include <ros/ros.h>
+
+#include <atomic>
+#include <condition_variable>
+#include <fstream>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "gail_vr/ros/msgs.h"
+
+#include <std_srvs/Trigger.h>
+#include "gail_vr/core/trainer.h"
+#include "gail_vr/ros/params.h"
+
+namespace gail_vr {
+
+struct TrainerNodeOptions {
+  std::string sim_mode = "ros";                   // ros | in_process
+  std::vector<std::string> sim_namespaces{"/sim"};  // ros mode
+  std::string task;                               // in_process: required; ros: checked against the simulators
+  int num_envs = 8, num_threads = 2, max_episode_steps = 0;  // in_process
+  std::string model_dir;                          // in_process
+  uint64_t seed = 0;                              // trainer and (in_process) simulator seed
+  std::string demo_service = "/demo/get_demonstrations";
+  std::string output_dir = "gail_vr_run";
+  int checkpoint_every = 10;                      // iterations; 0: only at the end
+  bool resume = false;                            // continue from <output_dir>/checkpoint.ck
+  double connect_timeout = 30, step_timeout = 10;  // [s]
+  int eval_episodes = 10;                         // final evaluation (mean actions) and random baseline
+  bool plots = true;                              // PNG plots at the end (gnuplot)
+};
+
+struct TrainerRosConfig {
+  TrainerConfig trainer;
+  TrainerNodeOptions node;
+};
+
+// Reads and validates every private parameter; throws ConfigError naming the bad one.
+TrainerRosConfig loadTrainerRosConfig(const ros::NodeHandle& pnh);
+
+class TrainerRos {
+public:
+  TrainerRos(ros::NodeHandle nh, ros::NodeHandle pnh);
+  // Trains until total_env_steps or shutdown; returns the process exit code (0 done, 1 failed).
+  int run();
+
+private:
+  bool onSaveCheckpoint(std_srvs::Trigger::Request& req, std_srvs::Trigger::Response& res);
+  DemonstrationSet fetchDemonstrations();
+  void publish(const IterationStats& s);
+  void saveCheckpoint(Trainer& trainer);
+  void finish(Trainer& trainer, VecEnv& env, const DemonstrationSet& demos);
+
+  ros::NodeHandle nh_, pnh_;
+  TrainerRosConfig config_;
+  ros::Publisher stats_pub_, rewards_pub_, adv_var_pub_, d_loss_pub_, diag_pub_;
+  ros::ServiceServer save_srv_;
+  std::ofstream csv_;
+  std::string trainer_task_;
+
+  std::mutex save_mutex_;
+  std::condition_variable save_cv_;
+  bool save_requested_ = false;
+  long saves_done_ = 0;
+  std::string last_save_;
+};
+
+}  // namespace gail_vr

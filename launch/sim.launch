@@ -1,0 +1,31 @@
+<launch>
+  <!-- One simulator node (/sim): N MuJoCo environments behind ~action / ~step / ~reset /
+       ~get_task_info, env 0 shown in rviz through tf and /sim/markers.
+         roslaunch gail_vr sim.launch task:=walker2d num_envs:=16 rviz:=true -->
+  <arg name="task" default="hopper"/>
+  <arg name="num_envs" default="1"/>
+  <arg name="seed" default="0"/>
+  <arg name="model" default=""/>              <!-- MJCF/URDF overriding the task's own; a URDF with task:=urdf -->
+  <arg name="max_episode_steps" default="0"/> <!-- 0: the task's own limit -->
+  <arg name="num_threads" default="1"/>
+  <arg name="visualize" default="true"/>
+  <arg name="visualize_every" default="1"/>
+  <arg name="publish_clock" default="false"/> <!-- true: /clock from the simulation, /use_sim_time for everyone -->
+  <arg name="rviz" default="false"/>
+
+  <param name="/use_sim_time" value="$(arg publish_clock)"/>
+
+  <node pkg="gail_vr" type="sim_node" name="sim" output="screen" required="true">
+    <param name="task" value="$(arg task)"/>
+    <param name="model" value="$(arg model)"/>
+    <param name="num_envs" value="$(arg num_envs)"/>
+    <param name="seed" value="$(arg seed)"/>
+    <param name="max_episode_steps" value="$(arg max_episode_steps)"/>
+    <param name="num_threads" value="$(arg num_threads)"/>
+    <param name="visualize" value="$(arg visualize)"/>
+    <param name="visualize_every" value="$(arg visualize_every)"/>
+    <param name="publish_clock" value="$(arg publish_clock)"/>
+  </node>
+
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find gail_vr)/config/rviz/sim.rviz"/>
+</launch>

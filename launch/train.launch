@@ -1,0 +1,52 @@
+<launch>
+  <!-- A training session: simulator + demonstrations + trainer.
+         roslaunch gail_vr train.launch task:=hopper algo:=gail_vr seed:=1
+       Watch it:  rostopic echo /trainer/d_loss,  rqt_plot /trainer/advantage_variance/data,
+                  rostopic echo /trainer/stats,   rviz:=true shows env 0.
+       Afterwards: $(arg output_dir) holds checkpoint.ck, progress.csv, *.png and result.txt. -->
+  <arg name="task" default="hopper"/>
+  <arg name="algo" default="gail_vr"/>         <!-- gail_vr | gail | gail_gp | wgail | bc | ppo -->
+  <arg name="seed" default="0"/>
+  <arg name="demos" default="$(find gail_vr)/data/demos/$(arg task).bag"/>
+  <arg name="num_trajectories" default="10"/>
+  <arg name="subsample" default="20"/>
+  <arg name="num_envs" default="8"/>
+  <arg name="num_threads" default="2"/>
+  <arg name="output_dir" default="$(env HOME)/gail_vr_runs/$(arg task)_$(arg algo)_$(arg seed)"/>
+  <arg name="total_env_steps" default=""/>     <!-- empty: the task's config/tasks/<task>.yaml value -->
+  <arg name="sim_mode" default="ros"/>         <!-- ros: a sim_node; in_process: MuJoCo inside the trainer -->
+  <arg name="resume" default="false"/>
+  <arg name="rviz" default="false"/>
+
+  <node if="$(eval sim_mode == 'ros')" pkg="gail_vr" type="sim_node" name="sim" output="log" required="true">
+    <param name="task" value="$(arg task)"/>
+    <param name="num_envs" value="$(arg num_envs)"/>
+    <param name="num_threads" value="$(arg num_threads)"/>
+    <param name="seed" value="$(arg seed)"/>
+    <param name="visualize" value="$(arg rviz)"/>
+    <param name="visualize_every" value="4"/>
+  </node>
+
+  <node if="$(eval algo != 'ppo')" pkg="gail_vr" type="demo_node" name="demo" output="screen">
+    <param name="bags" value="$(arg demos)"/>
+    <param name="task" value="$(arg task)"/>
+    <param name="num_trajectories" value="$(arg num_trajectories)"/>
+    <param name="subsample" value="$(arg subsample)"/>
+    <param name="seed" value="$(arg seed)"/>
+  </node>
+
+  <node pkg="gail_vr" type="trainer_node" name="trainer" output="screen" required="true">
+    <rosparam command="load" file="$(find gail_vr)/config/tasks/$(arg task).yaml"/>
+    <rosparam command="load" file="$(find gail_vr)/config/algorithms/$(arg algo).yaml"/>
+    <param if="$(eval total_env_steps != '')" name="total_env_steps" value="$(arg total_env_steps)"/>
+    <param name="task" value="$(arg task)"/>
+    <param name="seed" value="$(arg seed)"/>
+    <param name="sim_mode" value="$(arg sim_mode)"/>
+    <param name="num_envs" value="$(arg num_envs)"/>
+    <param name="num_threads" value="$(arg num_threads)"/>
+    <param name="output_dir" value="$(arg output_dir)"/>
+    <param name="resume" value="$(arg resume)"/>
+  </node>
+
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find gail_vr)/config/rviz/sim.rviz"/>
+</launch>

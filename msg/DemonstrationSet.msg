@@ -1,0 +1,11 @@
+# A validated demonstration dataset, as served by demo_node (latched) and ~get_demonstrations.
+std_msgs/Header header
+string task
+uint32 obs_dim
+uint32 act_dim
+float64[] observations       # num_pairs x obs_dim, row-major (pair 0 first)
+float64[] actions            # num_pairs x act_dim, row-major
+uint32[] trajectory_starts   # index of each trajectory's first pair
+uint32[] trajectory_lengths
+float64[] trajectory_returns # whole-episode true returns (NaN when the source has no reward)
+string source                # the bag files (or "live") it came from

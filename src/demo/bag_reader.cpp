@@ -1,0 +1,524 @@
+#include "gail_vr/demo/bag_reader.h"
+
+#include <rosbag/bag.h>
+#include <rosbag/view.h>
+#include <sys/stat.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <functional>
+#include <map>
+#include <set>
+#include <stdexcept>
+
+#include "gail_vr/demo/demo_msgs.h"
+
+namespace gail_vr {
+
+namespace {
+
+// Every message, also one at bag time 0 (View's default range starts at ros::TIME_MIN = 1 ns and
+// would silently skip it).
+const ros::Time kBeginningOfTime(0, 0);
+
+std::string seconds(const ros::Time& t) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%u.%09u s", t.sec, t.nsec);
+  return buf;
+}
+
+// Where a dimension was fixed, for "expected N (...)".
+struct Dim {
+  int value = 0;
+  std::string origin;  // "BagReadOptions::obs_dim", "as in message 0", "as in a.bag"
+};
+
+void checkDim(Dim& dim, size_t actual, const std::string& what, int64_t index,
+              const std::function<void(const std::string&)>& fail) {
+  if (dim.value == 0) {
+    if (actual == 0) fail(what + " is empty, expected at least one value");
+    dim.value = int(actual);
+    dim.origin = "as in message " + std::to_string(index);
+  } else if (actual != size_t(dim.value)) {
+    fail(what + " has " + std::to_string(actual) + " values, expected " + std::to_string(dim.value) + " (" +
+         dim.origin + ")");
+  }
+}
+
+void checkFinite(const std::vector<double>& v, const std::string& what,
+                 const std::function<void(const std::string&)>& fail) {
+  for (size_t i = 0; i < v.size(); ++i)
+    if (!std::isfinite(v[i]))
+      fail(what + "[" + std::to_string(i) + "] is " + demoNumber(v[i]) + ", expected a finite value");
+}
+
+class BagFile {
+public:
+  explicit BagFile(const std::string& path) : path_(path) {
+    struct stat st;
+    if (::stat(path.c_str(), &st) != 0)
+      throw DemonstrationError(path, "", -1, std::string("cannot open the bag: ") + std::strerror(errno));
+    if (S_ISDIR(st.st_mode)) throw DemonstrationError(path, "", -1, "is a directory, expected a bag file");
+    try {
+      bag_.open(path, rosbag::bagmode::Read);
+    } catch (const rosbag::BagUnindexedException&) {
+      throw DemonstrationError(path, "", -1,
+                               "truncated or unclosed bag: it has no index (the recording did not close cleanly); "
+                               "`rosbag reindex` a copy to recover the complete messages");
+    } catch (const std::exception& e) {
+      throw DemonstrationError(path, "", -1, std::string("not a readable bag (truncated or corrupt?): ") + e.what());
+    }
+  }
+
+  const std::string& path() const { return path_; }
+
+  bool hasMessagesOn(const std::string& topic) {
+    try {
+      return rosbag::View(bag_, rosbag::TopicQuery(topic), kBeginningOfTime, ros::TIME_MAX).size() > 0;
+    } catch (const std::exception&) {
+      return false;
+    }
+  }
+
+  // "/a [pkg/A], /b [pkg/B]" or "no messages at all".
+  std::string topicList() {
+    std::set<std::string> seen;
+    std::string s;
+    try {
+      rosbag::View all(bag_, kBeginningOfTime, ros::TIME_MAX);
+      for (const rosbag::ConnectionInfo* c : all.getConnections()) {
+        const std::string item = c->topic + " [" + c->datatype + "]";
+        if (seen.insert(item).second) s += (s.empty() ? "" : ", ") + item;
+      }
+    } catch (const std::exception&) {
+    }
+    return s.empty() ? "no messages at all" : s;
+  }
+
+  // Checks every connection on `topic` against the message type M; returns the message count.
+  // An empty topic is an error when required.
+  template <class M>
+  size_t checkTopic(const std::string& topic, bool required, const std::string& hint = "") {
+    const std::string type = ros::message_traits::datatype<M>(), md5 = ros::message_traits::md5sum<M>();
+    size_t count = 0;
+    try {
+      rosbag::View view(bag_, rosbag::TopicQuery(topic), kBeginningOfTime, ros::TIME_MAX);
+      for (const rosbag::ConnectionInfo* c : view.getConnections()) {
+        if (c->datatype != type)
+          throw DemonstrationError(path_, topic, -1, "message type is " + c->datatype + ", expected " + type);
+        if (c->md5sum != md5 && c->md5sum != "*")
+          throw DemonstrationError(path_, topic, -1,
+                                   "message type " + type + " has md5sum " + c->md5sum + ", expected " + md5 +
+                                       " (recorded with a different definition of " + type + ")");
+      }
+      count = view.size();
+    } catch (const DemonstrationError&) {
+      throw;
+    } catch (const std::exception& e) {
+      throw DemonstrationError(path_, topic, -1, std::string("corrupt bag: ") + e.what());
+    }
+    if (required && count == 0)
+      throw DemonstrationError(
+          path_, topic, -1,
+          "empty: no message on this topic, expected " + type + " messages (the bag has: " + topicList() + ")" + hint);
+    return count;
+  }
+
+  // Calls f(message, time, index) for every message on `topic` in bag-time order; rosbag's
+  // exceptions (corrupt chunks, bad compression, short reads) become DemonstrationErrors.
+  template <class M>
+  void forEach(const std::string& topic, const std::function<void(const M&, const ros::Time&, int64_t)>& f) {
+    int64_t index = 0;
+    try {
+      rosbag::View view(bag_, rosbag::TopicQuery(topic), kBeginningOfTime, ros::TIME_MAX);
+      for (auto it = view.begin(); it != view.end(); ++it, ++index) {
+        const boost::shared_ptr<M> msg = it->instantiate<M>();
+        if (!msg)
+          throw DemonstrationError(
+              path_, topic, index,
+              "message type is " + it->getDataType() + ", expected " + ros::message_traits::datatype<M>());
+        f(*msg, it->getTime(), index);
+      }
+    } catch (const DemonstrationError&) {
+      throw;
+    } catch (const std::exception& e) {
+      throw DemonstrationError(path_, topic, index, std::string("corrupt bag: ") + e.what());
+    }
+  }
+
+private:
+  std::string path_;
+  rosbag::Bag bag_;
+};
+
+// One episode as read: observations and actions flat, pair after pair.
+struct Episode {
+  std::vector<double> obs, act;
+  double ret = 0;
+  bool ended = false, terminated = false;
+  uint32_t last_step = 0;
+  ros::Time last_stamp;
+  int64_t last_index = -1;
+  ros::Time last_time;
+};
+
+struct FileData {
+  std::vector<Episode> episodes;
+  bool has_info = false;
+  gail_vr::DemonstrationInfo info;
+  int64_t num_messages = 0;
+};
+
+void readInfo(BagFile& bag, const std::string& topic, FileData& out) {
+  const size_t n = bag.checkTopic<gail_vr::DemonstrationInfo>(topic, false);
+  if (n > 1)
+    throw DemonstrationError(bag.path(), topic, 1, "expected at most one info message, found " + std::to_string(n));
+  bag.forEach<gail_vr::DemonstrationInfo>(topic, [&](const gail_vr::DemonstrationInfo& m, const ros::Time&, int64_t) {
+    out.info = m;
+    out.has_info = true;
+  });
+  out.num_messages += int64_t(n);
+}
+
+void readNative(BagFile& bag, const BagReadOptions& o, Dim& obs_dim, Dim& act_dim, FileData& out) {
+  const std::string& topic = o.topics.transition;
+  const std::string hint = bag.hasMessagesOn(o.topics.joint_states)
+                               ? "; " + o.topics.joint_states + " has messages: is it a joint_state bag?"
+                               : "";
+  out.num_messages += int64_t(bag.checkTopic<gail_vr::Transition>(topic, true, hint));
+  std::map<uint32_t, Episode> episodes;
+  bag.forEach<gail_vr::Transition>(topic, [&](const gail_vr::Transition& m, const ros::Time& t, int64_t index) {
+    auto fail = [&](const std::string& detail) {
+      throw DemonstrationError(bag.path(), topic, index,
+                               "episode " + std::to_string(m.episode) + " step " + std::to_string(m.step) +
+                                   " (t = " + seconds(t) + "): " + detail);
+    };
+    checkDim(obs_dim, m.observation.size(), "observation", index, fail);
+    checkDim(act_dim, m.action.size(), "action", index, fail);
+    checkFinite(m.observation, "observation", fail);
+    checkFinite(m.action, "action", fail);
+    if (!std::isfinite(m.reward)) fail("reward is " + demoNumber(m.reward) + ", expected a finite value");
+    const bool is_new = !episodes.count(m.episode);
+    Episode& ep = episodes[m.episode];
+    if (is_new) {
+      if (m.step != 0) fail("the episode's first message has step " + std::to_string(m.step) + ", expected step 0");
+    } else {
+      if (ep.ended)
+        fail("the episode already ended at step " + std::to_string(ep.last_step) + " (message " +
+             std::to_string(ep.last_index) + ", " + (ep.terminated ? "terminated" : "truncated") +
+             "), expected no further step");
+      if (m.step != ep.last_step + 1)
+        fail("step numbering gap: expected step " + std::to_string(ep.last_step + 1) + ", got step " +
+             std::to_string(m.step) + " (previous message " + std::to_string(ep.last_index) + ")");
+      if (m.header.stamp < ep.last_stamp)
+        fail("time goes backwards: header.stamp is " + seconds(m.header.stamp) +
+             ", expected >= " + seconds(ep.last_stamp) + " (step " + std::to_string(ep.last_step) + ", message " +
+             std::to_string(ep.last_index) + ")");
+    }
+    ep.obs.insert(ep.obs.end(), m.observation.begin(), m.observation.end());
+    ep.act.insert(ep.act.end(), m.action.begin(), m.action.end());
+    ep.ret += m.reward;
+    ep.ended = m.terminated || m.truncated;
+    ep.terminated = m.terminated;
+    ep.last_step = m.step;
+    ep.last_stamp = m.header.stamp;
+    ep.last_index = index;
+    ep.last_time = t;
+  });
+  for (const auto& [number, ep] : episodes)
+    if (!ep.ended)
+      throw DemonstrationError(bag.path(), topic, ep.last_index,
+                               "truncated bag: episode " + std::to_string(number) + " stops at step " +
+                                   std::to_string(ep.last_step) + " (t = " + seconds(ep.last_time) +
+                                   ") with neither terminated nor truncated set, expected its last step to end it");
+  uint32_t expected = 0;
+  for (const auto& [number, ep] : episodes) {
+    if (number != expected)
+      throw DemonstrationError(bag.path(), topic, -1,
+                               "episode numbers have a hole: the next episode after " +
+                                   (expected == 0 ? std::string("the start") : std::to_string(expected - 1)) + " is " +
+                                   std::to_string(number) + ", expected " + std::to_string(expected) +
+                                   " (no message of episode " + std::to_string(expected) + ")");
+    out.episodes.push_back(ep);
+    ++expected;
+  }
+}
+
+void checkLayout(const std_msgs::MultiArrayLayout& layout, size_t values,
+                 const std::function<void(const std::string&)>& fail) {
+  if (layout.data_offset != 0) fail("layout.data_offset is " + std::to_string(layout.data_offset) + ", expected 0");
+  if (layout.dim.empty()) return;
+  size_t product = 1;
+  for (const auto& d : layout.dim) product *= d.size;
+  if (product != values)
+    fail("layout.dim describes " + std::to_string(product) + " values, data has " + std::to_string(values));
+}
+
+void readJointState(BagFile& bag, const BagReadOptions& o, Dim& obs_dim, Dim& act_dim, FileData& out) {
+  const std::string &st_topic = o.topics.joint_states, &act_topic = o.topics.action;
+  const std::string hint =
+      bag.hasMessagesOn(o.topics.transition) ? "; " + o.topics.transition + " has messages: is it a native bag?" : "";
+  out.num_messages += int64_t(bag.checkTopic<sensor_msgs::JointState>(st_topic, true, hint));
+  out.num_messages += int64_t(bag.checkTopic<std_msgs::Float64MultiArray>(act_topic, true));
+
+  struct Stamped {
+    ros::Time time, stamp;  // bag time, header stamp (states only)
+    int64_t index;
+  };
+  std::vector<Stamped> states, actions;
+  std::vector<double> positions, action_values;
+  std::vector<std::string> names;
+  bag.forEach<sensor_msgs::JointState>(
+      st_topic, [&](const sensor_msgs::JointState& m, const ros::Time& t, int64_t index) {
+        auto fail = [&](const std::string& detail) {
+          throw DemonstrationError(bag.path(), st_topic, index, "at t = " + seconds(t) + ": " + detail);
+        };
+        if (index == 0) {
+          names = m.name;
+        } else if (m.name != names) {
+          size_t i = 0;
+          while (i < m.name.size() && i < names.size() && m.name[i] == names[i]) ++i;
+          fail("joint names differ from message 0: name has " + std::to_string(m.name.size()) + " entries" +
+               (i < m.name.size() && i < names.size()
+                    ? ", name[" + std::to_string(i) + "] is '" + m.name[i] + "', expected '" + names[i] + "'"
+                    : ", expected " + std::to_string(names.size())));
+        }
+        if (!m.name.empty() && m.name.size() != m.position.size())
+          fail("position has " + std::to_string(m.position.size()) + " values, expected one per name (" +
+               std::to_string(m.name.size()) + ")");
+        if (!m.velocity.empty())
+          fail("velocity has " + std::to_string(m.velocity.size()) +
+               " values, expected none (the observation is position only)");
+        if (!m.effort.empty())
+          fail("effort has " + std::to_string(m.effort.size()) +
+               " values, expected none (the observation is position only)");
+        checkDim(obs_dim, m.position.size(), "position", index, fail);
+        checkFinite(m.position, "position", fail);
+        states.push_back({t, m.header.stamp, index});
+        positions.insert(positions.end(), m.position.begin(), m.position.end());
+      });
+  bag.forEach<std_msgs::Float64MultiArray>(
+      act_topic, [&](const std_msgs::Float64MultiArray& m, const ros::Time& t, int64_t index) {
+        auto fail = [&](const std::string& detail) {
+          throw DemonstrationError(bag.path(), act_topic, index, "at t = " + seconds(t) + ": " + detail);
+        };
+        checkLayout(m.layout, m.data.size(), fail);
+        checkDim(act_dim, m.data.size(), "data", index, fail);
+        checkFinite(m.data, "data", fail);
+        actions.push_back({t, ros::Time(), index});
+        action_values.insert(action_values.end(), m.data.begin(), m.data.end());
+      });
+
+  // One-to-one pairing in time order.
+  struct Pair {
+    size_t state, action;
+  };
+  std::vector<Pair> pairs;
+  auto unpaired = [&](const std::string& topic, const Stamped& m, const std::string& other_topic,
+                      const std::vector<Stamped>& others, size_t next_other) {
+    std::string nearest = "none is left unpaired";
+    if (next_other < others.size())
+      nearest = "the next unpaired one is message " + std::to_string(others[next_other].index) +
+                " at t = " + seconds(others[next_other].time);
+    throw DemonstrationError(bag.path(), topic, m.index,
+                             "unpaired message at t = " + seconds(m.time) + ": expected a " + other_topic +
+                                 " message within pair_tolerance = " + demoNumber(o.pair_tolerance) + " s, " + nearest);
+  };
+  size_t i = 0, j = 0;
+  while (i < states.size() && j < actions.size()) {
+    const double dt = (states[i].time - actions[j].time).toSec();
+    if (std::abs(dt) <= o.pair_tolerance)
+      pairs.push_back({i++, j++});
+    else if (dt < 0)
+      unpaired(st_topic, states[i], act_topic, actions, j);
+    else
+      unpaired(act_topic, actions[j], st_topic, states, i);
+  }
+  if (i < states.size()) unpaired(st_topic, states[i], act_topic, actions, j);
+  if (j < actions.size()) unpaired(act_topic, actions[j], st_topic, states, i);
+
+  const size_t od = size_t(obs_dim.value), ad = size_t(act_dim.value);
+  for (size_t p = 0; p < pairs.size(); ++p) {
+    const Stamped& s = states[pairs[p].state];
+    if (p == 0 || (s.time - states[pairs[p - 1].state].time).toSec() > o.episode_gap) {
+      out.episodes.emplace_back();
+    } else if (s.stamp < states[pairs[p - 1].state].stamp) {
+      const Stamped& prev = states[pairs[p - 1].state];
+      throw DemonstrationError(bag.path(), st_topic, s.index,
+                               "at t = " + seconds(s.time) + ": time goes backwards: header.stamp is " +
+                                   seconds(s.stamp) + ", expected >= " + seconds(prev.stamp) + " (message " +
+                                   std::to_string(prev.index) + " of the same episode)");
+    }
+    Episode& ep = out.episodes.back();
+    ep.obs.insert(ep.obs.end(), positions.begin() + long(pairs[p].state * od),
+                  positions.begin() + long((pairs[p].state + 1) * od));
+    ep.act.insert(ep.act.end(), action_values.begin() + long(pairs[p].action * ad),
+                  action_values.begin() + long((pairs[p].action + 1) * ad));
+    ep.ret = std::nan("");
+    ep.ended = true;
+    ep.last_index = s.index;
+    ep.last_time = s.time;
+  }
+}
+
+// The info message must agree with the data it describes; zero dims, a zero episode count and empty
+// arrays mean "not stated" (an info written at the start of a recording may not know them).
+void checkInfo(const std::string& path, const std::string& topic, const FileData& f, BagFormat format, int obs_dim,
+               int act_dim) {
+  if (!f.has_info) return;
+  const gail_vr::DemonstrationInfo& info = f.info;
+  auto fail = [&](const std::string& detail) { throw DemonstrationError(path, topic, 0, detail); };
+  const std::string data = " on the data topic";
+  if (info.obs_dim != 0 && int(info.obs_dim) != obs_dim)
+    fail("obs_dim is " + std::to_string(info.obs_dim) + ", expected " + std::to_string(obs_dim) + " as" + data);
+  if (info.act_dim != 0 && int(info.act_dim) != act_dim)
+    fail("act_dim is " + std::to_string(info.act_dim) + ", expected " + std::to_string(act_dim) + " as" + data);
+  const size_t k = f.episodes.size();
+  if (info.num_episodes != 0 && info.num_episodes != k)
+    fail("num_episodes is " + std::to_string(info.num_episodes) + ", expected " + std::to_string(k) +
+         " (the episodes found" + data + ")");
+  if (!info.episode_lengths.empty()) {
+    if (info.episode_lengths.size() != k)
+      fail("episode_lengths has " + std::to_string(info.episode_lengths.size()) + " entries, expected " +
+           std::to_string(k));
+    for (size_t e = 0; e < k; ++e) {
+      const size_t len = f.episodes[e].obs.size() / size_t(obs_dim);
+      if (info.episode_lengths[e] != len)
+        fail("episode_lengths[" + std::to_string(e) + "] is " + std::to_string(info.episode_lengths[e]) +
+             ", expected " + std::to_string(len) + " (the steps of episode " + std::to_string(e) + data + ")");
+    }
+  }
+  if (format == BagFormat::kNative && !info.episode_returns.empty()) {
+    if (info.episode_returns.size() != k)
+      fail("episode_returns has " + std::to_string(info.episode_returns.size()) + " entries, expected " +
+           std::to_string(k));
+    for (size_t e = 0; e < k; ++e) {
+      const double a = info.episode_returns[e], b = f.episodes[e].ret;
+      if (!(std::abs(a - b) <= 1e-9 * std::max(1.0, std::abs(b))))
+        fail("episode_returns[" + std::to_string(e) + "] is " + demoNumber(a) + ", expected " + demoNumber(b) +
+             " (the sum of episode " + std::to_string(e) + "'s rewards" + data + ")");
+    }
+  }
+}
+
+}  // namespace
+
+void BagReadOptions::validate() const {
+  if (bags.empty()) throw std::invalid_argument("bags: expected at least one bag file");
+  for (size_t i = 0; i < bags.size(); ++i)
+    if (bags[i].empty()) throw std::invalid_argument("bags[" + std::to_string(i) + "] is empty");
+  if (!(pair_tolerance >= 0) || !std::isfinite(pair_tolerance))
+    throw std::invalid_argument("pair_tolerance must be >= 0 s, got " + demoNumber(pair_tolerance));
+  if (!(episode_gap > 0) || !std::isfinite(episode_gap))
+    throw std::invalid_argument("episode_gap must be > 0 s, got " + demoNumber(episode_gap));
+  if (obs_dim < 0)
+    throw std::invalid_argument("obs_dim must be >= 0 (0: from the data), got " + std::to_string(obs_dim));
+  if (act_dim < 0)
+    throw std::invalid_argument("act_dim must be >= 0 (0: from the data), got " + std::to_string(act_dim));
+  const auto need = [](const std::string& name, const std::string& topic) {
+    if (topic.empty()) throw std::invalid_argument("topics." + name + " is empty");
+  };
+  need("info", topics.info);
+  if (format == BagFormat::kNative) {
+    need("transition", topics.transition);
+  } else {
+    need("joint_states", topics.joint_states);
+    need("action", topics.action);
+    if (topics.joint_states == topics.action)
+      throw std::invalid_argument("topics.joint_states and topics.action are both " + topics.action);
+  }
+}
+
+std::string joinSources(const std::vector<std::string>& sources) {
+  std::string s;
+  for (const std::string& p : sources) s += (s.empty() ? "" : ", ") + p;
+  return s;
+}
+
+LoadedDemonstrations readDemonstrations(const BagReadOptions& options) {
+  options.validate();
+  Dim obs_dim{options.obs_dim, "BagReadOptions::obs_dim"}, act_dim{options.act_dim, "BagReadOptions::act_dim"};
+  std::vector<FileData> files;
+  DemonstrationSummary summary;
+  summary.format = options.format;
+  std::string task_source;
+  for (const std::string& path : options.bags) {
+    BagFile bag(path);
+    FileData f;
+    if (options.format == BagFormat::kNative)
+      readNative(bag, options, obs_dim, act_dim, f);
+    else
+      readJointState(bag, options, obs_dim, act_dim, f);
+    readInfo(bag, options.topics.info, f);
+    checkInfo(path, options.topics.info, f, options.format, obs_dim.value, act_dim.value);
+    if (f.has_info && !f.info.task.empty()) {
+      if (summary.task.empty()) {
+        summary.task = f.info.task;
+        task_source = path;
+      } else if (f.info.task != summary.task) {
+        throw DemonstrationError(path, options.topics.info, 0,
+                                 "task is '" + f.info.task + "', expected '" + summary.task + "' as in " + task_source);
+      }
+    }
+    if (f.has_info && !summary.has_info) {
+      summary.has_info = true;
+      summary.policy = f.info.policy;
+      summary.deterministic = f.info.deterministic;
+      summary.seed = f.info.seed;
+    }
+    // Later files must match the first one's dimensions.
+    if (obs_dim.origin.rfind("as in message", 0) == 0) obs_dim.origin = "as in " + path;
+    if (act_dim.origin.rfind("as in message", 0) == 0) act_dim.origin = "as in " + path;
+    summary.num_messages += f.num_messages;
+    summary.sources.push_back(path);
+    files.push_back(std::move(f));
+  }
+
+  const Eigen::Index od = obs_dim.value, ad = act_dim.value;
+  Eigen::Index total = 0;
+  for (const FileData& f : files)
+    for (const Episode& ep : f.episodes) total += Eigen::Index(ep.obs.size()) / od;
+  LoadedDemonstrations out;
+  DemonstrationSet& set = out.set;
+  set.obs.resize(od, total);
+  set.actions.resize(ad, total);
+  Eigen::Index start = 0;
+  for (const FileData& f : files) {
+    for (const Episode& ep : f.episodes) {
+      const Eigen::Index len = Eigen::Index(ep.obs.size()) / od;
+      // Column-major (dim x M) storage is pair after pair, as the episode's flat vectors.
+      std::memcpy(set.obs.data() + start * od, ep.obs.data(), sizeof(double) * ep.obs.size());
+      std::memcpy(set.actions.data() + start * ad, ep.act.data(), sizeof(double) * ep.act.size());
+      set.trajectories.push_back({start, len, ep.ret});
+      summary.returns.push_back(ep.ret);
+      summary.lengths.push_back(int64_t(len));
+      if (options.format == BagFormat::kNative) ++(ep.terminated ? summary.num_terminated : summary.num_truncated);
+      start += len;
+    }
+  }
+  summary.obs_dim = int(od);
+  summary.act_dim = int(ad);
+  summary.num_trajectories = int64_t(set.trajectories.size());
+  summary.num_pairs = int64_t(total);
+  out.summary = std::move(summary);
+  return out;
+}
+
+DemonstrationSet selectTrajectories(const LoadedDemonstrations& demos, int num_trajectories, int subsample, Rng& rng) {
+  const std::string files = joinSources(demos.summary.sources);
+  const int have = int(demos.set.trajectories.size());
+  if (num_trajectories > have)
+    throw DemonstrationError(files, "", -1,
+                             "asked for " + std::to_string(num_trajectories) + " trajectories, expected at most " +
+                                 std::to_string(have) + " (the trajectories these bags hold)");
+  if (num_trajectories < 1)
+    throw DemonstrationError(files, "", -1,
+                             "asked for " + std::to_string(num_trajectories) + " trajectories, expected at least 1");
+  if (subsample < 1)
+    throw DemonstrationError(files, "", -1, "subsample is " + std::to_string(subsample) + ", expected >= 1");
+  return demos.set.select(num_trajectories, subsample, rng);
+}
+
+}  // namespace gail_vr

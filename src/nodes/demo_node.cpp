@@ -1,0 +1,18 @@
+// demo_node: validated expert demonstrations from bags or a live `rosbag play`
+// (gail_vr::DemoRos; parameters and topics in include/gail_vr/ros/demo_ros.h).
+#include <ros/ros.h>
+
+#include "gail_vr/ros/demo_ros.h"
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "demo_node");
+  ros::NodeHandle nh, pnh("~");
+  try {
+    gail_vr::DemoRos demo(nh, pnh);
+    demo.run();
+  } catch (const gail_vr::ConfigError& e) {
+    ROS_FATAL("%s: %s", ros::this_node::getName().c_str(), e.what());
+    return 2;
+  }
+  return 0;
+}

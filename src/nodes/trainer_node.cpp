@@ -1,0 +1,17 @@
+// trainer_node: a GAIL-VR (or GAIL, GAIL-GP, WGAIL, BC, PPO) training session
+// (gail_vr::TrainerRos; parameters and topics in include/gail_vr/ros/trainer_ros.h).
+#include <ros/ros.h>
+
+#include "gail_vr/ros/trainer_ros.h"
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "trainer");
+  ros::NodeHandle nh, pnh("~");
+  try {
+    gail_vr::TrainerRos trainer(nh, pnh);
+    return trainer.run();
+  } catch (const gail_vr::ConfigError& e) {
+    ROS_FATAL("%s: %s", ros::this_node::getName().c_str(), e.what());
+    return 2;
+  }
+}

@@ -1,0 +1,135 @@
+#include "gail_vr/ros/ros_vec_env.h"
+
+#include "gail_vr/ros/sim_conversions.h"
+
+namespace gail_vr {
+
+namespace {
+void copyInto(const StepResult& part, int first, StepResult& out) {
+  const int n = int(part.reward.size());
+  out.obs.middleCols(first, n) = part.obs;
+  out.final_obs.middleCols(first, n) = part.final_obs;
+  out.reward.segment(first, n) = part.reward;
+  std::copy(part.terminated.begin(), part.terminated.end(), out.terminated.begin() + first);
+  std::copy(part.truncated.begin(), part.truncated.end(), out.truncated.begin() + first);
+  for (int e : part.diverged) out.diverged.push_back(first + e);
+}
+}  // namespace
+
+RosVecEnv::RosVecEnv(ros::NodeHandle nh, const RosVecEnvConfig& config) : config_(config), nh_(nh) {
+  if (config_.sim_namespaces.empty()) throw std::invalid_argument("RosVecEnv needs at least one simulator namespace");
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(config_.connect_timeout);
+  for (size_t k = 0; k < config_.sim_namespaces.size(); ++k) {
+    auto node = std::make_unique<Node>();
+    node->ns = config_.sim_namespaces[k];
+    ros::SubscribeOptions so = ros::SubscribeOptions::create<gail_vr::StepBatchMsg>(
+        node->ns + "/step", 8, [this, k](const gail_vr::StepBatchMsg::ConstPtr& m) { onStep(k, m); }, ros::VoidPtr(),
+        &queue_);
+    so.transport_hints = ros::TransportHints().tcpNoDelay();
+    node->step_sub = nh_.subscribe(so);
+    node->action_pub = nh_.advertise<gail_vr::ActionBatch>(node->ns + "/action", 8);
+    for (const std::string srv : {"/reset", "/get_task_info"}) {
+      const double left = (deadline - ros::WallTime::now()).toSec();
+      if (left <= 0 || !ros::service::waitForService(node->ns + srv, ros::Duration(left)))
+        throw SimulatorLost("simulator " + node->ns + ": service " + node->ns + srv + " did not appear within " +
+                            std::to_string(config_.connect_timeout) + " s (is sim_node running in that namespace?)");
+    }
+    node->reset_srv = nh_.serviceClient<gail_vr::Reset>(node->ns + "/reset", true);
+    node->info_srv = nh_.serviceClient<gail_vr::GetTaskInfo>(node->ns + "/get_task_info", true);
+    gail_vr::GetTaskInfo info;
+    if (!node->info_srv.call(info)) throw SimulatorLost("simulator " + node->ns + ": get_task_info failed");
+    const auto& r = info.response;
+    const Eigen::VectorXd low = Eigen::Map<const Eigen::VectorXd>(r.action_low.data(), Eigen::Index(r.action_low.size()));
+    const Eigen::VectorXd high = Eigen::Map<const Eigen::VectorXd>(r.action_high.data(), Eigen::Index(r.action_high.size()));
+    if (k == 0) {
+      task_ = r.task;
+      obs_dim_ = int(r.obs_dim);
+      act_dim_ = int(r.act_dim);
+      dt_ = r.dt;
+      low_ = low;
+      high_ = high;
+    } else if (r.task != task_ || int(r.obs_dim) != obs_dim_ || int(r.act_dim) != act_dim_ || low != low_ ||
+               high != high_) {
+      throw std::invalid_argument("simulator " + node->ns + " runs task '" + r.task + "' (obs " +
+                                  std::to_string(r.obs_dim) + ", act " + std::to_string(r.act_dim) + "), but " +
+                                  nodes_[0]->ns + " runs '" + task_ + "' (obs " + std::to_string(obs_dim_) +
+                                  ", act " + std::to_string(act_dim_) + ")");
+    }
+    node->first_env = num_envs_;
+    node->num_envs = int(r.num_envs);
+    num_envs_ += node->num_envs;
+    nodes_.push_back(std::move(node));
+  }
+  for (auto& node : nodes_)
+    while (node->action_pub.getNumSubscribers() == 0 || node->step_sub.getNumPublishers() == 0) {
+      if (ros::WallTime::now() > deadline)
+        throw SimulatorLost("simulator " + node->ns + ": no topic connection (action/step) within " +
+                            std::to_string(config_.connect_timeout) + " s");
+      ros::WallDuration(0.01).sleep();  // start-up only, not the lock-step path
+    }
+}
+
+void RosVecEnv::onStep(size_t node, const gail_vr::StepBatchMsg::ConstPtr& msg) {
+  // Replies to other sequence numbers are late answers to a step already given up on.
+  if (msg->seq == seq_) nodes_[node]->reply = msg;
+}
+
+void RosVecEnv::reset(Eigen::MatrixXd& obs) {
+  StepResult all;
+  all.obs.resize(obs_dim_, num_envs_);
+  all.final_obs.resize(obs_dim_, num_envs_);
+  all.reward.resize(num_envs_);
+  all.terminated.assign(size_t(num_envs_), 0);
+  all.truncated.assign(size_t(num_envs_), 0);
+  for (auto& node : nodes_) {
+    gail_vr::Reset srv;
+    if (!node->reset_srv.call(srv))
+      throw SimulatorLost("simulator " + node->ns + ": reset service call failed (did the node die?)");
+    const std::string problem = stepBatchFromMsg(srv.response.batch, part_);
+    if (!problem.empty()) throw SimulatorLost("simulator " + node->ns + ": bad reset reply: " + problem);
+    copyInto(part_, node->first_env, all);
+  }
+  seq_ = 0;
+  obs = all.obs;
+}
+
+void RosVecEnv::step(const Eigen::MatrixXd& actions, StepResult& out) {
+  if (actions.rows() != act_dim_ || actions.cols() != num_envs_)
+    throw std::invalid_argument("RosVecEnv::step: actions are " + std::to_string(actions.rows()) + " x " +
+                                std::to_string(actions.cols()) + ", expected " + std::to_string(act_dim_) + " x " +
+                                std::to_string(num_envs_));
+  ++seq_;
+  for (auto& node : nodes_) {
+    node->reply.reset();
+    actionsToMsg(actions.middleCols(node->first_env, node->num_envs), seq_, node->action_msg);
+    node->action_pub.publish(node->action_msg);
+  }
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(config_.step_timeout);
+  for (auto& node : nodes_) {
+    while (!node->reply) {
+      const ros::WallDuration left = deadline - ros::WallTime::now();
+      if (left <= ros::WallDuration(0) || !ros::ok())
+        throw SimulatorLost("simulator " + node->ns + " did not answer step " + std::to_string(seq_) + " within " +
+                            std::to_string(config_.step_timeout) + " s (is the node alive? rosnode ping " + node->ns +
+                            ")");
+      queue_.callOne(left);
+    }
+  }
+  out.obs.resize(obs_dim_, num_envs_);
+  out.final_obs.resize(obs_dim_, num_envs_);
+  out.reward.resize(num_envs_);
+  out.terminated.assign(size_t(num_envs_), 0);
+  out.truncated.assign(size_t(num_envs_), 0);
+  out.diverged.clear();
+  for (auto& node : nodes_) {
+    const std::string problem = stepBatchFromMsg(*node->reply, part_);
+    if (!problem.empty())
+      throw SimulatorLost("simulator " + node->ns + " refused step " + std::to_string(seq_) + ": " + problem);
+    if (int(part_.reward.size()) != node->num_envs)
+      throw SimulatorLost("simulator " + node->ns + " answered with " + std::to_string(part_.reward.size()) +
+                          " envs, expected " + std::to_string(node->num_envs));
+    copyInto(part_, node->first_env, out);
+  }
+}
+
+}  // namespace gail_vr

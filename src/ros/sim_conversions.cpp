@@ -1,0 +1,100 @@
+#include "gail_vr/ros/sim_conversions.h"
+
+#include <cstring>
+#include <sstream>
+
+namespace gail_vr {
+
+std::string actionsFromMsg(const gail_vr::ActionBatch& msg, int num_envs, int act_dim, Eigen::MatrixXd& actions) {
+  std::ostringstream s;
+  if (msg.num_envs != uint32_t(num_envs)) {
+    s << "num_envs is " << msg.num_envs << ", expected " << num_envs;
+  } else if (msg.act_dim != uint32_t(act_dim)) {
+    s << "act_dim is " << msg.act_dim << ", expected " << act_dim;
+  } else if (msg.actions.size() != size_t(num_envs) * size_t(act_dim)) {
+    s << "actions has " << msg.actions.size() << " values, expected num_envs x act_dim = " << num_envs << " x "
+      << act_dim << " = " << size_t(num_envs) * size_t(act_dim);
+  } else {
+    actions.resize(act_dim, num_envs);
+    if (!msg.actions.empty()) std::memcpy(actions.data(), msg.actions.data(), sizeof(double) * msg.actions.size());
+  }
+  return s.str();
+}
+
+void actionsToMsg(const Eigen::MatrixXd& actions, uint64_t seq, gail_vr::ActionBatch& msg) {
+  msg.seq = seq;
+  msg.num_envs = uint32_t(actions.cols());
+  msg.act_dim = uint32_t(actions.rows());
+  msg.actions.assign(actions.data(), actions.data() + actions.size());
+}
+
+void stepBatchToMsg(const StepResult& batch, uint64_t seq, gail_vr::StepBatchMsg& msg) {
+  msg.seq = seq;
+  msg.error = false;
+  msg.error_message.clear();
+  msg.num_envs = uint32_t(batch.obs.cols());
+  msg.obs_dim = uint32_t(batch.obs.rows());
+  msg.obs.assign(batch.obs.data(), batch.obs.data() + batch.obs.size());
+  msg.reward.assign(batch.reward.data(), batch.reward.data() + batch.reward.size());
+  msg.terminated.assign(batch.terminated.begin(), batch.terminated.end());
+  msg.truncated.assign(batch.truncated.begin(), batch.truncated.end());
+  msg.final_obs.assign(batch.final_obs.data(), batch.final_obs.data() + batch.final_obs.size());
+  msg.diverged.assign(batch.diverged.begin(), batch.diverged.end());
+}
+
+void errorToMsg(uint64_t seq, const std::string& reason, int num_envs, int obs_dim, gail_vr::StepBatchMsg& msg) {
+  msg.seq = seq;
+  msg.error = true;
+  msg.error_message = reason;
+  msg.num_envs = uint32_t(num_envs);
+  msg.obs_dim = uint32_t(obs_dim);
+  msg.obs.clear();
+  msg.reward.clear();
+  msg.terminated.clear();
+  msg.truncated.clear();
+  msg.final_obs.clear();
+  msg.diverged.clear();
+}
+
+std::string stepBatchFromMsg(const gail_vr::StepBatchMsg& msg, StepResult& batch) {
+  if (msg.error) return "StepResult seq " + std::to_string(msg.seq) + " is an error reply: " + msg.error_message;
+  const size_t n = msg.num_envs, d = msg.obs_dim;
+  std::ostringstream s;
+  auto check = [&](const char* field, size_t actual, size_t expected) {
+    if (s.tellp() == 0 && actual != expected)
+      s << "StepResult seq " << msg.seq << ": " << field << " has " << actual << " values, expected " << expected
+        << " (num_envs " << n << ", obs_dim " << d << ")";
+  };
+  check("obs", msg.obs.size(), n * d);
+  check("final_obs", msg.final_obs.size(), n * d);
+  check("reward", msg.reward.size(), n);
+  check("terminated", msg.terminated.size(), n);
+  check("truncated", msg.truncated.size(), n);
+  for (uint32_t e : msg.diverged)
+    if (s.tellp() == 0 && e >= n) s << "StepResult seq " << msg.seq << ": diverged env " << e << " >= num_envs " << n;
+  if (s.tellp() != 0) return s.str();
+  batch.obs = Eigen::Map<const Eigen::MatrixXd>(msg.obs.data(), Eigen::Index(d), Eigen::Index(n));
+  batch.final_obs = Eigen::Map<const Eigen::MatrixXd>(msg.final_obs.data(), Eigen::Index(d), Eigen::Index(n));
+  batch.reward = Eigen::Map<const Eigen::VectorXd>(msg.reward.data(), Eigen::Index(n));
+  batch.terminated.assign(msg.terminated.begin(), msg.terminated.end());
+  batch.truncated.assign(msg.truncated.begin(), msg.truncated.end());
+  batch.diverged.assign(msg.diverged.begin(), msg.diverged.end());
+  return {};
+}
+
+void taskInfoToMsg(const TaskInfo& info, gail_vr::GetTaskInfo::Response& res) {
+  res.task = info.task;
+  res.model_path = info.model_path;
+  res.num_envs = uint32_t(info.num_envs);
+  res.obs_dim = uint32_t(info.obs_dim);
+  res.act_dim = uint32_t(info.act_dim);
+  res.max_episode_steps = uint32_t(info.max_episode_steps);
+  res.dt = info.dt;
+  res.action_low.assign(info.action_low.data(), info.action_low.data() + info.action_low.size());
+  res.action_high.assign(info.action_high.data(), info.action_high.data() + info.action_high.size());
+  res.joint_names = info.joint_names;
+  res.body_names = info.body_names;
+  res.actuator_names = info.actuator_names;
+}
+
+}  // namespace gail_vr

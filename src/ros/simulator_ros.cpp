@@ -1,0 +1,303 @@
+#include "gail_vr/ros/simulator_ros.h"
+
+#include <ros/package.h>
+#include <rosgraph_msgs/Clock.h>
+
+#include <algorithm>
+#include <chrono>
+#include <climits>
+#include <fstream>
+
+#include "gail_vr/ros/sim_conversions.h"
+
+namespace gail_vr {
+
+namespace {
+
+// Wakes run()'s loop for a request queued from another thread.
+class WakeUp : public ros::CallbackInterface {
+public:
+  CallResult call() override { return Success; }
+};
+
+constexpr double kResetTimeout = 30;  // [s] a ~reset call fails if the loop does not answer within this
+constexpr size_t kMaxSpare = 8;
+
+bool endsWith(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+bool readable(const std::string& path) { return std::ifstream(path).good(); }
+
+}  // namespace
+
+SimulatorRosConfig loadSimulatorRosConfig(const ros::NodeHandle& pnh, const std::string& model_dir) {
+  SimulatorRosConfig c;
+  SimConfig& s = c.sim;
+  s.task = readStringParam(pnh, "task", s.task);
+  s.model = readStringParam(pnh, "model", "");
+  s.model_dir = readStringParam(pnh, "model_dir", model_dir);
+  s.num_envs = readIntParam(pnh, "num_envs", s.num_envs, 1, 4096);
+  s.seed = readUint64Param(pnh, "seed", s.seed);
+  s.max_episode_steps = readIntParam(pnh, "max_episode_steps", s.max_episode_steps, 0, INT_MAX);
+  s.num_threads = readIntParam(pnh, "num_threads", s.num_threads, 1, 256);
+  s.frame_skip = readIntParam(pnh, "frame_skip", s.frame_skip, 1, 1000);
+  SimNodeOptions& n = c.node;
+  n.visualize = readBoolParam(pnh, "visualize", n.visualize);
+  n.visualize_every = readIntParam(pnh, "visualize_every", n.visualize_every, 1, INT_MAX);
+  n.publish_clock = readBoolParam(pnh, "publish_clock", n.publish_clock);
+  n.frame_prefix = readStringParam(pnh, "frame_prefix", n.frame_prefix);
+
+  const std::vector<std::string> names = taskNames();
+  if (s.task != "urdf" && std::find(names.begin(), names.end(), s.task) == names.end()) {
+    std::string list;
+    for (const std::string& t : names) list += t + ", ";
+    throw ConfigError("~task must be one of " + list + "urdf; got '" + s.task + "'");
+  }
+  if (s.task == "urdf" && s.model.empty()) throw ConfigError("~model (the URDF file) is required with ~task 'urdf'");
+  if (!s.model.empty()) {
+    if (!readable(s.model)) throw ConfigError("~model: cannot read '" + s.model + "'");
+    if (s.task != "urdf" && endsWith(s.model, ".urdf"))
+      throw ConfigError("~model '" + s.model + "' is a URDF: use it with ~task 'urdf' (~task is '" + s.task + "')");
+  } else if (s.task != "urdf") {
+    if (s.model_dir.empty())
+      throw ConfigError("~model_dir: package gail_vr is not on ROS_PACKAGE_PATH and neither ~model_dir nor ~model is set");
+    const std::string path = defaultModelPath(s.model_dir, s.task);
+    if (!readable(path))
+      throw ConfigError("~task '" + s.task + "': no model at '" + path + "' (~model_dir '" + s.model_dir +
+                        "'; set ~model or ~model_dir)");
+  }
+  try {
+    s.validate();  // the last word on the core's own rules
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(std::string("private parameters: ") + e.what());
+  }
+  return c;
+}
+
+std::string SimulatorRos::defaultModelDir() {
+  const std::string p = ros::package::getPath("gail_vr");
+  return p.empty() ? std::string() : p + "/models";
+}
+
+SimulatorRos::SimulatorRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string& model_dir)
+    : nh_(nh), pnh_(pnh), config_(loadSimulatorRosConfig(pnh, model_dir)) {
+  for (const std::string& p : unknownParams(pnh_, {"task", "model", "model_dir", "num_envs", "seed", "max_episode_steps",
+                                                    "num_threads", "frame_skip", "visualize", "visualize_every",
+                                                    "publish_clock", "frame_prefix"}))
+    ROS_WARN("%s: ignoring unknown parameter ~%s", pnh_.getNamespace().c_str(), p.c_str());
+  try {
+    env_ = std::make_unique<MujocoVecEnv>(config_.sim);
+  } catch (const std::exception& e) {
+    const std::string model = config_.sim.model.empty() ? "the task's own model" : "~model '" + config_.sim.model + "'";
+    throw ConfigError("cannot build the simulator for ~task '" + config_.sim.task + "' from " + model + ": " + e.what());
+  }
+  const TaskInfo& info = env_->info();
+  taskInfoToMsg(info, info_msg_);
+  obs_.resize(info.obs_dim, info.num_envs);
+
+  step_pub_ = pnh_.advertise<gail_vr::StepBatchMsg>("step", 16);
+  ros::SubscribeOptions so = ros::SubscribeOptions::create<gail_vr::ActionBatch>(
+      "action", 64, [this](const gail_vr::ActionBatch::ConstPtr& m) { onAction(m); }, ros::VoidPtr(), &step_queue_);
+  so.transport_hints = ros::TransportHints().tcpNoDelay();
+  action_sub_ = pnh_.subscribe(so);
+  reset_srv_ = pnh_.advertiseService("reset", &SimulatorRos::onReset, this);
+  info_srv_ = pnh_.advertiseService("get_task_info", &SimulatorRos::onGetTaskInfo, this);
+  if (config_.node.publish_clock) clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
+  if (config_.node.visualize)
+    viz_ = std::make_unique<SimVisualizer>(nh_, pnh_, env_->model(), config_.node.frame_prefix);
+
+  ++ticks_;
+  publishSideOutputs(true);  // the model pose before the first reset, and the first clock tick
+  const std::string viz =
+      config_.node.visualize ? "every " + std::to_string(config_.node.visualize_every) + " steps" : "off";
+  ROS_INFO("%s: task %s, %d envs (obs %d, act %d, dt %g s, episodes of %d steps), seed %llu, %d threads, model %s; "
+           "visualization %s, clock %s",
+           pnh_.getNamespace().c_str(), info.task.c_str(), info.num_envs, info.obs_dim, info.act_dim, info.dt,
+           info.max_episode_steps, static_cast<unsigned long long>(config_.sim.seed), config_.sim.num_threads,
+           info.model_path.c_str(), viz.c_str(), config_.node.publish_clock ? "on" : "off");
+}
+
+SimulatorRos::~SimulatorRos() {
+  failPendingResets("the simulator is shutting down");
+  action_sub_.shutdown();
+  reset_srv_.shutdown();
+  info_srv_.shutdown();
+}
+
+void SimulatorRos::run() {
+  ros::AsyncSpinner spinner(1);  // the services; ~action has its own queue, served below
+  spinner.start();
+  while (ros::ok()) {
+    // Blocks on a condition variable until a callback is queued: no polling in the lock-step path.
+    step_queue_.callAvailable(ros::WallDuration(0.1));
+    processRequests();
+  }
+  failPendingResets("the simulator is shutting down");
+  spinner.stop();
+}
+
+// Runs on the loop thread (step_queue_), so reading env_'s dimensions here is race-free.
+void SimulatorRos::onAction(const gail_vr::ActionBatch::ConstPtr& msg) {
+  Request r;
+  r.kind = Request::kStep;
+  r.seq = msg->seq;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!spare_.empty()) {
+      r.actions = std::move(spare_.back());
+      spare_.pop_back();
+    }
+  }
+  r.problem = actionsFromMsg(*msg, env_->numEnvs(), env_->actDim(), r.actions);
+  if (r.problem.empty()) r.problem = env_->checkActions(r.actions);
+  std::lock_guard<std::mutex> lock(mutex_);
+  requests_.push_back(std::move(r));
+}
+
+bool SimulatorRos::onReset(gail_vr::Reset::Request& req, gail_vr::Reset::Response& res) {
+  auto reply = std::make_shared<std::promise<gail_vr::StepBatchMsg>>();
+  std::future<gail_vr::StepBatchMsg> done = reply->get_future();
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (stopping_) return false;
+    Request r;
+    r.kind = Request::kReset;
+    r.reseed = req.reseed;
+    r.seed = req.seed;
+    r.reply = reply;
+    requests_.push_back(std::move(r));
+  }
+  step_queue_.addCallback(boost::make_shared<WakeUp>());
+  if (done.wait_for(std::chrono::duration<double>(kResetTimeout)) != std::future_status::ready) {
+    ROS_ERROR("%s: ~reset: the simulation loop did not answer within %g s", pnh_.getNamespace().c_str(), kResetTimeout);
+    return false;
+  }
+  try {
+    res.batch = done.get();
+  } catch (const std::exception& e) {
+    ROS_ERROR("%s: ~reset failed: %s", pnh_.getNamespace().c_str(), e.what());
+    return false;
+  }
+  return true;
+}
+
+bool SimulatorRos::onGetTaskInfo(gail_vr::GetTaskInfo::Request&, gail_vr::GetTaskInfo::Response& res) {
+  res = info_msg_;
+  return true;
+}
+
+void SimulatorRos::processRequests() {
+  for (;;) {
+    Request r;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (requests_.empty()) return;
+      r = std::move(requests_.front());
+      requests_.pop_front();
+    }
+    if (r.kind == Request::kStep)
+      doStep(r);
+    else
+      doReset(r);
+    if (r.actions.size() > 0) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (spare_.size() < kMaxSpare) spare_.push_back(std::move(r.actions));
+    }
+  }
+}
+
+void SimulatorRos::doStep(Request& r) {
+  if (!ready_) return reject(r.seq, "no episode is running: call ~reset first (after the node starts or a simulation failure)");
+  if (!r.problem.empty()) return reject(r.seq, r.problem);
+  if (r.seq != expected_seq_)
+    return reject(r.seq, "seq " + std::to_string(r.seq) + (r.seq < expected_seq_ ? " is stale or a duplicate" : " skips ahead") +
+                             ": expected " + std::to_string(expected_seq_) + " (the previous seq + 1)");
+  try {
+    env_->step(r.actions, batch_);
+  } catch (const std::exception& e) {
+    ready_ = false;  // the envs may be half-stepped: only a reset defines their state again
+    ROS_ERROR("%s: simulation failed at ActionBatch seq %llu: %s", pnh_.getNamespace().c_str(),
+              static_cast<unsigned long long>(r.seq), e.what());
+    return reject(r.seq, std::string("simulation failed, call ~reset: ") + e.what());
+  }
+  expected_seq_ = r.seq + 1;
+  ++ticks_;
+  stepBatchToMsg(batch_, r.seq, msg_);
+  msg_.header.stamp = stamp();
+  step_pub_.publish(msg_);
+  if (!batch_.diverged.empty())
+    ROS_WARN_THROTTLE(5.0, "%s: %zu env(s) diverged at seq %llu (first: env %d) and were reset; %lld in total",
+                      pnh_.getNamespace().c_str(), batch_.diverged.size(), static_cast<unsigned long long>(r.seq),
+                      batch_.diverged.front(), static_cast<long long>(env_->divergedCount()));
+  publishSideOutputs(false);
+}
+
+void SimulatorRos::doReset(Request& r) {
+  try {
+    if (r.reseed)  // env e's stream restarts from (seed, e), as in a node started with that seed
+      for (int e = 0; e < env_->numEnvs(); ++e) env_->env(e).rng() = Rng(envSeed(r.seed, e));
+    env_->reset(obs_);
+  } catch (const std::exception& e) {
+    ready_ = false;
+    r.reply->set_exception(std::make_exception_ptr(std::runtime_error(std::string("reset failed: ") + e.what())));
+    return;
+  }
+  ready_ = true;
+  expected_seq_ = 1;
+  const int n = env_->numEnvs();
+  batch_.obs = obs_;
+  batch_.final_obs = obs_;
+  batch_.reward.setZero(n);
+  batch_.terminated.assign(size_t(n), 0);
+  batch_.truncated.assign(size_t(n), 0);
+  batch_.diverged.clear();
+  ++ticks_;
+  stepBatchToMsg(batch_, 0, msg_);
+  msg_.header.stamp = stamp();
+  r.reply->set_value(msg_);
+  publishSideOutputs(true);
+}
+
+void SimulatorRos::reject(uint64_t seq, const std::string& reason) {
+  ++rejected_;
+  // Every one of the first rejections is logged; a client stuck sending bad batches is throttled.
+  if (rejected_ <= 20)
+    ROS_WARN("%s: rejected ActionBatch seq %llu: %s", pnh_.getNamespace().c_str(), static_cast<unsigned long long>(seq),
+             reason.c_str());
+  else
+    ROS_WARN_THROTTLE(5.0, "%s: rejected ActionBatch seq %llu: %s (%lld rejected since start)",
+                      pnh_.getNamespace().c_str(), static_cast<unsigned long long>(seq), reason.c_str(),
+                      static_cast<long long>(rejected_));
+  errorToMsg(seq, reason, env_->numEnvs(), env_->obsDim(), msg_);
+  msg_.header.stamp = stamp();
+  step_pub_.publish(msg_);
+}
+
+void SimulatorRos::publishSideOutputs(bool force_visualization) {
+  if (config_.node.publish_clock) {
+    rosgraph_msgs::Clock c;
+    c.clock = stamp();
+    clock_pub_.publish(c);
+  }
+  if (viz_ && (force_visualization || --viz_countdown_ <= 0)) {
+    viz_countdown_ = config_.node.visualize_every;
+    viz_->post(env_->env(0).data(), stamp());
+  }
+}
+
+ros::Time SimulatorRos::stamp() const {
+  // The clock advances by dt per env-0 step and per reset, so it never goes back (rviz clears
+  // its tf buffer when time jumps backwards) and never repeats a stamp.
+  return config_.node.publish_clock ? ros::Time(double(ticks_) * env_->info().dt) : ros::Time::now();
+}
+
+void SimulatorRos::failPendingResets(const std::string& why) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  stopping_ = true;
+  for (Request& r : requests_)
+    if (r.kind == Request::kReset) r.reply->set_exception(std::make_exception_ptr(std::runtime_error(why)));
+  requests_.clear();
+}
+
+}  // namespace gail_vr

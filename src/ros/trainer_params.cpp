@@ -1,0 +1,130 @@
+// The trainer node's parameters (config/algorithms/*.yaml and config/tasks/*.yaml are loaded
+// into its private namespace by train.launch). Every one is read once and validated here.
+#include <algorithm>
+
+#include "gail_vr/ros/trainer_ros.h"
+
+namespace gail_vr {
+
+namespace {
+const int kMaxLayer = 4096;
+
+OptimizerConfig readOptimizer(const ros::NodeHandle& pnh, const std::string& prefix, OptimizerConfig c) {
+  const std::string type = readStringParam(pnh, prefix + "optimizer", c.type == OptimizerType::Adam ? "adam" : "rmsprop");
+  try {
+    c.type = parseOptimizerType(type);
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(paramLabel(prefix + "optimizer") + ": " + e.what());
+  }
+  c.learning_rate = readDoubleParam(pnh, prefix + "learning_rate", c.learning_rate, 1e-12, 10);
+  c.eps = readDoubleParam(pnh, prefix + "eps", c.eps, 1e-16, 1);
+  c.alpha = readDoubleParam(pnh, prefix + "alpha", c.alpha, 0, 1);
+  c.beta1 = readDoubleParam(pnh, prefix + "beta1", c.beta1, 0, 1);
+  c.beta2 = readDoubleParam(pnh, prefix + "beta2", c.beta2, 0, 1);
+  return c;
+}
+
+template <typename Parse>
+auto readEnum(const ros::NodeHandle& pnh, const std::string& name, const std::string& def, Parse parse) {
+  const std::string value = readStringParam(pnh, name, def);
+  try {
+    return parse(value);
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(paramLabel(name) + ": " + e.what());
+  }
+}
+}  // namespace
+
+TrainerRosConfig loadTrainerRosConfig(const ros::NodeHandle& pnh) {
+  TrainerRosConfig out;
+  TrainerConfig& c = out.trainer;
+  TrainerNodeOptions& o = out.node;
+
+  c.algorithm = readEnum(pnh, "algorithm", "gail_vr", parseAlgorithm);
+  const int64_t max_steps = int64_t(1) << 40;
+  c.total_env_steps = int64_t(readDoubleParam(pnh, "total_env_steps", double(c.total_env_steps), 1, double(max_steps)));
+  c.num_steps = readIntParam(pnh, "num_steps", c.num_steps, 1, 1 << 20);
+  c.gamma = readDoubleParam(pnh, "gamma", c.gamma, 1e-6, 1);
+  c.gae_lambda = readDoubleParam(pnh, "gae_lambda", c.gae_lambda, 0, 1);
+  c.policy_hidden = readIntListParam(pnh, "policy_hidden", c.policy_hidden, 1, kMaxLayer);
+  c.value_hidden = readIntListParam(pnh, "value_hidden", c.value_hidden, 1, kMaxLayer);
+  c.activation = readEnum(pnh, "activation", "tanh", parseActivation);
+  c.init_log_std = readDoubleParam(pnh, "init_log_std", c.init_log_std, -10, 5);
+  c.policy_optimizer = readOptimizer(pnh, "policy/", c.policy_optimizer);
+  c.value_optimizer = readOptimizer(pnh, "value/", c.value_optimizer);
+  c.anneal_learning_rate = readBoolParam(pnh, "anneal_learning_rate", c.anneal_learning_rate);
+
+  c.ppo.epochs = readIntParam(pnh, "ppo/epochs", c.ppo.epochs, 1, 1000);
+  c.ppo.minibatches = readIntParam(pnh, "ppo/minibatches", c.ppo.minibatches, 1, 1 << 20);
+  c.ppo.clip = readDoubleParam(pnh, "ppo/clip", c.ppo.clip, 1e-6, 10);
+  c.ppo.clip_value_loss = readBoolParam(pnh, "ppo/clip_value_loss", c.ppo.clip_value_loss);
+  c.ppo.value_coef = readDoubleParam(pnh, "ppo/value_coef", c.ppo.value_coef, 0, 1e3);
+  c.ppo.entropy_coef = readDoubleParam(pnh, "ppo/entropy_coef", c.ppo.entropy_coef, -1, 1);
+  c.ppo.max_grad_norm = readDoubleParam(pnh, "ppo/max_grad_norm", c.ppo.max_grad_norm, 0, 1e6);
+  c.ppo.target_kl = readDoubleParam(pnh, "ppo/target_kl", c.ppo.target_kl, 0, 10);
+  c.ppo.normalize_advantages = readBoolParam(pnh, "ppo/normalize_advantages", c.ppo.normalize_advantages);
+
+  c.normalize_obs = readBoolParam(pnh, "normalize_obs", c.normalize_obs);
+  c.obs_clip = readDoubleParam(pnh, "obs_clip", c.obs_clip, 1e-3, 1e6);
+  c.reward_normalization = readEnum(pnh, "reward_normalization", c.algorithm == Algorithm::Ppo ? "return_std" : "none",
+                                    parseRewardNormalization);
+  c.reward_clip = readDoubleParam(pnh, "reward_clip", c.reward_clip, 1e-3, 1e9);
+
+  c.discriminator.hidden = readIntListParam(pnh, "discriminator/hidden", c.discriminator.hidden, 1, kMaxLayer);
+  c.discriminator.activation = readEnum(pnh, "discriminator/activation", "tanh", parseActivation);
+  c.discriminator.optimizer = readOptimizer(pnh, "discriminator/", c.discriminator.optimizer);
+  const bool penalized = c.algorithm == Algorithm::GailGp || c.algorithm == Algorithm::Wgail;
+  c.discriminator.gp_coef = readDoubleParam(pnh, "discriminator/gp_coef", penalized ? 10.0 : 0.0, 0, 1e6);
+  c.discriminator.max_grad_norm = readDoubleParam(pnh, "discriminator/max_grad_norm", 0.0, 0, 1e6);
+  c.disc_epochs = readIntParam(pnh, "disc_epochs", c.disc_epochs, 1, 1000);
+  c.disc_minibatches = readIntParam(pnh, "disc_minibatches", c.disc_minibatches, 1, 1 << 20);
+  c.vr_lambda = readDoubleParam(pnh, "vr_lambda", c.vr_lambda, 0, 1e6);
+
+  c.bc.epochs = readIntParam(pnh, "bc/epochs", c.algorithm == Algorithm::Bc ? 100 : 0, 0, 1 << 20);
+  c.bc.batch_size = readIntParam(pnh, "bc/batch_size", c.bc.batch_size, 1, 1 << 20);
+  c.bc.optimizer = readOptimizer(pnh, "bc/", c.bc.optimizer);
+  c.bc.validation_fraction = readDoubleParam(pnh, "bc/validation_fraction", c.bc.validation_fraction, 0, 0.99);
+  c.reward_histogram_bins = readIntParam(pnh, "reward_histogram_bins", c.reward_histogram_bins, 1, 10000);
+  c.return_window = readIntParam(pnh, "return_window", c.return_window, 1, 100000);
+
+  o.sim_mode = readStringParam(pnh, "sim_mode", o.sim_mode);
+  if (o.sim_mode != "ros" && o.sim_mode != "in_process")
+    throw ConfigError(paramLabel("sim_mode") + " must be 'ros' or 'in_process', got '" + o.sim_mode + "'");
+  o.sim_namespaces = readStringListParam(pnh, "sim_namespaces", o.sim_namespaces);
+  if (o.sim_namespaces.empty()) throw ConfigError(paramLabel("sim_namespaces") + " must name at least one simulator");
+  o.task = readStringParam(pnh, "task", o.task);
+  if (o.sim_mode == "in_process" && o.task.empty())
+    throw ConfigError(paramLabel("task") + " is required with ~sim_mode in_process");
+  o.num_envs = readIntParam(pnh, "num_envs", o.num_envs, 1, 4096);
+  o.num_threads = readIntParam(pnh, "num_threads", o.num_threads, 1, 256);
+  o.max_episode_steps = readIntParam(pnh, "max_episode_steps", o.max_episode_steps, 0, 1 << 30);
+  o.model_dir = readStringParam(pnh, "model_dir", o.model_dir);
+  o.seed = readUint64Param(pnh, "seed", o.seed);
+  o.demo_service = readStringParam(pnh, "demo_service", o.demo_service);
+  o.output_dir = readStringParam(pnh, "output_dir", o.output_dir);
+  if (o.output_dir.empty()) throw ConfigError(paramLabel("output_dir") + " must not be empty");
+  o.checkpoint_every = readIntParam(pnh, "checkpoint_every", o.checkpoint_every, 0, 1 << 30);
+  o.resume = readBoolParam(pnh, "resume", o.resume);
+  o.connect_timeout = readDoubleParam(pnh, "connect_timeout", o.connect_timeout, 0.1, 86400);
+  o.step_timeout = readDoubleParam(pnh, "step_timeout", o.step_timeout, 0.01, 86400);
+  o.eval_episodes = readIntParam(pnh, "eval_episodes", o.eval_episodes, 0, 100000);
+  o.plots = readBoolParam(pnh, "plots", o.plots);
+
+  try {
+    c.validate();
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(e.what());
+  }
+  for (const std::string& p :
+       unknownParams(pnh, {"algorithm", "total_env_steps", "num_steps", "gamma", "gae_lambda", "policy_hidden",
+                           "value_hidden", "activation", "init_log_std", "policy", "value", "anneal_learning_rate",
+                           "ppo", "normalize_obs", "obs_clip", "reward_normalization", "reward_clip", "discriminator",
+                           "disc_epochs", "disc_minibatches", "vr_lambda", "bc", "reward_histogram_bins",
+                           "return_window", "sim_mode", "sim_namespaces", "task", "num_envs", "num_threads",
+                           "max_episode_steps", "model_dir", "seed", "demo_service", "output_dir", "checkpoint_every",
+                           "resume", "connect_timeout", "step_timeout", "eval_episodes", "plots"}))
+    ROS_WARN("%s: unknown parameter ~%s (a typo?) is ignored", ros::this_node::getName().c_str(), p.c_str());
+  return out;
+}
+
+}  // namespace gail_vr

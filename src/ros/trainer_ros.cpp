@@ -1,0 +1,346 @@
+#include "gail_vr/ros/trainer_ros.h"
+
+#include "gail_vr/demo/demo_msgs.h"  // before any generated header that includes DemonstrationSet.h
+
+#include <diagnostic_msgs/DiagnosticArray.h>
+#include <ros/package.h>
+#include <std_msgs/Float64.h>
+#include <sys/stat.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <numeric>
+
+#include <gail_vr/GetDemonstrations.h>
+#include <gail_vr/RewardStats.h>
+#include <gail_vr/TrainingStats.h>
+
+#include "gail_vr/core/stats_log.h"
+#include "gail_vr/demo/conversions.h"
+#include "gail_vr/ros/ros_vec_env.h"
+#include "gail_vr/sim/mujoco_vec_env.h"
+
+namespace gail_vr {
+
+namespace {
+void makeDirs(const std::string& path) {
+  std::string partial;
+  for (size_t i = 0; i <= path.size(); ++i) {
+    if (i == path.size() || path[i] == '/') {
+      if (!partial.empty() && ::mkdir(partial.c_str(), 0755) != 0 && errno != EEXIST)
+        throw std::runtime_error("cannot create directory " + partial + ": " + std::strerror(errno));
+    }
+    if (i < path.size()) partial += path[i];
+  }
+}
+
+bool fileExists(const std::string& path) {
+  struct stat st;
+  return ::stat(path.c_str(), &st) == 0;
+}
+
+double mean(const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0) / double(v.size()); }
+double stddev(const std::vector<double>& v) {
+  const double m = mean(v);
+  double s = 0;
+  for (double x : v) s += (x - m) * (x - m);
+  return std::sqrt(s / double(v.size()));
+}
+
+// Uniform random actions within the bounds (+-1 where unbounded): the random-policy baseline.
+std::vector<double> evaluateRandom(VecEnv& env, int episodes, Rng& rng) {
+  const int N = env.numEnvs();
+  Eigen::VectorXd low = env.actionLow(), high = env.actionHigh();
+  for (Eigen::Index i = 0; i < low.size(); ++i) {
+    if (!std::isfinite(low[i])) low[i] = -1;
+    if (!std::isfinite(high[i])) high[i] = 1;
+  }
+  const int per_env = (episodes + N - 1) / N;
+  std::vector<int> done(size_t(N), 0);
+  std::vector<double> returns;
+  Eigen::VectorXd running = Eigen::VectorXd::Zero(N);
+  Eigen::MatrixXd obs, act(env.actDim(), N);
+  StepResult step;
+  env.reset(obs);
+  while (*std::min_element(done.begin(), done.end()) < per_env) {
+    for (int e = 0; e < N; ++e)
+      for (int i = 0; i < env.actDim(); ++i) act(i, e) = rng.uniform(low[i], high[i]);
+    env.step(act, step);
+    for (int e = 0; e < N; ++e) {
+      running[e] += step.reward[e];
+      if (step.terminated[size_t(e)] || step.truncated[size_t(e)]) {
+        if (done[size_t(e)] < per_env) returns.push_back(running[e]);
+        ++done[size_t(e)];
+        running[e] = 0;
+      }
+    }
+  }
+  returns.resize(size_t(episodes));
+  return returns;
+}
+}  // namespace
+
+TrainerRos::TrainerRos(ros::NodeHandle nh, ros::NodeHandle pnh)
+    : nh_(nh), pnh_(pnh), config_(loadTrainerRosConfig(pnh)) {
+  stats_pub_ = pnh_.advertise<gail_vr::TrainingStats>("stats", 10);
+  rewards_pub_ = pnh_.advertise<gail_vr::RewardStats>("rewards", 10);
+  adv_var_pub_ = pnh_.advertise<std_msgs::Float64>("advantage_variance", 10);
+  d_loss_pub_ = pnh_.advertise<std_msgs::Float64>("d_loss", 10);
+  diag_pub_ = nh_.advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", 10);
+  save_srv_ = pnh_.advertiseService("save_checkpoint", &TrainerRos::onSaveCheckpoint, this);
+}
+
+bool TrainerRos::onSaveCheckpoint(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
+  // The loop writes it after the current iteration; wait for that (bounded) and report.
+  std::unique_lock<std::mutex> lock(save_mutex_);
+  const long before = saves_done_;
+  save_requested_ = true;
+  if (!save_cv_.wait_for(lock, std::chrono::minutes(10), [&] { return saves_done_ > before; })) {
+    res.success = false;
+    res.message = "no checkpoint within 10 minutes (is training stalled?)";
+    return true;
+  }
+  res.success = true;
+  res.message = last_save_;
+  return true;
+}
+
+DemonstrationSet TrainerRos::fetchDemonstrations() {
+  const std::string& srv_name = config_.node.demo_service;
+  ROS_INFO("waiting for demonstrations from %s", srv_name.c_str());
+  if (!ros::service::waitForService(srv_name, ros::Duration(config_.node.connect_timeout)))
+    throw std::runtime_error("demonstration service " + srv_name + " did not appear within " +
+                             std::to_string(config_.node.connect_timeout) + " s (is demo_node running?)");
+  gail_vr::GetDemonstrations srv;
+  if (!ros::service::call(srv_name, srv)) throw std::runtime_error("calling " + srv_name + " failed");
+  if (!srv.response.ok) throw std::runtime_error(srv_name + " refused: " + srv.response.error_message);
+  return demonstrationsFromMsg(srv.response.dataset, srv_name);
+}
+
+void TrainerRos::publish(const IterationStats& s) {
+  const ros::Time now = ros::Time::now();
+  gail_vr::TrainingStats m;
+  m.header.stamp = now;
+  m.algorithm = algorithmName(config_.trainer.algorithm);
+  m.iteration = s.iteration;
+  m.env_steps = s.env_steps;
+  m.env_steps_per_sec = s.env_steps_per_sec;
+  m.learning_rate = s.learning_rate;
+  m.episodes = s.episodes;
+  m.true_return = s.true_return;
+  m.d_loss = s.d_loss;
+  m.disc_gp = s.disc_gp;
+  m.vr_term = s.vr_term;
+  m.disc_expert_accuracy = s.disc_expert_accuracy;
+  m.disc_policy_accuracy = s.disc_policy_accuracy;
+  m.reward_mean = s.reward_mean;
+  m.reward_std = s.reward_std;
+  m.reward_median = s.reward_median;
+  m.reward_min = s.reward_min;
+  m.reward_max = s.reward_max;
+  m.reward_histogram = s.reward_histogram;
+  m.advantage_variance = s.advantage_variance;
+  m.value_loss = s.ppo.value_loss;
+  m.policy_loss = s.ppo.policy_loss;
+  m.policy_grad_norm = s.ppo.policy_grad_norm;
+  m.entropy = s.ppo.entropy;
+  m.approx_kl = s.ppo.approx_kl;
+  m.clip_fraction = s.ppo.clip_fraction;
+  m.explained_variance = s.ppo.explained_variance;
+  m.bc_train_nll = s.bc.train_nll;
+  m.bc_validation_nll = s.bc.validation_nll;
+  stats_pub_.publish(m);
+
+  gail_vr::RewardStats r;
+  r.header.stamp = now;
+  r.iteration = s.iteration;
+  r.mean = s.reward_mean;
+  r.std = s.reward_std;
+  r.median = s.reward_median;
+  r.min = s.reward_min;
+  r.max = s.reward_max;
+  r.histogram = s.reward_histogram;
+  rewards_pub_.publish(r);
+
+  std_msgs::Float64 f;
+  f.data = s.advantage_variance;
+  adv_var_pub_.publish(f);
+  f.data = s.d_loss;
+  d_loss_pub_.publish(f);
+
+  diagnostic_msgs::DiagnosticArray diag;
+  diag.header.stamp = now;
+  diagnostic_msgs::DiagnosticStatus st;
+  st.name = ros::this_node::getName() + ": training";
+  st.hardware_id = "gail_vr";
+  const bool finite = std::isfinite(s.d_loss) && std::isfinite(s.advantage_variance) && std::isfinite(s.ppo.value_loss);
+  const bool saturated = isAdversarial(config_.trainer.algorithm) && s.disc_expert_accuracy > 0.99 &&
+                         s.disc_policy_accuracy > 0.99;
+  st.level = !finite ? diagnostic_msgs::DiagnosticStatus::ERROR
+                     : saturated ? diagnostic_msgs::DiagnosticStatus::WARN : diagnostic_msgs::DiagnosticStatus::OK;
+  st.message = !finite ? "non-finite training statistics"
+                       : saturated ? "discriminator separates perfectly: the fake rewards carry little signal"
+                                   : "training";
+  auto kv = [&st](const std::string& k, double v) {
+    diagnostic_msgs::KeyValue p;
+    p.key = k;
+    p.value = std::to_string(v);
+    st.values.push_back(p);
+  };
+  kv("iteration", double(s.iteration));
+  kv("env_steps", double(s.env_steps));
+  kv("env_steps_per_sec", s.env_steps_per_sec);
+  kv("true_return", s.true_return);
+  kv("d_loss", s.d_loss);
+  kv("advantage_variance", s.advantage_variance);
+  diag.status.push_back(st);
+  diag_pub_.publish(diag);
+}
+
+void TrainerRos::saveCheckpoint(Trainer& trainer) {
+  Checkpoint ck;
+  trainer.save(ck);
+  ck.putBytes("task", trainer_task_);
+  const std::string path = config_.node.output_dir + "/checkpoint.ck";
+  ck.write(path);
+  std::lock_guard<std::mutex> lock(save_mutex_);
+  save_requested_ = false;
+  ++saves_done_;
+  last_save_ = "wrote " + path + " at iteration " + std::to_string(trainer.iteration());
+  save_cv_.notify_all();
+}
+
+int TrainerRos::run() {
+  const TrainerNodeOptions& o = config_.node;
+  ros::AsyncSpinner spinner(1);  // ~save_checkpoint; the lock-step replies have their own queue
+  spinner.start();
+
+  std::unique_ptr<VecEnv> env;
+  try {
+    if (o.sim_mode == "in_process") {
+      SimConfig sim;
+      sim.task = o.task;
+      sim.model_dir = o.model_dir.empty() ? ros::package::getPath("gail_vr") + "/models" : o.model_dir;
+      sim.num_envs = o.num_envs;
+      sim.num_threads = o.num_threads;
+      sim.seed = o.seed;
+      sim.max_episode_steps = o.max_episode_steps;
+      env = std::make_unique<MujocoVecEnv>(sim);
+      trainer_task_ = o.task;
+    } else {
+      RosVecEnvConfig rc;
+      rc.sim_namespaces = o.sim_namespaces;
+      rc.connect_timeout = o.connect_timeout;
+      rc.step_timeout = o.step_timeout;
+      auto ros_env = std::make_unique<RosVecEnv>(nh_, rc);
+      if (!o.task.empty() && o.task != ros_env->task())
+        throw ConfigError(paramLabel("task") + " is '" + o.task + "' but the simulators run '" + ros_env->task() + "'");
+      trainer_task_ = ros_env->task();
+      env = std::move(ros_env);
+    }
+    ROS_INFO("task %s: %d envs (%s), obs %d, act %d", trainer_task_.c_str(), env->numEnvs(), o.sim_mode.c_str(),
+             env->obsDim(), env->actDim());
+
+    DemonstrationSet demos;
+    if (config_.trainer.algorithm != Algorithm::Ppo) {
+      demos = fetchDemonstrations();
+      ROS_INFO("demonstrations: %zu trajectories, %ld pairs, mean return %.2f", demos.trajectories.size(),
+               long(demos.size()), demos.meanReturn());
+    }
+    makeDirs(o.output_dir);
+    Trainer trainer(config_.trainer, *env, config_.trainer.algorithm == Algorithm::Ppo ? nullptr : &demos, o.seed);
+    const std::string ck_path = o.output_dir + "/checkpoint.ck";
+    if (o.resume) {
+      if (!fileExists(ck_path)) throw ConfigError(paramLabel("resume") + " is true but " + ck_path + " does not exist");
+      trainer.load(Checkpoint::read(ck_path));
+      ROS_INFO("resumed from %s at iteration %lld (%lld env steps)", ck_path.c_str(), (long long)trainer.iteration(),
+               (long long)trainer.envSteps());
+    }
+    const std::string csv_path = o.output_dir + "/progress.csv";
+    const bool append = o.resume && fileExists(csv_path);
+    csv_.open(csv_path, append ? std::ios::app : std::ios::trunc);
+    if (!csv_) throw std::runtime_error("cannot write " + csv_path);
+    if (!append) csv_ << csvHeader(config_.trainer.reward_histogram_bins) << '\n';
+
+    const auto start = std::chrono::steady_clock::now();
+    const int64_t start_steps = trainer.envSteps();
+    try {
+      while (!trainer.done() && ros::ok()) {
+        const IterationStats s = trainer.iterate();
+        const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        const double rate = double(s.env_steps - start_steps) / std::max(secs, 1e-9);
+        std::printf("%s\n", progressLine(s, config_.trainer.total_env_steps, rate).c_str());
+        std::fflush(stdout);
+        csv_ << csvRow(s) << '\n';
+        csv_.flush();
+        publish(s);
+        bool requested;
+        {
+          std::lock_guard<std::mutex> lock(save_mutex_);
+          requested = save_requested_;
+        }
+        if (requested || (o.checkpoint_every > 0 && s.iteration % o.checkpoint_every == 0)) saveCheckpoint(trainer);
+      }
+    } catch (const SimulatorLost& e) {
+      ROS_ERROR("%s", e.what());
+      saveCheckpoint(trainer);
+      ROS_ERROR("training stopped: wrote %s at iteration %lld; fix the simulator and restart with resume:=true",
+                ck_path.c_str(), (long long)trainer.iteration());
+      return 1;
+    }
+    saveCheckpoint(trainer);
+    if (!trainer.done()) {
+      ROS_WARN("shutdown at iteration %lld: wrote %s (resume with resume:=true)", (long long)trainer.iteration(),
+               ck_path.c_str());
+      return 0;
+    }
+    finish(trainer, *env, demos);
+  } catch (const ConfigError&) {
+    throw;
+  } catch (const std::exception& e) {
+    ROS_ERROR("%s: %s", ros::this_node::getName().c_str(), e.what());
+    return 1;
+  }
+  return 0;
+}
+
+void TrainerRos::finish(Trainer& trainer, VecEnv& env, const DemonstrationSet& demos) {
+  const TrainerNodeOptions& o = config_.node;
+  std::string result;
+  char line[512];
+  std::snprintf(line, sizeof line, "task %s, algorithm %s, seed %llu, %lld env steps, %lld iterations\n",
+                trainer_task_.c_str(), algorithmName(config_.trainer.algorithm).c_str(),
+                (unsigned long long)o.seed, (long long)trainer.envSteps(), (long long)trainer.iteration());
+  result += line;
+  if (o.eval_episodes > 0) {
+    Rng rng(o.seed + 1);
+    const std::vector<double> ret = evaluatePolicy(trainer.policy(), trainer.obsNormalizer(), env, o.eval_episodes, true, rng);
+    const std::vector<double> rnd = evaluateRandom(env, o.eval_episodes, rng);
+    std::snprintf(line, sizeof line, "policy return %.2f +- %.2f over %d episodes (mean actions)\n", mean(ret),
+                  stddev(ret), o.eval_episodes);
+    result += line;
+    std::snprintf(line, sizeof line, "random policy return %.2f +- %.2f\n", mean(rnd), stddev(rnd));
+    result += line;
+    const double expert = demos.size() > 0 ? demos.meanReturn() : std::nan("");
+    if (std::isfinite(expert) && expert != mean(rnd)) {
+      std::snprintf(line, sizeof line, "expert (demonstrations) return %.2f\nnormalized score %.3f\n", expert,
+                    (mean(ret) - mean(rnd)) / (expert - mean(rnd)));
+      result += line;
+    }
+  }
+  if (o.plots) {
+    const std::string script = ros::package::getPath("gail_vr") + "/scripts/plot_run.sh";
+    const std::string cmd = "bash '" + script + "' '" + o.output_dir + "' > /dev/null";
+    if (std::system(cmd.c_str()) == 0)
+      result += "plots: " + o.output_dir + "/*.png\n";
+    else
+      ROS_WARN("plotting failed: %s", cmd.c_str());
+  }
+  result += "checkpoint: " + o.output_dir + "/checkpoint.ck\ncsv: " + o.output_dir + "/progress.csv\n";
+  std::ofstream(o.output_dir + "/result.txt") << result;
+  std::printf("\n=== result ===\n%s", result.c_str());
+  std::fflush(stdout);
+}
+
+}  // namespace gail_vr

@@ -1,0 +1,52 @@
+// evaluate_policy: runs a policy checkpoint for K episodes (mean action by default) on its task
+// and prints every return and their mean and standard deviation.
+//   rosrun gail_vr evaluate_policy --policy data/experts/hopper.ck --episodes 10
+#include <cmath>
+#include <cstdio>
+#include <numeric>
+
+#include "gail_vr/core/policy_io.h"
+#include "gail_vr/core/trainer.h"
+#include "gail_vr/sim/mujoco_vec_env.h"
+#include "gail_vr/tools/cli.h"
+
+using namespace gail_vr;
+
+int main(int argc, char** argv) {
+  Cli cli("evaluate_policy", "Evaluates a policy checkpoint on its MuJoCo task.");
+  const std::string& path = cli.option("policy", "", "policy or trainer checkpoint (required)");
+  const std::string& task_opt = cli.option("task", "", "task (default: the checkpoint's)");
+  const int64_t& episodes = cli.integer("episodes", 10, "episodes");
+  const int64_t& seed = cli.integer("seed", 1000, "seed of the reset noise");
+  const int64_t& stochastic = cli.integer("stochastic", 0, "1: sample actions instead of the mean");
+  const std::string& model_dir = cli.option("model-dir", defaultModelDir(), "directory of the task models");
+  if (!cli.parse(argc, argv)) return cli.exitCode();
+  try {
+    if (path.empty()) throw std::invalid_argument("--policy is required");
+    PolicySnapshot snap = readPolicy(Checkpoint::read(path));
+    SimConfig sim;
+    sim.task = task_opt.empty() ? snap.task : task_opt;
+    if (sim.task.empty()) throw std::invalid_argument(path + " names no task: pass --task");
+    sim.model_dir = model_dir;
+    sim.seed = uint64_t(seed);
+    sim.num_envs = int(std::min<int64_t>(episodes, 8));
+    MujocoVecEnv env(sim);
+    if (env.obsDim() != snap.policy.obsDim() || env.actDim() != snap.policy.actDim())
+      throw std::invalid_argument(path + ": policy has obs/act " + std::to_string(snap.policy.obsDim()) + "/" +
+                                  std::to_string(snap.policy.actDim()) + ", task " + sim.task + " has " +
+                                  std::to_string(env.obsDim()) + "/" + std::to_string(env.actDim()));
+    Rng rng{uint64_t(seed)};
+    const std::vector<double> r = evaluatePolicy(snap.policy, snap.obs_norm, env, int(episodes), stochastic == 0, rng);
+    const double mean = std::accumulate(r.begin(), r.end(), 0.0) / double(r.size());
+    double var = 0;
+    for (double v : r) var += (v - mean) * (v - mean) / double(r.size());
+    for (size_t k = 0; k < r.size(); ++k) std::printf("episode %2zu  return %10.2f\n", k, r[k]);
+    std::printf("%s on %s: mean return %.2f +- %.2f over %zu episodes (%s actions, seed %lld)\n", path.c_str(),
+                sim.task.c_str(), mean, std::sqrt(var), r.size(), stochastic ? "sampled" : "mean",
+                (long long)seed);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "evaluate_policy: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

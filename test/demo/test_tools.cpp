@@ -1,0 +1,157 @@
+// The built inspect_demonstrations and record_demonstrations binaries: exit codes and output.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <string>
+
+#include "demo_test_util.h"
+#include "gail_vr/core/policy_io.h"
+
+using namespace gail_vr;
+using namespace gail_vr::demo_test;
+
+namespace {
+
+struct ToolRun {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr
+};
+
+ToolRun run(const std::string& command) {
+  ToolRun r;
+  std::FILE* p = popen((command + " 2>&1").c_str(), "r");
+  if (!p) return r;
+  char buf[4096];
+  size_t n;
+  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.output.append(buf, n);
+  const int status = pclose(p);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+const std::string kInspect = GAIL_VR_INSPECT_TOOL;
+const std::string kRecord = GAIL_VR_RECORD_TOOL;
+
+bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+
+// A random (untrained) hopper policy checkpoint.
+std::string hopperPolicy() {
+  const std::string path = tempPath("policy.ck");
+  GaussianPolicy policy(11, 3, {16}, Activation::Tanh, -1.0);
+  Rng rng(5);
+  policy.init(rng);
+  RunningNormalizer norm(11);
+  Checkpoint ck;
+  writePolicy(ck, policy, norm);
+  ck.putBytes("task", "hopper");
+  ck.write(path);
+  return path;
+}
+
+}  // namespace
+
+TEST(DemoTools, InspectGoodBag) {
+  const std::string path = tempPath("good.bag");
+  writeEpisodes(recordHopper({0.1, 1.0}, 30), path, {});
+  for (const std::string& args : {path, "--bag " + path, "--format native " + path}) {
+    const ToolRun r = run(kInspect + " " + args);
+    EXPECT_EQ(r.exit_code, 0) << args << "\n" << r.output;
+    EXPECT_TRUE(contains(r.output, "trajectories:  2 (1 terminated, 1 truncated)")) << r.output;
+    EXPECT_TRUE(contains(r.output, "obs_dim:       11")) << r.output;
+    EXPECT_TRUE(contains(r.output, "act_dim:       3")) << r.output;
+    EXPECT_TRUE(contains(r.output, "task:          hopper")) << r.output;
+    EXPECT_TRUE(contains(r.output, "sources:       " + path)) << r.output;
+  }
+}
+
+TEST(DemoTools, InspectJointStateBag) {
+  const std::string path = tempPath("js.bag");
+  DemonstrationWriterOptions w;
+  w.format = BagFormat::kJointState;
+  writeEpisodes(recordHopper({0.1, 0.1, 0.1}, 20), path, w);
+  const ToolRun r = run(kInspect + " --format joint_state " + path);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "trajectories:  3 (split on time gaps)")) << r.output;
+  EXPECT_TRUE(contains(r.output, "pairs:         60")) << r.output;
+  // Read as native, the same bag has no Transition topic.
+  const ToolRun bad = run(kInspect + " " + path);
+  EXPECT_EQ(bad.exit_code, 1) << bad.output;
+  EXPECT_TRUE(contains(bad.output, path + ": topic /expert/transition: empty")) << bad.output;
+}
+
+TEST(DemoTools, InspectBadBag) {
+  auto msgs = goodTransitions();
+  msgs.erase(msgs.begin() + 2);
+  const std::string path = tempPath("gap.bag");
+  writeTransitions(path, msgs);
+  const ToolRun r = run(kInspect + " " + path);
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_TRUE(contains(r.output, "inspect_demonstrations: " + path + ": topic /expert/transition, message 2:"))
+      << r.output;
+  EXPECT_TRUE(contains(r.output, "step numbering gap: expected step 2, got step 3")) << r.output;
+  EXPECT_FALSE(contains(r.output, "trajectories:")) << "no summary after an error: " << r.output;
+
+  const ToolRun missing = run(kInspect + " " + tempPath("missing.bag"));
+  EXPECT_EQ(missing.exit_code, 1) << missing.output;
+  EXPECT_TRUE(contains(missing.output, tempPath("missing.bag"))) << missing.output;
+}
+
+TEST(DemoTools, InspectUsageErrors) {
+  EXPECT_EQ(run(kInspect).exit_code, 2);                                  // no bag
+  EXPECT_EQ(run(kInspect + " x.bag --format csv").exit_code, 2);          // bad format
+  EXPECT_EQ(run(kInspect + " x.bag --pair-tolerance abc").exit_code, 2);  // not a number
+  EXPECT_EQ(run(kInspect + " x.bag --no-such-option 1").exit_code, 2);    // unknown option
+  EXPECT_EQ(run(kInspect + " --help").exit_code, 0);
+}
+
+TEST(DemoTools, RecordThenRead) {
+  const std::string policy = hopperPolicy();
+  const std::string out = tempPath("recorded.bag");
+  const ToolRun r = run(kRecord + " --policy " + policy + " --episodes 3 --max-episode-steps 25 --seed 4 --output " +
+                        out + " --model-dir " + GAIL_VR_MODEL_DIR);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "episode   2  return")) << r.output;
+  EXPECT_TRUE(contains(r.output, "mean return")) << r.output;
+  const LoadedDemonstrations d = readDemonstrations(nativeOptions(out));  // also checks the info against the data
+  EXPECT_EQ(d.set.trajectories.size(), 3u);
+  EXPECT_EQ(d.summary.task, "hopper");
+  EXPECT_EQ(d.summary.policy, policy);
+  EXPECT_TRUE(d.summary.deterministic);
+  EXPECT_EQ(d.summary.seed, 4u);
+  EXPECT_LE(d.set.actions.maxCoeff(), 1.0);  // clipped to hopper's ctrlrange
+  EXPECT_GE(d.set.actions.minCoeff(), -1.0);
+  for (const Trajectory& t : d.set.trajectories) EXPECT_LE(t.length, 25);
+  // The same run again is bit for bit the same data.
+  const std::string again = tempPath("again.bag");
+  ASSERT_EQ(run(kRecord + " --policy " + policy + " --episodes 3 --max-episode-steps 25 --seed 4 --output " + again +
+                " --model-dir " + GAIL_VR_MODEL_DIR)
+                .exit_code,
+            0);
+  const LoadedDemonstrations d2 = readDemonstrations(nativeOptions(again));
+  EXPECT_TRUE(bitwiseEqual(d.set.obs, d2.set.obs));
+  EXPECT_TRUE(bitwiseEqual(d.set.actions, d2.set.actions));
+
+  // Sampled actions in the joint_state format with bz2.
+  const std::string js = tempPath("recorded_js.bag");
+  const ToolRun s = run(kRecord + " --policy " + policy +
+                        " --episodes 2 --max-episode-steps 25 --stochastic 1 --format "
+                        "joint_state --compression bz2 --output " +
+                        js + " --model-dir " + GAIL_VR_MODEL_DIR);
+  ASSERT_EQ(s.exit_code, 0) << s.output;
+  const LoadedDemonstrations j = readDemonstrations(jointStateOptions(js));
+  EXPECT_EQ(j.set.trajectories.size(), 2u);
+  EXPECT_FALSE(j.summary.deterministic);
+}
+
+TEST(DemoTools, RecordErrors) {
+  const ToolRun no_policy = run(kRecord + " --output " + tempPath("x.bag"));
+  EXPECT_EQ(no_policy.exit_code, 1);
+  EXPECT_TRUE(contains(no_policy.output, "--policy is required")) << no_policy.output;
+  const ToolRun bad_ck = run(kRecord + " --policy " + tempPath("none.ck") + " --output " + tempPath("x.bag"));
+  EXPECT_EQ(bad_ck.exit_code, 1) << bad_ck.output;
+  const ToolRun bad_format =
+      run(kRecord + " --policy " + hopperPolicy() + " --format csv --output " + tempPath("x.bag"));
+  EXPECT_EQ(bad_format.exit_code, 1);
+  EXPECT_TRUE(contains(bad_format.output, "unknown bag format 'csv'")) << bad_format.output;
+}

@@ -1,0 +1,85 @@
+#pragma once
+// A minimal lock-step client of one sim_node, shared by the rostest client and the benchmark.
+// The StepBatch subscription has its own callback queue, served by exchange() on the calling
+// thread, so a round trip is: publish, wake on the reply, return (no spinner thread between).
+#include <ros/callback_queue.h>
+#include <ros/ros.h>
+
+#include <string>
+
+#include "gail_vr/ros/msgs.h"
+
+namespace gail_vr {
+namespace test {
+
+class SimClient {
+public:
+  SimClient(ros::NodeHandle nh, const std::string& ns) : ns_(ns), nh_(nh) {
+    ros::SubscribeOptions so = ros::SubscribeOptions::create<gail_vr::StepBatchMsg>(
+        ns + "/step", 64, [this](const gail_vr::StepBatchMsg::ConstPtr& m) { last_ = m; }, ros::VoidPtr(), &queue_);
+    so.transport_hints = ros::TransportHints().tcpNoDelay();
+    step_sub_ = nh.subscribe(so);
+    action_pub_ = nh.advertise<gail_vr::ActionBatch>(ns + "/action", 64);
+  }
+
+  // Waits for both services and both topic connections; returns the problem or empty.
+  std::string waitReady(double timeout_s) {
+    const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(timeout_s);
+    for (const std::string srv : {"/reset", "/get_task_info"})
+      if (!ros::service::waitForService(ns_ + srv, ros::Duration(timeout_s))) return "no service " + ns_ + srv;
+    reset_ = nh_.serviceClient<gail_vr::Reset>(ns_ + "/reset", true);
+    info_ = nh_.serviceClient<gail_vr::GetTaskInfo>(ns_ + "/get_task_info", true);
+    while (action_pub_.getNumSubscribers() == 0 || step_sub_.getNumPublishers() == 0) {
+      if (ros::WallTime::now() > end) return "no topic connection to " + ns_ + " (action/step)";
+      ros::WallDuration(0.01).sleep();  // setup only, not the lock-step path
+    }
+    return {};
+  }
+
+  bool getTaskInfo(gail_vr::GetTaskInfo::Response& res) {
+    gail_vr::GetTaskInfo srv;
+    if (!info_.call(srv)) return false;
+    res = srv.response;
+    return true;
+  }
+
+  bool reset(gail_vr::StepBatchMsg& out, bool reseed = false, uint64_t seed = 0) {
+    gail_vr::Reset srv;
+    srv.request.reseed = reseed;
+    srv.request.seed = seed;
+    if (!reset_.call(srv)) return false;
+    out = srv.response.batch;
+    return true;
+  }
+
+  // Publishes msg and returns the StepBatch carrying its seq (replies with other seqs are
+  // dropped as stale), or null after timeout_s.
+  gail_vr::StepBatchMsg::ConstPtr exchange(const gail_vr::ActionBatch& msg, double timeout_s = 10) {
+    last_.reset();
+    action_pub_.publish(msg);
+    const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(timeout_s);
+    for (;;) {
+      if (last_ && last_->seq == msg.seq) {
+        gail_vr::StepBatchMsg::ConstPtr r = last_;
+        last_.reset();
+        return r;
+      }
+      last_.reset();
+      const ros::WallDuration left = end - ros::WallTime::now();
+      if (left <= ros::WallDuration(0)) return {};
+      queue_.callOne(left);
+    }
+  }
+
+private:
+  std::string ns_;
+  ros::NodeHandle nh_;
+  ros::CallbackQueue queue_;
+  ros::Subscriber step_sub_;
+  ros::Publisher action_pub_;
+  ros::ServiceClient reset_, info_;
+  gail_vr::StepBatchMsg::ConstPtr last_;
+};
+
+}  // namespace test
+}  // namespace gail_vr
