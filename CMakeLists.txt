@@ -142,3 +142,7 @@ target_link_libraries(bench_sim_node gail_vr_ros)
 target_compile_definitions(bench_sim_node PRIVATE GAIL_VR_MODEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models"
                                                   GAIL_VR_SIM_NODE="$<TARGET_FILE:sim_node>")
 add_dependencies(bench_sim_node sim_node)
+
+# --- node tests (see the files) ---
+include(cmake/demo_node_tests.cmake)
+include(cmake/trainer_tests.cmake)

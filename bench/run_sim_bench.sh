@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # ROS lock-step benchmark: env-steps/s of hopper through sim_node (another process, ActionBatch
 # out, StepBatch back) vs. the in-process MujocoVecEnv on one thread, at 1, 16 and 64 envs.
-# Builds nothing: bench_sim_node and sim_node come from scripts/setup.sh (build/ws/devel).
+# Builds nothing: bench_sim_node and sim_node come from scripts/setup.sh (build/.ws/devel).
 #
 # Uses the ROS master of ROS_MASTER_URI if one answers; otherwise starts roscore on
 # BENCH_ROS_PORT (default 11311) and stops it again at the end. bench_sim_node starts (and
@@ -10,7 +10,7 @@
 # Environment: BENCH_SIM_NODE (the benchmark binary), BENCH_ROS_PORT.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-ws="$root/build/ws"
+ws="$root/build/.ws"
 bin=${BENCH_SIM_NODE:-$ws/devel/lib/gail_vr/bench_sim_node}
 [ -x "$bin" ] || { echo "run_sim_bench: no bench_sim_node at $bin (run scripts/setup.sh)" >&2; exit 1; }
 export PATH=/usr/bin:$PATH  # roscore is Python: Debian's interpreter, not a pyenv one

@@ -3,7 +3,7 @@
 # task's frame skip for env steps). Expects the catkin build (scripts/setup.sh).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-bin=${BENCH_VEC_ENV:-$root/build/ws/devel/lib/gail_vr/bench_vec_env}
+bin=${BENCH_VEC_ENV:-$root/build/.ws/devel/lib/gail_vr/bench_vec_env}
 "$bin" "$root/models" "${1:-1.0}"
 echo
 echo "mujoco-testspeed (20000 steps, 1 thread, its default control noise):"

@@ -8,7 +8,7 @@
   <arg name="algo" default="gail_vr"/>         <!-- gail_vr | gail | gail_gp | wgail | bc | ppo -->
   <arg name="seed" default="0"/>
   <arg name="demos" default="$(find gail_vr)/data/demos/$(arg task).bag"/>
-  <arg name="num_trajectories" default="10"/>
+  <arg name="num_trajectories" default="0"/>   <!-- 0: every episode of the bag -->
   <arg name="subsample" default="20"/>
   <arg name="num_envs" default="8"/>
   <arg name="num_threads" default="2"/>

@@ -1,11 +1,21 @@
 #!/usr/bin/env bash
-# The main job. Until the trainer node lands (issue 5) this runs the in-process learning check
-# that exists: PPO and GAIL-VR on the 1-D point mass of test/ with its scripted PD expert.
+# The main job: set up, then a GAIL-VR training session on the shipped hopper demonstrations
+# (roslaunch gail_vr train.launch: sim_node + demo_node + trainer_node), with a progress line
+# per iteration and, at the end, the normalized score and the paths of the plots.
+# Extra arguments go to roslaunch (e.g. seed:=3 total_env_steps:=2000000 rviz:=true).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-"$root/scripts/setup.sh"
-cd "$root/build/ws"
-PATH=/usr/bin:$PATH make -C build test_core -j"$(nproc)" >/dev/null
-echo "run_demo: the MuJoCo training session arrives with the trainer node (issue 5);"
-echo "run_demo: running the in-process PPO / GAIL-VR learning checks on the point mass instead."
-./devel/lib/gail_vr/test_core --gtest_filter='Trainer.PpoLearns*:Trainer.GailVr*'
+"$root/scripts/setup.sh" > /tmp/gail_vr_setup.log 2>&1 || { tail -50 /tmp/gail_vr_setup.log; exit 1; }
+export PATH=/usr/bin:$PATH
+set +u
+source "$root/build/.ws/devel/setup.bash"
+set -u
+out=${GAIL_VR_OUTPUT:-$root/build/runs/hopper_gail_vr}
+rm -rf "$out"
+start=$(date +%s)
+# The session ends when the trainer does (required node): roslaunch then reports it as "died".
+roslaunch gail_vr train.launch task:=hopper algo:=gail_vr seed:=1 output_dir:="$out" "$@" || true
+[ -f "$out/result.txt" ] || { echo "run_demo: the session ended without a result" >&2; exit 1; }
+echo
+echo "=== run_demo: GAIL-VR on hopper finished in $(( $(date +%s) - start )) s ==="
+cat "$out/result.txt"

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# Installs gail_vr's Debian packages (once), creates the catkin workspace build/ws with the
-# repository as build/ws/src/gail_vr, and builds it in Release. Idempotent; run as root on a
-# fresh Debian 12 machine. Afterwards: source build/ws/devel/setup.bash
+# Installs gail_vr's Debian packages (once), creates the catkin workspace build/.ws with the
+# repository as build/.ws/src/gail_vr, and builds it in Release. Idempotent; run as root on a
+# fresh Debian 12 machine. Afterwards: source build/.ws/devel/setup.bash
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 
@@ -30,7 +30,9 @@ fi
 
 # The machine's first python3 may be a pyenv interpreter without catkin_pkg: build with /usr/bin first.
 export PATH=/usr/bin:$PATH
-ws="$root/build/ws"
+# The workspace sits in a dot directory: roslaunch's resource search skips those, so it does not
+# find every file twice through the symlink back to the repository.
+ws="$root/build/.ws"
 mkdir -p "$ws/src"
 [ -L "$ws/src/gail_vr" ] || ln -sfn "$root" "$ws/src/gail_vr"
 set +u

@@ -5,7 +5,7 @@ set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 "$root/scripts/setup.sh"
 export PATH=/usr/bin:$PATH
-ws="$root/build/ws"
+ws="$root/build/.ws"
 results="$ws/build/test_results"
 rm -rf "$results"
 cd "$ws"

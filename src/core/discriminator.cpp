@@ -31,6 +31,7 @@ Discriminator::Discriminator(int input_dim, const DiscriminatorConfig& config, R
   sizes.push_back(1);
   net_ = Mlp(sizes, config.activation);
   net_.initOrthogonal(rng, std::sqrt(2.0), 1.0);
+  gp_net_ = net_;
   optimizer_ = Optimizer(config.optimizer, net_.numParams());
 }
 
@@ -89,13 +90,16 @@ double Discriminator::lossAndGradient(const Eigen::MatrixXd& expert, const Eigen
     Eigen::MatrixXd mixed = policy.leftCols(B);
     for (Eigen::Index b = 0; b < B; ++b)
       mixed.col(b) += interpolation[b] * (expert.col(b) - policy.col(b));
-    net_.forward(mixed);
-    const Eigen::MatrixXd& G = net_.inputGradient();
+    gp_net_.params() = net_.params();
+    gp_net_.zeroGrad();
+    gp_net_.forward(mixed);
+    const Eigen::MatrixXd& G = gp_net_.inputGradient();
     const Eigen::ArrayXd norms = G.colwise().norm().transpose().array();
     const double gp = (norms - 1.0).square().mean();
     // d/dG of kappa * mean (|G_b| - 1)^2 = kappa * 2/B (|G_b| - 1) G_b / |G_b|.
     const Eigen::ArrayXd scale = config_.gp_coef * 2.0 / double(B) * (norms - 1.0) / norms.max(1e-12);
-    net_.inputGradientBackward((G.array().rowwise() * scale.transpose()).matrix());
+    gp_net_.inputGradientBackward((G.array().rowwise() * scale.transpose()).matrix());
+    net_.grad() += gp_net_.grad();
     total += config_.gp_coef * gp;
     if (stats) stats->gp = gp;
   }

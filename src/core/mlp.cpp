@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "gail_vr/core/fast_tanh.h"
+
 namespace gail_vr {
 
 Activation parseActivation(const std::string& name) {
@@ -59,7 +61,7 @@ void Mlp::initOrthogonal(Rng& rng, double hidden_gain, double output_gain) {
 
 void Mlp::activate(Eigen::MatrixXd& z) const {
   if (activation_ == Activation::Tanh)
-    z = z.array().tanh();
+    fastTanhInPlace(z.data(), z.size());
   else
     z = z.cwiseMax(0.0);
 }
@@ -120,7 +122,7 @@ const Eigen::MatrixXd& Mlp::inputGradient() {
 void Mlp::inputGradientBackward(const Eigen::MatrixXd& dG) {
   const int L = numLayers();
   // Adjoint of the input-gradient pass, from the input side up. d_[l] holds the adjoint of the
-  // pre-activation of layer l through sigma'(z_l); d2_ the running adjoint of a_l.
+  // pre-activation of layer l through sigma'(z_l); abar is the running adjoint of a_l.
   Eigen::MatrixXd abar = dG;
   for (int l = 0; l < L; ++l) {
     W(grad_, l).noalias() += delta_[l] * abar.transpose();

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include "gail_vr/core/fast_tanh.h"
 #include "gail_vr/core/mlp.h"
 #include "gradient_check.h"
 
@@ -93,6 +94,21 @@ TEST(Mlp, OrthogonalInitHasOrthonormalRowsOrColumnsScaledByGain) {
   EXPECT_LT((W1.transpose() * W1 - 4.0 * Eigen::MatrixXd::Identity(4, 4)).norm(), 1e-12);
   EXPECT_LT((W2 * W2.transpose() - 0.25 * Eigen::MatrixXd::Identity(2, 2)).norm(), 1e-12);
   EXPECT_EQ(net.numParams(), 24 + 4 + 36 + 9 + 18 + 2);
+}
+
+TEST(FastTanh, WithinFourUlpOfStdTanhEverywhere) {
+  double worst = 0;
+  for (double x = -25.0; x <= 25.0; x += 1.37e-4) {
+    const double ref = std::tanh(x), got = fastTanh(x);
+    const double ulp = std::nextafter(std::abs(ref), INFINITY) - std::abs(ref);
+    worst = std::max(worst, std::abs(got - ref) / ulp);
+  }
+  EXPECT_LE(worst, 4.0);
+  EXPECT_EQ(fastTanh(0.0), 0.0);
+  EXPECT_EQ(fastTanh(1e300), 1.0);
+  EXPECT_EQ(fastTanh(-1e300), -1.0);
+  EXPECT_EQ(fastTanh(1e-300), 1e-300);
+  EXPECT_TRUE(std::isnan(fastTanh(std::nan(""))));
 }
 
 TEST(Mlp, ShapesAndBadInput) {

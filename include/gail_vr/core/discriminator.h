@@ -67,6 +67,9 @@ public:
 private:
   DiscriminatorConfig config_;
   Mlp net_;
+  // The gradient penalty runs on a copy of the network: its batch differs from the main
+  // forward's, and sharing one workspace reallocated every cached matrix twice per step.
+  Mlp gp_net_;
   Optimizer optimizer_;
   Eigen::MatrixXd both_;
 };

@@ -1,0 +1,59 @@
+#!/usr/bin/env bash
+# PNG plots of a training run from its progress.csv (gnuplot):
+#   return.png (true return vs env steps), d_loss.png, advantage_variance.png,
+#   policy_grad_norm.png, reward_distribution.png (the fake-reward histogram at 4 points).
+# Usage: scripts/plot_run.sh OUTPUT_DIR
+set -euo pipefail
+dir=${1:?usage: plot_run.sh OUTPUT_DIR}
+csv="$dir/progress.csv"
+[ -s "$csv" ] || { echo "plot_run: no $csv" >&2; exit 1; }
+command -v gnuplot >/dev/null || { echo "plot_run: gnuplot is not installed (apt-get install gnuplot-nox)" >&2; exit 1; }
+
+# Column numbers by name, so the plots follow the CSV whatever its column order.
+col() { head -1 "$csv" | tr ',' '\n' | grep -nx "$1" | cut -d: -f1; }
+steps=$(col env_steps)
+
+# Histograms of 4 iterations (25, 50, 75, 100 % of the run) as "bin_centre count" blocks.
+rows=$(($(wc -l < "$csv") - 1))
+hist="$dir/.reward_hist.dat"
+awk -F, -v rows="$rows" -v cmin="$(col reward_min)" -v cmax="$(col reward_max)" -v h0="$(col hist_0)" \
+    -v it="$(col iteration)" '
+  NR == 1 { next }
+  { r = NR - 1
+    for (q = 1; q <= 4; q++) if (r == int((rows * q + 3) / 4)) {
+      bins = NF - h0 + 1; w = ($cmax - $cmin) / bins
+      printf "\"iteration %d\"\n", $it
+      for (b = 0; b < bins; b++) printf "%.9g %s\n", $cmin + (b + 0.5) * w, $(h0 + b)
+      printf "\n\n"
+    } }' "$csv" > "$hist"
+
+plot() {  # name column ylabel [logscale]
+  gnuplot <<GP
+set terminal pngcairo size 900,540
+set output "$dir/$1.png"
+set datafile separator ","
+set title "$3 vs env steps"
+set xlabel "env steps"
+set ylabel "$3"
+set grid
+${4:-}
+plot "$csv" every ::1 using $steps:$2 with lines lw 2 notitle
+GP
+}
+plot return "$(col true_return)" "true return (mean of the last episodes)"
+plot d_loss "$(col d_loss)" "discriminator loss (BCE part)"
+plot advantage_variance "$(col advantage_variance)" "advantage variance" "set logscale y"
+plot policy_grad_norm "$(col policy_grad_norm)" "policy gradient norm (before clipping)" "set logscale y"
+
+gnuplot <<GP
+set terminal pngcairo size 900,540
+set output "$dir/reward_distribution.png"
+set title "training-reward distribution over the rollout"
+set xlabel "reward"
+set ylabel "samples"
+set grid
+set style data linespoints
+plot for [i=0:3] "$hist" index i using 1:2 lw 2 title columnheader(1)
+GP
+rm -f "$hist"
+echo "plot_run: wrote $dir/{return,d_loss,advantage_variance,policy_grad_norm,reward_distribution}.png"
