@@ -21,7 +21,7 @@ set -u
 started=""
 cleanup() {
   if [ -n "$started" ]; then
-    kill -INT "$started" 2>/dev/null || true
+    kill -TERM "$started" 2>/dev/null || true
     wait "$started" 2>/dev/null || true
   fi
 }

@@ -19,7 +19,13 @@ import glob, sys, xml.etree.ElementTree as ET
 tests = failures = skipped = 0
 bad = []
 for f in sorted(glob.glob(sys.argv[1] + "/**/*.xml", recursive=True)):
-    root = ET.parse(f).getroot()
+    try:
+        root = ET.parse(f).getroot()
+    except ET.ParseError as e:  # a test binary that crashed mid-write
+        tests += 1
+        failures += 1
+        bad.append(f"{f}: unreadable result file ({e})")
+        continue
     for case in root.iter("testcase"):
         tests += 1
         if case.find("skipped") is not None or case.get("status") == "notrun":

@@ -382,12 +382,16 @@ void Trainer::load(const Checkpoint& ck) {
     disc_->net().params() = ck.get("disc", disc_->net().numParams());
     getOptimizer(ck, "disc_opt", disc_->optimizer());
   }
+  const Eigen::VectorXd fr = ck.get("finished_returns", -1);
+  finished_returns_.assign(fr.data(), fr.data() + fr.size());
+  // An environment that cannot save its state (simulator nodes) keeps the episodes it was reset
+  // to at construction: the run continues from fresh episodes instead of the saved ones.
+  const std::string env_state = ck.getBytes("env_state");
+  if (env_state.empty()) return;
   const Eigen::VectorXd obs = ck.get("obs", obs_.size());
   obs_ = Eigen::Map<const Eigen::MatrixXd>(obs.data(), obs_.rows(), obs_.cols());
   episode_return_ = ck.get("episode_return", env_.numEnvs());
-  const Eigen::VectorXd fr = ck.get("finished_returns", -1);
-  finished_returns_.assign(fr.data(), fr.data() + fr.size());
-  env_.loadState(ck.getBytes("env_state"));
+  env_.loadState(env_state);
 }
 
 std::vector<double> evaluatePolicy(GaussianPolicy& policy, const RunningNormalizer& obs_norm, VecEnv& env,

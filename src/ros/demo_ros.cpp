@@ -67,7 +67,7 @@ DemoRos::DemoRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh), 
   set_pub_ = pnh_.advertise<gail_vr::DemonstrationSetMsg>("demonstrations", 1, true);
   summary_pub_ = pnh_.advertise<std_msgs::String>("summary", 1, true);
   response_.ok = false;
-  response_.pending = config_.live;
+  response_.pending = true;  // file mode: still loading (not an error); live: waiting for episodes
   response_.error_message = config_.live ? "live: waiting for episodes on " + config_.read.topics.transition : "loading";
   get_srv_ = pnh_.advertiseService("get_demonstrations", &DemoRos::onGet, this);
   if (config_.live)

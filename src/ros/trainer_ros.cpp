@@ -113,7 +113,14 @@ DemonstrationSet TrainerRos::fetchDemonstrations() {
     throw std::runtime_error("demonstration service " + srv_name + " did not appear within " +
                              std::to_string(config_.node.connect_timeout) + " s (is demo_node running?)");
   gail_vr::GetDemonstrations srv;
-  if (!ros::service::call(srv_name, srv)) throw std::runtime_error("calling " + srv_name + " failed");
+  // pending: the node is still loading its bags (live: waiting for episodes); ask again.
+  for (;;) {
+    if (!ros::service::call(srv_name, srv)) throw std::runtime_error("calling " + srv_name + " failed");
+    if (srv.response.ok || !srv.response.pending) break;
+    ROS_INFO_THROTTLE(5, "demonstrations from %s pending: %s", srv_name.c_str(), srv.response.error_message.c_str());
+    if (!ros::ok()) throw std::runtime_error("shutdown while waiting for demonstrations from " + srv_name);
+    ros::WallDuration(0.1).sleep();
+  }
   if (!srv.response.ok) throw std::runtime_error(srv_name + " refused: " + srv.response.error_message);
   return demonstrationsFromMsg(srv.response.dataset, srv_name);
 }
@@ -265,9 +272,16 @@ int TrainerRos::run() {
 
     const auto start = std::chrono::steady_clock::now();
     const int64_t start_steps = trainer.envSteps();
+    // A simulator lost mid-iteration leaves the trainer half-way through a rollout (iteration
+    // counter, RNG, observations advanced): the failure path saves the state after the last
+    // completed iteration instead, which is also what progress.csv ends with.
+    const bool ros_mode = o.sim_mode == "ros";
+    Checkpoint completed;
+    if (ros_mode) trainer.save(completed);
     try {
       while (!trainer.done() && ros::ok()) {
         const IterationStats s = trainer.iterate();
+        if (ros_mode) trainer.save(completed);
         const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         const double rate = double(s.env_steps - start_steps) / std::max(secs, 1e-9);
         std::printf("%s\n", progressLine(s, config_.trainer.total_env_steps, rate).c_str());
@@ -284,15 +298,17 @@ int TrainerRos::run() {
       }
     } catch (const SimulatorLost& e) {
       ROS_ERROR("%s", e.what());
-      saveCheckpoint(trainer);
+      completed.putBytes("task", trainer_task_);
+      completed.write(ck_path);
       ROS_ERROR("training stopped: wrote %s at iteration %lld; fix the simulator and restart with resume:=true",
-                ck_path.c_str(), (long long)trainer.iteration());
+                ck_path.c_str(), (long long)completed.getInt("iteration"));
       return 1;
     }
     saveCheckpoint(trainer);
     if (!trainer.done()) {
-      ROS_WARN("shutdown at iteration %lld: wrote %s (resume with resume:=true)", (long long)trainer.iteration(),
-               ck_path.c_str());
+      // Not ROS_WARN: after SIGINT roscpp has shut rosconsole down and that output would be lost.
+      std::fprintf(stderr, "[ WARN] %s: shutdown at iteration %lld: wrote %s (resume with resume:=true)\n",
+                   ros::this_node::getName().c_str(), (long long)trainer.iteration(), ck_path.c_str());
       return 0;
     }
     finish(trainer, *env, demos);

@@ -310,17 +310,20 @@ TEST(SimNode, VisualizationOfEnv0) {
   // tf: world -> torso is (rootx, 0, rootz) of env 0 (the slides are anchored at the origin).
   geometry_msgs::TransformStamped torso;
   bool tf_matched = false;
-  while (!tf_matched && ros::WallTime::now() < end) {
+  std::string tf_error;
+  // Its own deadline: on a loaded machine the listener may need a while for its first message.
+  const ros::WallTime tf_end = ros::WallTime::now() + ros::WallDuration(15);
+  while (!tf_matched && ros::WallTime::now() < tf_end) {
     try {
       torso = tf_buffer.lookupTransform("world", "torso", ros::Time(0), ros::Duration(1.0));
       tf_matched = std::fabs(torso.transform.translation.x - d->qpos[0]) < 1e-9 &&
                    std::fabs(torso.transform.translation.z - d->qpos[1]) < 1e-9;
     } catch (const tf2::TransformException& e) {
-      ADD_FAILURE() << "world -> torso: " << e.what();
-      break;
+      tf_error = e.what();
     }
     if (!tf_matched) ros::WallDuration(0.01).sleep();
   }
+  EXPECT_TRUE(tf_matched || tf_error.empty()) << "world -> torso: " << tf_error;
   EXPECT_TRUE(tf_matched) << "world -> torso is (" << torso.transform.translation.x << ", "
                           << torso.transform.translation.z << "), env 0 has (" << d->qpos[0] << ", " << d->qpos[1] << ")";
   EXPECT_NEAR(torso.transform.translation.y, 0.0, 1e-12);

@@ -19,8 +19,6 @@ struct StepResult {
   std::vector<int> diverged;           // envs whose simulation diverged this step (reset, reported truncated)
 };
 
-using StepBatch = StepResult;  // transitional name, removed once every user says StepResult
-
 class VecEnv {
 public:
   virtual ~VecEnv() = default;

@@ -1,0 +1,29 @@
+# rostests of trainer_node and the training launch files (test/trainer/), and the end-to-end
+# benchmark (bench/bench_e2e.cpp, bench/run_e2e_bench.sh).
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  set(GAIL_VR_TRAINER_TEST_DEFS GAIL_VR_TRAINER_NODE="$<TARGET_FILE:trainer_node>"
+                                GAIL_VR_SIM_NODE="$<TARGET_FILE:sim_node>"
+                                GAIL_VR_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+
+  # a, c, d: a launched ros-mode session, its in-process twin, simulator loss.
+  add_rostest_gtest(test_train_session test/trainer/train_session.test test/trainer/test_train_session.cpp)
+  # b, e: resume equivalence (in_process), bad configurations.
+  add_rostest_gtest(test_trainer_config test/trainer/trainer_config.test test/trainer/test_trainer_config.cpp)
+  # f: launch/train_distributed.launch with two simulator nodes.
+  add_rostest_gtest(test_train_distributed test/trainer/train_distributed.test test/trainer/test_train_distributed.cpp)
+  foreach(t test_train_session test_trainer_config test_train_distributed)
+    target_link_libraries(${t} gail_vr_ros)
+    target_compile_definitions(${t} PRIVATE ${GAIL_VR_TRAINER_TEST_DEFS})
+    add_dependencies(${t} trainer_node sim_node demo_node)
+  endforeach()
+endif()
+
+# End-to-end env-steps/s of a GAIL-VR session: in-process, one sim node, two sim nodes, beside a
+# bare env loop (bench/run_e2e_bench.sh); not a test.
+add_executable(bench_e2e bench/bench_e2e.cpp)
+target_link_libraries(bench_e2e gail_vr_ros)
+target_compile_definitions(bench_e2e PRIVATE GAIL_VR_MODEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models"
+                                             GAIL_VR_SIM_NODE="$<TARGET_FILE:sim_node>"
+                                             GAIL_VR_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+add_dependencies(bench_e2e sim_node)

@@ -1,0 +1,308 @@
+// rostest client of trainer_node's resume and configuration handling (test/trainer/trainer_config.test):
+//  - resume equivalence, in_process on hopper: a run interrupted after K iterations (~save_checkpoint,
+//    then SIGINT: the trainer saves and exits) and resumed with resume:=true and the same
+//    total_env_steps ends bitwise where an uninterrupted run ends (every progress.csv row, every
+//    checkpoint entry). The same total matters: it sets the learning-rate annealing schedule.
+//    With anneal_learning_rate false a run that finished at K iterations can also be continued to
+//    2K with a larger total_env_steps, again bitwise;
+//  - a bad parameter makes the trainer exit (code 2) within seconds with a message naming it;
+//    a missing simulator or demonstration service, exit 1 within the connect timeout.
+//
+// Compile definitions: GAIL_VR_TRAINER_NODE (the binary).
+#include "gail_vr/demo/demo_msgs.h"  // before any generated header that includes DemonstrationSet.h
+
+#include <gtest/gtest.h>
+#include <ros/ros.h>
+#include <std_srvs/Trigger.h>
+
+#include <atomic>
+#include <map>
+
+#include <gail_vr/GetDemonstrations.h>
+#include <gail_vr/TrainingStats.h>
+
+#include "trainer_test_util.h"
+
+#ifndef GAIL_VR_TRAINER_NODE
+#error "GAIL_VR_TRAINER_NODE must name the trainer_node binary"
+#endif
+
+using namespace gail_vr;
+using test::ChildProcess;
+using test::TempDir;
+using test::waitUntil;
+
+namespace {
+
+const int64_t kPerIteration = 2 * 64;  // resume_template: num_envs x num_steps
+
+// Copies /resume_template to /<name> with the given overrides (the node's private parameters).
+void templateParams(const std::string& name, const std::map<std::string, XmlRpc::XmlRpcValue>& overrides) {
+  XmlRpc::XmlRpcValue params;
+  ASSERT_TRUE(ros::param::get("/resume_template", params));
+  ASSERT_EQ(int(params["num_envs"]) * int(params["num_steps"]), kPerIteration);
+  for (const auto& [key, value] : overrides) params[key] = value;
+  ros::param::del("/" + name);
+  ros::param::set("/" + name, params);
+}
+
+// Runs a trainer to its end; returns its exit code (-1 if it did not end within the timeout).
+int runToEnd(const std::string& name, const TempDir& dir, const std::string& log_name, std::string* log = nullptr) {
+  ChildProcess p({GAIL_VR_TRAINER_NODE, "__name:=" + name}, dir / log_name);
+  const bool ended = p.wait(120);
+  if (log) *log = p.log();
+  return ended ? p.exitCode() : -1;
+}
+
+void expectSameRuns(const std::string& a_dir, const std::string& b_dir, int64_t iterations) {
+  const test::Csv a = test::readCsv(a_dir + "/progress.csv"), b = test::readCsv(b_dir + "/progress.csv");
+  ASSERT_EQ(int64_t(a.rows.size()), iterations);
+  ASSERT_EQ(int64_t(b.rows.size()), iterations) << "the resumed run's CSV has a row per iteration, no repeats";
+  for (size_t k = 0; k < b.rows.size(); ++k) {
+    EXPECT_EQ(b.value(k, "iteration"), double(k + 1));
+    EXPECT_EQ(b.value(k, "env_steps"), double(int64_t(k + 1) * kPerIteration));
+    EXPECT_EQ(test::compareRows(a, k, b, k), "") << "iteration " << k + 1;
+  }
+  EXPECT_EQ(test::compareRows(a, a.rows.size() - 1, b, b.rows.size() - 1), "") << "the last rows";
+  const auto ca = test::checkpointEntries(a_dir + "/checkpoint.ck");
+  const auto cb = test::checkpointEntries(b_dir + "/checkpoint.ck");
+  ASSERT_TRUE(ca.count("policy") && cb.count("policy"));
+  EXPECT_TRUE(ca.at("policy") == cb.at("policy")) << "the final policies differ";
+  // Everything else too: critic, discriminator, optimizers, normalizers, RNG, simulator state.
+  EXPECT_EQ(test::compareCheckpoints(ca, cb), "");
+  EXPECT_EQ(Checkpoint::read(b_dir + "/checkpoint.ck").getInt("iteration"), iterations);
+}
+
+}  // namespace
+
+TEST(TrainerResume, InterruptedAndResumedRunEqualsTheStraightRun) {
+  // Interrupted a few iterations in: 400 short iterations (~3 s) leave ample room for the
+  // SIGSTOP to land before the end on a fast, idle machine.
+  const int64_t iterations = 400;
+  const double total = double(iterations * kPerIteration);
+  TempDir a("gail_vr_test_resume_a"), b("gail_vr_test_resume_b");
+
+  ASSERT_NO_FATAL_FAILURE(templateParams("trainer_resume_a", {{"output_dir", a.path()}, {"total_env_steps", total}}));
+  std::string log;
+  ASSERT_EQ(runToEnd("trainer_resume_a", a, "trainer.log", &log), 0) << log;
+
+  // B: interrupted. After a ~save_checkpoint request the stats callback freezes the trainer
+  // (SIGSTOP) two iterations later, wherever the test's own thread is, so the interruption lands
+  // well before the end however fast the iterations are; SIGINT then SIGCONT stop it for real.
+  ASSERT_NO_FATAL_FAILURE(templateParams("trainer_resume_b", {{"output_dir", b.path()}, {"total_env_steps", total}}));
+  ros::NodeHandle nh;
+  std::atomic<int64_t> last_iteration{0}, stop_at{0};
+  std::atomic<pid_t> pid{0};
+  std::atomic<bool> frozen{false};
+  ros::Subscriber sub = nh.subscribe<gail_vr::TrainingStats>(
+      "/trainer_resume_b/stats", 100, [&](const gail_vr::TrainingStats::ConstPtr& m) {
+        last_iteration = m->iteration;
+        if (stop_at > 0 && m->iteration >= stop_at && !frozen && pid > 0) {
+          ::kill(pid, SIGSTOP);
+          frozen = true;
+        }
+      });
+  int64_t saved_at = 0, stopped_at = 0;
+  {
+    ChildProcess p({GAIL_VR_TRAINER_NODE, "__name:=trainer_resume_b"}, b / "trainer_1.log");
+    pid = p.pid();
+    ASSERT_TRUE(waitUntil([&] { return last_iteration >= 3 || p.poll(); }, 90)) << p.log();
+    ASSERT_FALSE(p.poll()) << "ended before the interruption:\n" << p.log();
+    std_srvs::Trigger trigger;
+    ASSERT_TRUE(ros::service::call("/trainer_resume_b/save_checkpoint", trigger)) << p.log();
+    saved_at = Checkpoint::read(b / "checkpoint.ck").getInt("iteration");
+    stop_at = saved_at + 2;
+    EXPECT_TRUE(trigger.response.success) << trigger.response.message;
+    EXPECT_EQ(trigger.response.message, "wrote " + b / "checkpoint.ck" + " at iteration " + std::to_string(saved_at));
+    EXPECT_GE(saved_at, 3);
+    const bool was_frozen = waitUntil([&] { return bool(frozen) || p.poll(); }, 60);
+    p.signal(SIGINT);
+    p.signal(SIGCONT);
+    ASSERT_TRUE(was_frozen && frozen) << "not frozen:\n" << p.log();
+    ASSERT_TRUE(p.wait(30)) << "no exit after SIGINT:\n" << p.log();
+    EXPECT_EQ(p.exitCode(), 0) << p.log();
+    stopped_at = Checkpoint::read(b / "checkpoint.ck").getInt("iteration");
+    EXPECT_NE(p.log().find("shutdown at iteration " + std::to_string(stopped_at) + ": wrote " + b / "checkpoint.ck"),
+              std::string::npos)
+        << p.log();
+  }
+  sub.shutdown();
+  ASSERT_GE(stopped_at, saved_at);
+  ASSERT_LT(stopped_at, iterations) << "the interruption came after the end: nothing was resumed";
+  EXPECT_EQ(int64_t(test::readCsv(b / "progress.csv").rows.size()), stopped_at);
+  EXPECT_FALSE(test::fileExists(b / "result.txt"));
+  RecordProperty("interrupted_at", int(stopped_at));
+
+  // B resumed, same total.
+  ASSERT_NO_FATAL_FAILURE(templateParams("trainer_resume_b",
+                                         {{"output_dir", b.path()}, {"total_env_steps", total}, {"resume", true}}));
+  ASSERT_EQ(runToEnd("trainer_resume_b", b, "trainer_2.log", &log), 0) << log;
+  EXPECT_NE(log.find("resumed from " + b / "checkpoint.ck" + " at iteration " + std::to_string(stopped_at)),
+            std::string::npos)
+      << log;
+  ASSERT_NO_FATAL_FAILURE(expectSameRuns(a.path(), b.path(), iterations));
+  if (HasFailure()) a.keep(), b.keep();
+}
+
+TEST(TrainerResume, FinishedRunContinuedWithALargerTotalEqualsTheStraightRun) {
+  // Without annealing the schedule does not depend on total_env_steps.
+  const int64_t k = 4;
+  TempDir a("gail_vr_test_continue_a"), b("gail_vr_test_continue_b");
+  std::string log;
+  ASSERT_NO_FATAL_FAILURE(templateParams("trainer_continue_a", {{"output_dir", a.path()},
+                                                                {"total_env_steps", double(2 * k * kPerIteration)},
+                                                                {"anneal_learning_rate", false}}));
+  ASSERT_EQ(runToEnd("trainer_continue_a", a, "trainer.log", &log), 0) << log;
+
+  ASSERT_NO_FATAL_FAILURE(templateParams("trainer_continue_b", {{"output_dir", b.path()},
+                                                                {"total_env_steps", double(k * kPerIteration)},
+                                                                {"anneal_learning_rate", false}}));
+  ASSERT_EQ(runToEnd("trainer_continue_b", b, "trainer_1.log", &log), 0) << log;
+  EXPECT_EQ(Checkpoint::read(b / "checkpoint.ck").getInt("iteration"), k);
+  EXPECT_NE(test::readText(b / "result.txt").find(std::to_string(k) + " iterations"), std::string::npos);
+
+  ASSERT_NO_FATAL_FAILURE(templateParams("trainer_continue_b", {{"output_dir", b.path()},
+                                                                {"total_env_steps", double(2 * k * kPerIteration)},
+                                                                {"anneal_learning_rate", false},
+                                                                {"resume", true}}));
+  ASSERT_EQ(runToEnd("trainer_continue_b", b, "trainer_2.log", &log), 0) << log;
+  ASSERT_NO_FATAL_FAILURE(expectSameRuns(a.path(), b.path(), 2 * k));
+  const test::Csv csv = test::readCsv(b / "progress.csv");
+  EXPECT_EQ(csv.value(0, "learning_rate"), csv.value(csv.rows.size() - 1, "learning_rate"));
+  if (HasFailure()) a.keep(), b.keep();
+}
+
+TEST(TrainerConfig, BadParameterIsRefusedNamingIt) {
+  TempDir dir("gail_vr_test_bad_config");
+  struct Case {
+    std::vector<std::string> args;
+    std::string expect;
+  };
+  const std::vector<Case> cases = {
+      {{"_algorithm:=gan"}, "~algorithm: unknown algorithm 'gan'"},
+      {{"_ppo/epochs:=0"}, "~ppo/epochs must be in [1, 1000], got 0"},
+      {{"_sim_mode:=bogus"}, "~sim_mode must be 'ros' or 'in_process', got 'bogus'"},
+      {{"_vr_lambda:=-1"}, "~vr_lambda must be a number in [0, 1e+06], got -1"},
+      {{"_num_steps:=0"}, "~num_steps must be in [1, "},
+      {{"_gamma:=1.5"}, "~gamma must be a number in"},
+      {{"_policy_hidden:=wide"}, "~policy_hidden must be a non-empty list of integers"},
+      {{"_discriminator/optimizer:=sgd"}, "~discriminator/optimizer"},
+      {{"_seed:=-1"}, "~seed must be a non-negative integer"},
+      {{"_total_env_steps:=0"}, "~total_env_steps must be a number in [1, "},
+      {{"_step_timeout:=0"}, "~step_timeout must be a number in"},
+      {{"_sim_mode:=in_process"}, "~task is required with ~sim_mode in_process"},
+      // Found only once the environment and the demonstrations are there.
+      {{"_sim_mode:=in_process", "_task:=hopper", "_num_envs:=1", "_resume:=true", "_output_dir:=" + dir.path()},
+       "~resume is true but " + dir.path() + "/checkpoint.ck does not exist"},
+  };
+  int k = 0;
+  for (const Case& c : cases) {
+    const std::string name = "bad_trainer_" + std::to_string(k++);
+    std::vector<std::string> args{GAIL_VR_TRAINER_NODE, "__name:=" + name};
+    args.insert(args.end(), c.args.begin(), c.args.end());
+    ChildProcess p(args, dir / (name + ".log"));
+    const bool exited = p.wait(30);
+    const std::string log = p.log();
+    ASSERT_TRUE(exited) << c.args[0] << ": still running after 30 s:\n" << log;
+    EXPECT_EQ(p.exitCode(), 2) << c.args[0] << "\n" << log;
+    EXPECT_LT(p.secondsToExit(), 10.0) << c.args[0];
+    EXPECT_NE(log.find(c.expect), std::string::npos) << c.args[0] << ": output lacks '" << c.expect << "':\n" << log;
+    EXPECT_EQ(log.find("iter 1 "), std::string::npos) << c.args[0] << ": it trained";
+  }
+  if (HasFailure()) dir.keep();
+}
+
+TEST(TrainerConfig, MissingPeerFailsWithinTheConnectTimeout) {
+  TempDir dir("gail_vr_test_missing_peer");
+  struct Case {
+    std::vector<std::string> args;
+    std::string expect;
+  };
+  const double timeout = 1.0;
+  const std::vector<Case> cases = {
+      {{"_task:=hopper", "_sim_namespaces:=/no_such_sim"},
+       "simulator /no_such_sim: service /no_such_sim/reset did not appear within 1"},
+      {{"_sim_mode:=in_process", "_task:=hopper", "_num_envs:=1", "_demo_service:=/no_such_demo/get"},
+       "demonstration service /no_such_demo/get did not appear within 1"},
+  };
+  int k = 0;
+  for (const Case& c : cases) {
+    const std::string name = "lonely_trainer_" + std::to_string(k++);
+    std::vector<std::string> args{GAIL_VR_TRAINER_NODE, "__name:=" + name, "_connect_timeout:=" + std::to_string(timeout),
+                                  "_output_dir:=" + dir / name};
+    args.insert(args.end(), c.args.begin(), c.args.end());
+    ChildProcess p(args, dir / (name + ".log"));
+    const bool exited = p.wait(30);
+    const std::string log = p.log();
+    ASSERT_TRUE(exited) << c.args.back() << ": still running after 30 s:\n" << log;
+    EXPECT_EQ(p.exitCode(), 1) << log;
+    EXPECT_LT(p.secondsToExit(), timeout + 8.0) << log;
+    EXPECT_NE(log.find(c.expect), std::string::npos) << "output lacks '" << c.expect << "':\n" << log;
+  }
+  if (HasFailure()) dir.keep();
+}
+
+namespace {
+// A demonstration service that answers "pending" (still loading) to the first g_pending_answers
+// calls, then forwards to /demo; or refuses outright when g_refuse is set.
+std::atomic<int> g_demo_calls{0}, g_pending_answers{0};
+std::atomic<bool> g_refuse{false};
+bool onSlowDemo(gail_vr::GetDemonstrations::Request& req, gail_vr::GetDemonstrations::Response& res) {
+  const int call = ++g_demo_calls;
+  if (g_refuse) {
+    res.ok = false;
+    res.pending = false;
+    res.error_message = "test: no such bag";
+    return true;
+  }
+  if (call <= g_pending_answers) {
+    res.ok = false;
+    res.pending = true;
+    res.error_message = "loading";
+    return true;
+  }
+  gail_vr::GetDemonstrations srv;
+  srv.request = req;
+  if (!ros::service::call("/demo/get_demonstrations", srv)) return false;
+  res = srv.response;
+  return true;
+}
+}  // namespace
+
+TEST(TrainerConfig, PendingDemonstrationsAreAwaitedAndARefusalStops) {
+  TempDir dir("gail_vr_test_pending_demo");
+  ros::NodeHandle nh;
+  ros::ServiceServer srv = nh.advertiseService("/slow_demo/get_demonstrations", onSlowDemo);
+  g_pending_answers = 3;
+  ASSERT_NO_FATAL_FAILURE(templateParams("trainer_pending", {{"output_dir", dir / "pending"},
+                                                             {"total_env_steps", double(kPerIteration)},
+                                                             {"demo_service", "/slow_demo/get_demonstrations"}}));
+  std::string log;
+  EXPECT_EQ(runToEnd("trainer_pending", dir, "pending.log", &log), 0) << log;
+  EXPECT_EQ(g_demo_calls, 4) << "three pending answers, then the dataset";
+  EXPECT_EQ(test::readCsv(dir / "pending/progress.csv").rows.size(), 1u);
+
+  g_demo_calls = 0;
+  g_refuse = true;
+  ASSERT_NO_FATAL_FAILURE(templateParams("trainer_refused", {{"output_dir", dir / "refused"},
+                                                             {"total_env_steps", double(kPerIteration)},
+                                                             {"demo_service", "/slow_demo/get_demonstrations"}}));
+  EXPECT_EQ(runToEnd("trainer_refused", dir, "refused.log", &log), 1) << log;
+  EXPECT_EQ(g_demo_calls, 1);
+  EXPECT_NE(log.find("/slow_demo/get_demonstrations refused: test: no such bag"), std::string::npos) << log;
+  g_refuse = false;
+  if (HasFailure()) dir.keep();
+}
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "test_trainer_config");
+  ros::NodeHandle nh;
+  ros::AsyncSpinner spinner(1);
+  spinner.start();
+  if (!ros::service::waitForService("/demo/get_demonstrations", ros::Duration(60))) {
+    ADD_FAILURE() << "no /demo/get_demonstrations";
+    return 1;
+  }
+  return RUN_ALL_TESTS();
+}

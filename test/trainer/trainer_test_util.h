@@ -1,0 +1,274 @@
+#pragma once
+// Helpers of the trainer rostests (test/trainer/*.test): child processes with a captured log and
+// an exit code, progress.csv and checkpoint files as data, temporary directories, and polling
+// with a deadline. Header-only; each rostest client includes it.
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "gail_vr/core/checkpoint.h"
+
+extern char** environ;
+
+namespace gail_vr {
+namespace test {
+
+using SteadyClock = std::chrono::steady_clock;
+
+inline double secondsSince(SteadyClock::time_point t0) {
+  return std::chrono::duration<double>(SteadyClock::now() - t0).count();
+}
+
+// Polls pred every 10 ms until it holds or timeout_s passes; returns whether it held.
+inline bool waitUntil(const std::function<bool()>& pred, double timeout_s) {
+  const auto t0 = SteadyClock::now();
+  while (!pred()) {
+    if (secondsSince(t0) > timeout_s) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return true;
+}
+
+// A child process (posix_spawn, no shell) with stdout and stderr appended to a log file and stdin
+// from /dev/null. The destructor stops a still-running child: SIGINT, SIGKILL after 5 s.
+class ChildProcess {
+public:
+  ChildProcess(std::vector<std::string> args, const std::string& log_path) : log_path_(log_path) {
+    std::vector<char*> argv;
+    for (std::string& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t fa;
+    posix_spawn_file_actions_init(&fa);
+    posix_spawn_file_actions_addopen(&fa, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+    posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, log_path.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+    posix_spawn_file_actions_adddup2(&fa, STDOUT_FILENO, STDERR_FILENO);
+    const int rc = posix_spawn(&pid_, argv[0], &fa, nullptr, argv.data(), environ);
+    posix_spawn_file_actions_destroy(&fa);
+    if (rc != 0) throw std::runtime_error("cannot start " + args[0] + ": " + std::strerror(rc));
+    start_ = SteadyClock::now();
+  }
+  ~ChildProcess() {
+    if (poll()) return;
+    ::kill(pid_, SIGINT);
+    if (wait(5.0)) return;
+    ::kill(pid_, SIGKILL);
+    wait(-1);
+  }
+  ChildProcess(const ChildProcess&) = delete;
+  ChildProcess& operator=(const ChildProcess&) = delete;
+
+  pid_t pid() const { return pid_; }
+  void signal(int sig) {
+    if (!poll()) ::kill(pid_, sig);
+  }
+  // Whether the child has exited (reaps it).
+  bool poll() {
+    if (exited_) return true;
+    int status = 0;
+    if (::waitpid(pid_, &status, WNOHANG) == pid_) record(status);
+    return exited_;
+  }
+  // Waits up to timeout_s (< 0: forever) for the exit; returns whether it exited.
+  bool wait(double timeout_s) {
+    if (exited_) return true;
+    if (timeout_s < 0) {
+      int status = 0;
+      if (::waitpid(pid_, &status, 0) == pid_) record(status);
+      return exited_;
+    }
+    return waitUntil([this] { return poll(); }, timeout_s);
+  }
+  // Exit code, or 128 + signal number when killed by a signal; only after an exit.
+  int exitCode() const { return exit_code_; }
+  double secondsToExit() const { return std::chrono::duration<double>(end_ - start_).count(); }
+  SteadyClock::time_point exitTime() const { return end_; }
+  std::string log() const {
+    std::ifstream in(log_path_);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+  }
+  const std::string& logPath() const { return log_path_; }
+
+private:
+  void record(int status) {
+    exited_ = true;
+    end_ = SteadyClock::now();
+    exit_code_ = WIFEXITED(status) ? WEXITSTATUS(status) : WIFSIGNALED(status) ? 128 + WTERMSIG(status) : -1;
+  }
+  pid_t pid_ = -1;
+  bool exited_ = false;
+  int exit_code_ = -1;
+  SteadyClock::time_point start_, end_;
+  std::string log_path_;
+};
+
+// A fresh directory under /tmp, removed by the destructor unless keep() was called (on a
+// failure the files stay for inspection).
+class TempDir {
+public:
+  explicit TempDir(const std::string& prefix) {
+    std::string templ = "/tmp/" + prefix + "_XXXXXX";
+    if (!::mkdtemp(templ.data())) throw std::runtime_error("mkdtemp " + templ + ": " + std::strerror(errno));
+    path_ = templ;
+  }
+  ~TempDir() {
+    if (!keep_) {
+      std::error_code ec;
+      std::filesystem::remove_all(path_, ec);
+    }
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  const std::string& path() const { return path_; }
+  std::string operator/(const std::string& name) const { return path_ + "/" + name; }
+  void keep() { keep_ = true; }
+
+private:
+  std::string path_;
+  bool keep_ = false;
+};
+
+inline bool fileExists(const std::string& path) { return std::filesystem::exists(path); }
+
+inline std::string readText(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// progress.csv: the header's column names and every row's cells, as printed (%.9g).
+struct Csv {
+  std::vector<std::string> columns;
+  std::vector<std::vector<std::string>> rows;
+
+  int column(const std::string& name) const {
+    for (size_t k = 0; k < columns.size(); ++k)
+      if (columns[k] == name) return int(k);
+    return -1;
+  }
+  double value(size_t row, const std::string& name) const {
+    const int c = column(name);
+    if (c < 0 || row >= rows.size() || size_t(c) >= rows[row].size())
+      throw std::out_of_range("csv: no cell " + name + " in row " + std::to_string(row));
+    return std::strtod(rows[row][size_t(c)].c_str(), nullptr);
+  }
+};
+
+inline std::vector<std::string> splitComma(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream s(line);
+  std::string cell;
+  while (std::getline(s, cell, ',')) out.push_back(cell);
+  if (!line.empty() && line.back() == ',') out.push_back("");
+  return out;
+}
+
+inline Csv readCsv(const std::string& path) {
+  Csv csv;
+  std::ifstream in(path);
+  std::string line;
+  if (!std::getline(in, line)) return csv;
+  csv.columns = splitComma(line);
+  while (std::getline(in, line))
+    if (!line.empty()) csv.rows.push_back(splitComma(line));
+  return csv;
+}
+
+// The columns that must agree between two runs of the same seed: all but the wall-clock rate.
+inline bool isDeterministicColumn(const std::string& name) { return name != "env_steps_per_sec"; }
+
+// Compares two rows cell by cell (as printed) on the deterministic columns; empty when equal,
+// else the first difference.
+inline std::string compareRows(const Csv& a, size_t ra, const Csv& b, size_t rb) {
+  if (a.columns != b.columns) return "different CSV headers";
+  if (ra >= a.rows.size() || rb >= b.rows.size()) return "missing row";
+  const auto& x = a.rows[ra];
+  const auto& y = b.rows[rb];
+  if (x.size() != a.columns.size() || y.size() != b.columns.size())
+    return "row " + std::to_string(ra) + "/" + std::to_string(rb) + " has " + std::to_string(x.size()) + "/" +
+           std::to_string(y.size()) + " cells, header " + std::to_string(a.columns.size());
+  for (size_t k = 0; k < a.columns.size(); ++k)
+    if (isDeterministicColumn(a.columns[k]) && x[k] != y[k])
+      return "column " + a.columns[k] + ": " + x[k] + " vs " + y[k];
+  return {};
+}
+
+// The raw entries of a checkpoint file (layout in gail_vr/core/checkpoint.h): name -> kind byte
+// followed by the payload bytes, for bitwise comparisons of whole files entry by entry. The file
+// is first read with Checkpoint::read, which verifies magic, version and checksum.
+inline std::map<std::string, std::string> checkpointEntries(const std::string& path) {
+  Checkpoint::read(path);  // throws CheckpointError on anything malformed
+  const std::string data = readText(path);
+  std::map<std::string, std::string> out;
+  size_t pos = 8 + 4;  // magic, version
+  auto take = [&](size_t n) {
+    if (pos + n > data.size()) throw std::runtime_error(path + ": cut short");
+    const std::string s = data.substr(pos, n);
+    pos += n;
+    return s;
+  };
+  auto u32 = [&] {
+    uint32_t v;
+    std::memcpy(&v, take(4).data(), 4);
+    return v;
+  };
+  auto u64 = [&] {
+    uint64_t v;
+    std::memcpy(&v, take(8).data(), 8);
+    return v;
+  };
+  const uint32_t count = u32();
+  for (uint32_t k = 0; k < count; ++k) {
+    const std::string name = take(u32());
+    const std::string kind = take(1);
+    const uint64_t len = u64();
+    out[name] = kind + take(kind[0] == 0 ? len * sizeof(double) : len);
+  }
+  return out;
+}
+
+// Entry-by-entry bitwise comparison; empty when equal (ignoring the names in skip), else the
+// differences.
+inline std::string compareCheckpoints(const std::map<std::string, std::string>& a,
+                                      const std::map<std::string, std::string>& b,
+                                      const std::vector<std::string>& skip = {}) {
+  auto skipped = [&](const std::string& n) {
+    for (const std::string& s : skip)
+      if (s == n) return true;
+    return false;
+  };
+  std::string diff;
+  for (const auto& [name, bytes] : a) {
+    if (skipped(name)) continue;
+    auto it = b.find(name);
+    if (it == b.end())
+      diff += "entry '" + name + "' only in the first; ";
+    else if (it->second != bytes)
+      diff += "entry '" + name + "' differs; ";
+  }
+  for (const auto& [name, bytes] : b)
+    if (!skipped(name) && !a.count(name)) diff += "entry '" + name + "' only in the second; ";
+  return diff;
+}
+
+}  // namespace test
+}  // namespace gail_vr
