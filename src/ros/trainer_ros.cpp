@@ -48,37 +48,6 @@ double stddev(const std::vector<double>& v) {
   return std::sqrt(s / double(v.size()));
 }
 
-// Uniform random actions within the bounds (+-1 where unbounded): the random-policy baseline.
-std::vector<double> evaluateRandom(VecEnv& env, int episodes, Rng& rng) {
-  const int N = env.numEnvs();
-  Eigen::VectorXd low = env.actionLow(), high = env.actionHigh();
-  for (Eigen::Index i = 0; i < low.size(); ++i) {
-    if (!std::isfinite(low[i])) low[i] = -1;
-    if (!std::isfinite(high[i])) high[i] = 1;
-  }
-  const int per_env = (episodes + N - 1) / N;
-  std::vector<int> done(size_t(N), 0);
-  std::vector<double> returns;
-  Eigen::VectorXd running = Eigen::VectorXd::Zero(N);
-  Eigen::MatrixXd obs, act(env.actDim(), N);
-  StepResult step;
-  env.reset(obs);
-  while (*std::min_element(done.begin(), done.end()) < per_env) {
-    for (int e = 0; e < N; ++e)
-      for (int i = 0; i < env.actDim(); ++i) act(i, e) = rng.uniform(low[i], high[i]);
-    env.step(act, step);
-    for (int e = 0; e < N; ++e) {
-      running[e] += step.reward[e];
-      if (step.terminated[size_t(e)] || step.truncated[size_t(e)]) {
-        if (done[size_t(e)] < per_env) returns.push_back(running[e]);
-        ++done[size_t(e)];
-        running[e] = 0;
-      }
-    }
-  }
-  returns.resize(size_t(episodes));
-  return returns;
-}
 }  // namespace
 
 TrainerRos::TrainerRos(ros::NodeHandle nh, ros::NodeHandle pnh)

@@ -142,5 +142,7 @@ private:
 // returns the true return of each of the first `episodes` of them.
 std::vector<double> evaluatePolicy(GaussianPolicy& policy, const RunningNormalizer& obs_norm, VecEnv& env,
                                    int episodes, bool deterministic, Rng& rng);
+// The random-policy baseline the same way: uniform actions within the bounds (+-1 where unbounded).
+std::vector<double> evaluateRandom(VecEnv& env, int episodes, Rng& rng);
 
 }  // namespace gail_vr
