@@ -394,28 +394,25 @@ void Trainer::load(const Checkpoint& ck) {
   env_.loadState(env_state);
 }
 
-std::vector<double> evaluatePolicy(GaussianPolicy& policy, const RunningNormalizer& obs_norm, VecEnv& env,
-                                   int episodes, bool deterministic, Rng& rng) {
+namespace {
+// Runs every env for ceil(episodes / N) whole episodes with act(obs) -> actions (act_dim x N) and
+// returns the true returns of the first `episodes` of them.
+std::vector<double> runEpisodes(VecEnv& env, int episodes,
+                                const std::function<void(const Eigen::MatrixXd&, Eigen::MatrixXd&)>& act) {
   const int N = env.numEnvs();
   const int per_env = (episodes + N - 1) / N;
-  const Eigen::VectorXd low = env.actionLow(), high = env.actionHigh();
-  Eigen::MatrixXd obs, norm_obs, actions;
-  Eigen::VectorXd log_probs, running = Eigen::VectorXd::Zero(N);
   std::vector<int> done(size_t(N), 0);
   std::vector<double> returns;
+  Eigen::VectorXd running = Eigen::VectorXd::Zero(N);
+  Eigen::MatrixXd obs, actions;
   StepResult step;
   env.reset(obs);
   while (*std::min_element(done.begin(), done.end()) < per_env) {
-    obs_norm.normalize(obs, norm_obs);
-    if (deterministic)
-      actions = policy.mean(norm_obs);
-    else
-      policy.sample(norm_obs, rng, actions, log_probs);
-    actions = actions.cwiseMax(low.replicate(1, N)).cwiseMin(high.replicate(1, N));
+    act(obs, actions);
     env.step(actions, step);
     for (int e = 0; e < N; ++e) {
       running[e] += step.reward[e];
-      if (step.terminated[e] || step.truncated[e]) {
+      if (step.terminated[size_t(e)] || step.truncated[size_t(e)]) {
         if (done[size_t(e)] < per_env) returns.push_back(running[e]);
         ++done[size_t(e)];
         running[e] = 0;
@@ -426,37 +423,36 @@ std::vector<double> evaluatePolicy(GaussianPolicy& policy, const RunningNormaliz
   returns.resize(size_t(episodes));
   return returns;
 }
+}  // namespace
+
+std::vector<double> evaluatePolicy(GaussianPolicy& policy, const RunningNormalizer& obs_norm, VecEnv& env,
+                                   int episodes, bool deterministic, Rng& rng) {
+  const int N = env.numEnvs();
+  const Eigen::MatrixXd low = env.actionLow().replicate(1, N), high = env.actionHigh().replicate(1, N);
+  Eigen::MatrixXd norm_obs;
+  Eigen::VectorXd log_probs;
+  return runEpisodes(env, episodes, [&](const Eigen::MatrixXd& obs, Eigen::MatrixXd& actions) {
+    obs_norm.normalize(obs, norm_obs);
+    if (deterministic)
+      actions = policy.mean(norm_obs);
+    else
+      policy.sample(norm_obs, rng, actions, log_probs);
+    actions = actions.cwiseMax(low).cwiseMin(high);
+  });
+}
 
 // Uniform random actions within the bounds (+-1 where unbounded): the random-policy baseline.
 std::vector<double> evaluateRandom(VecEnv& env, int episodes, Rng& rng) {
-  const int N = env.numEnvs();
   Eigen::VectorXd low = env.actionLow(), high = env.actionHigh();
   for (Eigen::Index i = 0; i < low.size(); ++i) {
     if (!std::isfinite(low[i])) low[i] = -1;
     if (!std::isfinite(high[i])) high[i] = 1;
   }
-  const int per_env = (episodes + N - 1) / N;
-  std::vector<int> done(size_t(N), 0);
-  std::vector<double> returns;
-  Eigen::VectorXd running = Eigen::VectorXd::Zero(N);
-  Eigen::MatrixXd obs, act(env.actDim(), N);
-  StepResult step;
-  env.reset(obs);
-  while (*std::min_element(done.begin(), done.end()) < per_env) {
-    for (int e = 0; e < N; ++e)
-      for (int i = 0; i < env.actDim(); ++i) act(i, e) = rng.uniform(low[i], high[i]);
-    env.step(act, step);
-    for (int e = 0; e < N; ++e) {
-      running[e] += step.reward[e];
-      if (step.terminated[size_t(e)] || step.truncated[size_t(e)]) {
-        if (done[size_t(e)] < per_env) returns.push_back(running[e]);
-        ++done[size_t(e)];
-        running[e] = 0;
-      }
-    }
-  }
-  returns.resize(size_t(episodes));
-  return returns;
+  return runEpisodes(env, episodes, [&](const Eigen::MatrixXd&, Eigen::MatrixXd& actions) {
+    actions.resize(low.size(), env.numEnvs());
+    for (Eigen::Index e = 0; e < actions.cols(); ++e)
+      for (Eigen::Index i = 0; i < actions.rows(); ++i) actions(i, e) = rng.uniform(low[i], high[i]);
+  });
 }
 
 }  // namespace gail_vr

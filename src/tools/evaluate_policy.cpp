@@ -9,6 +9,7 @@
 #include "gail_vr/core/trainer.h"
 #include "gail_vr/sim/mujoco_vec_env.h"
 #include "gail_vr/tools/cli.h"
+#include "gail_vr/tools/policy_task.h"
 
 using namespace gail_vr;
 
@@ -27,17 +28,9 @@ int main(int argc, char** argv) {
   try {
     if (path.empty()) throw std::invalid_argument("--policy is required");
     PolicySnapshot snap = readPolicy(Checkpoint::read(path));
-    SimConfig sim;
-    sim.task = task_opt.empty() ? snap.task : task_opt;
-    if (sim.task.empty()) throw std::invalid_argument(path + " names no task: pass --task");
-    sim.model_dir = model_dir;
-    sim.seed = uint64_t(seed);
-    sim.num_envs = int(std::min<int64_t>(episodes, 8));
-    MujocoVecEnv env(sim);
-    if (env.obsDim() != snap.policy.obsDim() || env.actDim() != snap.policy.actDim())
-      throw std::invalid_argument(path + ": policy has obs/act " + std::to_string(snap.policy.obsDim()) + "/" +
-                                  std::to_string(snap.policy.actDim()) + ", task " + sim.task + " has " +
-                                  std::to_string(env.obsDim()) + "/" + std::to_string(env.actDim()));
+    PolicyTask task = makePolicyTask(snap, path, task_opt, model_dir, uint64_t(seed), int(std::min<int64_t>(episodes, 8)), 0);
+    const SimConfig& sim = task.sim;
+    MujocoVecEnv& env = *task.env;
     Rng rng{uint64_t(seed)};
     const std::vector<double> r = evaluatePolicy(snap.policy, snap.obs_norm, env, int(episodes), stochastic == 0, rng);
     const double mean = std::accumulate(r.begin(), r.end(), 0.0) / double(r.size());

@@ -10,6 +10,7 @@
 #include "gail_vr/demo/bag_writer.h"
 #include "gail_vr/sim/mujoco_vec_env.h"
 #include "gail_vr/tools/cli.h"
+#include "gail_vr/tools/policy_task.h"
 
 using namespace gail_vr;
 
@@ -37,18 +38,9 @@ int main(int argc, char** argv) {
     wopt.compression = parseBagCompression(compression);
 
     PolicySnapshot snap = readPolicy(Checkpoint::read(path));
-    SimConfig sim;
-    sim.task = task_opt.empty() ? snap.task : task_opt;
-    if (sim.task.empty()) throw std::invalid_argument(path + " names no task: pass --task");
-    sim.model_dir = model_dir;
-    sim.seed = uint64_t(seed);
-    sim.num_envs = 1;
-    sim.max_episode_steps = int(max_steps);
-    MujocoVecEnv env(sim);
-    if (env.obsDim() != snap.policy.obsDim() || env.actDim() != snap.policy.actDim())
-      throw std::invalid_argument(path + ": policy has obs/act " + std::to_string(snap.policy.obsDim()) + "/" +
-                                  std::to_string(snap.policy.actDim()) + ", task " + sim.task + " has " +
-                                  std::to_string(env.obsDim()) + "/" + std::to_string(env.actDim()));
+    PolicyTask task = makePolicyTask(snap, path, task_opt, model_dir, uint64_t(seed), 1, int(max_steps));
+    const SimConfig& sim = task.sim;
+    MujocoVecEnv& env = *task.env;
 
     DemonstrationWriter writer(output, env.obsDim(), env.actDim(), wopt);
     writer.setSource(sim.task, path, stochastic == 0, uint64_t(seed));
