@@ -17,7 +17,7 @@
 // and the share of the wall time spent waiting for env steps.
 //
 //   bench_e2e [--rounds 5] [--envs 16] [--threads 2] [--task hopper] [--params /bench_e2e/trainer]
-//             [--demos PATH] [--node PATH] [--seed 0]
+//             [--demos PATH] [--node PATH] [--seed 0] [--groups G (env_groups; default: the parameter's)]
 #include <ros/ros.h>
 
 #include <algorithm>
@@ -52,12 +52,13 @@ struct Options {
   std::string demos;  // default: <source>/data/demos/<task>.bag
   std::string node = GAIL_VR_SIM_NODE;
   uint64_t seed = 0;
+  int groups = 0;  // 0: env_groups from the parameters
 };
 
 [[noreturn]] void usage(const std::string& why) {
   std::fprintf(stderr,
                "bench_e2e: %s\nusage: bench_e2e [--rounds 5] [--envs 16] [--threads 2] [--task hopper] "
-               "[--params /bench_e2e/trainer] [--demos PATH] [--node PATH] [--seed 0]\n",
+               "[--params /bench_e2e/trainer] [--demos PATH] [--node PATH] [--seed 0] [--groups G]\n",
                why.c_str());
   std::exit(2);
 }
@@ -77,11 +78,13 @@ Options parse(int argc, char** argv) {
     else if (a == "--demos") o.demos = v;
     else if (a == "--node") o.node = v;
     else if (a == "--seed") o.seed = std::strtoull(v.c_str(), nullptr, 10);
+    else if (a == "--groups") o.groups = std::atoi(v.c_str());
     else usage("unknown option " + a);
   }
   if (o.rounds < 1) usage("--rounds must be >= 1");
   if (o.envs < 2 || o.envs % 2) usage("--envs must be even and >= 2 (two nodes get half each)");
   if (o.threads < 1) usage("--threads must be >= 1");
+  if (o.groups < 0) usage("--groups must be >= 1");
   if (o.demos.empty()) o.demos = std::string(GAIL_VR_SOURCE_DIR) + "/data/demos/" + o.task + ".bag";
   return o;
 }
@@ -105,7 +108,8 @@ double processCpuSeconds() {
   return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
 }
 
-// Forwards to another VecEnv and adds up the wall time of its steps (the rollout's env share).
+// Forwards to another VecEnv and adds up the wall time spent in its step calls (the rollout's
+// env share; with pipelining, the time the trainer waits for or hands off steps).
 class TimedVecEnv : public VecEnv {
 public:
   explicit TimedVecEnv(VecEnv& env) : env_(env) {}
@@ -115,9 +119,19 @@ public:
   Eigen::VectorXd actionLow() const override { return env_.actionLow(); }
   Eigen::VectorXd actionHigh() const override { return env_.actionHigh(); }
   void reset(Eigen::MatrixXd& obs) override { env_.reset(obs); }
-  void step(const Eigen::MatrixXd& actions, StepResult& out) override {
+  void stepRange(int first, const Eigen::MatrixXd& actions, StepResult& out) override {
     const auto t0 = Clock::now();
-    env_.step(actions, out);
+    env_.stepRange(first, actions, out);
+    step_seconds_ += std::chrono::duration<double>(Clock::now() - t0).count();
+  }
+  void startStep(int first, const Eigen::MatrixXd& actions) override {
+    const auto t0 = Clock::now();
+    env_.startStep(first, actions);
+    step_seconds_ += std::chrono::duration<double>(Clock::now() - t0).count();
+  }
+  void finishStep(int first, StepResult& out) override {
+    const auto t0 = Clock::now();
+    env_.finishStep(first, out);
     step_seconds_ += std::chrono::duration<double>(Clock::now() - t0).count();
   }
   double takeStepSeconds() {
@@ -197,6 +211,7 @@ int main(int argc, char** argv) {
   TrainerConfig config;
   try {
     config = loadTrainerRosConfig(pnh).trainer;
+    if (o.groups > 0) config.env_groups = o.groups;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_e2e: %s\n", e.what());
     return 1;
@@ -275,7 +290,7 @@ int main(int argc, char** argv) {
 
   std::printf("end-to-end GAIL-VR on %s: %d envs x %d steps = %d samples per iteration; policy/value %s, "
               "discriminator %s, PPO %d epochs x %d minibatches; %d demo trajectories (%ld pairs); "
-              "%d stepping thread(s) per env set; %d rounds after 1 warm-up\n",
+              "%d stepping thread(s) per env set; %d env groups; %d rounds after 1 warm-up\n",
               o.task.c_str(), o.envs, config.num_steps, o.envs * config.num_steps,
               [&] {
                 std::string s;
@@ -287,7 +302,8 @@ int main(int argc, char** argv) {
                 for (int h : config.discriminator.hidden) s += (s.empty() ? "" : "x") + std::to_string(h);
                 return s;
               }().c_str(),
-              config.ppo.epochs, config.ppo.minibatches, num_trajectories, long(demos.size()), o.threads, o.rounds);
+              config.ppo.epochs, config.ppo.minibatches, num_trajectories, long(demos.size()), o.threads,
+              config.env_groups, o.rounds);
   std::fflush(stdout);
 
   bareChunk(false);

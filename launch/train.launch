@@ -12,6 +12,10 @@
   <arg name="subsample" default="20"/>
   <arg name="num_envs" default="8"/>
   <arg name="num_threads" default="2"/>
+  <!-- env_groups > 1 pipelines the rollout: the simulator steps one group of envs while the trainer
+       computes the next group's actions. It pays when the simulator has a core to spare (one stepping
+       thread, another host); with num_threads filling every core, 1 is faster (docs/BENCHMARKS.md). -->
+  <arg name="env_groups" default="1"/>
   <arg name="output_dir" default="$(env HOME)/gail_vr_runs/$(arg task)_$(arg algo)_$(arg seed)"/>
   <arg name="total_env_steps" default=""/>     <!-- empty: the task's config/tasks/<task>.yaml value -->
   <arg name="sim_mode" default="ros"/>         <!-- ros: a sim_node; in_process: MuJoCo inside the trainer -->
@@ -44,6 +48,7 @@
     <param name="sim_mode" value="$(arg sim_mode)"/>
     <param name="num_envs" value="$(arg num_envs)"/>
     <param name="num_threads" value="$(arg num_threads)"/>
+    <param name="env_groups" value="$(arg env_groups)"/>
     <param name="output_dir" value="$(arg output_dir)"/>
     <param name="resume" value="$(arg resume)"/>
   </node>

@@ -18,7 +18,11 @@
        and add machine="hostA" to <node name="sim_0" ...>, machine="hostB" to <node name="sim_1" ...>
        (the trainer and the demo node stay on the machine running roslaunch unless given one too).
        The commented-out attributes below show where. A simulator node's num_threads should match
-       its host's cores. -->
+       its host's cores (on one machine: one node per core, num_threads 1).
+
+       The trainer pipelines the rollout in env_groups groups (default: two per simulator), so
+       each node steps one group while the trainer computes another's actions: the network round
+       trip hides behind the physics (docs/BENCHMARKS.md). -->
   <arg name="task" default="hopper"/>
   <arg name="algo" default="gail_vr"/>          <!-- gail_vr | gail | gail_gp | wgail | bc | ppo -->
   <arg name="seed" default="0"/>                <!-- trainer seed; simulator k gets seed + 1000 k -->
@@ -27,7 +31,8 @@
   <arg name="subsample" default="20"/>
   <arg name="num_sims" default="2"/>            <!-- simulator nodes /sim_0 .. /sim_{num_sims-1}, 1 to 4 -->
   <arg name="num_envs" default="8"/>            <!-- environments per simulator node -->
-  <arg name="num_threads" default="2"/>         <!-- stepping threads per simulator node -->
+  <arg name="num_threads" default="1"/>         <!-- stepping threads per simulator node -->
+  <arg name="env_groups" default="$(eval 2 * int(arg('num_sims')))"/>  <!-- 1: no pipelining -->
   <arg name="output_dir" default="$(env HOME)/gail_vr_runs/$(arg task)_$(arg algo)_$(arg seed)_dist"/>
   <arg name="total_env_steps" default=""/>      <!-- empty: the task's config/tasks/<task>.yaml value -->
   <arg name="resume" default="false"/>
@@ -89,6 +94,7 @@
     <!-- ['/sim_0', '/sim_1', ...] -->
     <rosparam param="sim_namespaces" subst_value="true">$(eval str(['/sim_%d' % k for k in range(int(arg('num_sims')))]))</rosparam>
     <param name="step_timeout" value="$(arg step_timeout)"/>
+    <param name="env_groups" value="$(arg env_groups)"/>
     <param name="output_dir" value="$(arg output_dir)"/>
     <param name="resume" value="$(arg resume)"/>
     <rosparam if="$(eval params != '')" command="load" file="$(arg params)"/>

@@ -29,26 +29,30 @@ public:
     obs = state_;
   }
 
-  void step(const Eigen::MatrixXd& actions, StepResult& out) override {
-    out.obs.resize(2, n_);
-    out.final_obs.resize(2, n_);
-    out.reward.resize(n_);
-    out.terminated.assign(n_, 0);
-    out.truncated.assign(n_, 0);
-    for (int e = 0; e < n_; ++e) {
-      const double a = std::max(-1.0, std::min(1.0, actions(0, e)));
+  void stepRange(int first, const Eigen::MatrixXd& actions, StepResult& out) override {
+    const int n = int(actions.cols());
+    checkEnvRange(first, n, n_);
+    out.obs.resize(2, n);
+    out.final_obs.resize(2, n);
+    out.reward.resize(n);
+    out.terminated.assign(n, 0);
+    out.truncated.assign(n, 0);
+    out.diverged.clear();
+    for (int j = 0; j < n; ++j) {
+      const int e = first + j;
+      const double a = std::max(-1.0, std::min(1.0, actions(0, j)));
       double& x = state_(0, e);
       double& v = state_(1, e);
       v += a * kDt;
       x += v * kDt;
-      out.reward[e] = 1.0 - (x * x + 0.1 * v * v + 0.01 * a * a);
+      out.reward[j] = 1.0 - (x * x + 0.1 * v * v + 0.01 * a * a);
       ++steps_[e];
-      out.terminated[e] = std::abs(x) > 3.0;
-      out.truncated[e] = !out.terminated[e] && steps_[e] >= max_steps_;
-      out.final_obs.col(e) = state_.col(e);
-      if (out.terminated[e] || out.truncated[e]) resetEnv(e);
+      out.terminated[j] = std::abs(x) > 3.0;
+      out.truncated[j] = !out.terminated[j] && steps_[e] >= max_steps_;
+      out.final_obs.col(j) = state_.col(e);
+      if (out.terminated[j] || out.truncated[j]) resetEnv(e);
     }
-    out.obs = state_;
+    out.obs = state_.middleCols(first, n);
   }
 
   std::string saveState() const override {

@@ -48,6 +48,7 @@ void TrainerConfig::validate() const {
   };
   require(total_env_steps > 0, "total_env_steps must be > 0");
   require(num_steps > 0, "num_steps must be > 0");
+  require(env_groups > 0, "env_groups must be > 0");
   require(gamma > 0 && gamma <= 1, "gamma must be in (0, 1]");
   require(gae_lambda >= 0 && gae_lambda <= 1, "gae_lambda must be in [0, 1]");
   require(ppo.epochs > 0, "ppo.epochs must be > 0");
@@ -130,55 +131,73 @@ Trainer::Trainer(const TrainerConfig& config, VecEnv& env, const DemonstrationSe
 }
 
 void Trainer::rollout(IterationStats& stats) {
-  const int N = buffer_.num_envs;
+  const int N = buffer_.num_envs, T = buffer_.num_steps;
   const Eigen::VectorXd low = env_.actionLow(), high = env_.actionHigh();
-  Eigen::MatrixXd norm_obs, actions, env_actions;
+  Eigen::MatrixXd group_obs, norm_obs, actions, env_actions, cut_obs;
   Eigen::VectorXd log_probs;
-  std::vector<Eigen::Index> cut_columns;
-  Eigen::MatrixXd cut_obs;
-  for (int t = 0; t < buffer_.num_steps; ++t) {
-    const Eigen::Index c0 = buffer_.index(t, 0);
-    raw_obs_.middleCols(c0, N) = obs_;
-    obs_norm_.normalize(obs_, norm_obs);
-    policy_.sample(norm_obs, rng_, actions, log_probs);
-    buffer_.obs.middleCols(c0, N) = norm_obs;
-    buffer_.actions.middleCols(c0, N) = actions;
-    buffer_.log_probs.segment(c0, N) = log_probs;
-    buffer_.values.segment(c0, N) = value_.forward(norm_obs).row(0).transpose();
-    env_actions = actions.cwiseMax(low.replicate(1, N)).cwiseMin(high.replicate(1, N));
-    buffer_.env_actions.middleCols(c0, N) = env_actions;
+  std::vector<int> cut_columns;
 
-    env_.step(env_actions, step_);
+  // The envs are stepped in groups, in turn: a simulator node steps one group while the next
+  // group's actions are computed here. Sampling goes group by group, so the random stream and
+  // every number are the same for any group count.
+  const int G = std::min(config_.env_groups, N);
+  auto groupFirst = [&](int g) { return int(int64_t(N) * g / G); };
+  auto act = [&](int t, int first, int n) {
+    const Eigen::Index c0 = buffer_.index(t, first);
+    group_obs = obs_.middleCols(first, n);
+    raw_obs_.middleCols(c0, n) = group_obs;
+    obs_norm_.normalize(group_obs, norm_obs);
+    policy_.sample(norm_obs, rng_, actions, log_probs);
+    buffer_.obs.middleCols(c0, n) = norm_obs;
+    buffer_.actions.middleCols(c0, n) = actions;
+    buffer_.log_probs.segment(c0, n) = log_probs;
+    buffer_.values.segment(c0, n) = value_.forward(norm_obs).row(0).transpose();
+    env_actions = actions.cwiseMax(low.replicate(1, n)).cwiseMin(high.replicate(1, n));
+    buffer_.env_actions.middleCols(c0, n) = env_actions;
+    env_.startStep(first, env_actions);
+  };
+  auto record = [&](int t, int first, int n) {
+    env_.finishStep(first, step_);
+    const Eigen::Index c0 = buffer_.index(t, first);
     cut_columns.clear();
-    for (int e = 0; e < N; ++e) {
-      const Eigen::Index i = c0 + e;
-      buffer_.true_rewards[i] = step_.reward[e];
-      buffer_.terminated[i] = step_.terminated[e];
-      buffer_.truncated[i] = step_.truncated[e] && !step_.terminated[e];
+    for (int j = 0; j < n; ++j) {
+      const int e = first + j;
+      const Eigen::Index i = c0 + j;
+      buffer_.true_rewards[i] = step_.reward[j];
+      buffer_.terminated[i] = step_.terminated[j];
+      buffer_.truncated[i] = step_.truncated[j] && !step_.terminated[j];
       buffer_.bootstrap_values[i] = 0.0;
-      episode_return_[e] += step_.reward[e];
-      if (step_.terminated[e] || step_.truncated[e]) {
+      episode_return_[e] += step_.reward[j];
+      if (step_.terminated[j] || step_.truncated[j]) {
         finished_returns_.push_back(episode_return_[e]);
         episode_return_[e] = 0.0;
         ++stats.episodes;
-        if (buffer_.truncated[i]) cut_columns.push_back(e);
-      } else if (t + 1 == buffer_.num_steps) {
-        cut_columns.push_back(e);  // the rollout's end cuts the episode: bootstrap from the next obs
+        if (buffer_.truncated[i]) cut_columns.push_back(j);
+      } else if (t + 1 == T) {
+        cut_columns.push_back(j);  // the rollout's end cuts the episode: bootstrap from the next obs
       }
     }
     // Bootstrap values of truncated episodes (true final obs) and of the last step (next obs).
     if (!cut_columns.empty()) {
       cut_obs.resize(obs_.rows(), Eigen::Index(cut_columns.size()));
       for (size_t k = 0; k < cut_columns.size(); ++k) {
-        const int e = int(cut_columns[k]);
-        cut_obs.col(Eigen::Index(k)) = (step_.terminated[e] || step_.truncated[e]) ? step_.final_obs.col(e)
-                                                                                   : step_.obs.col(e);
+        const int j = cut_columns[k];
+        cut_obs.col(Eigen::Index(k)) = (step_.terminated[j] || step_.truncated[j]) ? step_.final_obs.col(j)
+                                                                                   : step_.obs.col(j);
       }
       const Eigen::MatrixXd v = value_.forward(obs_norm_.normalize(cut_obs));
       for (size_t k = 0; k < cut_columns.size(); ++k) buffer_.bootstrap_values[c0 + cut_columns[k]] = v(0, Eigen::Index(k));
     }
-    obs_ = step_.obs;
-  }
+    obs_.middleCols(first, n) = step_.obs;
+  };
+
+  for (int g = 0; g < G; ++g) act(0, groupFirst(g), groupFirst(g + 1) - groupFirst(g));
+  for (int t = 0; t < T; ++t)
+    for (int g = 0; g < G; ++g) {
+      const int first = groupFirst(g), n = groupFirst(g + 1) - first;
+      record(t, first, n);
+      if (t + 1 < T) act(t + 1, first, n);
+    }
   if (finished_returns_.size() > size_t(config_.return_window))
     finished_returns_.erase(finished_returns_.begin(), finished_returns_.end() - config_.return_window);
   env_steps_ += buffer_.size();

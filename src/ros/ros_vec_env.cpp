@@ -2,6 +2,8 @@
 
 #include "gail_vr/ros/sim_conversions.h"
 
+#include <algorithm>
+
 namespace gail_vr {
 
 namespace {
@@ -70,8 +72,9 @@ RosVecEnv::RosVecEnv(ros::NodeHandle nh, const RosVecEnvConfig& config) : config
 }
 
 void RosVecEnv::onStep(size_t node, const gail_vr::StepBatchMsg::ConstPtr& msg) {
-  // Replies to other sequence numbers are late answers to a step already given up on.
-  if (msg->seq == seq_) nodes_[node]->reply = msg;
+  // A seq that is not in flight is a late answer to a step already given up on.
+  for (InFlight& f : nodes_[node]->in_flight)
+    if (f.seq == msg->seq) f.reply = msg;
 }
 
 void RosVecEnv::reset(Eigen::MatrixXd& obs) {
@@ -81,7 +84,10 @@ void RosVecEnv::reset(Eigen::MatrixXd& obs) {
   all.reward.resize(num_envs_);
   all.terminated.assign(size_t(num_envs_), 0);
   all.truncated.assign(size_t(num_envs_), 0);
+  started_.clear();
   for (auto& node : nodes_) {
+    node->seq = 0;
+    node->in_flight.clear();
     gail_vr::Reset srv;
     if (!node->reset_srv.call(srv))
       throw SimulatorLost("simulator " + node->ns + ": reset service call failed (did the node die?)");
@@ -89,46 +95,71 @@ void RosVecEnv::reset(Eigen::MatrixXd& obs) {
     if (!problem.empty()) throw SimulatorLost("simulator " + node->ns + ": bad reset reply: " + problem);
     copyInto(part_, node->first_env, all);
   }
-  seq_ = 0;
   obs = all.obs;
 }
 
-void RosVecEnv::step(const Eigen::MatrixXd& actions, StepResult& out) {
-  if (actions.rows() != act_dim_ || actions.cols() != num_envs_)
-    throw std::invalid_argument("RosVecEnv::step: actions are " + std::to_string(actions.rows()) + " x " +
-                                std::to_string(actions.cols()) + ", expected " + std::to_string(act_dim_) + " x " +
-                                std::to_string(num_envs_));
-  ++seq_;
+void RosVecEnv::stepRange(int first, const Eigen::MatrixXd& actions, StepResult& out) {
+  startStep(first, actions);
+  finishStep(first, out);
+}
+
+void RosVecEnv::startStep(int first, const Eigen::MatrixXd& actions) {
+  const int n = int(actions.cols());
+  if (actions.rows() != act_dim_ || n < 1 || first < 0 || first > num_envs_ - n)
+    throw std::invalid_argument("RosVecEnv: actions are " + std::to_string(actions.rows()) + " x " + std::to_string(n) +
+                                " from env " + std::to_string(first) + ", expected act_dim " + std::to_string(act_dim_) +
+                                " x n with first + n <= num_envs = " + std::to_string(num_envs_));
+  for (const Range& r : started_)
+    if (first < r.first + r.count && r.first < first + n)
+      throw std::logic_error("RosVecEnv::startStep: envs [" + std::to_string(first) + ", " + std::to_string(first + n) +
+                             ") overlap a step in flight");
+  // One ActionBatch to every node the range touches, for the part of the range it holds.
   for (auto& node : nodes_) {
-    node->reply.reset();
-    actionsToMsg(actions.middleCols(node->first_env, node->num_envs), seq_, node->action_msg);
+    const int begin = std::max(first, node->first_env), end = std::min(first + n, node->first_env + node->num_envs);
+    if (begin >= end) continue;
+    actionsToMsg(actions.middleCols(begin - first, end - begin), ++node->seq, begin - node->first_env, node->action_msg);
     node->action_pub.publish(node->action_msg);
+    node->in_flight.push_back({node->seq, begin, end - begin, nullptr});
   }
+  started_.push_back({first, n});
+}
+
+void RosVecEnv::finishStep(int first, StepResult& out) {
+  const auto range = std::find_if(started_.begin(), started_.end(), [first](const Range& r) { return r.first == first; });
+  if (range == started_.end())
+    throw std::logic_error("RosVecEnv::finishStep: no step of envs from " + std::to_string(first) + " was started");
+  const int n = range->count;
+  started_.erase(range);
+  out.obs.resize(obs_dim_, n);
+  out.final_obs.resize(obs_dim_, n);
+  out.reward.resize(n);
+  out.terminated.assign(size_t(n), 0);
+  out.truncated.assign(size_t(n), 0);
+  out.diverged.clear();
   const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(config_.step_timeout);
   for (auto& node : nodes_) {
-    while (!node->reply) {
+    auto f = std::find_if(node->in_flight.begin(), node->in_flight.end(),
+                          [&](const InFlight& x) { return x.first_env >= first && x.first_env < first + n; });
+    if (f == node->in_flight.end()) continue;
+    const uint64_t seq = f->seq;
+    while (!f->reply) {
       const ros::WallDuration left = deadline - ros::WallTime::now();
       if (left <= ros::WallDuration(0) || !ros::ok())
-        throw SimulatorLost("simulator " + node->ns + " did not answer step " + std::to_string(seq_) + " within " +
+        throw SimulatorLost("simulator " + node->ns + " did not answer step " + std::to_string(seq) + " within " +
                             std::to_string(config_.step_timeout) + " s (is the node alive? rosnode ping " + node->ns +
                             ")");
-      queue_.callOne(left);
+      queue_.callOne(left);  // replies of other ranges in flight are kept in their entries
     }
-  }
-  out.obs.resize(obs_dim_, num_envs_);
-  out.final_obs.resize(obs_dim_, num_envs_);
-  out.reward.resize(num_envs_);
-  out.terminated.assign(size_t(num_envs_), 0);
-  out.truncated.assign(size_t(num_envs_), 0);
-  out.diverged.clear();
-  for (auto& node : nodes_) {
-    const std::string problem = stepBatchFromMsg(*node->reply, part_);
+    const std::string problem = stepBatchFromMsg(*f->reply, part_);
     if (!problem.empty())
-      throw SimulatorLost("simulator " + node->ns + " refused step " + std::to_string(seq_) + ": " + problem);
-    if (int(part_.reward.size()) != node->num_envs)
-      throw SimulatorLost("simulator " + node->ns + " answered with " + std::to_string(part_.reward.size()) +
-                          " envs, expected " + std::to_string(node->num_envs));
-    copyInto(part_, node->first_env, out);
+      throw SimulatorLost("simulator " + node->ns + " refused step " + std::to_string(seq) + ": " + problem);
+    if (int(part_.reward.size()) != f->num_envs || int(f->reply->first_env) != f->first_env - node->first_env)
+      throw SimulatorLost("simulator " + node->ns + " answered step " + std::to_string(seq) + " for envs from " +
+                          std::to_string(f->reply->first_env) + " (" + std::to_string(part_.reward.size()) +
+                          " envs), expected " + std::to_string(f->first_env - node->first_env) + " (" +
+                          std::to_string(f->num_envs) + ")");
+    copyInto(part_, f->first_env - first, out);
+    node->in_flight.erase(f);
   }
 }
 

@@ -5,31 +5,35 @@
 
 namespace gail_vr {
 
-std::string actionsFromMsg(const gail_vr::ActionBatch& msg, int num_envs, int act_dim, Eigen::MatrixXd& actions) {
+std::string actionsFromMsg(const gail_vr::ActionBatch& msg, int total_envs, int act_dim, Eigen::MatrixXd& actions) {
   std::ostringstream s;
-  if (msg.num_envs != uint32_t(num_envs)) {
-    s << "num_envs is " << msg.num_envs << ", expected " << num_envs;
+  const size_t num_envs = msg.num_envs;
+  if (num_envs < 1 || uint64_t(msg.first_env) + num_envs > uint64_t(total_envs)) {
+    s << "envs [first_env, first_env + num_envs) = [" << msg.first_env << ", " << uint64_t(msg.first_env) + num_envs
+      << ") is not a non-empty range of the simulator's " << total_envs << " envs";
   } else if (msg.act_dim != uint32_t(act_dim)) {
     s << "act_dim is " << msg.act_dim << ", expected " << act_dim;
-  } else if (msg.actions.size() != size_t(num_envs) * size_t(act_dim)) {
+  } else if (msg.actions.size() != num_envs * size_t(act_dim)) {
     s << "actions has " << msg.actions.size() << " values, expected num_envs x act_dim = " << num_envs << " x "
-      << act_dim << " = " << size_t(num_envs) * size_t(act_dim);
+      << act_dim << " = " << num_envs * size_t(act_dim);
   } else {
-    actions.resize(act_dim, num_envs);
+    actions.resize(act_dim, Eigen::Index(num_envs));
     if (!msg.actions.empty()) std::memcpy(actions.data(), msg.actions.data(), sizeof(double) * msg.actions.size());
   }
   return s.str();
 }
 
-void actionsToMsg(const Eigen::MatrixXd& actions, uint64_t seq, gail_vr::ActionBatch& msg) {
+void actionsToMsg(const Eigen::MatrixXd& actions, uint64_t seq, int first_env, gail_vr::ActionBatch& msg) {
   msg.seq = seq;
+  msg.first_env = uint32_t(first_env);
   msg.num_envs = uint32_t(actions.cols());
   msg.act_dim = uint32_t(actions.rows());
   msg.actions.assign(actions.data(), actions.data() + actions.size());
 }
 
-void stepBatchToMsg(const StepResult& batch, uint64_t seq, gail_vr::StepBatchMsg& msg) {
+void stepBatchToMsg(const StepResult& batch, uint64_t seq, int first_env, gail_vr::StepBatchMsg& msg) {
   msg.seq = seq;
+  msg.first_env = uint32_t(first_env);
   msg.error = false;
   msg.error_message.clear();
   msg.num_envs = uint32_t(batch.obs.cols());
@@ -42,8 +46,10 @@ void stepBatchToMsg(const StepResult& batch, uint64_t seq, gail_vr::StepBatchMsg
   msg.diverged.assign(batch.diverged.begin(), batch.diverged.end());
 }
 
-void errorToMsg(uint64_t seq, const std::string& reason, int num_envs, int obs_dim, gail_vr::StepBatchMsg& msg) {
+void errorToMsg(uint64_t seq, const std::string& reason, int first_env, int num_envs, int obs_dim,
+                gail_vr::StepBatchMsg& msg) {
   msg.seq = seq;
+  msg.first_env = uint32_t(first_env);
   msg.error = true;
   msg.error_message = reason;
   msg.num_envs = uint32_t(num_envs);

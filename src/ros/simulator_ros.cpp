@@ -142,6 +142,8 @@ void SimulatorRos::onAction(const gail_vr::ActionBatch::ConstPtr& msg) {
   Request r;
   r.kind = Request::kStep;
   r.seq = msg->seq;
+  r.first_env = int(std::min<uint32_t>(msg->first_env, INT_MAX));
+  r.num_envs = int(std::min<uint32_t>(msg->num_envs, INT_MAX));
   {
     std::lock_guard<std::mutex> lock(mutex_);
     if (!spare_.empty()) {
@@ -150,7 +152,7 @@ void SimulatorRos::onAction(const gail_vr::ActionBatch::ConstPtr& msg) {
     }
   }
   r.problem = actionsFromMsg(*msg, env_->numEnvs(), env_->actDim(), r.actions);
-  if (r.problem.empty()) r.problem = env_->checkActions(r.actions);
+  if (r.problem.empty()) r.problem = env_->checkActions(r.first_env, r.actions);
   std::lock_guard<std::mutex> lock(mutex_);
   requests_.push_back(std::move(r));
 }
@@ -208,28 +210,28 @@ void SimulatorRos::processRequests() {
 }
 
 void SimulatorRos::doStep(Request& r) {
-  if (!ready_) return reject(r.seq, "no episode is running: call ~reset first (after the node starts or a simulation failure)");
-  if (!r.problem.empty()) return reject(r.seq, r.problem);
+  if (!ready_) return reject(r, "no episode is running: call ~reset first (after the node starts or a simulation failure)");
+  if (!r.problem.empty()) return reject(r, r.problem);
   if (r.seq != expected_seq_)
-    return reject(r.seq, "seq " + std::to_string(r.seq) + (r.seq < expected_seq_ ? " is stale or a duplicate" : " skips ahead") +
+    return reject(r, "seq " + std::to_string(r.seq) + (r.seq < expected_seq_ ? " is stale or a duplicate" : " skips ahead") +
                              ": expected " + std::to_string(expected_seq_) + " (the previous seq + 1)");
   try {
-    env_->step(r.actions, batch_);
+    env_->stepRange(r.first_env, r.actions, batch_);
   } catch (const std::exception& e) {
     ready_ = false;  // the envs may be half-stepped: only a reset defines their state again
     ROS_ERROR("%s: simulation failed at ActionBatch seq %llu: %s", pnh_.getNamespace().c_str(),
               static_cast<unsigned long long>(r.seq), e.what());
-    return reject(r.seq, std::string("simulation failed, call ~reset: ") + e.what());
+    return reject(r, std::string("simulation failed, call ~reset: ") + e.what());
   }
   expected_seq_ = r.seq + 1;
   ++ticks_;
-  stepBatchToMsg(batch_, r.seq, msg_);
+  stepBatchToMsg(batch_, r.seq, r.first_env, msg_);
   msg_.header.stamp = stamp();
   step_pub_.publish(msg_);
   if (!batch_.diverged.empty())
     ROS_WARN_THROTTLE(5.0, "%s: %zu env(s) diverged at seq %llu (first: env %d) and were reset; %lld in total",
                       pnh_.getNamespace().c_str(), batch_.diverged.size(), static_cast<unsigned long long>(r.seq),
-                      batch_.diverged.front(), static_cast<long long>(env_->divergedCount()));
+                      r.first_env + batch_.diverged.front(), static_cast<long long>(env_->divergedCount()));
   publishSideOutputs(false);
 }
 
@@ -253,13 +255,14 @@ void SimulatorRos::doReset(Request& r) {
   batch_.truncated.assign(size_t(n), 0);
   batch_.diverged.clear();
   ++ticks_;
-  stepBatchToMsg(batch_, 0, msg_);
+  stepBatchToMsg(batch_, 0, 0, msg_);
   msg_.header.stamp = stamp();
   r.reply->set_value(msg_);
   publishSideOutputs(true);
 }
 
-void SimulatorRos::reject(uint64_t seq, const std::string& reason) {
+void SimulatorRos::reject(const Request& r, const std::string& reason) {
+  const uint64_t seq = r.seq;
   ++rejected_;
   // Every one of the first rejections is logged; a client stuck sending bad batches is throttled.
   if (rejected_ <= 20)
@@ -269,7 +272,7 @@ void SimulatorRos::reject(uint64_t seq, const std::string& reason) {
     ROS_WARN_THROTTLE(5.0, "%s: rejected ActionBatch seq %llu: %s (%lld rejected since start)",
                       pnh_.getNamespace().c_str(), static_cast<unsigned long long>(seq), reason.c_str(),
                       static_cast<long long>(rejected_));
-  errorToMsg(seq, reason, env_->numEnvs(), env_->obsDim(), msg_);
+  errorToMsg(seq, reason, r.first_env, r.num_envs, env_->obsDim(), msg_);
   msg_.header.stamp = stamp();
   step_pub_.publish(msg_);
 }

@@ -44,6 +44,7 @@ TrainerRosConfig loadTrainerRosConfig(const ros::NodeHandle& pnh) {
   const int64_t max_steps = int64_t(1) << 40;
   c.total_env_steps = int64_t(readDoubleParam(pnh, "total_env_steps", double(c.total_env_steps), 1, double(max_steps)));
   c.num_steps = readIntParam(pnh, "num_steps", c.num_steps, 1, 1 << 20);
+  c.env_groups = readIntParam(pnh, "env_groups", c.env_groups, 1, 4096);
   c.gamma = readDoubleParam(pnh, "gamma", c.gamma, 1e-6, 1);
   c.gae_lambda = readDoubleParam(pnh, "gae_lambda", c.gae_lambda, 0, 1);
   c.policy_hidden = readIntListParam(pnh, "policy_hidden", c.policy_hidden, 1, kMaxLayer);
@@ -116,7 +117,7 @@ TrainerRosConfig loadTrainerRosConfig(const ros::NodeHandle& pnh) {
     throw ConfigError(e.what());
   }
   for (const std::string& p :
-       unknownParams(pnh, {"algorithm", "total_env_steps", "num_steps", "gamma", "gae_lambda", "policy_hidden",
+       unknownParams(pnh, {"algorithm", "total_env_steps", "num_steps", "env_groups", "gamma", "gae_lambda", "policy_hidden",
                            "value_hidden", "activation", "init_log_std", "policy", "value", "anneal_learning_rate",
                            "ppo", "normalize_obs", "obs_clip", "reward_normalization", "reward_clip", "discriminator",
                            "disc_epochs", "disc_minibatches", "vr_lambda", "bc", "reward_histogram_bins",

@@ -86,56 +86,62 @@ void MujocoVecEnv::reset(Eigen::MatrixXd& obs) {
   obs = obs_;
 }
 
-std::string MujocoVecEnv::checkActions(const Eigen::MatrixXd& actions) const {
-  if (actions.rows() != actDim() || actions.cols() != numEnvs()) {
-    std::ostringstream s;
-    s << "action batch is " << actions.rows() << " x " << actions.cols() << ", expected act_dim x num_envs = "
-      << actDim() << " x " << numEnvs();
+std::string MujocoVecEnv::checkActions(int first, const Eigen::MatrixXd& actions) const {
+  const int N = numEnvs();
+  std::ostringstream s;
+  if (actions.rows() != actDim()) {
+    s << "action batch is " << actions.rows() << " x " << actions.cols() << ", expected " << actDim()
+      << " rows (act_dim), one column per env";
     return s.str();
   }
-  for (Eigen::Index e = 0; e < actions.cols(); ++e)
+  if (actions.cols() < 1 || first < 0 || first > N - actions.cols()) {
+    s << "action batch for envs [" << first << ", " << first + actions.cols() << ") is not a non-empty range of the "
+      << N << " envs";
+    return s.str();
+  }
+  for (Eigen::Index j = 0; j < actions.cols(); ++j)
     for (Eigen::Index i = 0; i < actions.rows(); ++i)
-      if (!std::isfinite(actions(i, e))) {
-        std::ostringstream s;
-        s << "action of env " << e << ", component " << i << " is " << actions(i, e) << " (must be finite)";
+      if (!std::isfinite(actions(i, j))) {
+        s << "action of env " << first + j << ", component " << i << " is " << actions(i, j) << " (must be finite)";
         return s.str();
       }
   return {};
 }
 
-void MujocoVecEnv::step(const Eigen::MatrixXd& actions, StepResult& out) {
-  const std::string problem = checkActions(actions);
+void MujocoVecEnv::stepRange(int first, const Eigen::MatrixXd& actions, StepResult& out) {
+  const std::string problem = checkActions(first, actions);
   if (!problem.empty()) throw std::invalid_argument(problem);
-  const int N = numEnvs();
-  out.obs.resize(obsDim(), N);
-  out.final_obs.resize(obsDim(), N);
-  out.reward.resize(N);
-  out.terminated.assign(size_t(N), 0);
-  out.truncated.assign(size_t(N), 0);
-  pool_->parallelFor(N, [&](int begin, int end) {
-    for (int e = begin; e < end; ++e) {
+  const int n = int(actions.cols());
+  out.obs.resize(obsDim(), n);
+  out.final_obs.resize(obsDim(), n);
+  out.reward.resize(n);
+  out.terminated.assign(size_t(n), 0);
+  out.truncated.assign(size_t(n), 0);
+  pool_->parallelFor(n, [&](int begin, int end) {
+    for (int j = begin; j < end; ++j) {
+      const int e = first + j;
       MujocoEnv& env = *envs_[size_t(e)];
-      results_[size_t(e)] = env.step(actions.col(e), out.final_obs.col(e));
+      results_[size_t(e)] = env.step(actions.col(j), out.final_obs.col(j));
       const MujocoEnv::Result& r = results_[size_t(e)];
-      if (r.diverged) out.final_obs.col(e) = obs_.col(e);  // the last finite observation
+      if (r.diverged) out.final_obs.col(j) = obs_.col(e);  // the last finite observation
       if (r.terminated || r.truncated)
         env.reset(obs_.col(e));
       else
-        obs_.col(e) = out.final_obs.col(e);
+        obs_.col(e) = out.final_obs.col(j);
     }
   });
   out.diverged.clear();
-  for (int e = 0; e < N; ++e) {
-    const MujocoEnv::Result& r = results_[size_t(e)];
-    out.reward[e] = r.diverged ? 0.0 : r.reward;
-    out.terminated[size_t(e)] = r.terminated && !r.diverged;
-    out.truncated[size_t(e)] = r.truncated || r.diverged;
+  for (int j = 0; j < n; ++j) {
+    const MujocoEnv::Result& r = results_[size_t(first + j)];
+    out.reward[j] = r.diverged ? 0.0 : r.reward;
+    out.terminated[size_t(j)] = r.terminated && !r.diverged;
+    out.truncated[size_t(j)] = r.truncated || r.diverged;
     if (r.diverged) {
-      out.diverged.push_back(e);
+      out.diverged.push_back(j);
       ++diverged_count_;
     }
   }
-  out.obs = obs_;
+  out.obs = obs_.middleCols(first, n);
 }
 
 std::string MujocoVecEnv::saveState() const {

@@ -147,6 +147,53 @@ TEST(Trainer, SameSeedGivesBitwiseEqualParametersAndStatistics) {
   }
 }
 
+// Records the order of startStep / finishStep calls on a PointMassEnv.
+class CallLog : public PointMassEnv {
+public:
+  using PointMassEnv::PointMassEnv;
+  void startStep(int first, const Eigen::MatrixXd& a) override {
+    calls.push_back("start " + std::to_string(first) + "+" + std::to_string(a.cols()));
+    PointMassEnv::startStep(first, a);
+  }
+  void finishStep(int first, StepResult& out) override {
+    calls.push_back("finish " + std::to_string(first));
+    PointMassEnv::finishStep(first, out);
+  }
+  std::vector<std::string> calls;
+};
+
+// The rollout steps env_groups groups in turn: group g's next actions go out as soon as its
+// step is back, while the other groups are still in flight; nothing is in flight between
+// iterations. Up to num_envs groups (sizes N g / G).
+TEST(Trainer, EnvGroupsArePipelined) {
+  const DemonstrationSet demos = expertDemos(5, 5);
+  TrainerConfig c = smallConfig(Algorithm::GailVr, 7 * 4 * 2);
+  c.num_steps = 4;
+  c.ppo.minibatches = 2;
+  c.disc_minibatches = 2;
+  c.env_groups = 3;
+  CallLog env(7, 3);
+  Trainer t(c, env, &demos, 42);
+  t.iterate();
+  const std::vector<std::string> first_iteration(env.calls.begin(), env.calls.end());
+  EXPECT_EQ(first_iteration, (std::vector<std::string>{
+                                 "start 0+2", "start 2+2", "start 4+3",                      // t = 0
+                                 "finish 0", "start 0+2", "finish 2", "start 2+2", "finish 4", "start 4+3",  // 1
+                                 "finish 0", "start 0+2", "finish 2", "start 2+2", "finish 4", "start 4+3",  // 2
+                                 "finish 0", "start 0+2", "finish 2", "start 2+2", "finish 4", "start 4+3",  // 3
+                                 "finish 0", "finish 2", "finish 4"}));
+  env.calls.clear();
+  t.iterate();
+  EXPECT_EQ(env.calls, first_iteration);
+
+  c.env_groups = 10;  // more groups than envs: one env each
+  CallLog one_each(2, 3);
+  Trainer t2(c, one_each, &demos, 42);
+  t2.iterate();
+  EXPECT_EQ(std::vector<std::string>(one_each.calls.begin(), one_each.calls.begin() + 4),
+            (std::vector<std::string>{"start 0+1", "start 1+1", "finish 0", "start 0+1"}));
+}
+
 // Saving after iteration 2 and resuming in a fresh trainer gives the same iteration 3 as
 // running straight through.
 TEST(Trainer, ResumeFromCheckpointContinuesBitwise) {

@@ -49,8 +49,9 @@ TEST(SimConversions, StepBatchRoundTripIsBitwise) {
   b.truncated = {1, 0, 0};
   b.diverged = {0};
   gail_vr::StepBatchMsg msg;
-  stepBatchToMsg(b, 42, msg);
+  stepBatchToMsg(b, 42, 6, msg);
   EXPECT_EQ(msg.seq, 42u);
+  EXPECT_EQ(msg.first_env, 6u);
   EXPECT_FALSE(msg.error);
   EXPECT_EQ(msg.num_envs, 3u);
   EXPECT_EQ(msg.obs_dim, 5u);
@@ -67,8 +68,10 @@ TEST(SimConversions, StepBatchRoundTripIsBitwise) {
 
   msg.reward.pop_back();
   EXPECT_NE(stepBatchFromMsg(msg, back).find("reward has 2 values, expected 3"), std::string::npos);
-  errorToMsg(43, "act_dim is 2, expected 3", 3, 5, msg);
+  errorToMsg(43, "act_dim is 2, expected 3", 2, 3, 5, msg);
   EXPECT_TRUE(msg.error);
+  EXPECT_EQ(msg.first_env, 2u);
+  EXPECT_EQ(msg.num_envs, 3u);
   EXPECT_TRUE(msg.obs.empty());
   EXPECT_NE(stepBatchFromMsg(msg, back).find("act_dim is 2"), std::string::npos);
 }
@@ -76,14 +79,22 @@ TEST(SimConversions, StepBatchRoundTripIsBitwise) {
 TEST(SimConversions, ActionShapeIsChecked) {
   const Eigen::MatrixXd a = Eigen::MatrixXd::Random(3, 4);
   gail_vr::ActionBatch msg;
-  actionsToMsg(a, 7, msg);
+  actionsToMsg(a, 7, 0, msg);
   EXPECT_EQ(msg.seq, 7u);
+  EXPECT_EQ(msg.first_env, 0u);
   EXPECT_EQ(msg.num_envs, 4u);
   EXPECT_EQ(msg.act_dim, 3u);
   Eigen::MatrixXd out;
   ASSERT_EQ(actionsFromMsg(msg, 4, 3, out), "");
   EXPECT_TRUE(bitwiseEqual(out, a));
-  EXPECT_EQ(actionsFromMsg(msg, 5, 3, out), "num_envs is 4, expected 5");
+  EXPECT_EQ(actionsFromMsg(msg, 5, 3, out), "") << "envs [0, 4) of a simulator of 5 envs";
+  EXPECT_EQ(actionsFromMsg(msg, 3, 3, out), "envs [first_env, first_env + num_envs) = [0, 4) is not a non-empty range of the simulator's 3 envs");
+  msg.first_env = 2;
+  EXPECT_EQ(actionsFromMsg(msg, 6, 3, out), "");
+  EXPECT_EQ(actionsFromMsg(msg, 5, 3, out), "envs [first_env, first_env + num_envs) = [2, 6) is not a non-empty range of the simulator's 5 envs");
+  msg.first_env = 0xffffffffu;  // no wrap-around in the range check
+  EXPECT_NE(actionsFromMsg(msg, 5, 3, out), "");
+  msg.first_env = 0;
   EXPECT_EQ(actionsFromMsg(msg, 4, 2, out), "act_dim is 3, expected 2");
   msg.actions.pop_back();
   EXPECT_EQ(actionsFromMsg(msg, 4, 3, out), "actions has 11 values, expected num_envs x act_dim = 4 x 3 = 12");

@@ -1,5 +1,5 @@
 // rostest client of sim_node (test/ros/sim_node.test): the lock-step protocol is bitwise the
-// in-process MujocoVecEnv, malformed batches are rejected without a state change, the
+// in-process MujocoVecEnv (whole batches, and ranges pipelined through RosVecEnv), malformed batches are rejected without a state change, the
 // visualization of env 0 matches the simulated state, /clock is monotonic across resets,
 // diverging envs (an unstable model, node started by the test) are reported and reset exactly
 // as in-process, and a bad parameter makes the node exit at start naming it.
@@ -24,6 +24,7 @@
 #include <mutex>
 #include <set>
 
+#include "gail_vr/ros/ros_vec_env.h"
 #include "gail_vr/ros/sim_conversions.h"
 #include "gail_vr/sim/mujoco_vec_env.h"
 #include "node_process.h"
@@ -107,7 +108,7 @@ void resetBoth(test::SimClient& sim, MujocoVecEnv& local, uint64_t seed) {
 
 gail_vr::ActionBatch actionMsg(const Eigen::MatrixXd& a, uint64_t seq) {
   gail_vr::ActionBatch m;
-  actionsToMsg(a, seq, m);
+  actionsToMsg(a, seq, 0, m);
   return m;
 }
 
@@ -206,7 +207,12 @@ TEST(SimNode, MalformedBatchesAreRejectedWithoutStateChange) {
     bad.push_back(b);
   }
   {
-    Bad b{"wrong num_envs", actionMsg(Eigen::MatrixXd::Zero(3, 3), next), {"num_envs is 3, expected 4"}};
+    Bad b{"envs beyond the node", actionMsg(Eigen::MatrixXd::Zero(3, 3), next), {"[2, 5)", "simulator's 4 envs"}};
+    b.msg.first_env = 2;
+    bad.push_back(b);
+  }
+  {
+    Bad b{"no envs", actionMsg(Eigen::MatrixXd::Zero(3, 0), next), {"[0, 0)", "non-empty"}};
     bad.push_back(b);
   }
   {
@@ -243,6 +249,7 @@ TEST(SimNode, MalformedBatchesAreRejectedWithoutStateChange) {
     ASSERT_TRUE(r) << b.what << ": no reply (the node must answer a malformed batch)";
     EXPECT_TRUE(r->error) << b.what;
     EXPECT_EQ(r->seq, b.msg.seq) << b.what;
+    EXPECT_EQ(r->first_env, b.msg.first_env) << b.what << ": the reply names the batch's envs";
     for (const std::string& s : b.expect)
       EXPECT_NE(r->error_message.find(s), std::string::npos) << b.what << ": '" << r->error_message << "' lacks '" << s << "'";
     EXPECT_TRUE(r->obs.empty() && r->reward.empty() && r->final_obs.empty()) << b.what << ": an error reply carries no state";
@@ -250,6 +257,55 @@ TEST(SimNode, MalformedBatchesAreRejectedWithoutStateChange) {
   // Nothing was stepped: the next good batches are exactly the in-process ones.
   for (int k = 0; k < 3; ++k) ASSERT_NO_FATAL_FAILURE(good());
   EXPECT_EQ(seq, 6u);
+}
+
+// The trainer's pipelined stepping through RosVecEnv: two ranges in flight at once (finished in
+// either order) give bitwise the in-process results of the same ranges.
+TEST(SimNode, PipelinedRangesAreBitwiseTheInProcessEnv) {
+  const SimConfig c = nodeConfig(g_sim_ns);
+  MujocoVecEnv local(c);
+  ASSERT_NO_FATAL_FAILURE(resetBoth(*g_sim, local, c.seed));
+  RosVecEnvConfig rc;
+  rc.sim_namespaces = {g_sim_ns};
+  RosVecEnv remote(ros::NodeHandle(), rc);
+  Eigen::MatrixXd obs_remote, obs_local;
+  remote.reset(obs_remote);
+  local.reset(obs_local);
+  ASSERT_TRUE(sameBits("reset obs", std::vector<double>(obs_remote.data(), obs_remote.data() + obs_remote.size()), obs_local));
+
+  auto same = [](const StepResult& a, const StepResult& b) {
+    return a.obs.size() == b.obs.size() && std::memcmp(a.obs.data(), b.obs.data(), sizeof(double) * a.obs.size()) == 0 &&
+           std::memcmp(a.final_obs.data(), b.final_obs.data(), sizeof(double) * a.obs.size()) == 0 &&
+           std::memcmp(a.reward.data(), b.reward.data(), sizeof(double) * a.reward.size()) == 0 &&
+           a.terminated == b.terminated && a.truncated == b.truncated && a.diverged == b.diverged;
+  };
+  Rng rng(uint64_t(g_action_seed) + 2);
+  StepResult got0, got1, ref0, ref1;
+  int ended = 0;
+  for (int t = 1; t <= 60; ++t) {
+    const Eigen::MatrixXd a = randomActions(rng, local.actDim(), local.numEnvs());
+    remote.startStep(0, a.leftCols(1));
+    remote.startStep(1, a.rightCols(3));
+    if (t == 1) {
+      EXPECT_THROW(remote.startStep(3, a.rightCols(1)), std::logic_error) << "env 3 is in flight";
+      EXPECT_THROW(remote.startStep(4, a.rightCols(1)), std::invalid_argument) << "there is no env 4";
+    }
+    local.stepRange(0, a.leftCols(1), ref0);
+    local.stepRange(1, a.rightCols(3), ref1);
+    if (t % 2) {
+      remote.finishStep(1, got1);
+      remote.finishStep(0, got0);
+    } else {
+      remote.finishStep(0, got0);
+      remote.finishStep(1, got1);
+    }
+    ASSERT_TRUE(same(got0, ref0)) << "envs [0, 1) at step " << t;
+    ASSERT_TRUE(same(got1, ref1)) << "envs [1, 4) at step " << t;
+    for (uint8_t e : ref1.terminated) ended += e;
+    for (uint8_t e : ref1.truncated) ended += e;
+  }
+  EXPECT_GE(ended, 3) << "the auto-reset path was compared too";
+  EXPECT_THROW(remote.finishStep(0, got0), std::logic_error) << "nothing is in flight";
 }
 
 TEST(SimNode, VisualizationOfEnv0) {

@@ -31,22 +31,31 @@ bool bitwiseEqual(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
 }
 
 // Runs reset + K random steps and returns every observation, reward and end flag in one matrix.
-Eigen::MatrixXd trace(const SimConfig& c, int steps) {
+// groups > 1: each step is taken as that many env ranges, all started before any is finished.
+Eigen::MatrixXd trace(const SimConfig& c, int steps, int groups = 1) {
   MujocoVecEnv env(c);
+  const int N = env.numEnvs();
   Rng rng(99);
   Eigen::MatrixXd obs;
   env.reset(obs);
   StepResult s;
-  Eigen::MatrixXd out(env.obsDim() * 2 + 3, env.numEnvs() * steps);
+  Eigen::MatrixXd out(env.obsDim() * 2 + 3, N * steps);
+  auto first = [&](int g) { return N * g / groups; };
   for (int t = 0; t < steps; ++t) {
-    env.step(randomActions(rng, env.actDim(), env.numEnvs()), s);
-    for (int e = 0; e < env.numEnvs(); ++e) {
-      auto col = out.col(t * env.numEnvs() + e);
-      col.head(env.obsDim()) = s.obs.col(e);
-      col.segment(env.obsDim(), env.obsDim()) = s.final_obs.col(e);
-      col[2 * env.obsDim()] = s.reward[e];
-      col[2 * env.obsDim() + 1] = s.terminated[size_t(e)];
-      col[2 * env.obsDim() + 2] = s.truncated[size_t(e)];
+    const Eigen::MatrixXd a = randomActions(rng, env.actDim(), N);
+    if (groups == 1) env.step(a, s);
+    for (int g = 0; g < groups; ++g)
+      if (groups > 1) env.startStep(first(g), a.middleCols(first(g), first(g + 1) - first(g)));
+    for (int g = 0; g < groups; ++g) {
+      if (groups > 1) env.finishStep(first(g), s);
+      for (int j = 0; j < first(g + 1) - first(g); ++j) {
+        auto col = out.col(t * N + first(g) + j);
+        col.head(env.obsDim()) = s.obs.col(j);
+        col.segment(env.obsDim(), env.obsDim()) = s.final_obs.col(j);
+        col[2 * env.obsDim()] = s.reward[j];
+        col[2 * env.obsDim() + 1] = s.terminated[size_t(j)];
+        col[2 * env.obsDim() + 2] = s.truncated[size_t(j)];
+      }
     }
   }
   return out;
@@ -63,6 +72,24 @@ TEST(MujocoVecEnv, SameSeedIsBitwiseEqualAndThreadCountDoesNotMatter) {
     c.seed = 4;
     EXPECT_FALSE(bitwiseEqual(one, trace(c, 120))) << task << " seed must matter";
   }
+}
+
+TEST(MujocoVecEnv, SteppingInRangesEqualsSteppingTheWholeBatch) {
+  SimConfig c = config("hopper", 5, 2);
+  c.max_episode_steps = 30;
+  const Eigen::MatrixXd whole = trace(c, 90);
+  EXPECT_TRUE(bitwiseEqual(whole, trace(c, 90, 2)));
+  EXPECT_TRUE(bitwiseEqual(whole, trace(c, 90, 5)));
+
+  MujocoVecEnv env(c);
+  Eigen::MatrixXd obs;
+  env.reset(obs);
+  StepResult s;
+  env.startStep(1, Eigen::MatrixXd::Zero(3, 2));
+  EXPECT_THROW(env.startStep(1, Eigen::MatrixXd::Zero(3, 2)), std::logic_error) << "envs 1, 2 are in flight";
+  EXPECT_THROW(env.finishStep(0, s), std::logic_error) << "nothing from env 0 was started";
+  env.finishStep(1, s);
+  EXPECT_EQ(s.obs.cols(), 2);
 }
 
 TEST(MujocoVecEnv, AutoResetReturnsTheTrueFinalObservationAndTruncatesAtTheLimit) {
@@ -126,7 +153,27 @@ TEST(MujocoVecEnv, BadActionsAreRefusedWithTheirPlaceAndNothingIsStepped) {
     env.step(Eigen::MatrixXd::Zero(2, 3), s);
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "action batch is 2 x 3, expected act_dim x num_envs = 3 x 3");
+    EXPECT_STREQ(e.what(), "action batch is 2 x 3, expected 3 rows (act_dim), one column per env");
+  }
+  try {
+    env.step(Eigen::MatrixXd::Zero(3, 2), s);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "step: actions are 3 x 2, expected act_dim x num_envs = 3 x 3");
+  }
+  try {
+    env.stepRange(2, Eigen::MatrixXd::Zero(3, 2), s);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "action batch for envs [2, 4) is not a non-empty range of the 3 envs");
+  }
+  Eigen::MatrixXd b = Eigen::MatrixXd::Zero(3, 2);
+  b(1, 1) = INFINITY;
+  try {
+    env.stepRange(1, b, s);  // env 2 is column 1 of this range
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "action of env 2, component 1 is inf (must be finite)");
   }
   EXPECT_EQ(env.saveState(), before);
 }

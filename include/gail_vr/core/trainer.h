@@ -36,6 +36,11 @@ struct TrainerConfig {
   Algorithm algorithm = Algorithm::GailVr;
   int64_t total_env_steps = 1000000;
   int num_steps = 2048;  // T: steps per env per iteration
+  // The envs are stepped in up to this many groups (one per env at most), in turn: pipelining,
+  // a simulator node steps one group while the trainer computes the next one's actions. The
+  // group sizes round the last bits of the policy's matrix products, so results are bitwise
+  // reproducible for a given env_groups (in-process or through nodes), not across values.
+  int env_groups = 1;
   double gamma = 0.99, gae_lambda = 0.95;
 
   std::vector<int> policy_hidden{64, 64}, value_hidden{64, 64};

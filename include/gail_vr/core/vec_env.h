@@ -29,11 +29,33 @@ public:
   virtual Eigen::VectorXd actionHigh() const = 0;
   // Resets every env; obs: (obs_dim x N).
   virtual void reset(Eigen::MatrixXd& obs) = 0;
-  // actions: (act_dim x N). Ended episodes are reset; their last observation is in final_obs.
-  virtual void step(const Eigen::MatrixXd& actions, StepResult& out) = 0;
+  // Steps envs [first, first + n) with actions (act_dim x n); the others keep their state. out
+  // gets one column per stepped env. Ended episodes are reset; their last observation is in
+  // final_obs. Throws std::invalid_argument (nothing stepped) for a bad range or action.
+  virtual void stepRange(int first, const Eigen::MatrixXd& actions, StepResult& out) = 0;
+  // All envs: actions (act_dim x N); throws std::invalid_argument for another column count.
+  void step(const Eigen::MatrixXd& actions, StepResult& out);
+
+  // Pipelined stepping: startStep sends a range off and finishStep(first, out) collects it, so
+  // a remote simulator steps one range while the caller computes the next range's actions.
+  // Ranges in flight must not overlap. This default steps in startStep.
+  virtual void startStep(int first, const Eigen::MatrixXd& actions);
+  virtual void finishStep(int first, StepResult& out);
+
   // Full environment state (physics, RNG, step counters) for checkpoints; empty if unsupported.
   virtual std::string saveState() const { return {}; }
   virtual void loadState(const std::string& /*state*/) {}
+
+private:
+  struct Started {
+    int first = 0;
+    bool busy = false;
+    StepResult result;
+  };
+  std::vector<Started> started_;  // the default's results, reused from step to step
 };
+
+// Throws std::invalid_argument unless [first, first + count) is a non-empty range of num_envs envs.
+void checkEnvRange(int first, int count, int num_envs);
 
 }  // namespace gail_vr

@@ -1,8 +1,10 @@
 #pragma once
 // A VecEnv whose environments live in one or more simulator nodes (sim_node), stepped in
-// lock-step: one ActionBatch to every node, then wait for every node's StepBatch with the same
-// sequence number. All nodes step concurrently; the replies are served on the caller's thread
-// from a private callback queue, so the round trip has no spinner hand-off.
+// lock-step: an ActionBatch to every node a range of envs touches, then wait for each node's
+// StepBatch with the same sequence number. All nodes step concurrently, and with startStep /
+// finishStep several ranges can be in flight (the trainer's pipelined groups): a node steps one
+// while the trainer computes the next. The replies are served on the caller's thread from a
+// private callback queue, so the round trip has no spinner hand-off.
 #include <ros/callback_queue.h>
 #include <ros/ros.h>
 
@@ -41,20 +43,34 @@ public:
   Eigen::VectorXd actionLow() const override { return low_; }
   Eigen::VectorXd actionHigh() const override { return high_; }
   void reset(Eigen::MatrixXd& obs) override;
-  void step(const Eigen::MatrixXd& actions, StepResult& out) override;
+  void stepRange(int first, const Eigen::MatrixXd& actions, StepResult& out) override;
+  // Throws std::invalid_argument for a bad range or shape, std::logic_error for a range that
+  // overlaps one in flight (or finishes none), SimulatorLost for a node that does not answer
+  // within step_timeout or refuses the batch.
+  void startStep(int first, const Eigen::MatrixXd& actions) override;
+  void finishStep(int first, StepResult& out) override;
 
   const std::string& task() const { return task_; }
   double dt() const { return dt_; }
 
 private:
+  struct InFlight {  // one ActionBatch sent to a node
+    uint64_t seq;
+    int first_env, num_envs;                 // global env indices
+    gail_vr::StepBatchMsg::ConstPtr reply;   // set by the callback when it arrives
+  };
   struct Node {
     std::string ns;
     int first_env = 0, num_envs = 0;
     ros::Publisher action_pub;
     ros::Subscriber step_sub;
     ros::ServiceClient reset_srv, info_srv;
-    gail_vr::StepBatchMsg::ConstPtr reply;  // the reply with the awaited seq, set by the callback
+    uint64_t seq = 0;  // of the last ActionBatch sent; the node expects +1 per batch after a reset
+    std::vector<InFlight> in_flight;
     gail_vr::ActionBatch action_msg;
+  };
+  struct Range {
+    int first, count;
   };
   void onStep(size_t node, const gail_vr::StepBatchMsg::ConstPtr& msg);
 
@@ -62,7 +78,7 @@ private:
   ros::NodeHandle nh_;
   ros::CallbackQueue queue_;
   std::vector<std::unique_ptr<Node>> nodes_;
-  uint64_t seq_ = 0;
+  std::vector<Range> started_;  // ranges between startStep and finishStep
   int num_envs_ = 0, obs_dim_ = 0, act_dim_ = 0;
   double dt_ = 0;
   std::string task_;

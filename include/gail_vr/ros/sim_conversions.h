@@ -14,19 +14,22 @@
 
 namespace gail_vr {
 
-// Checks the ActionBatch's declared and actual shape against (num_envs, act_dim) and copies the
-// actions into `actions` (act_dim x num_envs). Returns the problem (empty when the shape is
-// right; finiteness is MujocoVecEnv::checkActions' business). `actions` is unchanged on a problem.
-std::string actionsFromMsg(const gail_vr::ActionBatch& msg, int num_envs, int act_dim, Eigen::MatrixXd& actions);
+// Checks the ActionBatch's env range against a simulator of total_envs envs and its declared and
+// actual shape against act_dim, and copies the actions into `actions` (act_dim x num_envs).
+// Returns the problem (empty when the shape is right; finiteness is MujocoVecEnv::checkActions'
+// business). `actions` is unchanged on a problem.
+std::string actionsFromMsg(const gail_vr::ActionBatch& msg, int total_envs, int act_dim, Eigen::MatrixXd& actions);
 
-// actions: (act_dim x N) -> msg (reuses the message's capacity).
-void actionsToMsg(const Eigen::MatrixXd& actions, uint64_t seq, gail_vr::ActionBatch& msg);
+// actions (act_dim x n) for envs [first_env, first_env + n) -> msg (reuses the message's capacity).
+void actionsToMsg(const Eigen::MatrixXd& actions, uint64_t seq, int first_env, gail_vr::ActionBatch& msg);
 
-// A stepped batch -> msg with error = false (reuses the message's capacity; header untouched).
-void stepBatchToMsg(const StepResult& batch, uint64_t seq, gail_vr::StepBatchMsg& msg);
+// A stepped batch of envs from first_env -> msg with error = false (reuses the message's
+// capacity; header untouched).
+void stepBatchToMsg(const StepResult& batch, uint64_t seq, int first_env, gail_vr::StepBatchMsg& msg);
 
-// A rejected batch: error = true, the seq, the reason, the dimensions and empty arrays.
-void errorToMsg(uint64_t seq, const std::string& reason, int num_envs, int obs_dim, gail_vr::StepBatchMsg& msg);
+// A rejected batch: error = true, the seq, the reason, the range and dimensions, empty arrays.
+void errorToMsg(uint64_t seq, const std::string& reason, int first_env, int num_envs, int obs_dim,
+                gail_vr::StepBatchMsg& msg);
 
 // msg -> batch; returns the problem (an error reply, inconsistent array sizes) or empty.
 std::string stepBatchFromMsg(const gail_vr::StepBatchMsg& msg, StepResult& batch);

@@ -77,7 +77,8 @@ private:
   struct Request {
     enum Kind { kStep, kReset } kind = kStep;
     uint64_t seq = 0;
-    Eigen::MatrixXd actions;  // (act_dim x N), kStep with an empty problem
+    int first_env = 0, num_envs = 0;  // kStep: the envs the batch steps, as sent
+    Eigen::MatrixXd actions;  // (act_dim x num_envs), kStep with an empty problem
     std::string problem;      // kStep: why the batch is malformed
     bool reseed = false;      // kReset
     uint64_t seed = 0;
@@ -91,7 +92,7 @@ private:
   void processRequests();
   void doStep(Request& r);
   void doReset(Request& r);
-  void reject(uint64_t seq, const std::string& reason);
+  void reject(const Request& r, const std::string& reason);
   // /clock and the visualization, after the StepBatch or reset reply is out.
   void publishSideOutputs(bool force_visualization);
   ros::Time stamp() const;

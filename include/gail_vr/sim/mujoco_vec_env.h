@@ -42,9 +42,9 @@ public:
   Eigen::VectorXd actionLow() const override { return info_.action_low; }
   Eigen::VectorXd actionHigh() const override { return info_.action_high; }
   void reset(Eigen::MatrixXd& obs) override;
-  // Throws std::invalid_argument (nothing stepped) for a wrong shape or a non-finite value,
-  // naming the env and component.
-  void step(const Eigen::MatrixXd& actions, StepResult& out) override;
+  // Throws std::invalid_argument (nothing stepped) for a wrong shape or range or a non-finite
+  // value, naming the env and component. out.diverged holds indices within the range.
+  void stepRange(int first, const Eigen::MatrixXd& actions, StepResult& out) override;
   std::string saveState() const override;
   void loadState(const std::string& state) override;
 
@@ -54,8 +54,9 @@ public:
   ModelPtr model() const { return model_; }
   int64_t divergedCount() const { return diverged_count_; }
 
-  // Checks an action batch without stepping; returns an empty string when it is valid.
-  std::string checkActions(const Eigen::MatrixXd& actions) const;
+  // Checks actions for envs [first, first + actions.cols()) without stepping; returns an empty
+  // string when they are valid.
+  std::string checkActions(int first, const Eigen::MatrixXd& actions) const;
 
 private:
   SimConfig config_;
