@@ -7,6 +7,9 @@
 //   1 node       RosVecEnv over one sim_node with all envs
 //   2 nodes      RosVecEnv over two sim_nodes with half the envs each (stepped concurrently)
 // beside a bare env loop (MujocoVecEnv stepping uniform random actions, 1 thread, no learning).
+// By default every env set steps on one thread (--threads) and the trainer pipelines its rollout
+// in two env groups (--groups, ~env_groups), train_distributed.launch's defaults: so two nodes
+// have two cores where one node has one, and the in-process trainer has what one node has.
 //
 // Needs a ROS master and the trainer parameters under --params (bench/run_e2e_bench.sh starts a
 // private master and loads the two YAML files there). The sim_nodes are children of this process
@@ -16,8 +19,8 @@
 // wall clock it reports the CPU seconds per iteration (this process + its sim_nodes, from /proc)
 // and the share of the wall time spent waiting for env steps.
 //
-//   bench_e2e [--rounds 5] [--envs 16] [--threads 2] [--task hopper] [--params /bench_e2e/trainer]
-//             [--demos PATH] [--node PATH] [--seed 0] [--groups G (env_groups; default: the parameter's)]
+//   bench_e2e [--rounds 5] [--envs 16] [--threads 1] [--groups 2] [--task hopper]
+//             [--params /bench_e2e/trainer] [--demos PATH] [--node PATH] [--seed 0]
 #include <ros/ros.h>
 
 #include <algorithm>
@@ -46,19 +49,19 @@ namespace {
 struct Options {
   int rounds = 5;
   int envs = 16;
-  int threads = 2;  // stepping threads: in-process env and each sim_node (train.launch's default)
+  int threads = 1;  // stepping threads: in-process env and each sim_node
   std::string task = "hopper";
   std::string params = "/bench_e2e/trainer";
   std::string demos;  // default: <source>/data/demos/<task>.bag
   std::string node = GAIL_VR_SIM_NODE;
   uint64_t seed = 0;
-  int groups = 0;  // 0: env_groups from the parameters
+  int groups = 2;  // the trainer's env_groups
 };
 
 [[noreturn]] void usage(const std::string& why) {
   std::fprintf(stderr,
-               "bench_e2e: %s\nusage: bench_e2e [--rounds 5] [--envs 16] [--threads 2] [--task hopper] "
-               "[--params /bench_e2e/trainer] [--demos PATH] [--node PATH] [--seed 0] [--groups G]\n",
+               "bench_e2e: %s\nusage: bench_e2e [--rounds 5] [--envs 16] [--threads 1] [--groups 2] [--task hopper] "
+               "[--params /bench_e2e/trainer] [--demos PATH] [--node PATH] [--seed 0]\n",
                why.c_str());
   std::exit(2);
 }
@@ -84,7 +87,7 @@ Options parse(int argc, char** argv) {
   if (o.rounds < 1) usage("--rounds must be >= 1");
   if (o.envs < 2 || o.envs % 2) usage("--envs must be even and >= 2 (two nodes get half each)");
   if (o.threads < 1) usage("--threads must be >= 1");
-  if (o.groups < 0) usage("--groups must be >= 1");
+  if (o.groups < 1) usage("--groups must be >= 1");
   if (o.demos.empty()) o.demos = std::string(GAIL_VR_SOURCE_DIR) + "/data/demos/" + o.task + ".bag";
   return o;
 }
@@ -211,7 +214,7 @@ int main(int argc, char** argv) {
   TrainerConfig config;
   try {
     config = loadTrainerRosConfig(pnh).trainer;
-    if (o.groups > 0) config.env_groups = o.groups;
+    config.env_groups = o.groups;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_e2e: %s\n", e.what());
     return 1;

@@ -20,9 +20,9 @@
        The commented-out attributes below show where. A simulator node's num_threads should match
        its host's cores (on one machine: one node per core, num_threads 1).
 
-       The trainer pipelines the rollout in env_groups groups (default: two per simulator), so
-       each node steps one group while the trainer computes another's actions: the network round
-       trip hides behind the physics (docs/BENCHMARKS.md). -->
+       The trainer pipelines the rollout in env_groups groups (default 2: with two simulators,
+       one each), so a node steps its group while the trainer computes another group's actions:
+       the round trip hides behind the physics (docs/BENCHMARKS.md). -->
   <arg name="task" default="hopper"/>
   <arg name="algo" default="gail_vr"/>          <!-- gail_vr | gail | gail_gp | wgail | bc | ppo -->
   <arg name="seed" default="0"/>                <!-- trainer seed; simulator k gets seed + 1000 k -->
@@ -32,7 +32,7 @@
   <arg name="num_sims" default="2"/>            <!-- simulator nodes /sim_0 .. /sim_{num_sims-1}, 1 to 4 -->
   <arg name="num_envs" default="8"/>            <!-- environments per simulator node -->
   <arg name="num_threads" default="1"/>         <!-- stepping threads per simulator node -->
-  <arg name="env_groups" default="$(eval 2 * int(arg('num_sims')))"/>  <!-- 1: no pipelining -->
+  <arg name="env_groups" default="2"/>        <!-- pipelined rollout groups; 1: none (docs/BENCHMARKS.md) -->
   <arg name="output_dir" default="$(env HOME)/gail_vr_runs/$(arg task)_$(arg algo)_$(arg seed)_dist"/>
   <arg name="total_env_steps" default=""/>      <!-- empty: the task's config/tasks/<task>.yaml value -->
   <arg name="resume" default="false"/>

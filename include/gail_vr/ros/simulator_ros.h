@@ -8,8 +8,10 @@
 //   joint_states, /tf, ~markers   env 0 for rviz (~visualize), see SimVisualizer
 //   /clock          rosgraph_msgs/Clock (~publish_clock)
 //
-// Lock-step protocol: the client calls ~reset, then sends ActionBatch seq 1, 2, ... each after
-// the StepBatch of the previous one. A batch with the wrong shape, a non-finite action, or a
+// Lock-step protocol: the client calls ~reset, then sends ActionBatch seq 1, 2, ... Each batch
+// steps envs [first_env, first_env + num_envs) (all of them, or one group of a pipelined
+// trainer: several batches for disjoint ranges may be in flight, and they are stepped in seq
+// order). A batch with the wrong shape or range, a non-finite action, or a
 // seq other than previous + 1 (stale, duplicate, skipped) is not stepped: the node answers
 // with a StepBatch error = true, the batch's seq and the reason, changes no state, and goes on.
 // Before the first ~reset (and after a MuJoCo error) every batch is rejected: the state of the
@@ -17,7 +19,7 @@
 // an in-process MujocoVecEnv(S) reset once.
 //
 // Threads: the ~action callback runs on the loop thread's own callback queue (run()), so a
-// batch goes from the socket to MujocoVecEnv::step with a single thread hand-off; it only
+// batch goes from the socket to MujocoVecEnv::stepRange with a single thread hand-off; it only
 // validates the batch and queues it. The services run on an AsyncSpinner thread; ~reset queues
 // a request and waits for the loop to do it. The visualizer publishes on its own thread.
 #include <ros/callback_queue.h>
