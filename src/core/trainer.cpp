@@ -138,8 +138,8 @@ void Trainer::rollout(IterationStats& stats) {
   std::vector<int> cut_columns;
 
   // The envs are stepped in groups, in turn: a simulator node steps one group while the next
-  // group's actions are computed here. Sampling goes group by group, so the random stream and
-  // every number are the same for any group count.
+  // group's actions are computed here. Sampling goes group by group in env order, so the random
+  // stream is the same for any group count (the products' last bits are not: env_groups).
   const int G = std::min(config_.env_groups, N);
   auto groupFirst = [&](int g) { return int(int64_t(N) * g / G); };
   auto act = [&](int t, int first, int n) {

@@ -105,10 +105,10 @@ void RosVecEnv::stepRange(int first, const Eigen::MatrixXd& actions, StepResult&
 
 void RosVecEnv::startStep(int first, const Eigen::MatrixXd& actions) {
   const int n = int(actions.cols());
-  if (actions.rows() != act_dim_ || n < 1 || first < 0 || first > num_envs_ - n)
-    throw std::invalid_argument("RosVecEnv: actions are " + std::to_string(actions.rows()) + " x " + std::to_string(n) +
-                                " from env " + std::to_string(first) + ", expected act_dim " + std::to_string(act_dim_) +
-                                " x n with first + n <= num_envs = " + std::to_string(num_envs_));
+  if (actions.rows() != act_dim_)
+    throw std::invalid_argument("RosVecEnv: actions have " + std::to_string(actions.rows()) + " rows, expected act_dim " +
+                                std::to_string(act_dim_));
+  checkEnvRange(first, n, num_envs_);
   for (const Range& r : started_)
     if (first < r.first + r.count && r.first < first + n)
       throw std::logic_error("RosVecEnv::startStep: envs [" + std::to_string(first) + ", " + std::to_string(first + n) +
