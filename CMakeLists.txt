@@ -128,6 +128,7 @@ if(CATKIN_ENABLE_TESTING)
   # The node under test, a twin node with /clock, and the client (test/ros/sim_node.test).
   add_rostest_gtest(test_sim_node test/ros/sim_node.test test/ros/test_sim_node.cpp)
   target_link_libraries(test_sim_node gail_vr_ros)
+  target_include_directories(test_sim_node PRIVATE test)
   target_compile_definitions(test_sim_node PRIVATE GAIL_VR_MODEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models"
                                                    GAIL_VR_SIM_NODE="$<TARGET_FILE:sim_node>")
   add_dependencies(test_sim_node sim_node)

@@ -34,7 +34,7 @@
 #include <string>
 #include <vector>
 
-#include "../test/ros/node_process.h"
+#include "../test/child_process.h"
 #include "gail_vr/demo/bag_reader.h"
 #include "gail_vr/ros/ros_vec_env.h"
 #include "gail_vr/ros/trainer_ros.h"
@@ -225,17 +225,17 @@ int main(int argc, char** argv) {
   LoadedDemonstrations loaded = readDemonstrations(read);
   Rng demo_rng(o.seed);
   const int num_trajectories = int(std::min<int64_t>(10, loaded.summary.num_trajectories));
-  const DemonstrationSet demos = selectTrajectories(loaded, num_trajectories, 20, demo_rng);
+  const Demonstrations demos = selectTrajectories(loaded, num_trajectories, 20, demo_rng);
 
   // The simulator nodes, every parameter explicit (private parameters of earlier runs stay).
   auto startNode = [&](const std::string& name, int n, uint64_t seed) {
-    return std::make_unique<test::NodeProcess>(std::vector<std::string>{
+    return std::make_unique<test::ChildProcess>(std::vector<std::string>{
         o.node, "__name:=" + name, "_task:=" + o.task, "_num_envs:=" + std::to_string(n), "_seed:=" + std::to_string(seed),
         "_num_threads:=" + std::to_string(o.threads), "_max_episode_steps:=0", "_visualize:=false",
         "_publish_clock:=false", "_model:="});
   };
   const int half = o.envs / 2;
-  std::vector<std::unique_ptr<test::NodeProcess>> nodes;
+  std::vector<std::unique_ptr<test::ChildProcess>> nodes;
   nodes.push_back(startNode("bench_e2e_sim_all", o.envs, o.seed));
   nodes.push_back(startNode("bench_e2e_sim_half0", half, o.seed));
   nodes.push_back(startNode("bench_e2e_sim_half1", half, o.seed + 1000));

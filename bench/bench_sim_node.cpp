@@ -28,7 +28,7 @@
 #include <string>
 #include <vector>
 
-#include "../test/ros/node_process.h"
+#include "../test/child_process.h"
 #include "../test/ros/sim_client.h"
 #include "gail_vr/ros/sim_conversions.h"
 #include "gail_vr/sim/mujoco_vec_env.h"
@@ -152,7 +152,7 @@ class ThroughNode {
 public:
   ThroughNode(test::SimClient& sim, std::vector<gail_vr::ActionBatch>& pool, pid_t node)
       : sim_(sim), pool_(pool), node_(node) {
-    gail_vr::StepBatchMsg r0;
+    gail_vr::StepBatch r0;
     if (!sim_.reset(r0)) {
       std::fprintf(stderr, "bench_sim_node: ~reset failed\n");
       std::exit(1);
@@ -177,7 +177,7 @@ private:
   void step() {
     gail_vr::ActionBatch& m = pool_[size_t(seq_) % pool_.size()];
     m.seq = ++seq_;
-    gail_vr::StepBatchMsg::ConstPtr r = sim_.exchange(m, 10.0);
+    gail_vr::StepBatch::ConstPtr r = sim_.exchange(m, 10.0);
     if (!r || r->error) {
       std::fprintf(stderr, "bench_sim_node: seq %llu: %s\n", static_cast<unsigned long long>(seq_),
                    r ? r->error_message.c_str() : "no reply within 10 s");
@@ -229,13 +229,13 @@ int main(int argc, char** argv) {
 
     const std::string name = "bench_sim_" + std::to_string(n);
     // Every parameter explicitly: private parameters of an earlier run stay on the server.
-    test::NodeProcess node({o.node, "__name:=" + name, "_task:=" + o.task, "_num_envs:=" + std::to_string(n),
+    test::ChildProcess node({o.node, "__name:=" + name, "_task:=" + o.task, "_num_envs:=" + std::to_string(n),
                             "_seed:=0", "_num_threads:=1", "_max_episode_steps:=0",
                             std::string("_visualize:=") + (o.visualize ? "true" : "false"), "_visualize_every:=1",
                             "_publish_clock:=false", "_model:="});
     test::SimClient sim(nh, "/" + name);
     const std::string problem = sim.waitReady(30);
-    if (!problem.empty() || !node.alive()) {
+    if (!problem.empty() || !node.running()) {
       std::fprintf(stderr, "bench_sim_node: %s\n", problem.empty() ? "sim_node exited" : problem.c_str());
       return 1;
     }

@@ -90,7 +90,7 @@ DiscriminatorConfig discriminatorFor(const TrainerConfig& c) {
 }
 }  // namespace
 
-Trainer::Trainer(const TrainerConfig& config, VecEnv& env, const DemonstrationSet* demos, uint64_t seed)
+Trainer::Trainer(const TrainerConfig& config, VecEnv& env, const Demonstrations* demos, uint64_t seed)
     : config_(config), env_(env), demos_(demos), rng_(seed), ppo_(config.ppo) {
   config_.validate();
   const int N = env.numEnvs(), od = env.obsDim(), ad = env.actDim();

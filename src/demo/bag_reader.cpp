@@ -481,7 +481,7 @@ LoadedDemonstrations readDemonstrations(const BagReadOptions& options) {
   for (const FileData& f : files)
     for (const Episode& ep : f.episodes) total += Eigen::Index(ep.obs.size()) / od;
   LoadedDemonstrations out;
-  DemonstrationSet& set = out.set;
+  Demonstrations& set = out.set;
   set.obs.resize(od, total);
   set.actions.resize(ad, total);
   Eigen::Index start = 0;
@@ -506,7 +506,7 @@ LoadedDemonstrations readDemonstrations(const BagReadOptions& options) {
   return out;
 }
 
-DemonstrationSet selectTrajectories(const LoadedDemonstrations& demos, int num_trajectories, int subsample, Rng& rng) {
+Demonstrations selectTrajectories(const LoadedDemonstrations& demos, int num_trajectories, int subsample, Rng& rng) {
   const std::string files = joinSources(demos.summary.sources);
   const int have = int(demos.set.trajectories.size());
   if (num_trajectories > have)

@@ -5,8 +5,8 @@
 
 namespace gail_vr {
 
-void demonstrationsToMsg(const DemonstrationSet& set, const std::string& task, const std::string& source,
-                         gail_vr::DemonstrationSetMsg& msg) {
+void demonstrationsToMsg(const Demonstrations& set, const std::string& task, const std::string& source,
+                         gail_vr::DemonstrationSet& msg) {
   Eigen::Index next = 0;
   for (size_t k = 0; k < set.trajectories.size(); ++k) {
     const Trajectory& t = set.trajectories[k];
@@ -39,7 +39,7 @@ void demonstrationsToMsg(const DemonstrationSet& set, const std::string& task, c
   }
 }
 
-DemonstrationSet demonstrationsFromMsg(const gail_vr::DemonstrationSetMsg& msg, const std::string& topic) {
+Demonstrations demonstrationsFromMsg(const gail_vr::DemonstrationSet& msg, const std::string& topic) {
   const std::string& src = msg.source;
   auto fail = [&](const std::string& detail) {
     throw DemonstrationError(src, topic, -1, "DemonstrationSet: " + detail);
@@ -82,7 +82,7 @@ DemonstrationSet demonstrationsFromMsg(const gail_vr::DemonstrationSetMsg& msg, 
     if (!std::isfinite(msg.actions[i]))
       fail("actions[" + std::to_string(i) + "] (pair " + std::to_string(i / ad) + ", component " +
            std::to_string(i % ad) + ") is " + demoNumber(msg.actions[i]) + ", expected a finite value");
-  DemonstrationSet set;
+  Demonstrations set;
   set.obs.resize(Eigen::Index(od), Eigen::Index(pairs));
   set.actions.resize(Eigen::Index(ad), Eigen::Index(pairs));
   if (pairs > 0) {

@@ -64,7 +64,7 @@ DemoRos::DemoRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh), 
     config_.read.obs_dim = int(info.response.obs_dim);
     config_.read.act_dim = int(info.response.act_dim);
   }
-  set_pub_ = pnh_.advertise<gail_vr::DemonstrationSetMsg>("demonstrations", 1, true);
+  set_pub_ = pnh_.advertise<gail_vr::DemonstrationSet>("demonstrations", 1, true);
   summary_pub_ = pnh_.advertise<std_msgs::String>("summary", 1, true);
   response_.ok = false;
   response_.pending = true;  // file mode: still loading (not an error); live: waiting for episodes
@@ -118,7 +118,7 @@ void DemoRos::serve(const std::vector<std::string>& bags, const std::string& sou
     }
     Rng rng(config_.seed);
     const int wanted = config_.num_trajectories > 0 ? config_.num_trajectories : available;
-    const DemonstrationSet selected = selectTrajectories(loaded, wanted, config_.subsample, rng);
+    const Demonstrations selected = selectTrajectories(loaded, wanted, config_.subsample, rng);
     gail_vr::GetDemonstrations::Response res;
     res.ok = true;
     demonstrationsToMsg(selected, config_.task.empty() ? loaded.summary.task : config_.task, source, res.dataset);

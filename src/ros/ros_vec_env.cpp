@@ -24,8 +24,8 @@ RosVecEnv::RosVecEnv(ros::NodeHandle nh, const RosVecEnvConfig& config) : config
   for (size_t k = 0; k < config_.sim_namespaces.size(); ++k) {
     auto node = std::make_unique<Node>();
     node->ns = config_.sim_namespaces[k];
-    ros::SubscribeOptions so = ros::SubscribeOptions::create<gail_vr::StepBatchMsg>(
-        node->ns + "/step", 8, [this, k](const gail_vr::StepBatchMsg::ConstPtr& m) { onStep(k, m); }, ros::VoidPtr(),
+    ros::SubscribeOptions so = ros::SubscribeOptions::create<gail_vr::StepBatch>(
+        node->ns + "/step", 8, [this, k](const gail_vr::StepBatch::ConstPtr& m) { onStep(k, m); }, ros::VoidPtr(),
         &queue_);
     so.transport_hints = ros::TransportHints().tcpNoDelay();
     node->step_sub = nh_.subscribe(so);
@@ -71,7 +71,7 @@ RosVecEnv::RosVecEnv(ros::NodeHandle nh, const RosVecEnvConfig& config) : config
     }
 }
 
-void RosVecEnv::onStep(size_t node, const gail_vr::StepBatchMsg::ConstPtr& msg) {
+void RosVecEnv::onStep(size_t node, const gail_vr::StepBatch::ConstPtr& msg) {
   // A seq that is not in flight is a late answer to a step already given up on.
   for (InFlight& f : nodes_[node]->in_flight)
     if (f.seq == msg->seq) f.reply = msg;

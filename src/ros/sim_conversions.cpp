@@ -31,7 +31,7 @@ void actionsToMsg(const Eigen::MatrixXd& actions, uint64_t seq, int first_env, g
   msg.actions.assign(actions.data(), actions.data() + actions.size());
 }
 
-void stepBatchToMsg(const StepResult& batch, uint64_t seq, int first_env, gail_vr::StepBatchMsg& msg) {
+void stepBatchToMsg(const StepResult& batch, uint64_t seq, int first_env, gail_vr::StepBatch& msg) {
   msg.seq = seq;
   msg.first_env = uint32_t(first_env);
   msg.error = false;
@@ -47,7 +47,7 @@ void stepBatchToMsg(const StepResult& batch, uint64_t seq, int first_env, gail_v
 }
 
 void errorToMsg(uint64_t seq, const std::string& reason, int first_env, int num_envs, int obs_dim,
-                gail_vr::StepBatchMsg& msg) {
+                gail_vr::StepBatch& msg) {
   msg.seq = seq;
   msg.first_env = uint32_t(first_env);
   msg.error = true;
@@ -62,7 +62,7 @@ void errorToMsg(uint64_t seq, const std::string& reason, int first_env, int num_
   msg.diverged.clear();
 }
 
-std::string stepBatchFromMsg(const gail_vr::StepBatchMsg& msg, StepResult& batch) {
+std::string stepBatchFromMsg(const gail_vr::StepBatch& msg, StepResult& batch) {
   if (msg.error) return "StepResult seq " + std::to_string(msg.seq) + " is an error reply: " + msg.error_message;
   const size_t n = msg.num_envs, d = msg.obs_dim;
   std::ostringstream s;

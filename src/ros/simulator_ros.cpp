@@ -96,7 +96,7 @@ SimulatorRos::SimulatorRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::s
   taskInfoToMsg(info, info_msg_);
   obs_.resize(info.obs_dim, info.num_envs);
 
-  step_pub_ = pnh_.advertise<gail_vr::StepBatchMsg>("step", 16);
+  step_pub_ = pnh_.advertise<gail_vr::StepBatch>("step", 16);
   ros::SubscribeOptions so = ros::SubscribeOptions::create<gail_vr::ActionBatch>(
       "action", 64, [this](const gail_vr::ActionBatch::ConstPtr& m) { onAction(m); }, ros::VoidPtr(), &step_queue_);
   so.transport_hints = ros::TransportHints().tcpNoDelay();
@@ -158,8 +158,8 @@ void SimulatorRos::onAction(const gail_vr::ActionBatch::ConstPtr& msg) {
 }
 
 bool SimulatorRos::onReset(gail_vr::Reset::Request& req, gail_vr::Reset::Response& res) {
-  auto reply = std::make_shared<std::promise<gail_vr::StepBatchMsg>>();
-  std::future<gail_vr::StepBatchMsg> done = reply->get_future();
+  auto reply = std::make_shared<std::promise<gail_vr::StepBatch>>();
+  std::future<gail_vr::StepBatch> done = reply->get_future();
   {
     std::lock_guard<std::mutex> lock(mutex_);
     if (stopping_) return false;

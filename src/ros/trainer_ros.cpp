@@ -1,6 +1,6 @@
 #include "gail_vr/ros/trainer_ros.h"
 
-#include "gail_vr/demo/demo_msgs.h"  // before any generated header that includes DemonstrationSet.h
+#include "gail_vr/demo/demo_msgs.h"
 
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <ros/package.h>
@@ -75,7 +75,7 @@ bool TrainerRos::onSaveCheckpoint(std_srvs::Trigger::Request&, std_srvs::Trigger
   return true;
 }
 
-DemonstrationSet TrainerRos::fetchDemonstrations() {
+Demonstrations TrainerRos::fetchDemonstrations() {
   const std::string& srv_name = config_.node.demo_service;
   ROS_INFO("waiting for demonstrations from %s", srv_name.c_str());
   if (!ros::service::waitForService(srv_name, ros::Duration(config_.node.connect_timeout)))
@@ -218,7 +218,7 @@ int TrainerRos::run() {
     ROS_INFO("task %s: %d envs (%s), obs %d, act %d", trainer_task_.c_str(), env->numEnvs(), o.sim_mode.c_str(),
              env->obsDim(), env->actDim());
 
-    DemonstrationSet demos;
+    Demonstrations demos;
     if (config_.trainer.algorithm != Algorithm::Ppo) {
       demos = fetchDemonstrations();
       ROS_INFO("demonstrations: %zu trajectories, %ld pairs, mean return %.2f", demos.trajectories.size(),
@@ -290,7 +290,7 @@ int TrainerRos::run() {
   return 0;
 }
 
-void TrainerRos::finish(Trainer& trainer, VecEnv& env, const DemonstrationSet& demos) {
+void TrainerRos::finish(Trainer& trainer, VecEnv& env, const Demonstrations& demos) {
   const TrainerNodeOptions& o = config_.node;
   std::string result;
   char line[512];

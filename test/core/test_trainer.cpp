@@ -14,9 +14,9 @@ using gail_vr::testing::PointMassEnv;
 namespace {
 
 // Demonstrations of the scripted PD expert: whole episodes, with their true returns.
-DemonstrationSet expertDemos(int episodes, uint64_t seed) {
+Demonstrations expertDemos(int episodes, uint64_t seed) {
   PointMassEnv env(1, seed);
-  DemonstrationSet demos;
+  Demonstrations demos;
   Eigen::MatrixXd obs;
   env.reset(obs);
   StepResult step;
@@ -110,7 +110,7 @@ TEST(Trainer, PpoLearnsThePointMassTask) {
 // GAIL-VR from 20 PD-expert episodes, never seeing the true reward, reaches 80% of the expert's
 // normalized return; plain GAIL is run beside it as a sanity baseline.
 TEST(Trainer, GailVrImitatesTheScriptedExpert) {
-  const DemonstrationSet demos = expertDemos(20, 5);
+  const Demonstrations demos = expertDemos(20, 5);
   const double expert = demos.meanReturn(), random = randomReturn(6);
   PointMassEnv env(8, 2);
   TrainerConfig c = smallConfig(Algorithm::GailVr, 150000);
@@ -127,7 +127,7 @@ TEST(Trainer, GailVrImitatesTheScriptedExpert) {
 }
 
 TEST(Trainer, SameSeedGivesBitwiseEqualParametersAndStatistics) {
-  const DemonstrationSet demos = expertDemos(5, 5);
+  const Demonstrations demos = expertDemos(5, 5);
   for (Algorithm algo : {Algorithm::GailVr, Algorithm::GailGp, Algorithm::Wgail, Algorithm::Ppo}) {
     std::vector<Eigen::VectorXd> params;
     std::vector<double> losses;
@@ -166,7 +166,7 @@ public:
 // step is back, while the other groups are still in flight; nothing is in flight between
 // iterations. Up to num_envs groups (sizes N g / G).
 TEST(Trainer, EnvGroupsArePipelined) {
-  const DemonstrationSet demos = expertDemos(5, 5);
+  const Demonstrations demos = expertDemos(5, 5);
   TrainerConfig c = smallConfig(Algorithm::GailVr, 7 * 4 * 2);
   c.num_steps = 4;
   c.ppo.minibatches = 2;
@@ -197,7 +197,7 @@ TEST(Trainer, EnvGroupsArePipelined) {
 // Saving after iteration 2 and resuming in a fresh trainer gives the same iteration 3 as
 // running straight through.
 TEST(Trainer, ResumeFromCheckpointContinuesBitwise) {
-  const DemonstrationSet demos = expertDemos(5, 5);
+  const Demonstrations demos = expertDemos(5, 5);
   const TrainerConfig c = smallConfig(Algorithm::GailVr, 4 * 128 * 10);
   PointMassEnv env_a(4, 3);
   Trainer straight(c, env_a, &demos, 9);
@@ -248,13 +248,13 @@ TEST(Trainer, BadConfigAndDemonstrationsAreRefusedWithTheirName) {
   EXPECT_THROW(Trainer(c, env, nullptr, 1), std::invalid_argument);
   c.gamma = 1.5;
   try {
-    DemonstrationSet demos = expertDemos(1, 1);
+    Demonstrations demos = expertDemos(1, 1);
     Trainer t(c, env, &demos, 1);
     FAIL();
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("gamma"), std::string::npos);
   }
-  DemonstrationSet wrong;
+  Demonstrations wrong;
   wrong.add(Eigen::MatrixXd::Zero(3, 4), Eigen::MatrixXd::Zero(1, 4), 0.0);
   EXPECT_THROW(Trainer(smallConfig(Algorithm::Gail, 1000), env, &wrong, 1), std::invalid_argument);
   EXPECT_THROW(parseAlgorithm("gan"), std::invalid_argument);

@@ -411,9 +411,9 @@ TEST(DemoBadInput, DemonstrationSetMessage) {
   const std::string path = tempPath("msg.bag");
   writeTransitions(path, goodTransitions(2, 5));
   const LoadedDemonstrations d = readDemonstrations(nativeOptions(path));
-  gail_vr::DemonstrationSetMsg good;
+  gail_vr::DemonstrationSet good;
   demonstrationsToMsg(d.set, "", path, good);
-  auto expectError = [&](const gail_vr::DemonstrationSetMsg& m, const std::string& fragment) {
+  auto expectError = [&](const gail_vr::DemonstrationSet& m, const std::string& fragment) {
     try {
       demonstrationsFromMsg(m, "/demo_node/dataset");
       ADD_FAILURE() << "expected a DemonstrationError for " << fragment;

@@ -201,7 +201,7 @@ TEST(DemoRoundTrip, SelectTrajectories) {
   writeEpisodes(hopperEpisodes(), path, {});
   const LoadedDemonstrations d = readDemonstrations(nativeOptions(path));
   Rng rng(1);
-  const DemonstrationSet two = selectTrajectories(d, 2, 4, rng);
+  const Demonstrations two = selectTrajectories(d, 2, 4, rng);
   ASSERT_EQ(two.trajectories.size(), 2u);
   EXPECT_EQ(two.trajectories[0].length, 10);  // 40 pairs, every 4th
   EXPECT_EQ(two.trajectories[1].true_return, d.set.trajectories[1].true_return);
@@ -211,7 +211,7 @@ TEST(DemoRoundTrip, DemonstrationSetMessageIsBitExact) {
   const std::string path = tempPath("msg.bag");
   writeEpisodes(hopperEpisodes(), path, {});
   const LoadedDemonstrations d = readDemonstrations(nativeOptions(path));
-  gail_vr::DemonstrationSetMsg msg;
+  gail_vr::DemonstrationSet msg;
   demonstrationsToMsg(d.set, "hopper", path, msg);
   EXPECT_EQ(msg.obs_dim, 11u);
   EXPECT_EQ(msg.observations.size(), size_t(11 * d.set.size()));
@@ -219,7 +219,7 @@ TEST(DemoRoundTrip, DemonstrationSetMessageIsBitExact) {
   EXPECT_EQ(msg.observations[11], d.set.obs(0, 1));
   EXPECT_EQ(msg.actions[3 * 5 + 2], d.set.actions(2, 5));
   EXPECT_EQ(msg.trajectory_starts, (std::vector<uint32_t>{0, 40, uint32_t(40 + hopperEpisodes()[1].obs.cols())}));
-  const DemonstrationSet back = demonstrationsFromMsg(msg, "/demo_node/dataset");
+  const Demonstrations back = demonstrationsFromMsg(msg, "/demo_node/dataset");
   EXPECT_TRUE(bitwiseEqual(back.obs, d.set.obs));
   EXPECT_TRUE(bitwiseEqual(back.actions, d.set.actions));
   ASSERT_EQ(back.trajectories.size(), 3u);

@@ -1,7 +1,7 @@
 #pragma once
 // Bitwise comparisons of demonstration datasets (core sets and DemonstrationSet messages) and
 // a scratch directory, shared by the demo_node and policy_node rostest clients.
-#include "gail_vr/demo/demo_msgs.h"  // before any generated header that includes DemonstrationSet.h
+#include "gail_vr/demo/demo_msgs.h"
 
 #include <gtest/gtest.h>
 #include <stdlib.h>
@@ -36,7 +36,7 @@ inline ::testing::AssertionResult sameBits(const Eigen::MatrixXd& a, const Eigen
 }
 
 // Same pairs, trajectories and returns, bit for bit.
-inline ::testing::AssertionResult sameSet(const DemonstrationSet& a, const DemonstrationSet& b) {
+inline ::testing::AssertionResult sameSet(const Demonstrations& a, const Demonstrations& b) {
   if (auto r = sameBits(a.obs, b.obs); !r) return ::testing::AssertionFailure() << "observations: " << r.message();
   if (auto r = sameBits(a.actions, b.actions); !r) return ::testing::AssertionFailure() << "actions: " << r.message();
   if (a.trajectories.size() != b.trajectories.size())
@@ -52,7 +52,7 @@ inline ::testing::AssertionResult sameSet(const DemonstrationSet& a, const Demon
 }
 
 // Every field but header and source.
-inline ::testing::AssertionResult sameDataset(const gail_vr::DemonstrationSetMsg& a, const gail_vr::DemonstrationSetMsg& b) {
+inline ::testing::AssertionResult sameDataset(const gail_vr::DemonstrationSet& a, const gail_vr::DemonstrationSet& b) {
   if (a.task != b.task) return ::testing::AssertionFailure() << "task '" << a.task << "' vs '" << b.task << "'";
   if (a.obs_dim != b.obs_dim || a.act_dim != b.act_dim)
     return ::testing::AssertionFailure() << "dims " << a.obs_dim << "/" << a.act_dim << " vs " << b.obs_dim << "/"

@@ -10,7 +10,7 @@
 //     "error: ..." on ~summary, nothing on ~demonstrations, and the node keeps running.
 //
 // Compile definitions: GAIL_VR_MODEL_DIR, GAIL_VR_SOURCE_DIR, GAIL_VR_DEMO_NODE.
-#include "gail_vr/demo/demo_msgs.h"  // before any generated header that includes DemonstrationSet.h
+#include "gail_vr/demo/demo_msgs.h"
 
 #include <gail_vr/GetDemonstrations.h>
 #include <gtest/gtest.h>
@@ -26,7 +26,7 @@
 #include <thread>
 
 #include "demo/demo_test_util.h"
-#include "demo_node/child_process.h"
+#include "child_process.h"
 #include "demo_node/dataset_compare.h"
 #include "gail_vr/demo/conversions.h"
 #include "gail_vr/ros/msgs.h"
@@ -66,10 +66,10 @@ public:
   // (the node comes from a launch file).
   DemoNode(const std::string& name, const std::vector<std::string>& params, bool spawn = true) : name_("/" + name) {
     ros::NodeHandle nh;
-    set_sub_ = nh.subscribe<gail_vr::DemonstrationSetMsg>(
+    set_sub_ = nh.subscribe<gail_vr::DemonstrationSet>(
         name_ + "/demonstrations", 4,
-        boost::function<void(const gail_vr::DemonstrationSetMsg::ConstPtr&)>(
-            [this](const gail_vr::DemonstrationSetMsg::ConstPtr& m) {
+        boost::function<void(const gail_vr::DemonstrationSet::ConstPtr&)>(
+            [this](const gail_vr::DemonstrationSet::ConstPtr& m) {
               std::lock_guard<std::mutex> lock(mutex_);
               sets_.push_back(m);
             }));
@@ -122,7 +122,7 @@ public:
     std::lock_guard<std::mutex> lock(mutex_);
     return sets_.size();
   }
-  gail_vr::DemonstrationSetMsg::ConstPtr lastSet() {
+  gail_vr::DemonstrationSet::ConstPtr lastSet() {
     std::lock_guard<std::mutex> lock(mutex_);
     return sets_.empty() ? nullptr : sets_.back();
   }
@@ -149,7 +149,7 @@ private:
   ros::Subscriber set_sub_, summary_sub_;
   std::unique_ptr<ChildProcess> proc_;
   std::mutex mutex_;
-  std::vector<gail_vr::DemonstrationSetMsg::ConstPtr> sets_;
+  std::vector<gail_vr::DemonstrationSet::ConstPtr> sets_;
   std::vector<std::string> summaries_;
 };
 
@@ -159,7 +159,7 @@ std::string uniqueName(const std::string& tag) {
 }
 
 // The reference: the library's own reading and selection of the same bag.
-DemonstrationSet reference(const std::string& bag, int num, int subsample, uint64_t seed) {
+Demonstrations reference(const std::string& bag, int num, int subsample, uint64_t seed) {
   BagReadOptions o;
   o.bags = {bag};
   const LoadedDemonstrations loaded = readDemonstrations(o);
@@ -168,7 +168,7 @@ DemonstrationSet reference(const std::string& bag, int num, int subsample, uint6
 }
 
 // The file-mode dataset of (num, subsample, seed) = (kNum, kSubsample, kSeed), kept for the live case.
-std::unique_ptr<gail_vr::DemonstrationSetMsg> g_file_dataset;
+std::unique_ptr<gail_vr::DemonstrationSet> g_file_dataset;
 
 // Bad input through the node: ok = false with every fragment in the error, "error: <error>" on
 // ~summary, no message on the latched ~demonstrations within 1 s of a live connection, and the
@@ -211,14 +211,14 @@ TEST(DemoNodeFile, ServesTheSelectionBitForBit) {
   const gail_vr::GetDemonstrations::Response r = node.waitFinal(20);
   ASSERT_TRUE(r.ok) << r.error_message << "\n" << node.describe();
   EXPECT_FALSE(r.pending);
-  const gail_vr::DemonstrationSetMsg& d = r.dataset;
+  const gail_vr::DemonstrationSet& d = r.dataset;
   EXPECT_EQ(d.task, "hopper");
   EXPECT_EQ(d.obs_dim, 11u);
   EXPECT_EQ(d.act_dim, 3u);
   EXPECT_NE(d.source.find(g_good), std::string::npos) << d.source;
 
-  const DemonstrationSet ref = reference(g_good, kNum, kSubsample, kSeed);
-  const DemonstrationSet got = demonstrationsFromMsg(d, node.service());
+  const Demonstrations ref = reference(g_good, kNum, kSubsample, kSeed);
+  const Demonstrations got = demonstrationsFromMsg(d, node.service());
   EXPECT_TRUE(sameSet(got, ref));
   ASSERT_EQ(got.trajectories.size(), size_t(kNum));
   EXPECT_EQ(d.trajectory_lengths.size(), size_t(kNum));
@@ -259,7 +259,7 @@ TEST(DemoNodeFile, ServesTheSelectionBitForBit) {
   EXPECT_NE(summary.find("selected:      3 trajectories, " + std::to_string(ref.size()) + " pairs (every 3)"),
             std::string::npos)
       << summary;
-  g_file_dataset = std::make_unique<gail_vr::DemonstrationSetMsg>(d);
+  g_file_dataset = std::make_unique<gail_vr::DemonstrationSet>(d);
 }
 
 TEST(DemoNodeFile, FewerTrajectoriesAllPairs) {
@@ -267,7 +267,7 @@ TEST(DemoNodeFile, FewerTrajectoriesAllPairs) {
   ASSERT_TRUE(node.waitService(20)) << node.describe();
   const gail_vr::GetDemonstrations::Response r = node.waitFinal(20);
   ASSERT_TRUE(r.ok) << r.error_message;
-  const DemonstrationSet got = demonstrationsFromMsg(r.dataset, node.service());
+  const Demonstrations got = demonstrationsFromMsg(r.dataset, node.service());
   ASSERT_EQ(got.trajectories.size(), 2u);
   EXPECT_EQ(r.dataset.task, "hopper");  // from the bag's info message (no ~task)
   Eigen::Index start = 0;

@@ -11,7 +11,7 @@
 //
 // Compile definitions: GAIL_VR_SOURCE_DIR, GAIL_VR_MODEL_DIR, GAIL_VR_POLICY_NODE,
 // GAIL_VR_RECORD_TOOL.
-#include "gail_vr/demo/demo_msgs.h"  // before any generated header that includes DemonstrationSet.h
+#include "gail_vr/demo/demo_msgs.h"
 #include "gail_vr/ros/msgs.h"
 
 #include <gtest/gtest.h>
@@ -29,7 +29,7 @@
 #include <sstream>
 #include <thread>
 
-#include "demo_node/child_process.h"
+#include "child_process.h"
 #include "demo_node/dataset_compare.h"
 #include "gail_vr/core/policy_io.h"
 #include "gail_vr/core/trainer.h"

@@ -15,8 +15,8 @@ namespace test {
 class SimClient {
 public:
   SimClient(ros::NodeHandle nh, const std::string& ns) : ns_(ns), nh_(nh) {
-    ros::SubscribeOptions so = ros::SubscribeOptions::create<gail_vr::StepBatchMsg>(
-        ns + "/step", 64, [this](const gail_vr::StepBatchMsg::ConstPtr& m) { last_ = m; }, ros::VoidPtr(), &queue_);
+    ros::SubscribeOptions so = ros::SubscribeOptions::create<gail_vr::StepBatch>(
+        ns + "/step", 64, [this](const gail_vr::StepBatch::ConstPtr& m) { last_ = m; }, ros::VoidPtr(), &queue_);
     so.transport_hints = ros::TransportHints().tcpNoDelay();
     step_sub_ = nh.subscribe(so);
     action_pub_ = nh.advertise<gail_vr::ActionBatch>(ns + "/action", 64);
@@ -43,7 +43,7 @@ public:
     return true;
   }
 
-  bool reset(gail_vr::StepBatchMsg& out, bool reseed = false, uint64_t seed = 0) {
+  bool reset(gail_vr::StepBatch& out, bool reseed = false, uint64_t seed = 0) {
     gail_vr::Reset srv;
     srv.request.reseed = reseed;
     srv.request.seed = seed;
@@ -54,13 +54,13 @@ public:
 
   // Publishes msg and returns the StepBatch carrying its seq (replies with other seqs are
   // dropped as stale), or null after timeout_s.
-  gail_vr::StepBatchMsg::ConstPtr exchange(const gail_vr::ActionBatch& msg, double timeout_s = 10) {
+  gail_vr::StepBatch::ConstPtr exchange(const gail_vr::ActionBatch& msg, double timeout_s = 10) {
     last_.reset();
     action_pub_.publish(msg);
     const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(timeout_s);
     for (;;) {
       if (last_ && last_->seq == msg.seq) {
-        gail_vr::StepBatchMsg::ConstPtr r = last_;
+        gail_vr::StepBatch::ConstPtr r = last_;
         last_.reset();
         return r;
       }
@@ -78,7 +78,7 @@ private:
   ros::Subscriber step_sub_;
   ros::Publisher action_pub_;
   ros::ServiceClient reset_, info_;
-  gail_vr::StepBatchMsg::ConstPtr last_;
+  gail_vr::StepBatch::ConstPtr last_;
 };
 
 }  // namespace test

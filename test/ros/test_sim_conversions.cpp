@@ -48,7 +48,7 @@ TEST(SimConversions, StepBatchRoundTripIsBitwise) {
   b.terminated = {0, 1, 0};
   b.truncated = {1, 0, 0};
   b.diverged = {0};
-  gail_vr::StepBatchMsg msg;
+  gail_vr::StepBatch msg;
   stepBatchToMsg(b, 42, 6, msg);
   EXPECT_EQ(msg.seq, 42u);
   EXPECT_EQ(msg.first_env, 6u);

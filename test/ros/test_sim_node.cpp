@@ -27,7 +27,7 @@
 #include "gail_vr/ros/ros_vec_env.h"
 #include "gail_vr/ros/sim_conversions.h"
 #include "gail_vr/sim/mujoco_vec_env.h"
-#include "node_process.h"
+#include "child_process.h"
 #include "sim_client.h"
 
 #ifndef GAIL_VR_MODEL_DIR
@@ -80,7 +80,7 @@ Eigen::MatrixXd randomActions(Rng& rng, int act_dim, int n) {
 }
 
 // The reply of a stepped batch equals the in-process StepResult bit for bit.
-::testing::AssertionResult sameStep(const gail_vr::StepBatchMsg& r, const StepResult& ref) {
+::testing::AssertionResult sameStep(const gail_vr::StepBatch& r, const StepResult& ref) {
   if (r.error) return ::testing::AssertionFailure() << "error reply: " << r.error_message;
   for (auto res : {sameBits("obs", r.obs, ref.obs), sameBits("final_obs", r.final_obs, ref.final_obs),
                    sameBits("reward", r.reward, ref.reward)})
@@ -99,7 +99,7 @@ Eigen::MatrixXd randomActions(Rng& rng, int act_dim, int n) {
 void resetBoth(test::SimClient& sim, MujocoVecEnv& local, uint64_t seed) {
   Eigen::MatrixXd obs;
   local.reset(obs);
-  gail_vr::StepBatchMsg r;
+  gail_vr::StepBatch r;
   ASSERT_TRUE(sim.reset(r, true, seed));
   EXPECT_FALSE(r.error);
   EXPECT_EQ(r.seq, 0u);
@@ -159,7 +159,7 @@ TEST(SimNode, LockStepIsBitwiseTheInProcessEnv) {
   for (int t = 1; t <= g_steps; ++t) {
     const Eigen::MatrixXd a = randomActions(rng, local.actDim(), local.numEnvs());
     local.step(a, ref);
-    gail_vr::StepBatchMsg::ConstPtr r = g_sim->exchange(actionMsg(a, uint64_t(t)));
+    gail_vr::StepBatch::ConstPtr r = g_sim->exchange(actionMsg(a, uint64_t(t)));
     ASSERT_TRUE(r) << "no StepResult for seq " << t;
     ASSERT_EQ(r->seq, uint64_t(t));
     ASSERT_EQ(r->num_envs, 4u);
@@ -188,7 +188,7 @@ TEST(SimNode, MalformedBatchesAreRejectedWithoutStateChange) {
     const Eigen::MatrixXd a = randomActions(rng, local.actDim(), local.numEnvs());
     local.step(a, ref);
     ++seq;
-    gail_vr::StepBatchMsg::ConstPtr r = g_sim->exchange(actionMsg(a, seq));
+    gail_vr::StepBatch::ConstPtr r = g_sim->exchange(actionMsg(a, seq));
     ASSERT_TRUE(r) << "no StepResult for seq " << seq;
     ASSERT_TRUE(sameStep(*r, ref)) << "at seq " << seq;
   };
@@ -245,7 +245,7 @@ TEST(SimNode, MalformedBatchesAreRejectedWithoutStateChange) {
   bad.push_back(Bad{"skipped seq", actionMsg(ok, next + 5), {"seq 9", "skips ahead", "expected 4"}});
 
   for (const Bad& b : bad) {
-    gail_vr::StepBatchMsg::ConstPtr r = g_sim->exchange(b.msg);
+    gail_vr::StepBatch::ConstPtr r = g_sim->exchange(b.msg);
     ASSERT_TRUE(r) << b.what << ": no reply (the node must answer a malformed batch)";
     EXPECT_TRUE(r->error) << b.what;
     EXPECT_EQ(r->seq, b.msg.seq) << b.what;
@@ -429,8 +429,8 @@ TEST(SimNode, ClockIsMonotonicAcrossResets) {
   ASSERT_TRUE(sim.getTaskInfo(info));
 
   // ticks: node start 1, reset 2, steps 3..7, reset 8, steps 9..11.
-  gail_vr::StepBatchMsg r0;
-  gail_vr::StepBatchMsg::ConstPtr r;
+  gail_vr::StepBatch r0;
+  gail_vr::StepBatch::ConstPtr r;
   Rng rng(1);
   uint64_t seq = 0;
   for (int episode = 0; episode < 2; ++episode) {
@@ -475,7 +475,7 @@ TEST(SimNode, DivergingEnvsAreReportedAndResetLikeInProcess) {
   c.seed = 3;
   MujocoVecEnv local(c);
   ros::NodeHandle nh;
-  test::NodeProcess node({GAIL_VR_SIM_NODE, "__name:=sim_diverge", "_task:=hopper", "_model:=" + path,
+  test::ChildProcess node({GAIL_VR_SIM_NODE, "__name:=sim_diverge", "_task:=hopper", "_model:=" + path,
                           "_num_envs:=2", "_seed:=3", "_visualize:=false"});
   test::SimClient sim(nh, "/sim_diverge");
   ASSERT_EQ(sim.waitReady(20), "");
@@ -486,14 +486,14 @@ TEST(SimNode, DivergingEnvsAreReportedAndResetLikeInProcess) {
   for (int t = 1; t <= 60; ++t) {
     const Eigen::MatrixXd a = randomActions(rng, local.actDim(), local.numEnvs());
     local.step(a, ref);
-    gail_vr::StepBatchMsg::ConstPtr r = sim.exchange(actionMsg(a, uint64_t(t)));
+    gail_vr::StepBatch::ConstPtr r = sim.exchange(actionMsg(a, uint64_t(t)));
     ASSERT_TRUE(r) << "no StepResult for seq " << t;
     ASSERT_TRUE(sameStep(*r, ref)) << "at seq " << t;  // includes the diverged list
     diverged += r->diverged.size();
   }
   EXPECT_GE(diverged, 3u) << "the unstable model should diverge repeatedly";
   EXPECT_EQ(int64_t(diverged), local.divergedCount());
-  EXPECT_TRUE(node.alive());
+  EXPECT_TRUE(node.running());
   std::remove(path.c_str());
 }
 

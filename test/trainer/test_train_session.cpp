@@ -9,7 +9,7 @@
 //    a final checkpoint.
 //
 // Compile definitions: GAIL_VR_TRAINER_NODE, GAIL_VR_SIM_NODE (the binaries).
-#include "gail_vr/demo/demo_msgs.h"  // before any generated header that includes DemonstrationSet.h
+#include "gail_vr/demo/demo_msgs.h"
 
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <gtest/gtest.h>
@@ -323,7 +323,7 @@ TEST(TrainSession, InProcessTwinGivesBitwiseTheSameRun) {
   ros::param::set("/trainer_inprocess", params);
   ChildProcess trainer({GAIL_VR_TRAINER_NODE, "__name:=trainer_inprocess"}, dir / "trainer.log");
   ASSERT_TRUE(trainer.wait(120)) << "in-process trainer still running:\n" << trainer.log();
-  ASSERT_EQ(trainer.exitCode(), 0) << trainer.log();
+  ASSERT_EQ(trainer.status(), 0) << trainer.log();
   RecordProperty("in_process_seconds", std::to_string(trainer.secondsToExit()));
 
   const test::Csv ros_csv = test::readCsv(session + "/progress.csv"), local_csv = test::readCsv(dir / "progress.csv");
@@ -361,8 +361,8 @@ void simulatorLoss(const std::string& sim_name, int sig) {
                         "_output_dir:=" + dir.path()},
                        dir / "trainer.log");
   const std::string ck_path = dir / "checkpoint.ck";
-  ASSERT_TRUE(waitUntil([&] { return stats >= 2 || trainer.poll(); }, 90)) << trainer.log();
-  ASSERT_FALSE(trainer.poll()) << "the trainer stopped by itself:\n" << trainer.log();
+  ASSERT_TRUE(waitUntil([&] { return stats >= 2 || !trainer.running(); }, 90)) << trainer.log();
+  ASSERT_FALSE(!trainer.running()) << "the trainer stopped by itself:\n" << trainer.log();
   EXPECT_FALSE(test::fileExists(ck_path)) << "checkpoint_every is 0: no checkpoint before the end";
 
   const auto lost = test::SteadyClock::now();
@@ -374,7 +374,7 @@ void simulatorLoss(const std::string& sim_name, int sig) {
   ::testing::Test::RecordProperty("seconds_to_exit", std::to_string(seconds));
   const std::string log = trainer.log();
   EXPECT_LE(seconds, step_timeout + 4.0) << log;  // the wait, one iteration's learning, the checkpoint
-  EXPECT_EQ(trainer.exitCode(), 1) << log;
+  EXPECT_EQ(trainer.status(), 1) << log;
   EXPECT_NE(log.find("simulator " + ns + " did not answer step"), std::string::npos) << log;
   EXPECT_NE(log.find("training stopped: wrote " + ck_path), std::string::npos) << log;
 

@@ -9,7 +9,7 @@
 //    a missing simulator or demonstration service, exit 1 within the connect timeout.
 //
 // Compile definitions: GAIL_VR_TRAINER_NODE (the binary).
-#include "gail_vr/demo/demo_msgs.h"  // before any generated header that includes DemonstrationSet.h
+#include "gail_vr/demo/demo_msgs.h"
 
 #include <gtest/gtest.h>
 #include <ros/ros.h>
@@ -51,7 +51,7 @@ int runToEnd(const std::string& name, const TempDir& dir, const std::string& log
   ChildProcess p({GAIL_VR_TRAINER_NODE, "__name:=" + name}, dir / log_name);
   const bool ended = p.wait(120);
   if (log) *log = p.log();
-  return ended ? p.exitCode() : -1;
+  return ended ? p.status() : -1;
 }
 
 void expectSameRuns(const std::string& a_dir, const std::string& b_dir, int64_t iterations) {
@@ -106,8 +106,8 @@ TEST(TrainerResume, InterruptedAndResumedRunEqualsTheStraightRun) {
   {
     ChildProcess p({GAIL_VR_TRAINER_NODE, "__name:=trainer_resume_b"}, b / "trainer_1.log");
     pid = p.pid();
-    ASSERT_TRUE(waitUntil([&] { return last_iteration >= 3 || p.poll(); }, 90)) << p.log();
-    ASSERT_FALSE(p.poll()) << "ended before the interruption:\n" << p.log();
+    ASSERT_TRUE(waitUntil([&] { return last_iteration >= 3 || !p.running(); }, 90)) << p.log();
+    ASSERT_FALSE(!p.running()) << "ended before the interruption:\n" << p.log();
     std_srvs::Trigger trigger;
     ASSERT_TRUE(ros::service::call("/trainer_resume_b/save_checkpoint", trigger)) << p.log();
     saved_at = Checkpoint::read(b / "checkpoint.ck").getInt("iteration");
@@ -115,12 +115,12 @@ TEST(TrainerResume, InterruptedAndResumedRunEqualsTheStraightRun) {
     EXPECT_TRUE(trigger.response.success) << trigger.response.message;
     EXPECT_EQ(trigger.response.message, "wrote " + b / "checkpoint.ck" + " at iteration " + std::to_string(saved_at));
     EXPECT_GE(saved_at, 3);
-    const bool was_frozen = waitUntil([&] { return bool(frozen) || p.poll(); }, 60);
+    const bool was_frozen = waitUntil([&] { return bool(frozen) || !p.running(); }, 60);
     p.signal(SIGINT);
     p.signal(SIGCONT);
     ASSERT_TRUE(was_frozen && frozen) << "not frozen:\n" << p.log();
     ASSERT_TRUE(p.wait(30)) << "no exit after SIGINT:\n" << p.log();
-    EXPECT_EQ(p.exitCode(), 0) << p.log();
+    EXPECT_EQ(p.status(), 0) << p.log();
     stopped_at = Checkpoint::read(b / "checkpoint.ck").getInt("iteration");
     EXPECT_NE(p.log().find("shutdown at iteration " + std::to_string(stopped_at) + ": wrote " + b / "checkpoint.ck"),
               std::string::npos)
@@ -204,7 +204,7 @@ TEST(TrainerConfig, BadParameterIsRefusedNamingIt) {
     const bool exited = p.wait(30);
     const std::string log = p.log();
     ASSERT_TRUE(exited) << c.args[0] << ": still running after 30 s:\n" << log;
-    EXPECT_EQ(p.exitCode(), 2) << c.args[0] << "\n" << log;
+    EXPECT_EQ(p.status(), 2) << c.args[0] << "\n" << log;
     EXPECT_LT(p.secondsToExit(), 10.0) << c.args[0];
     EXPECT_NE(log.find(c.expect), std::string::npos) << c.args[0] << ": output lacks '" << c.expect << "':\n" << log;
     EXPECT_EQ(log.find("iter 1 "), std::string::npos) << c.args[0] << ": it trained";
@@ -235,7 +235,7 @@ TEST(TrainerConfig, MissingPeerFailsWithinTheConnectTimeout) {
     const bool exited = p.wait(30);
     const std::string log = p.log();
     ASSERT_TRUE(exited) << c.args.back() << ": still running after 30 s:\n" << log;
-    EXPECT_EQ(p.exitCode(), 1) << log;
+    EXPECT_EQ(p.status(), 1) << log;
     EXPECT_LT(p.secondsToExit(), timeout + 8.0) << log;
     EXPECT_NE(log.find(c.expect), std::string::npos) << "output lacks '" << c.expect << "':\n" << log;
   }

@@ -1,13 +1,7 @@
 #pragma once
-// Helpers of the trainer rostests (test/trainer/*.test): child processes with a captured log and
-// an exit code, progress.csv and checkpoint files as data, temporary directories, and polling
-// with a deadline. Header-only; each rostest client includes it.
-#include <fcntl.h>
-#include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
+// Helpers of the trainer rostests (test/trainer/*.test): progress.csv and checkpoint files as
+// data, temporary directories, and polling with a deadline (child processes: child_process.h).
+// Header-only; each rostest client includes it.
 #include <chrono>
 #include <cstdint>
 #include <cstdlib>
@@ -23,9 +17,8 @@
 #include <thread>
 #include <vector>
 
+#include "child_process.h"
 #include "gail_vr/core/checkpoint.h"
-
-extern char** environ;
 
 namespace gail_vr {
 namespace test {
@@ -45,80 +38,6 @@ inline bool waitUntil(const std::function<bool()>& pred, double timeout_s) {
   }
   return true;
 }
-
-// A child process (posix_spawn, no shell) with stdout and stderr appended to a log file and stdin
-// from /dev/null. The destructor stops a still-running child: SIGINT, SIGKILL after 5 s.
-class ChildProcess {
-public:
-  ChildProcess(std::vector<std::string> args, const std::string& log_path) : log_path_(log_path) {
-    std::vector<char*> argv;
-    for (std::string& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    posix_spawn_file_actions_t fa;
-    posix_spawn_file_actions_init(&fa);
-    posix_spawn_file_actions_addopen(&fa, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-    posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, log_path.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-    posix_spawn_file_actions_adddup2(&fa, STDOUT_FILENO, STDERR_FILENO);
-    const int rc = posix_spawn(&pid_, argv[0], &fa, nullptr, argv.data(), environ);
-    posix_spawn_file_actions_destroy(&fa);
-    if (rc != 0) throw std::runtime_error("cannot start " + args[0] + ": " + std::strerror(rc));
-    start_ = SteadyClock::now();
-  }
-  ~ChildProcess() {
-    if (poll()) return;
-    ::kill(pid_, SIGINT);
-    if (wait(5.0)) return;
-    ::kill(pid_, SIGKILL);
-    wait(-1);
-  }
-  ChildProcess(const ChildProcess&) = delete;
-  ChildProcess& operator=(const ChildProcess&) = delete;
-
-  pid_t pid() const { return pid_; }
-  void signal(int sig) {
-    if (!poll()) ::kill(pid_, sig);
-  }
-  // Whether the child has exited (reaps it).
-  bool poll() {
-    if (exited_) return true;
-    int status = 0;
-    if (::waitpid(pid_, &status, WNOHANG) == pid_) record(status);
-    return exited_;
-  }
-  // Waits up to timeout_s (< 0: forever) for the exit; returns whether it exited.
-  bool wait(double timeout_s) {
-    if (exited_) return true;
-    if (timeout_s < 0) {
-      int status = 0;
-      if (::waitpid(pid_, &status, 0) == pid_) record(status);
-      return exited_;
-    }
-    return waitUntil([this] { return poll(); }, timeout_s);
-  }
-  // Exit code, or 128 + signal number when killed by a signal; only after an exit.
-  int exitCode() const { return exit_code_; }
-  double secondsToExit() const { return std::chrono::duration<double>(end_ - start_).count(); }
-  SteadyClock::time_point exitTime() const { return end_; }
-  std::string log() const {
-    std::ifstream in(log_path_);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-  }
-  const std::string& logPath() const { return log_path_; }
-
-private:
-  void record(int status) {
-    exited_ = true;
-    end_ = SteadyClock::now();
-    exit_code_ = WIFEXITED(status) ? WEXITSTATUS(status) : WIFSIGNALED(status) ? 128 + WTERMSIG(status) : -1;
-  }
-  pid_t pid_ = -1;
-  bool exited_ = false;
-  int exit_code_ = -1;
-  SteadyClock::time_point start_, end_;
-  std::string log_path_;
-};
 
 // A fresh directory under /tmp, removed by the destructor unless keep() was called (on a
 // failure the files stay for inspection).

@@ -13,7 +13,7 @@ struct Trajectory {
   double true_return = 0.0;            // sum of the recorded environment rewards (whole episode)
 };
 
-struct DemonstrationSet {
+struct Demonstrations {
   Eigen::MatrixXd obs;      // (obs_dim x M) raw observations
   Eigen::MatrixXd actions;  // (act_dim x M)
   std::vector<Trajectory> trajectories;
@@ -27,7 +27,7 @@ struct DemonstrationSet {
   void add(const Eigen::MatrixXd& traj_obs, const Eigen::MatrixXd& traj_actions, double true_return);
   // The first num_trajectories trajectories, each keeping every `subsample`-th pair from a random
   // offset in [0, subsample) (as GAIL does to decorrelate pairs); returns stay whole-episode.
-  DemonstrationSet select(int num_trajectories, int subsample, Rng& rng) const;
+  Demonstrations select(int num_trajectories, int subsample, Rng& rng) const;
 };
 
 }  // namespace gail_vr

@@ -89,7 +89,7 @@ struct IterationStats {
 class Trainer {
 public:
   // demos is required for the adversarial algorithms and bc; it must outlive the trainer.
-  Trainer(const TrainerConfig& config, VecEnv& env, const DemonstrationSet* demos, uint64_t seed);
+  Trainer(const TrainerConfig& config, VecEnv& env, const Demonstrations* demos, uint64_t seed);
 
   IterationStats iterate();
   // bc: after bc.epochs iterations (one epoch each); otherwise after total_env_steps.
@@ -120,7 +120,7 @@ private:
 
   TrainerConfig config_;
   VecEnv& env_;
-  const DemonstrationSet* demos_;
+  const Demonstrations* demos_;
   Rng rng_;
   int64_t iteration_ = 0, env_steps_ = 0, num_iterations_ = 1;
 

@@ -51,15 +51,15 @@ struct DemonstrationSummary {
 };
 
 struct LoadedDemonstrations {
-  DemonstrationSet set;
+  Demonstrations set;
   DemonstrationSummary summary;
 };
 
 LoadedDemonstrations readDemonstrations(const BagReadOptions& options);
 
-// DemonstrationSet::select with the error style of this layer: asking for more trajectories than
+// Demonstrations::select with the error style of this layer: asking for more trajectories than
 // the bags hold throws a DemonstrationError naming the files and both numbers.
-DemonstrationSet selectTrajectories(const LoadedDemonstrations& demos, int num_trajectories, int subsample, Rng& rng);
+Demonstrations selectTrajectories(const LoadedDemonstrations& demos, int num_trajectories, int subsample, Rng& rng);
 
 // "a.bag, b.bag"
 std::string joinSources(const std::vector<std::string>& sources);

@@ -1,5 +1,5 @@
 #pragma once
-// DemonstrationSet <-> gail_vr/DemonstrationSet message. The message is row-major: observations
+// Demonstrations <-> gail_vr/DemonstrationSet message. The message is row-major: observations
 // holds pair 0's obs_dim values, then pair 1's, ... (the column-major storage of the core's
 // obs_dim x M matrix), likewise actions; trajectories are contiguous and in order.
 #include <string>
@@ -12,14 +12,14 @@ namespace gail_vr {
 
 // Fills every field but the header. Throws DemonstrationError if the set's trajectories are not
 // contiguous and in order (the message cannot represent anything else).
-void demonstrationsToMsg(const DemonstrationSet& set, const std::string& task, const std::string& source,
-                         gail_vr::DemonstrationSetMsg& msg);
+void demonstrationsToMsg(const Demonstrations& set, const std::string& task, const std::string& source,
+                         gail_vr::DemonstrationSet& msg);
 
 // Validates sizes (observations = pairs x obs_dim, actions = pairs x act_dim, one start, length and
 // return per trajectory, trajectories contiguous from 0 and covering every pair, no empty
 // trajectory), finite observations and actions, and returns that are finite or NaN (no reward).
 // Throws DemonstrationError naming msg.source, `topic` (where the message came from; may be empty)
 // and the offending trajectory or value.
-DemonstrationSet demonstrationsFromMsg(const gail_vr::DemonstrationSetMsg& msg, const std::string& topic);
+Demonstrations demonstrationsFromMsg(const gail_vr::DemonstrationSet& msg, const std::string& topic);
 
 }  // namespace gail_vr

@@ -8,7 +8,7 @@
 //                        mode until ~num_trajectories episodes have arrived)
 // A bad bag is reported (file, topic, message index, expected vs. actual) and nothing is served;
 // the node keeps running.
-#include "gail_vr/demo/demo_msgs.h"  // before any generated header that includes DemonstrationSet.h
+#include "gail_vr/demo/demo_msgs.h"
 
 #include <ros/callback_queue.h>
 #include <ros/ros.h>

@@ -57,7 +57,7 @@ private:
   struct InFlight {  // one ActionBatch sent to a node
     uint64_t seq;
     int first_env, num_envs;                 // global env indices
-    gail_vr::StepBatchMsg::ConstPtr reply;   // set by the callback when it arrives
+    gail_vr::StepBatch::ConstPtr reply;   // set by the callback when it arrives
   };
   struct Node {
     std::string ns;
@@ -72,7 +72,7 @@ private:
   struct Range {
     int first, count;
   };
-  void onStep(size_t node, const gail_vr::StepBatchMsg::ConstPtr& msg);
+  void onStep(size_t node, const gail_vr::StepBatch::ConstPtr& msg);
 
   RosVecEnvConfig config_;
   ros::NodeHandle nh_;

@@ -25,14 +25,14 @@ void actionsToMsg(const Eigen::MatrixXd& actions, uint64_t seq, int first_env, g
 
 // A stepped batch of envs from first_env -> msg with error = false (reuses the message's
 // capacity; header untouched).
-void stepBatchToMsg(const StepResult& batch, uint64_t seq, int first_env, gail_vr::StepBatchMsg& msg);
+void stepBatchToMsg(const StepResult& batch, uint64_t seq, int first_env, gail_vr::StepBatch& msg);
 
 // A rejected batch: error = true, the seq, the reason, the range and dimensions, empty arrays.
 void errorToMsg(uint64_t seq, const std::string& reason, int first_env, int num_envs, int obs_dim,
-                gail_vr::StepBatchMsg& msg);
+                gail_vr::StepBatch& msg);
 
 // msg -> batch; returns the problem (an error reply, inconsistent array sizes) or empty.
-std::string stepBatchFromMsg(const gail_vr::StepBatchMsg& msg, StepResult& batch);
+std::string stepBatchFromMsg(const gail_vr::StepBatch& msg, StepResult& batch);
 
 // The GetTaskInfo response of a simulator.
 void taskInfoToMsg(const TaskInfo& info, gail_vr::GetTaskInfo::Response& res);

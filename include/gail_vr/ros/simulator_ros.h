@@ -84,7 +84,7 @@ private:
     std::string problem;      // kStep: why the batch is malformed
     bool reseed = false;      // kReset
     uint64_t seed = 0;
-    std::shared_ptr<std::promise<gail_vr::StepBatchMsg>> reply;  // kReset
+    std::shared_ptr<std::promise<gail_vr::StepBatch>> reply;  // kReset
   };
 
   void onAction(const gail_vr::ActionBatch::ConstPtr& msg);
@@ -124,7 +124,7 @@ private:
   int64_t rejected_ = 0;
   StepResult batch_;
   Eigen::MatrixXd obs_;
-  gail_vr::StepBatchMsg msg_;
+  gail_vr::StepBatch msg_;
 };
 
 }  // namespace gail_vr

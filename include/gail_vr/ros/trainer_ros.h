@@ -59,10 +59,10 @@ public:
 
 private:
   bool onSaveCheckpoint(std_srvs::Trigger::Request& req, std_srvs::Trigger::Response& res);
-  DemonstrationSet fetchDemonstrations();
+  Demonstrations fetchDemonstrations();
   void publish(const IterationStats& s);
   void saveCheckpoint(Trainer& trainer);
-  void finish(Trainer& trainer, VecEnv& env, const DemonstrationSet& demos);
+  void finish(Trainer& trainer, VecEnv& env, const Demonstrations& demos);
 
   ros::NodeHandle nh_, pnh_;
   TrainerRosConfig config_;

@@ -1,7 +1,8 @@
 #pragma once
-// A child process of a rostest client (a node, roslaunch, rosbag, a tool), started with
-// posix_spawn (no shell), its stdout and stderr appended to a log file, and its exit status
-// kept. Destroyed while running, it gets SIGINT, then SIGKILL after `grace` seconds.
+// A child process of a test or benchmark (a node, roslaunch, rosbag, a tool), started with
+// posix_spawn (no shell), stdin from /dev/null, stdout and stderr appended to a log file (no
+// log: stdout to /dev/null, stderr shown). Its exit status and time are kept. Destroyed while
+// running, it gets SIGINT, then SIGKILL after `grace` seconds.
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
@@ -24,36 +25,51 @@ namespace test {
 
 class ChildProcess {
 public:
-  // args[0] is the executable (absolute path). log: where stdout and stderr go ("" : /dev/null).
+  using Clock = std::chrono::steady_clock;
+
+  // args[0] is the executable (absolute path).
   explicit ChildProcess(std::vector<std::string> args, const std::string& log = "", double grace = 10)
       : args_(args), log_(log), grace_(grace) {
     std::vector<char*> argv;
     for (std::string& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
-    const std::string out = log.empty() ? "/dev/null" : log;
     posix_spawn_file_actions_t fa;
     posix_spawn_file_actions_init(&fa);
     posix_spawn_file_actions_addopen(&fa, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-    posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, out.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-    posix_spawn_file_actions_adddup2(&fa, STDOUT_FILENO, STDERR_FILENO);
+    if (log.empty()) {
+      posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+    } else {
+      posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+      posix_spawn_file_actions_adddup2(&fa, STDOUT_FILENO, STDERR_FILENO);
+    }
     const int rc = posix_spawn(&pid_, argv[0], &fa, nullptr, argv.data(), environ);
     posix_spawn_file_actions_destroy(&fa);
     if (rc != 0) throw std::runtime_error("cannot start " + args[0] + ": " + std::strerror(rc));
+    start_ = Clock::now();
   }
   ~ChildProcess() { stop(); }
   ChildProcess(const ChildProcess&) = delete;
   ChildProcess& operator=(const ChildProcess&) = delete;
 
+  pid_t pid() const { return pid_; }
+
+  // Whether it still runs (reaps it once it has exited).
   bool running() {
-    poll();
+    if (exited_) return false;
+    int st = 0;
+    if (waitpid(pid_, &st, WNOHANG) == pid_) record(st);
     return !exited_;
   }
 
-  // Waits up to timeout_s for the process to end; true if it did.
+  // Waits up to timeout_s (< 0: forever) for the process to end; true if it did.
   bool wait(double timeout_s) {
-    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+    if (timeout_s < 0 && !exited_) {
+      int st = 0;
+      if (waitpid(pid_, &st, 0) == pid_) record(st);
+    }
+    const auto end = Clock::now() + std::chrono::duration<double>(timeout_s);
     while (running()) {
-      if (std::chrono::steady_clock::now() > end) return false;
+      if (Clock::now() > end) return false;
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
     return true;
@@ -61,11 +77,8 @@ public:
 
   // Exit code, or 128 + signal number; -1 while running.
   int status() {
-    poll();
-    if (!exited_) return -1;
-    if (WIFEXITED(raw_status_)) return WEXITSTATUS(raw_status_);
-    if (WIFSIGNALED(raw_status_)) return 128 + WTERMSIG(raw_status_);
-    return -1;
+    running();
+    return exit_code_;
   }
 
   // SIGINT, then SIGKILL after the grace period; returns the status.
@@ -74,7 +87,7 @@ public:
       kill(pid_, SIGINT);
       if (!wait(grace_)) {
         kill(pid_, SIGKILL);
-        wait(5);
+        wait(-1);
       }
     }
     return status();
@@ -84,17 +97,24 @@ public:
     if (running()) kill(pid_, sig);
   }
 
-  pid_t pid() const { return pid_; }
+  // Seconds from the start to the exit (once it has exited), and the exit time.
+  double secondsToExit() const { return std::chrono::duration<double>(end_ - start_).count(); }
+  Clock::time_point exitTime() const { return end_; }
 
-  // The command line and the log, for failure messages.
+  const std::string& logPath() const { return log_; }
+  std::string log() const {
+    std::ifstream f(log_);
+    std::stringstream ss;
+    ss << f.rdbuf();
+    return ss.str();
+  }
+
+  // The command line and the end of the log, for failure messages.
   std::string describe() const {
     std::string s = "command:";
     for (const std::string& a : args_) s += " " + a;
     if (!log_.empty()) {
-      std::ifstream f(log_);
-      std::stringstream ss;
-      ss << f.rdbuf();
-      std::string text = ss.str();
+      std::string text = log();
       if (text.size() > 6000) text = "...\n" + text.substr(text.size() - 6000);
       s += "\n--- " + log_ + " ---\n" + text;
     }
@@ -102,13 +122,10 @@ public:
   }
 
 private:
-  void poll() {
-    if (exited_) return;
-    int st = 0;
-    if (waitpid(pid_, &st, WNOHANG) == pid_) {
-      exited_ = true;
-      raw_status_ = st;
-    }
+  void record(int st) {
+    exited_ = true;
+    end_ = Clock::now();
+    exit_code_ = WIFEXITED(st) ? WEXITSTATUS(st) : WIFSIGNALED(st) ? 128 + WTERMSIG(st) : -1;
   }
 
   std::vector<std::string> args_;
@@ -116,7 +133,8 @@ private:
   double grace_;
   pid_t pid_ = -1;
   bool exited_ = false;
-  int raw_status_ = 0;
+  int exit_code_ = -1;
+  Clock::time_point start_, end_;
 };
 
 }  // namespace test
