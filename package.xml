@@ -13,6 +13,7 @@
 
   <build_depend>message_generation</build_depend>
   <exec_depend>message_runtime</exec_depend>
+  <exec_depend>rviz</exec_depend>  <!-- rviz:=true in the launch files -->
 
   <depend>roscpp</depend>
   <depend>rosbag</depend>
@@ -32,4 +33,5 @@
 
   <test_depend>rostest</test_depend>
   <test_depend>gtest</test_depend>
+  <!-- The rviz rostest also needs Debian's xvfb and x11-apps (xwd); scripts/setup.sh installs them. -->
 </package>

@@ -12,7 +12,9 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest_gtest(test_trainer_config test/trainer/trainer_config.test test/trainer/test_trainer_config.cpp)
   # f: launch/train_distributed.launch with two simulator nodes.
   add_rostest_gtest(test_train_distributed test/trainer/train_distributed.test test/trainer/test_train_distributed.cpp)
-  foreach(t test_train_session test_trainer_config test_train_distributed)
+  # g: train.launch rviz:=true draws the session in rviz (Xvfb, xwd).
+  add_rostest_gtest(test_rviz test/trainer/rviz.test test/trainer/test_rviz.cpp)
+  foreach(t test_train_session test_trainer_config test_train_distributed test_rviz)
     target_link_libraries(${t} gail_vr_ros)
     target_include_directories(${t} PRIVATE test)
     target_compile_definitions(${t} PRIVATE ${GAIL_VR_TRAINER_TEST_DEFS})

@@ -16,6 +16,7 @@ packages=(
   liburdfdom-dev liburdfdom-headers-dev libeigen3-dev
   googletest libgtest-dev libbenchmark-dev
   python3-torch gnuplot-nox
+  rviz xvfb x11-apps
 )
 missing=()
 for p in "${packages[@]}"; do
