@@ -31,6 +31,7 @@
 
 #include "child_process.h"
 #include "demo_node/dataset_compare.h"
+#include "ros/sim_client.h"
 #include "gail_vr/core/policy_io.h"
 #include "gail_vr/core/trainer.h"
 #include "gail_vr/demo/bag_reader.h"
@@ -112,20 +113,6 @@ std::unique_ptr<ChildProcess> startPolicyNode(const std::string& name, const std
   std::vector<std::string> args{GAIL_VR_POLICY_NODE, "__name:=" + name};
   args.insert(args.end(), params.begin(), params.end());
   return std::make_unique<ChildProcess>(args, g_dir->file(name + ".log"));
-}
-
-SimConfig simConfigOf(const std::string& ns) {
-  SimConfig c;
-  int num_envs = 0, seed = -1, max_steps = -1;
-  EXPECT_TRUE(ros::param::get(ns + "/task", c.task));
-  EXPECT_TRUE(ros::param::get(ns + "/num_envs", num_envs));
-  EXPECT_TRUE(ros::param::get(ns + "/seed", seed));
-  EXPECT_TRUE(ros::param::get(ns + "/max_episode_steps", max_steps));
-  c.num_envs = num_envs;
-  c.seed = uint64_t(seed);
-  c.max_episode_steps = max_steps;
-  c.model_dir = GAIL_VR_MODEL_DIR;
-  return c;
 }
 
 struct RefStep {
@@ -219,7 +206,7 @@ TEST(ExpertReplay, HopperReachesItsDocumentedReturn) {
 // --- policy_node against a sim_node ------------------------------------------------------------------
 
 TEST(PolicyNode, PublishesEnvZeroBitForBitWithTheBagClock) {
-  const SimConfig sim = simConfigOf(g_sim_ns);
+  const SimConfig sim = test::nodeSimConfig(g_sim_ns, GAIL_VR_MODEL_DIR);
   ASSERT_GE(sim.num_envs, 2) << "the case wants other envs beside env 0";
   gail_vr::GetTaskInfo info_srv;
   ASSERT_TRUE(ros::service::call(g_sim_ns + "/get_task_info", info_srv));

@@ -5,9 +5,11 @@
 #include <ros/callback_queue.h>
 #include <ros/ros.h>
 
+#include <stdexcept>
 #include <string>
 
 #include "gail_vr/ros/msgs.h"
+#include "gail_vr/sim/mujoco_vec_env.h"
 
 namespace gail_vr {
 namespace test {
@@ -80,6 +82,25 @@ private:
   ros::ServiceClient reset_, info_;
   gail_vr::StepBatch::ConstPtr last_;
 };
+
+// The SimConfig a running sim_node in namespace ns was started with, from its parameters, for an
+// in-process twin; throws std::runtime_error naming a missing parameter.
+inline SimConfig nodeSimConfig(const std::string& ns, const std::string& model_dir) {
+  auto get = [&](const std::string& name, auto& value) {
+    if (!ros::param::get(ns + "/" + name, value)) throw std::runtime_error("no parameter " + ns + "/" + name);
+  };
+  SimConfig c;
+  int num_envs = 0, seed = -1, max_steps = -1;
+  get("task", c.task);
+  get("num_envs", num_envs);
+  get("seed", seed);
+  get("max_episode_steps", max_steps);
+  c.num_envs = num_envs;
+  c.seed = uint64_t(seed);
+  c.max_episode_steps = max_steps;
+  c.model_dir = model_dir;
+  return c;
+}
 
 }  // namespace test
 }  // namespace gail_vr

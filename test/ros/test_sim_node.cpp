@@ -46,20 +46,7 @@ std::string g_sim_ns, g_clock_ns;
 int g_steps = 120;
 int g_action_seed = 4242;
 
-// The SimConfig the node was started with, from its own parameters.
-SimConfig nodeConfig(const std::string& ns) {
-  SimConfig c;
-  int num_envs = 0, seed = -1, max_steps = -1;
-  EXPECT_TRUE(ros::param::get(ns + "/task", c.task));
-  EXPECT_TRUE(ros::param::get(ns + "/num_envs", num_envs));
-  EXPECT_TRUE(ros::param::get(ns + "/seed", seed));
-  EXPECT_TRUE(ros::param::get(ns + "/max_episode_steps", max_steps));
-  c.num_envs = num_envs;
-  c.seed = uint64_t(seed);
-  c.max_episode_steps = max_steps;
-  c.model_dir = GAIL_VR_MODEL_DIR;
-  return c;
-}
+SimConfig nodeConfig(const std::string& ns) { return test::nodeSimConfig(ns, GAIL_VR_MODEL_DIR); }
 
 Eigen::MatrixXd randomActions(Rng& rng, int act_dim, int n) {
   Eigen::MatrixXd a(act_dim, n);
