@@ -27,14 +27,12 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <ctime>
-#include <fstream>
 #include <memory>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "../test/child_process.h"
+#include "cpu_time.h"
 #include "gail_vr/demo/bag_reader.h"
 #include "gail_vr/ros/ros_vec_env.h"
 #include "gail_vr/ros/trainer_ros.h"
@@ -92,25 +90,6 @@ Options parse(int argc, char** argv) {
   return o;
 }
 
-double cpuSecondsOf(pid_t pid) {  // utime + stime of a child, from /proc
-  std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
-  std::string s((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const size_t close = s.rfind(')');
-  if (close == std::string::npos) return 0;
-  std::istringstream rest(s.substr(close + 2));
-  std::string field;
-  double ticks = 0;
-  for (int k = 3; k <= 15 && rest >> field; ++k)
-    if (k == 14 || k == 15) ticks += std::atof(field.c_str());
-  return ticks / double(sysconf(_SC_CLK_TCK));
-}
-
-double processCpuSeconds() {
-  timespec ts;
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
-}
-
 // Forwards to another VecEnv and adds up the wall time spent in its step calls (the rollout's
 // env share; with pipelining, the time the trainer waits for or hands off steps).
 class TimedVecEnv : public VecEnv {
@@ -123,19 +102,13 @@ public:
   Eigen::VectorXd actionHigh() const override { return env_.actionHigh(); }
   void reset(Eigen::MatrixXd& obs) override { env_.reset(obs); }
   void stepRange(int first, const Eigen::MatrixXd& actions, StepResult& out) override {
-    const auto t0 = Clock::now();
-    env_.stepRange(first, actions, out);
-    step_seconds_ += std::chrono::duration<double>(Clock::now() - t0).count();
+    timed([&] { env_.stepRange(first, actions, out); });
   }
   void startStep(int first, const Eigen::MatrixXd& actions) override {
-    const auto t0 = Clock::now();
-    env_.startStep(first, actions);
-    step_seconds_ += std::chrono::duration<double>(Clock::now() - t0).count();
+    timed([&] { env_.startStep(first, actions); });
   }
   void finishStep(int first, StepResult& out) override {
-    const auto t0 = Clock::now();
-    env_.finishStep(first, out);
-    step_seconds_ += std::chrono::duration<double>(Clock::now() - t0).count();
+    timed([&] { env_.finishStep(first, out); });
   }
   double takeStepSeconds() {
     const double s = step_seconds_;
@@ -144,6 +117,12 @@ public:
   }
 
 private:
+  template <class F>
+  void timed(F f) {
+    const auto t0 = Clock::now();
+    f();
+    step_seconds_ += std::chrono::duration<double>(Clock::now() - t0).count();
+  }
   VecEnv& env_;
   double step_seconds_ = 0;
 };
@@ -177,17 +156,17 @@ struct Setup {
 
 double nodesCpu(const std::vector<pid_t>& pids) {
   double s = 0;
-  for (pid_t p : pids) s += cpuSecondsOf(p);
+  for (pid_t p : pids) s += bench::childCpuSeconds(p);
   return s;
 }
 
 void runIteration(Setup& s, bool record) {
-  const double cpu0 = processCpuSeconds() + nodesCpu(s.nodes);
+  const double cpu0 = bench::processCpuSeconds() + nodesCpu(s.nodes);
   s.timed->takeStepSeconds();
   const auto t0 = Clock::now();
   const IterationStats st = s.trainer->iterate();
   const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
-  const double cpu = processCpuSeconds() + nodesCpu(s.nodes) - cpu0;
+  const double cpu = bench::processCpuSeconds() + nodesCpu(s.nodes) - cpu0;
   const double env_s = s.timed->takeStepSeconds();
   if (!std::isfinite(st.d_loss) || !std::isfinite(st.advantage_variance))
     std::fprintf(stderr, "bench_e2e: %s: non-finite statistics at iteration %lld\n", s.name.c_str(),
@@ -281,14 +260,14 @@ int main(int argc, char** argv) {
   bare.reset(obs);
   Samples bare_samples;
   auto bareChunk = [&](bool record) {
-    const double cpu0 = processCpuSeconds();
+    const double cpu0 = bench::processCpuSeconds();
     const auto t0 = Clock::now();
     for (int t = 0; t < config.num_steps; ++t) {
       for (Eigen::Index i = 0; i < actions.size(); ++i) actions.data()[i] = action_rng.uniform(-1, 1);
       bare.step(actions, step);
     }
     const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
-    if (record) bare_samples.add(double(o.envs) * config.num_steps, wall, processCpuSeconds() - cpu0, wall);
+    if (record) bare_samples.add(double(o.envs) * config.num_steps, wall, bench::processCpuSeconds() - cpu0, wall);
   };
 
   std::printf("end-to-end GAIL-VR on %s: %d envs x %d steps = %d samples per iteration; policy/value %s, "

@@ -22,14 +22,12 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <ctime>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "../test/child_process.h"
 #include "../test/ros/sim_client.h"
+#include "cpu_time.h"
 #include "gail_vr/ros/sim_conversions.h"
 #include "gail_vr/sim/mujoco_vec_env.h"
 
@@ -97,26 +95,20 @@ struct Side {
   double cpuUsPerBatch() const { return 1e6 * cpu_seconds / double(batches); }
 };
 
-double processCpu() {  // [s] user + system of this process, all threads
-  timespec t{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
-}
-
-double childCpu(pid_t pid) {  // [s] utime + stime from /proc/<pid>/stat (10 ms resolution)
-  std::ifstream f("/proc/" + std::to_string(pid) + "/stat");
-  std::string line;
-  std::getline(f, line);
-  const size_t close = line.rfind(')');
-  if (close == std::string::npos) return 0;
-  std::istringstream rest(line.substr(close + 2));
-  std::string field;
-  unsigned long long utime = 0, stime = 0;
-  for (int k = 3; k <= 15 && rest >> field; ++k) {  // fields 14 and 15 (1-based) of proc(5)
-    if (k == 14) utime = std::stoull(field);
-    if (k == 15) stime = std::stoull(field);
+// Steps in chunks of 8 batches for at least `seconds`; adds batches, wall and CPU time to side.
+template <class Step, class Cpu>
+void timedRun(double seconds, Side& side, Step step, Cpu cpu) {
+  const double cpu0 = cpu();
+  const auto start = Clock::now();
+  double elapsed = 0;
+  int64_t b = 0;
+  while (elapsed < seconds) {
+    for (int k = 0; k < 8; ++k, ++b) step();
+    elapsed = std::chrono::duration<double>(Clock::now() - start).count();
   }
-  return double(utime + stime) / double(sysconf(_SC_CLK_TCK));
+  side.batches += b;
+  side.seconds += elapsed;
+  side.cpu_seconds += cpu() - cpu0;
 }
 
 class InProcess {
@@ -127,17 +119,7 @@ public:
     for (int k = 0; k < 20; ++k) step();  // warm-up
   }
   void run(double seconds, Side& side) {
-    const double cpu0 = processCpu();
-    const auto start = Clock::now();
-    double elapsed = 0;
-    int64_t b = 0;
-    while (elapsed < seconds) {
-      for (int k = 0; k < 8; ++k, ++b) step();
-      elapsed = std::chrono::duration<double>(Clock::now() - start).count();
-    }
-    side.batches += b;
-    side.seconds += elapsed;
-    side.cpu_seconds += processCpu() - cpu0;
+    timedRun(seconds, side, [this] { step(); }, [] { return bench::processCpuSeconds(); });
   }
 
 private:
@@ -160,17 +142,8 @@ public:
     for (int k = 0; k < 20; ++k) step();  // warm-up
   }
   void run(double seconds, Side& side) {
-    const double cpu0 = processCpu() + childCpu(node_);
-    const auto start = Clock::now();
-    double elapsed = 0;
-    int64_t b = 0;
-    while (elapsed < seconds) {
-      for (int k = 0; k < 8; ++k, ++b) step();
-      elapsed = std::chrono::duration<double>(Clock::now() - start).count();
-    }
-    side.batches += b;
-    side.seconds += elapsed;
-    side.cpu_seconds += processCpu() + childCpu(node_) - cpu0;
+    timedRun(seconds, side, [this] { step(); },
+             [this] { return bench::processCpuSeconds() + bench::childCpuSeconds(node_); });
   }
 
 private:

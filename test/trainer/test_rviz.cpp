@@ -3,7 +3,6 @@
 // Xvfb is captured with xwd and the pixels with the hopper's body colour are counted: the rviz
 // config that left no room for the 3D view (all panels in the left dock) gave 0 of them.
 #include <gtest/gtest.h>
-#include <sys/stat.h>
 
 #include <chrono>
 #include <cmath>
@@ -49,6 +48,7 @@ std::string readXwd(const std::string& path, Image& img) {
     while (mask && !(mask & 1)) mask >>= 1, ++s;
     return s;
   };
+  const int red_shift = shiftOf(red_mask), green_shift = shiftOf(green_mask), blue_shift = shiftOf(blue_mask);
   img.width = int(width);
   img.height = int(height);
   img.rgb.resize(size_t(width) * height);
@@ -57,8 +57,8 @@ std::string readXwd(const std::string& path, Image& img) {
       const unsigned char* p = d.data() + start + size_t(y) * bytes_per_line + bytes * x;
       uint32_t v = 0;
       for (size_t k = 0; k < bytes; ++k) v |= uint32_t(p[k]) << (8 * (byte_order ? bytes - 1 - k : k));
-      const uint32_t r = (v & red_mask) >> shiftOf(red_mask), g = (v & green_mask) >> shiftOf(green_mask),
-                     b = (v & blue_mask) >> shiftOf(blue_mask);
+      const uint32_t r = (v & red_mask) >> red_shift, g = (v & green_mask) >> green_shift,
+                     b = (v & blue_mask) >> blue_shift;
       img.rgb[size_t(y) * width + x] = r << 16 | g << 8 | b;
     }
   return {};
@@ -76,23 +76,18 @@ int bodyPixels(const Image& img) {
   return n;
 }
 
-bool exists(const std::string& path) {
-  struct stat st;
-  return ::stat(path.c_str(), &st) == 0;
-}
-
 }  // namespace
 
 TEST(Rviz, TrainLaunchShowsTheHopperOfTheSession) {
   test::TempDir dir("gail_vr_test_rviz");
   // A free display number, and an X server on it with GLX (software rendering, no GPU here).
   int display = 90 + int(getpid() % 400);
-  while (exists("/tmp/.X11-unix/X" + std::to_string(display)) || exists("/tmp/.X" + std::to_string(display) + "-lock"))
-    ++display;
+  auto socket = [&] { return "/tmp/.X11-unix/X" + std::to_string(display); };
+  while (test::fileExists(socket()) || test::fileExists("/tmp/.X" + std::to_string(display) + "-lock")) ++display;
   const std::string name = ":" + std::to_string(display);
   test::ChildProcess xvfb({"/usr/bin/Xvfb", name, "-screen", "0", "1280x1024x24", "-nolisten", "tcp", "+extension", "GLX"},
                           dir / "xvfb.log");
-  ASSERT_TRUE(test::waitUntil([&] { return exists("/tmp/.X11-unix/X" + std::to_string(display)) || !xvfb.running(); }, 20))
+  ASSERT_TRUE(test::waitUntil([&] { return test::fileExists(socket()) || !xvfb.running(); }, 20))
       << xvfb.describe();
   ASSERT_TRUE(xvfb.running()) << xvfb.describe();
   setenv("DISPLAY", name.c_str(), 1);
