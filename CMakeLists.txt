@@ -46,6 +46,7 @@ add_library(gail_vr_core
   src/core/rollout.cpp
   src/core/stats_log.cpp
   src/core/trainer.cpp
+  src/core/variance_regularizer.cpp
   src/core/vec_env.cpp)
 target_include_directories(gail_vr_core PUBLIC include)
 target_link_libraries(gail_vr_core PUBLIC Eigen3::Eigen)

@@ -30,3 +30,12 @@ target_compile_definitions(bench_e2e PRIVATE GAIL_VR_MODEL_DIR="${CMAKE_CURRENT_
                                              GAIL_VR_SIM_NODE="$<TARGET_FILE:sim_node>"
                                              GAIL_VR_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 add_dependencies(bench_e2e sim_node)
+
+# Python tests (test/python/): the study runner's statistics and a tiny real study through
+# train.launch, and the workspace's rosrun.
+if(CATKIN_ENABLE_TESTING)
+  set(_python_xml ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/pytest-test_python.xml)
+  catkin_run_tests_target("pytest" test_python "pytest-test_python.xml"
+    COMMAND "/usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test/python --junitxml=${_python_xml}"
+    DEPENDENCIES trainer_node demo_node inspect_demonstrations)
+endif()

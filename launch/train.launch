@@ -21,6 +21,9 @@
   <arg name="sim_mode" default="ros"/>         <!-- ros: a sim_node; in_process: MuJoCo inside the trainer -->
   <arg name="resume" default="false"/>
   <arg name="rviz" default="false"/>
+  <!-- A YAML file of trainer parameters loaded after the task's and the algorithm's files, so that
+       it overrides them (e.g. vr_lambda: 0.01, vr_scale: paper); the study runner writes one per run. -->
+  <arg name="params" default=""/>
 
   <node if="$(eval sim_mode == 'ros')" pkg="gail_vr" type="sim_node" name="sim" output="log" required="true">
     <param name="task" value="$(arg task)"/>
@@ -42,6 +45,7 @@
   <node pkg="gail_vr" type="trainer_node" name="trainer" output="screen" required="true">
     <rosparam command="load" file="$(find gail_vr)/config/tasks/$(arg task).yaml"/>
     <rosparam command="load" file="$(find gail_vr)/config/algorithms/$(arg algo).yaml"/>
+    <rosparam if="$(eval params != '')" command="load" file="$(arg params)"/>
     <param if="$(eval total_env_steps != '')" name="total_env_steps" value="$(arg total_env_steps)"/>
     <param name="task" value="$(arg task)"/>
     <param name="seed" value="$(arg seed)"/>

@@ -1,22 +1,29 @@
 #!/usr/bin/env bash
 # Re-makes the shipped PPO experts data/experts/<task>.ck (policy + observation normalizer) and
-# prints their evaluation (10 episodes, mean actions, seed 1000). The figures are in
-# docs/EXPERTS.md. About 45 minutes on 2 cores for all eight; pass task names to make fewer.
+# prints their evaluation (10 episodes, mean actions, reset seed 1000, never used in training:
+# training resets use the training seed). The figures are in docs/EXPERTS.md. About 90 minutes
+# on 2 cores for all eight; pass task names to make fewer.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 bin="$root/build/.ws/devel/lib/gail_vr"
 [ -x "$bin/train_expert" ] || "$root/scripts/setup.sh"
-steps_of() {
+# Common settings: 4 envs x 512 steps per iteration, 10 epochs of 32 minibatches, Adam 3e-4,
+# 64x64 tanh. "fine": 1 env x 512 steps, 20 epochs of 8 minibatches, clip 0.1, 256x256 ReLU and a
+# small initial noise (log std -2), after the tuned settings of the SB3 zoo for these tasks.
+fine="--num-envs 1 --batch 512 --minibatches 8 --epochs 20 --clip 0.1 --init-log-std -2 --hidden 256,256 --activation relu"
+settings_of() {
   case $1 in
-    walker2d) echo 2000000 ;;
-    ant) echo 3000000 ;;
-    *) echo 1000000 ;;
+    half_cheetah) echo "--steps 1000000 $fine --lr 2e-5 --gamma 0.98 --gae-lambda 0.92 --entropy-coef 0.0004" ;;
+    walker2d) echo "--steps 2000000 $fine --minibatches 16 --lr 5e-5 --entropy-coef 0.0006" ;;
+    ant) echo "--steps 3000000" ;;
+    swimmer) echo "--steps 1000000 --gamma 0.9999" ;;  # a long horizon (as the tuned SB3 zoo setting)
+    inverted_double_pendulum) echo "--steps 1000000 $fine --lr 1e-4" ;;
+    *) echo "--steps 1000000" ;;
   esac
 }
 for task in ${@:-half_cheetah hopper walker2d ant swimmer reacher inverted_pendulum inverted_double_pendulum}; do
-  gamma=0.99
-  [ "$task" = swimmer ] && gamma=0.9999  # swimmer's reward needs a long horizon (as the tuned SB3 zoo setting)
-  "$bin/train_expert" --task "$task" --steps "$(steps_of "$task")" --seed 1 --num-envs 4 --threads 1 \
-    --gamma "$gamma" --output "$root/data/experts/$task.ck" | tail -n 2
+  # shellcheck disable=SC2046
+  "$bin/train_expert" --task "$task" --seed 1 --threads 1 $(settings_of "$task") \
+    --output "$root/data/experts/$task.ck" | tail -n 2
   "$bin/evaluate_policy" --policy "$root/data/experts/$task.ck" --episodes 10 --seed 1000 | tail -n 1
 done

@@ -15,7 +15,7 @@ packages=(
   libmujoco-dev libmujoco-samples libqhull-dev
   liburdfdom-dev liburdfdom-headers-dev libeigen3-dev
   googletest libgtest-dev libbenchmark-dev
-  python3-torch gnuplot-nox
+  python3-torch gnuplot-nox python3-numpy python3-matplotlib python3-yaml python3-pytest
   rviz xvfb x11-apps
 )
 missing=()
@@ -31,11 +31,20 @@ fi
 
 # The machine's first python3 may be a pyenv interpreter without catkin_pkg: build with /usr/bin first.
 export PATH=/usr/bin:$PATH
-# The workspace sits in a dot directory: roslaunch's resource search skips those, so it does not
-# find every file twice through the symlink back to the repository.
+# The workspace sits in a dot directory: roslaunch's resource search skips those. Its package
+# directory holds one symlink per top-level entry of the repository, build/ left out, so that
+# nothing that walks the package (rosrun's find -L, roslaunch) loops back into the workspace.
 ws="$root/build/.ws"
+pkg="$ws/src/gail_vr"
 mkdir -p "$ws/src"
-[ -L "$ws/src/gail_vr" ] || ln -sfn "$root" "$ws/src/gail_vr"
+[ -L "$pkg" ] && rm "$pkg"  # a workspace made before: the package was one link to the repository
+mkdir -p "$pkg"
+for entry in "$root"/* "$root"/.[!.]*; do
+  name=$(basename "$entry")
+  case $name in build|.git|'.[!.]*') continue ;; esac
+  [ -e "$entry" ] && ln -sfn "$entry" "$pkg/$name"
+done
+for link in "$pkg"/*; do [ -e "$link" ] || rm -f "$link"; done  # entries removed from the repository
 set +u
 source /opt/ros/*/setup.bash 2>/dev/null || true
 set -u

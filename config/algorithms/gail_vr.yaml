@@ -1,6 +1,12 @@
-# GAIL-VR: GAIL whose discriminator loss is BCE - vr_lambda * (1 - gamma)^2 * f (DESIGN 4.2).
+# GAIL-VR: GAIL whose discriminator loss is BCE - vr_lambda * scale * f (DESIGN 4.2), f the mean
+# squared deviation of the fake-reward return from the critic.
 algorithm: gail_vr
-vr_lambda: 0.1            # the paper finds 0.01 - 0.43 helps
+# vr_scale paper: scale 1, the paper's loss; its lambda range 0.01 - 0.43 belongs to this form.
+# vr_scale per_step: scale (1 - gamma)^2, f in per-step reward units, so that one lambda means the
+# same at every horizon; at gamma 0.99 a per_step lambda equals a paper lambda 10^4 times smaller
+# (0.1 here is the paper's 1e-5). docs/RESULTS.md has the sweep of both forms.
+vr_lambda: 0.1
+vr_scale: per_step
 disc_epochs: 1
 disc_minibatches: 4
 reward_normalization: none

@@ -1,5 +1,8 @@
 #include "gail_vr/core/bc.h"
 
+#include "gail_vr/core/policy_io.h"
+
+#include <algorithm>
 #include <numeric>
 #include <stdexcept>
 
@@ -57,6 +60,43 @@ BcStats BehaviorCloning::epoch(GaussianPolicy& policy, Rng& rng) {
   stats.train_nll = nll(policy, train_);
   stats.validation_nll = nll(policy, validation_);
   return stats;
+}
+
+namespace {
+Eigen::VectorXd toVector(const std::vector<Eigen::Index>& v) {
+  Eigen::VectorXd out(Eigen::Index(v.size()));
+  for (size_t k = 0; k < v.size(); ++k) out[Eigen::Index(k)] = double(v[k]);
+  return out;
+}
+std::vector<Eigen::Index> toColumns(const Eigen::VectorXd& v) {
+  std::vector<Eigen::Index> out(size_t(v.size()));
+  for (size_t k = 0; k < out.size(); ++k) out[k] = Eigen::Index(v[Eigen::Index(k)]);
+  return out;
+}
+}  // namespace
+
+void BehaviorCloning::save(Checkpoint& ck, const std::string& prefix) const {
+  putOptimizer(ck, prefix + ".opt", optimizer_);
+  ck.putInt(prefix + ".epochs", epochs_done_);
+  ck.put(prefix + ".train_order", toVector(train_));
+  ck.put(prefix + ".validation", toVector(validation_));
+}
+
+void BehaviorCloning::load(const Checkpoint& ck, const std::string& prefix) {
+  std::vector<Eigen::Index> train = toColumns(ck.get(prefix + ".train_order", Eigen::Index(train_.size())));
+  std::vector<Eigen::Index> validation = toColumns(ck.get(prefix + ".validation", Eigen::Index(validation_.size())));
+  // Together the two splits must hold every pair once, or the checkpoint has other demonstrations.
+  std::vector<Eigen::Index> all = train;
+  all.insert(all.end(), validation.begin(), validation.end());
+  std::sort(all.begin(), all.end());
+  for (size_t k = 0; k < all.size(); ++k)
+    if (all[k] != Eigen::Index(k))
+      throw CheckpointError(prefix + ".train_order and " + prefix + ".validation do not split this run's " +
+                            std::to_string(obs_.cols()) + " demonstration pairs");
+  getOptimizer(ck, prefix + ".opt", optimizer_);
+  epochs_done_ = int(ck.getInt(prefix + ".epochs"));
+  train_ = std::move(train);
+  validation_ = std::move(validation);
 }
 
 }  // namespace gail_vr

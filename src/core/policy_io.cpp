@@ -13,6 +13,20 @@ void getNormalizer(const Checkpoint& ck, const std::string& name, RunningNormali
   n.setState(ck.getDouble(name + ".count"), ck.get(name + ".mean", n.dim()), ck.get(name + ".m2", n.dim()));
 }
 
+void putOptimizer(Checkpoint& ck, const std::string& name, const Optimizer& opt) {
+  ck.put(name + ".m", opt.firstMoment());
+  ck.put(name + ".v", opt.secondMoment());
+  ck.putInt(name + ".steps", opt.steps());
+  ck.putDouble(name + ".lr", opt.learningRate());
+}
+
+void getOptimizer(const Checkpoint& ck, const std::string& name, Optimizer& opt) {
+  opt.firstMoment() = ck.get(name + ".m", opt.firstMoment().size());
+  opt.secondMoment() = ck.get(name + ".v", opt.secondMoment().size());
+  opt.setSteps(ck.getInt(name + ".steps"));
+  opt.setLearningRate(ck.getDouble(name + ".lr"));
+}
+
 void writePolicy(Checkpoint& ck, const GaussianPolicy& policy, const RunningNormalizer& obs_norm) {
   const std::vector<int>& sizes = policy.net().sizes();
   Eigen::VectorXd s(Eigen::Index(sizes.size()));

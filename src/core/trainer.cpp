@@ -32,7 +32,6 @@ std::string algorithmName(Algorithm a) {
   return "?";
 }
 
-double vrScale(double gamma) { return (1.0 - gamma) * (1.0 - gamma); }
 
 bool isAdversarial(Algorithm a) { return a != Algorithm::Ppo && a != Algorithm::Bc; }
 
@@ -62,6 +61,9 @@ void TrainerConfig::validate() const {
   require(return_window > 0, "return_window must be > 0");
   require(obs_clip > 0, "obs_clip must be > 0");
   require(algorithm != Algorithm::Bc || bc.epochs > 0, "bc.epochs must be > 0 for algorithm bc");
+  require(!(algorithm == Algorithm::Gail || algorithm == Algorithm::GailVr) || discriminator.gp_coef == 0,
+          "discriminator.gp_coef must be 0 for " + algorithmName(algorithm) +
+              " (the gradient penalty is gail_gp's; use algorithm gail_gp)");
   for (int h : policy_hidden) require(h > 0, "policy_hidden sizes must be > 0");
   for (int h : value_hidden) require(h > 0, "value_hidden sizes must be > 0");
   for (int h : discriminator.hidden) require(h > 0, "discriminator.hidden sizes must be > 0");
@@ -85,7 +87,6 @@ void stack(const Eigen::MatrixXd& obs, const Eigen::MatrixXd& actions, Eigen::Ma
 DiscriminatorConfig discriminatorFor(const TrainerConfig& c) {
   DiscriminatorConfig d = c.discriminator;
   d.loss = c.algorithm == Algorithm::Wgail ? DiscriminatorLoss::Wasserstein : DiscriminatorLoss::Bce;
-  if (c.algorithm == Algorithm::Gail || c.algorithm == Algorithm::GailVr) d.gp_coef = 0.0;
   return d;
 }
 }  // namespace
@@ -115,6 +116,9 @@ Trainer::Trainer(const TrainerConfig& config, VecEnv& env, const Demonstrations*
   // With demonstrations, the observation statistics start from the expert's states, so the first
   // rollout, BC and the discriminator all see normalized inputs.
   if (demos_ && config_.algorithm != Algorithm::Ppo) obs_norm_.update(demos_->obs);
+  // bc learns from the demonstrations alone, normalized with these statistics: rollouts (for
+  // monitoring) must not move them, or the saved policy would see other inputs than it learned on.
+  if (config_.algorithm == Algorithm::Bc) obs_norm_.setFrozen(true);
   return_norm_ = RunningNormalizer(1);
   running_return_ = Eigen::VectorXd::Zero(N);
 
@@ -215,11 +219,10 @@ void Trainer::updateDiscriminator(IterationStats& stats) {
   Eigen::MatrixXd mb_policy(policy_x_.rows(), mb), mb_expert(expert_x_.rows(), mb);
   Eigen::VectorXd weights(mb);
   const bool vr = config_.algorithm == Algorithm::GailVr && config_.vr_lambda > 0;
-  const double scale = vrScale(config_.gamma);
+  VarianceRegularizer regularizer(config_.vr_lambda, config_.vr_scale, config_.gamma);
   for (int epoch = 0; epoch < config_.disc_epochs; ++epoch) {
-    VarianceTerm term;
     // The critic is held fixed; Rhat and g are recomputed from the current discriminator.
-    if (vr) term = varianceTerm(buffer_, disc.reward(policy_x_), config_.gamma);
+    if (vr) regularizer.prepare(buffer_, disc.reward(policy_x_));
     rng_.shuffle(order);
     double loss = 0, gp = 0, acc_e = 0, acc_p = 0;
     for (int m = 0; m < config_.disc_minibatches; ++m) {
@@ -227,8 +230,7 @@ void Trainer::updateDiscriminator(IterationStats& stats) {
         const Eigen::Index i = order[m * mb + k];
         mb_policy.col(k) = policy_x_.col(i);
         mb_expert.col(k) = expert_x_.col(Eigen::Index(rng_.below(uint64_t(M))));
-        // -lambda * f estimated on the minibatch: -(lambda n / |B|) sum_b g_b r_b.
-        if (vr) weights[k] = config_.vr_lambda * scale * double(n) / double(mb) * term.g[i];
+        if (vr) weights[k] = regularizer.weight(i, mb);
       }
       const DiscriminatorStepStats s = disc.step(mb_expert, mb_policy, vr ? &weights : nullptr, rng_);
       loss += s.loss;
@@ -243,7 +245,8 @@ void Trainer::updateDiscriminator(IterationStats& stats) {
     stats.disc_policy_accuracy = acc_p / k;
   }
   buffer_.rewards = disc.reward(policy_x_);
-  stats.vr_term = scale * varianceTerm(buffer_, buffer_.rewards, config_.gamma).f;
+  regularizer.prepare(buffer_, buffer_.rewards);
+  stats.vr_term = regularizer.scaledTerm();
 }
 
 void Trainer::scaleRewards() {
@@ -341,19 +344,6 @@ Eigen::VectorXd toVector(const Eigen::MatrixXd& m) { return Eigen::Map<const Eig
 Eigen::VectorXd toVector(const std::vector<double>& v) {
   return Eigen::Map<const Eigen::VectorXd>(v.data(), Eigen::Index(v.size()));
 }
-
-void putOptimizer(Checkpoint& ck, const std::string& name, const Optimizer& opt) {
-  ck.put(name + ".m", opt.firstMoment());
-  ck.put(name + ".v", opt.secondMoment());
-  ck.putInt(name + ".steps", opt.steps());
-  ck.putDouble(name + ".lr", opt.learningRate());
-}
-void getOptimizer(const Checkpoint& ck, const std::string& name, Optimizer& opt) {
-  opt.firstMoment() = ck.get(name + ".m", opt.firstMoment().size());
-  opt.secondMoment() = ck.get(name + ".v", opt.secondMoment().size());
-  opt.setSteps(ck.getInt(name + ".steps"));
-  opt.setLearningRate(ck.getDouble(name + ".lr"));
-}
 }  // namespace
 
 void Trainer::save(Checkpoint& ck) const {
@@ -374,6 +364,7 @@ void Trainer::save(Checkpoint& ck) const {
     ck.put("disc", disc_->net().params());
     putOptimizer(ck, "disc_opt", disc_->optimizer());
   }
+  if (bc_) bc_->save(ck, "bc");
   ck.put("obs", toVector(obs_));
   ck.put("episode_return", episode_return_);
   ck.put("finished_returns", toVector(finished_returns_));
@@ -396,17 +387,23 @@ void Trainer::load(const Checkpoint& ck) {
   getOptimizer(ck, "value_opt", value_opt_);
   getNormalizer(ck, "obs_norm", obs_norm_);
   getNormalizer(ck, "return_norm", return_norm_);
-  running_return_ = ck.get("running_return", env_.numEnvs());
   if (disc_) {
     disc_->net().params() = ck.get("disc", disc_->net().numParams());
     getOptimizer(ck, "disc_opt", disc_->optimizer());
   }
+  if (bc_) bc_->load(ck, "bc");
   const Eigen::VectorXd fr = ck.get("finished_returns", -1);
   finished_returns_.assign(fr.data(), fr.data() + fr.size());
   // An environment that cannot save its state (simulator nodes) keeps the episodes it was reset
   // to at construction: the run continues from fresh episodes instead of the saved ones.
+  // The running discounted return (return_std) belongs to those episodes: it restarts with them.
   const std::string env_state = ck.getBytes("env_state");
-  if (env_state.empty()) return;
+  if (env_state.empty()) {
+    running_return_.setZero();
+    episode_return_.setZero();
+    return;
+  }
+  running_return_ = ck.get("running_return", env_.numEnvs());
   const Eigen::VectorXd obs = ck.get("obs", obs_.size());
   obs_ = Eigen::Map<const Eigen::MatrixXd>(obs.data(), obs_.rows(), obs_.cols());
   episode_return_ = ck.get("episode_return", env_.numEnvs());
@@ -414,32 +411,37 @@ void Trainer::load(const Checkpoint& ck) {
 }
 
 namespace {
-// Runs every env for ceil(episodes / N) whole episodes with act(obs) -> actions (act_dim x N) and
-// returns the true returns of the first `episodes` of them.
+// Runs the envs with act(obs) -> actions (act_dim x N) until the first `episodes` episodes started
+// have finished and returns their true returns in the order they started. A fixed set, whatever
+// order the episodes end in: keeping the first ones to finish would drop the long (good) ones.
 std::vector<double> runEpisodes(VecEnv& env, int episodes,
                                 const std::function<void(const Eigen::MatrixXd&, Eigen::MatrixXd&)>& act) {
   const int N = env.numEnvs();
-  const int per_env = (episodes + N - 1) / N;
-  std::vector<int> done(size_t(N), 0);
-  std::vector<double> returns;
+  std::vector<double> returns(size_t(std::max(episodes, 0)), 0.0);
+  std::vector<int> episode_of(static_cast<size_t>(N));  // the start index of each env's running episode
+  std::iota(episode_of.begin(), episode_of.end(), 0);
+  int started = N, finished = 0;
   Eigen::VectorXd running = Eigen::VectorXd::Zero(N);
   Eigen::MatrixXd obs, actions;
   StepResult step;
   env.reset(obs);
-  while (*std::min_element(done.begin(), done.end()) < per_env) {
+  while (finished < episodes) {
     act(obs, actions);
     env.step(actions, step);
     for (int e = 0; e < N; ++e) {
       running[e] += step.reward[e];
       if (step.terminated[size_t(e)] || step.truncated[size_t(e)]) {
-        if (done[size_t(e)] < per_env) returns.push_back(running[e]);
-        ++done[size_t(e)];
+        const int k = episode_of[size_t(e)];
+        if (k < episodes) {
+          returns[size_t(k)] = running[e];
+          ++finished;
+        }
+        episode_of[size_t(e)] = started++;
         running[e] = 0;
       }
     }
     obs = step.obs;
   }
-  returns.resize(size_t(episodes));
   return returns;
 }
 }  // namespace

@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <fstream>
 #include <numeric>
 
 #include <gail_vr/GetDemonstrations.h>
@@ -38,6 +39,30 @@ void makeDirs(const std::string& path) {
 bool fileExists(const std::string& path) {
   struct stat st;
   return ::stat(path.c_str(), &st) == 0;
+}
+
+// Keeps the header and the first `rows` rows of a progress.csv (one row per iteration, in order):
+// rows written after the checkpoint a run resumes from belong to iterations it runs again.
+void keepCsvRows(const std::string& path, int64_t rows) {
+  std::ifstream in(path);
+  std::string kept, line;
+  int64_t n = -1;  // the header is row -1
+  while (n < rows && std::getline(in, line)) {
+    kept += line + '\n';
+    ++n;
+  }
+  if (n < rows)
+    ROS_WARN("%s has %lld rows, the checkpoint is at iteration %lld: the missing rows stay missing", path.c_str(),
+             (long long)std::max<int64_t>(n, 0), (long long)rows);
+  if (!std::getline(in, line)) return;  // nothing past the checkpoint
+  in.close();
+  const std::string tmp = path + ".tmp";
+  std::ofstream out(tmp, std::ios::trunc);
+  out << kept;
+  out.close();
+  if (!out || std::rename(tmp.c_str(), path.c_str()) != 0)
+    throw std::runtime_error("cannot rewrite " + path + " to the checkpoint's " + std::to_string(rows) + " rows");
+  ROS_INFO("%s: rows after iteration %lld dropped (they are run again)", path.c_str(), (long long)rows);
 }
 
 double mean(const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0) / double(v.size()); }
@@ -108,6 +133,7 @@ void TrainerRos::publish(const IterationStats& s) {
   m.d_loss = s.d_loss;
   m.disc_gp = s.disc_gp;
   m.vr_term = s.vr_term;
+  m.vr_scale = vrScaleName(config_.trainer.vr_scale);
   m.disc_expert_accuracy = s.disc_expert_accuracy;
   m.disc_policy_accuracy = s.disc_policy_accuracy;
   m.reward_mean = s.reward_mean;
@@ -235,6 +261,7 @@ int TrainerRos::run() {
     }
     const std::string csv_path = o.output_dir + "/progress.csv";
     const bool append = o.resume && fileExists(csv_path);
+    if (append) keepCsvRows(csv_path, trainer.iteration());
     csv_.open(csv_path, append ? std::ios::app : std::ios::trunc);
     if (!csv_) throw std::runtime_error("cannot write " + csv_path);
     if (!append) csv_ << csvHeader(config_.trainer.reward_histogram_bins) << '\n';

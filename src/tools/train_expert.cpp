@@ -1,7 +1,10 @@
 // train_expert: PPO on a task's true reward, in-process, writing a checkpoint of the policy.
 //   rosrun gail_vr train_expert --task hopper --steps 1000000 --seed 1 --output hopper.ck
+// The defaults are the shipped experts' common settings; scripts/make_experts.sh gives the
+// per-task ones.
 #include <cstdio>
 #include <cstdlib>
+#include <sstream>
 #include <string>
 
 #include "gail_vr/core/policy_io.h"
@@ -10,6 +13,23 @@
 #include "gail_vr/tools/cli.h"
 
 using namespace gail_vr;
+
+namespace {
+std::vector<int> parseSizes(const std::string& text) {
+  std::vector<int> sizes;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    char* end = nullptr;
+    const long v = std::strtol(item.c_str(), &end, 10);
+    if (item.empty() || *end || v < 1 || v > 4096)
+      throw std::invalid_argument("--hidden needs comma-separated layer sizes in [1, 4096], got '" + text + "'");
+    sizes.push_back(int(v));
+  }
+  if (sizes.empty()) throw std::invalid_argument("--hidden needs at least one layer size");
+  return sizes;
+}
+}  // namespace
 
 int main(int argc, char** argv) {
   Cli cli("train_expert", "Trains a PPO expert on a MuJoCo task's true reward and writes its checkpoint.");
@@ -20,7 +40,17 @@ int main(int argc, char** argv) {
   const int64_t& threads = cli.integer("threads", 2, "simulation threads");
   const std::string& output_opt = cli.option("output", "", "checkpoint path (empty: <task>_expert.ck)");
   const std::string& model_dir = cli.option("model-dir", defaultModelDir(), "directory of the task models");
-  const std::string& gamma = cli.option("gamma", "0.99", "discount factor");
+  const double& gamma = cli.real("gamma", 0.99, "discount factor");
+  const double& gae_lambda = cli.real("gae-lambda", 0.95, "GAE lambda");
+  const int64_t& batch = cli.integer("batch", 2048, "samples per iteration (all envs)");
+  const int64_t& epochs = cli.integer("epochs", 10, "PPO epochs per iteration");
+  const int64_t& minibatches = cli.integer("minibatches", 32, "PPO minibatches per epoch");
+  const double& lr = cli.real("lr", 3e-4, "Adam learning rate of policy and critic (annealed linearly to 0)");
+  const double& clip = cli.real("clip", 0.2, "PPO clip range");
+  const double& entropy = cli.real("entropy-coef", 0.0, "entropy bonus coefficient");
+  const double& init_log_std = cli.real("init-log-std", 0.0, "initial log standard deviation of the policy");
+  const std::string& hidden = cli.option("hidden", "64,64", "hidden layer sizes of policy and critic");
+  const std::string& activation = cli.option("activation", "tanh", "tanh or relu");
   if (!cli.parse(argc, argv)) return cli.exitCode();
   const std::string output = output_opt.empty() ? task + "_expert.ck" : output_opt;
   try {
@@ -34,9 +64,19 @@ int main(int argc, char** argv) {
     TrainerConfig cfg;
     cfg.algorithm = Algorithm::Ppo;
     cfg.total_env_steps = steps;
-    cfg.num_steps = int(2048 / num_envs);
+    if (batch % num_envs != 0) throw std::invalid_argument("--batch must be a multiple of --num-envs");
+    cfg.num_steps = int(batch / num_envs);
     cfg.reward_normalization = RewardNormalization::ReturnStd;
-    cfg.gamma = std::stod(gamma);
+    cfg.gamma = gamma;
+    cfg.gae_lambda = gae_lambda;
+    cfg.ppo.epochs = int(epochs);
+    cfg.ppo.minibatches = int(minibatches);
+    cfg.ppo.clip = clip;
+    cfg.ppo.entropy_coef = entropy;
+    cfg.policy_optimizer.learning_rate = cfg.value_optimizer.learning_rate = lr;
+    cfg.init_log_std = init_log_std;
+    cfg.policy_hidden = cfg.value_hidden = parseSizes(hidden);
+    cfg.activation = parseActivation(activation);
     Trainer trainer(cfg, env, nullptr, uint64_t(seed));
     trainer.train([&](const IterationStats& s) {
       std::printf("iter %4lld  steps %8lld/%lld  return %9.2f  %6.0f steps/s  kl %.4f  ev %.3f\n",

@@ -2,6 +2,7 @@
 
 #include "gail_vr/core/discriminator.h"
 #include "gail_vr/core/rollout.h"
+#include "gail_vr/core/variance_regularizer.h"
 #include "gradient_check.h"
 
 using namespace gail_vr;
@@ -79,6 +80,50 @@ TEST(GailVr, VarianceTermWeightGradientMatchesFiniteDifferences) {
   d.lossAndGradient(expert, x, nullptr, Eigen::VectorXd());
   const Eigen::VectorXd analytic = d.net().grad() - with;
   EXPECT_LT(relativeError(analytic, numericalGradient(d.net().params(), f)), 1e-7);
+}
+
+// The regularized loss BCE(w) - lambda * scale * f(w) of both scales, through the regularizer's
+// minibatch weights on the whole rollout (|B| = n): its gradient against central differences.
+class RegularizedLoss : public ::testing::TestWithParam<VrScale> {};
+
+TEST_P(RegularizedLoss, GradientMatchesFiniteDifferences) {
+  const VrScale scale = GetParam();
+  const double gamma = 0.9, lambda = 0.2;
+  Rng rng(21);
+  Discriminator d(4, config(DiscriminatorLoss::Bce, 0.0), rng);
+  RolloutBuffer b(2, 12, 4, 1);
+  const Eigen::MatrixXd x = randomMatrix(4, b.size(), rng), expert = randomMatrix(4, b.size(), rng);
+  for (Eigen::Index i = 0; i < b.size(); ++i) {
+    b.values[i] = rng.normal();
+    b.bootstrap_values[i] = rng.normal();
+    b.terminated[i] = i == 7;
+    b.truncated[i] = i == 13;
+  }
+  EXPECT_DOUBLE_EQ(vrScale(scale, gamma), scale == VrScale::Paper ? 1.0 : 0.01);
+  VarianceRegularizer reg(lambda, scale, gamma);
+  reg.prepare(b, d.reward(x));
+  Eigen::VectorXd weights(b.size());
+  for (Eigen::Index i = 0; i < b.size(); ++i) weights[i] = reg.weight(i, b.size());
+  d.lossAndGradient(expert, x, &weights, Eigen::VectorXd());
+  const Eigen::VectorXd analytic = d.net().grad();
+  auto loss = [&] {
+    return d.lossAndGradient(expert, x, nullptr, Eigen::VectorXd()) -
+           lambda * vrScale(scale, gamma) * varianceTerm(b, d.reward(x), gamma).f;
+  };
+  EXPECT_LT(relativeError(analytic, numericalGradient(d.net().params(), loss)), 1e-7);
+  EXPECT_DOUBLE_EQ(reg.scaledTerm(), vrScale(scale, gamma) * varianceTerm(b, d.reward(x), gamma).f);
+  EXPECT_EQ(parseVrScale(vrScaleName(scale)), scale);
+}
+
+INSTANTIATE_TEST_SUITE_P(Scales, RegularizedLoss, ::testing::Values(VrScale::Paper, VrScale::PerStep));
+
+TEST(GailVr, UnknownScaleIsRefusedNamingIt) {
+  try {
+    parseVrScale("per-step");
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("'per-step'"), std::string::npos);
+  }
 }
 
 TEST(Discriminator, LearnsToSeparateAndRewardsFollowTheLogit) {

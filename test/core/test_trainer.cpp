@@ -242,6 +242,118 @@ TEST(Trainer, PolicyCheckpointRestoresTheSameMeanActions) {
   EXPECT_THROW(readPolicy(broken), CheckpointError);
 }
 
+// Env e's episodes last e + 1 steps with reward 1 a step: a return is its episode's length.
+class FixedLengthEnv : public VecEnv {
+public:
+  explicit FixedLengthEnv(int n) : steps_(size_t(n), 0) {}
+  int numEnvs() const override { return int(steps_.size()); }
+  int obsDim() const override { return 1; }
+  int actDim() const override { return 1; }
+  Eigen::VectorXd actionLow() const override { return Eigen::VectorXd::Constant(1, -1.0); }
+  Eigen::VectorXd actionHigh() const override { return Eigen::VectorXd::Constant(1, 1.0); }
+  void reset(Eigen::MatrixXd& obs) override {
+    std::fill(steps_.begin(), steps_.end(), 0);
+    obs = Eigen::MatrixXd::Zero(1, numEnvs());
+  }
+  void stepRange(int first, const Eigen::MatrixXd& actions, StepResult& out) override {
+    const int n = int(actions.cols());
+    out.obs = out.final_obs = Eigen::MatrixXd::Zero(1, n);
+    out.reward = Eigen::VectorXd::Ones(n);
+    out.terminated.assign(size_t(n), 0);
+    out.truncated.assign(size_t(n), 0);
+    for (int j = 0; j < n; ++j) {
+      const int e = first + j;
+      if (++steps_[size_t(e)] == e + 1) {
+        out.terminated[size_t(j)] = 1;
+        steps_[size_t(e)] = 0;
+      }
+    }
+  }
+
+private:
+  std::vector<int> steps_;
+};
+
+// A simulator node cannot save its state: a resumed run starts fresh episodes, and the running
+// discounted return of return_std restarts with them instead of carrying the old episodes' sums.
+class StatelessPointMass : public PointMassEnv {
+public:
+  using PointMassEnv::PointMassEnv;
+  std::string saveState() const override { return {}; }
+};
+
+TEST(Trainer, ResumeWithoutEnvStateRestartsTheRunningReturn) {
+  const TrainerConfig c = smallConfig(Algorithm::Ppo, 4 * 128 * 4);
+  ASSERT_EQ(c.reward_normalization, RewardNormalization::ReturnStd);
+  StatelessPointMass env_a(4, 3);
+  Trainer a(c, env_a, nullptr, 9);
+  a.iterate();
+  Checkpoint ck;
+  a.save(ck);
+  ASSERT_GT(ck.get("running_return", 4).cwiseAbs().maxCoeff(), 0.0);
+  StatelessPointMass env_b(4, 3);
+  Trainer b(c, env_b, nullptr, 9);
+  b.load(ck);
+  Checkpoint again;
+  b.save(again);
+  EXPECT_EQ(again.get("running_return", 4), Eigen::VectorXd::Zero(4));
+  EXPECT_EQ(again.get("episode_return", 4), Eigen::VectorXd::Zero(4));
+  EXPECT_EQ(again.get("return_norm.mean", 1), ck.get("return_norm.mean", 1));  // the statistics do carry over
+}
+
+// The first `episodes` episodes started are evaluated, in start order, whatever order they end
+// in. With 4 envs of lengths 1..4 and 6 episodes: episodes 0-3 start at the reset, env 0 starts
+// episodes 4 and 5 (its first two ends come first). Keeping the first 6 to finish instead gave
+// [1, 1, 2, 3, 2, 4]: the long episodes lost to the short ones' repeats.
+TEST(Evaluation, ReturnsTheFirstEpisodesStartedWhateverOrderTheyEndIn) {
+  FixedLengthEnv env(4);
+  Rng rng(1);
+  EXPECT_EQ(evaluateRandom(env, 6, rng), (std::vector<double>{1, 2, 3, 4, 1, 1}));
+  EXPECT_EQ(evaluateRandom(env, 3, rng), (std::vector<double>{1, 2, 3}));
+  EXPECT_EQ(evaluateRandom(env, 9, rng), (std::vector<double>{1, 2, 3, 4, 1, 1, 2, 1, 3}));
+}
+
+// bc learns on demonstrations normalized once; the rollouts it runs for monitoring must not move
+// the observation statistics it is saved with (they did, and the saved policy saw other inputs).
+TEST(Trainer, BcKeepsTheDemonstrationsNormalizer) {
+  const Demonstrations demos = expertDemos(4, 5);
+  TrainerConfig c = smallConfig(Algorithm::Bc, 4 * 128);
+  c.bc.epochs = 3;
+  PointMassEnv env(4, 3);
+  Trainer t(c, env, &demos, 7);
+  RunningNormalizer expected(2, c.obs_clip);
+  expected.update(demos.obs);
+  t.train(nullptr);
+  EXPECT_EQ(t.iteration(), 3);
+  EXPECT_EQ(t.obsNormalizer().count(), expected.count());
+  EXPECT_EQ(std::memcmp(t.obsNormalizer().mean().data(), expected.mean().data(), 2 * sizeof(double)), 0);
+  EXPECT_EQ(std::memcmp(t.obsNormalizer().m2().data(), expected.m2().data(), 2 * sizeof(double)), 0);
+}
+
+// bc resumes exactly: its optimizer state, epoch count and the training split's order are in the
+// checkpoint (they were not, and a resumed run took other steps).
+TEST(Trainer, BcResumesBitwise) {
+  const Demonstrations demos = expertDemos(4, 5);
+  TrainerConfig c = smallConfig(Algorithm::Bc, 4 * 128);
+  c.bc.epochs = 4;
+  PointMassEnv env_a(4, 3);
+  Trainer straight(c, env_a, &demos, 7);
+  straight.iterate();
+  straight.iterate();
+  Checkpoint ck;
+  straight.save(ck);
+  const IterationStats s_straight = straight.iterate();
+  PointMassEnv env_b(4, 99);
+  Trainer resumed(c, env_b, &demos, 8);
+  resumed.load(ck);
+  const IterationStats s_resumed = resumed.iterate();
+  EXPECT_EQ(s_resumed.bc.epoch, 3);
+  EXPECT_EQ(std::memcmp(&s_straight.bc.train_nll, &s_resumed.bc.train_nll, sizeof(double)), 0);
+  EXPECT_EQ(std::memcmp(straight.policy().net().params().data(), resumed.policy().net().params().data(),
+                        sizeof(double) * size_t(straight.policy().net().numParams())),
+            0);
+}
+
 TEST(Trainer, BadConfigAndDemonstrationsAreRefusedWithTheirName) {
   PointMassEnv env(2, 1);
   TrainerConfig c = smallConfig(Algorithm::GailVr, 1000);
@@ -258,6 +370,15 @@ TEST(Trainer, BadConfigAndDemonstrationsAreRefusedWithTheirName) {
   wrong.add(Eigen::MatrixXd::Zero(3, 4), Eigen::MatrixXd::Zero(1, 4), 0.0);
   EXPECT_THROW(Trainer(smallConfig(Algorithm::Gail, 1000), env, &wrong, 1), std::invalid_argument);
   EXPECT_THROW(parseAlgorithm("gan"), std::invalid_argument);
+  // A gradient penalty asked of gail is refused by name, not silently dropped.
+  TrainerConfig penalized = smallConfig(Algorithm::Gail, 1000);
+  penalized.discriminator.gp_coef = 10;
+  try {
+    Trainer t(penalized, env, &wrong, 1);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("discriminator.gp_coef must be 0 for gail"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

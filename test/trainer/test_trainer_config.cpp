@@ -16,6 +16,7 @@
 #include <std_srvs/Trigger.h>
 
 #include <atomic>
+#include <fstream>
 #include <map>
 
 #include <gail_vr/GetDemonstrations.h>
@@ -161,6 +162,14 @@ TEST(TrainerResume, FinishedRunContinuedWithALargerTotalEqualsTheStraightRun) {
   EXPECT_EQ(Checkpoint::read(b / "checkpoint.ck").getInt("iteration"), k);
   EXPECT_NE(test::readText(b / "result.txt").find(std::to_string(k) + " iterations"), std::string::npos);
 
+  // Rows past the checkpoint (a trainer killed between its CSV row and its checkpoint) are
+  // dropped on resume: the resumed run writes those iterations again.
+  {
+    const std::string text = test::readText(b / "progress.csv");
+    const std::string last = text.substr(text.rfind('\n', text.size() - 2) + 1);
+    std::ofstream(b / "progress.csv", std::ios::app) << last << last;
+    ASSERT_EQ(int64_t(test::readCsv(b / "progress.csv").rows.size()), k + 2);
+  }
   ASSERT_NO_FATAL_FAILURE(templateParams("trainer_continue_b", {{"output_dir", b.path()},
                                                                 {"total_env_steps", double(2 * k * kPerIteration)},
                                                                 {"anneal_learning_rate", false},

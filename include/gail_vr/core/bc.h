@@ -4,6 +4,7 @@
 #include <Eigen/Dense>
 #include <vector>
 
+#include "gail_vr/core/checkpoint.h"
 #include "gail_vr/core/gaussian_policy.h"
 #include "gail_vr/core/optimizer.h"
 
@@ -31,6 +32,9 @@ public:
   // Mean negative log-likelihood of the given columns.
   double nll(GaussianPolicy& policy, const std::vector<Eigen::Index>& columns);
   Optimizer& optimizer() { return optimizer_; }
+  // The per-run state (optimizer, epoch count, the training split's current order) under `prefix`.
+  void save(Checkpoint& ck, const std::string& prefix) const;
+  void load(const Checkpoint& ck, const std::string& prefix);  // throws CheckpointError
 
 private:
   BcConfig config_;

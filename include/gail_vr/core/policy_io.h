@@ -7,6 +7,7 @@
 #include "gail_vr/core/checkpoint.h"
 #include "gail_vr/core/gaussian_policy.h"
 #include "gail_vr/core/normalizer.h"
+#include "gail_vr/core/optimizer.h"
 
 namespace gail_vr {
 
@@ -24,5 +25,7 @@ PolicySnapshot readPolicy(const Checkpoint& ck);  // throws CheckpointError
 
 void putNormalizer(Checkpoint& ck, const std::string& name, const RunningNormalizer& n);
 void getNormalizer(const Checkpoint& ck, const std::string& name, RunningNormalizer& n);
+void putOptimizer(Checkpoint& ck, const std::string& name, const Optimizer& opt);
+void getOptimizer(const Checkpoint& ck, const std::string& name, Optimizer& opt);
 
 }  // namespace gail_vr

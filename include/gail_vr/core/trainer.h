@@ -17,6 +17,7 @@
 #include "gail_vr/core/normalizer.h"
 #include "gail_vr/core/ppo.h"
 #include "gail_vr/core/rollout.h"
+#include "gail_vr/core/variance_regularizer.h"
 #include "gail_vr/core/vec_env.h"
 
 namespace gail_vr {
@@ -25,9 +26,6 @@ enum class Algorithm { Ppo, GailVr, Gail, GailGp, Wgail, Bc };
 Algorithm parseAlgorithm(const std::string& name);  // ppo | gail_vr | gail | gail_gp | wgail | bc
 std::string algorithmName(Algorithm a);
 bool isAdversarial(Algorithm a);
-// The GAIL-VR loss uses (1 - gamma)^2 f: the variance term in per-step reward units, so that
-// lambda means the same for every horizon (f itself grows with the squared effective horizon).
-double vrScale(double gamma);
 
 enum class RewardNormalization { None, ReturnStd };
 RewardNormalization parseRewardNormalization(const std::string& name);  // none | return_std
@@ -58,7 +56,8 @@ struct TrainerConfig {
   DiscriminatorConfig discriminator;
   int disc_epochs = 1;
   int disc_minibatches = 4;
-  double vr_lambda = 0.1;  // gail_vr only: the loss is BCE - vr_lambda * vrScale(gamma) * f
+  double vr_lambda = 0.1;  // gail_vr only: the loss is BCE - vr_lambda * vrScale(vr_scale, gamma) * f
+  VrScale vr_scale = VrScale::PerStep;
 
   BcConfig bc;  // bc: the algorithm itself; adversarial: warm start when bc.epochs > 0
   int reward_histogram_bins = 20;
@@ -76,7 +75,7 @@ struct IterationStats {
   double true_return = 0;             // mean over the last return_window finished episodes
   // Discriminator (adversarial algorithms).
   double d_loss = 0, disc_gp = 0;
-  double vr_term = 0;  // vrScale(gamma) * f of the final fake rewards (logged for every adversarial algorithm)
+  double vr_term = 0;  // vrScale(vr_scale, gamma) * f of the final fake rewards (every adversarial algorithm)
   double disc_expert_accuracy = 0, disc_policy_accuracy = 0;
   // Training reward statistics (fake reward for adversarial, scaled true reward for ppo).
   double reward_mean = 0, reward_std = 0, reward_median = 0, reward_min = 0, reward_max = 0;
@@ -143,8 +142,9 @@ private:
   StepResult step_;
 };
 
-// Mean-action (deterministic) or sampled evaluation: every env runs ceil(episodes / N) episodes;
-// returns the true return of each of the first `episodes` of them.
+// Mean-action (deterministic) or sampled evaluation: the true returns of the first `episodes`
+// episodes started (env e starts episode e at the reset, a finished env starts the next one), in
+// that order, whatever order they finish in.
 std::vector<double> evaluatePolicy(GaussianPolicy& policy, const RunningNormalizer& obs_norm, VecEnv& env,
                                    int episodes, bool deterministic, Rng& rng);
 // The random-policy baseline the same way: uniform actions within the bounds (+-1 where unbounded).

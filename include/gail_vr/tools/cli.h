@@ -29,6 +29,14 @@ public:
     return integers_[name] = def;
   }
 
+  const double& real(const std::string& name, double def, const std::string& help) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", def);
+    specs_.push_back({name, buf, help, false});
+    values_[name] = buf;
+    return reals_[name] = def;
+  }
+
   // False when the program should stop (after --help: exit code 0; on an error: 2).
   bool parse(int argc, char** argv) {
     for (int i = 1; i < argc; ++i) {
@@ -47,6 +55,12 @@ public:
         const long long v = std::strtoll(value.c_str(), &end, 10);
         if (value.empty() || *end) return fail("option " + arg + " needs an integer, got '" + value + "'");
         integers_[name] = v;
+      }
+      if (reals_.count(name)) {
+        char* end = nullptr;
+        const double v = std::strtod(value.c_str(), &end);
+        if (value.empty() || *end) return fail("option " + arg + " needs a number, got '" + value + "'");
+        reals_[name] = v;
       }
     }
     return true;
@@ -73,6 +87,7 @@ private:
   std::vector<Spec> specs_;
   std::map<std::string, std::string> values_;
   std::map<std::string, int64_t> integers_;
+  std::map<std::string, double> reals_;
   int exit_code_ = 0;
 };
 

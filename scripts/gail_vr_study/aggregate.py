@@ -1,0 +1,156 @@
+"""Collects a study's finished runs (result.txt and progress.csv) into per-run records, the
+summary table (CSV and markdown) and the figures."""
+
+import csv
+import math
+import os
+import re
+
+import numpy as np
+
+from . import stats
+
+THRESHOLD = 0.9
+
+
+class RunResult:
+    """One finished run: its final evaluation and its training curves."""
+
+    def __init__(self, run, directory):
+        self.run = run
+        text = open(os.path.join(directory, "result.txt")).read()
+        self.policy = _number(text, r"^policy return (\S+) \+-", directory)
+        self.random = _number(text, r"^random policy return (\S+) \+-", directory)
+        self.expert = _number(text, r"^expert \(demonstrations\) return (\S+)", directory)
+        self.score = float(stats.normalize(self.policy, self.random, self.expert))
+        with open(os.path.join(directory, "progress.csv")) as f:
+            rows = list(csv.reader(f))
+        header, body = rows[0], np.array(rows[1:], dtype=float)
+        self.columns = {name: body[:, i] for i, name in enumerate(header)}
+        self.histograms = body[:, [i for i, n in enumerate(header) if n.startswith("hist_")]]
+        self.steps = self.columns["env_steps"]
+        self.curve = stats.normalize(self.columns["true_return"], self.random, self.expert)
+        self.steps_to_threshold = stats.steps_to_threshold(self.steps, self.curve, THRESHOLD)
+        self.late_drop = stats.late_drop(self.curve)
+        self.final_training = float(self.curve[-1])
+
+
+def _number(text, pattern, directory):
+    m = re.search(pattern, text, re.M)
+    if not m:
+        raise ValueError(f"{directory}/result.txt: no line matching '{pattern}'")
+    return float(m.group(1))
+
+
+def collect(runs, root):
+    """RunResults of the finished runs, and the keys of those not finished."""
+    done, missing = [], []
+    for run in runs:
+        d = run.directory(root)
+        if os.path.exists(os.path.join(d, "result.txt")):
+            done.append(RunResult(run, d))
+        else:
+            missing.append(run.key)
+    return done, missing
+
+
+def _group(results, *fields):
+    out = {}
+    for r in results:
+        out.setdefault(tuple(getattr(r.run, f) for f in fields), []).append(r)
+    return out
+
+
+SUMMARY_FIELDS = ["task", "variant", "algorithm", "seeds", "score_mean", "score_std", "score_iqm", "score_ci_low",
+                  "score_ci_high", "reached_0.9", "steps_to_0.9_mean", "steps_to_0.9_ci_low", "steps_to_0.9_ci_high",
+                  "late_drop_mean", "final_training_score_mean"]
+
+
+def _summary_row(task, variant, algo, groups):
+    """One table row over the runs in groups (a list per task: stratified over tasks)."""
+    all_runs = [r for g in groups for r in g]
+    scores = [[r.score for r in g] for g in groups]
+    flat = np.array([s for g in scores for s in g])
+    lo, hi = stats.stratified_bootstrap_ci(scores)
+    reached = [[r.steps_to_threshold for r in g if r.steps_to_threshold is not None] for g in groups]
+    flat_reached = [s for g in reached for s in g]
+    slo, shi = stats.stratified_bootstrap_ci(reached, statistic=np.mean) if flat_reached else (math.nan, math.nan)
+    return {"task": task, "variant": variant, "algorithm": algo, "seeds": len(all_runs),
+            "score_mean": float(flat.mean()), "score_std": float(flat.std(ddof=1)) if flat.size > 1 else 0.0,
+            "score_iqm": stats.iqm(flat), "score_ci_low": lo, "score_ci_high": hi,
+            "reached_0.9": f"{len(flat_reached)}/{len(all_runs)}",
+            "steps_to_0.9_mean": float(np.mean(flat_reached)) if flat_reached else math.nan,
+            "steps_to_0.9_ci_low": slo, "steps_to_0.9_ci_high": shi,
+            "late_drop_mean": float(np.nanmean([r.late_drop for r in all_runs])),
+            "final_training_score_mean": float(np.nanmean([r.final_training for r in all_runs]))}
+
+
+def summarize(results):
+    """Rows per task x variant x algorithm, then per variant x algorithm over all tasks ('all',
+    stratified by task), in the order the runs came."""
+    rows = [_summary_row(t, v, a, [rs]) for (t, v, a), rs in _group(results, "task", "variant", "algo").items()]
+    tasks = list(dict.fromkeys(r.run.task for r in results))
+    if len(tasks) > 1:
+        for (v, a), rs in _group(results, "variant", "algo").items():
+            by_task = _group(rs, "task")
+            rows.append(_summary_row("all", v, a, [by_task[(t,)] for t in tasks if (t,) in by_task]))
+    return rows
+
+
+def _fmt(v, digits=3):
+    if isinstance(v, str):
+        return v
+    if v is None or not math.isfinite(v):
+        return "-"
+    return f"{v:.{digits}f}"
+
+
+def _steps(v):
+    return "-" if v is None or not math.isfinite(v) else f"{v / 1e6:.2f}M"
+
+
+def write_tables(results, rows, out):
+    os.makedirs(out, exist_ok=True)
+    with open(os.path.join(out, "runs.csv"), "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["task", "variant", "algorithm", "seed", "env_steps", "policy_return", "random_return",
+                    "expert_return", "score", "steps_to_0.9", "late_drop", "final_training_score"])
+        for r in results:
+            w.writerow([r.run.task, r.run.variant, r.run.algo, r.run.seed, int(r.steps[-1]), r.policy, r.random,
+                        r.expert, f"{r.score:.6f}", "" if r.steps_to_threshold is None else int(r.steps_to_threshold),
+                        f"{r.late_drop:.6f}", f"{r.final_training:.6f}"])
+    with open(os.path.join(out, "summary.csv"), "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=SUMMARY_FIELDS)
+        w.writeheader()
+        for row in rows:
+            w.writerow({k: (f"{v:.6g}" if isinstance(v, float) else v) for k, v in row.items()})
+    lines = ["| task | variant | algorithm | seeds | score IQM [95% CI] | mean ± std | reached 0.9 | "
+             "env steps to 0.9 [95% CI] | late drop |", "|---|---|---|---:|---|---|---:|---|---:|"]
+    for r in rows:
+        lines.append(f"| {r['task']} | {r['variant']} | {r['algorithm']} | {r['seeds']} | "
+                     f"{_fmt(r['score_iqm'])} [{_fmt(r['score_ci_low'])}, {_fmt(r['score_ci_high'])}] | "
+                     f"{_fmt(r['score_mean'])} ± {_fmt(r['score_std'])} | {r['reached_0.9']} | "
+                     f"{_steps(r['steps_to_0.9_mean'])} [{_steps(r['steps_to_0.9_ci_low'])}, "
+                     f"{_steps(r['steps_to_0.9_ci_high'])}] | {_fmt(r['late_drop_mean'])} |")
+    lines += ["", *speedup_lines(rows)]
+    with open(os.path.join(out, "summary.md"), "w") as f:
+        f.write("\n".join(lines) + "\n")
+
+
+def speedup_lines(rows, fast="gail_vr", slow="gail"):
+    """Per task and variant: how many fewer env steps `fast` needs than `slow` to reach 0.9 (over
+    the seeds that reach it)."""
+    index = {(r["task"], r["variant"], r["algorithm"]): r for r in rows}
+    out = []
+    for (task, variant, algo), r in index.items():
+        other = index.get((task, variant, slow))
+        if algo != fast or other is None or task == "all":
+            continue
+        a, b = r["steps_to_0.9_mean"], other["steps_to_0.9_mean"]
+        if math.isfinite(a) and math.isfinite(b):
+            out.append(f"- {task} ({variant}): {fast} reaches 0.9 in {_steps(a)} env steps, {slow} in {_steps(b)}: "
+                       f"{100 * (1 - a / b):.0f}% fewer ({r['reached_0.9']} vs {other['reached_0.9']} seeds reach it)")
+        else:
+            out.append(f"- {task} ({variant}): 0.9 reached by {r['reached_0.9']} {fast} and "
+                       f"{other['reached_0.9']} {slow} seeds: no step ratio")
+    return out

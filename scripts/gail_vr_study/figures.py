@@ -1,0 +1,237 @@
+"""The study's PNG figures (matplotlib, no display): learning curves with confidence bands, the
+IQM curve over tasks, GAIL vs GAIL-VR reward distributions, D-loss and policy-gradient norm,
+score against demonstration episodes and the lambda sweep. Each is drawn only when the study
+holds what it compares; draw_all returns the files written."""
+
+import math
+import os
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from . import stats  # noqa: E402
+
+COLORS = {"gail_vr": "tab:red", "gail": "tab:blue", "gail_gp": "tab:green", "wgail": "tab:purple", "bc": "tab:gray",
+          "ppo": "black"}
+PAIR = ("gail", "gail_vr")
+
+
+def _color(algo):
+    return COLORS.get(algo, None)
+
+
+def _by(results, *fields):
+    out = {}
+    for r in results:
+        out.setdefault(tuple(getattr(r.run, f) for f in fields), []).append(r)
+    return out
+
+
+def _grid(n):
+    cols = min(n, 4)
+    rows = math.ceil(n / cols)
+    fig, axes = plt.subplots(rows, cols, figsize=(4.2 * cols, 3.3 * rows), squeeze=False)
+    for ax in axes.flat[n:]:
+        ax.set_visible(False)
+    return fig, list(axes.flat)
+
+
+def _save(fig, path, written):
+    fig.tight_layout()
+    fig.savefig(path, dpi=90)
+    plt.close(fig)
+    written.append(path)
+
+
+def _aligned(results, column=None):
+    """Equal-length rows (the shortest run's length) of the runs' curves and their env steps."""
+    n = min(len(r.steps) for r in results)
+    rows = [(r.curve if column is None else r.columns[column])[:n] for r in results]
+    return results[0].steps[:n], np.array(rows)
+
+
+def learning_curves(results, variant, path, written):
+    tasks = list(dict.fromkeys(r.run.task for r in results))
+    fig, axes = _grid(len(tasks))
+    for ax, task in zip(axes, tasks):
+        for (algo,), rs in _by([r for r in results if r.run.task == task], "algo").items():
+            steps, curves = _aligned(rs)
+            m, lo, hi = stats.mean_ci_band(curves)
+            ax.plot(steps, m, color=_color(algo), label=f"{algo} ({len(rs)})")
+            ax.fill_between(steps, lo, hi, color=_color(algo), alpha=0.2, linewidth=0)
+        ax.axhline(1.0, color="k", linestyle=":", linewidth=0.8)
+        ax.set_title(task)
+        ax.set_xlabel("env steps")
+        ax.set_ylabel("normalized training return")
+        ax.legend(fontsize=7)
+    fig.suptitle(f"{variant}: mean and 95% bootstrap CI over seeds")
+    _save(fig, path, written)
+
+
+def _filled(curve):
+    c = np.array(curve, dtype=float)
+    finite = np.flatnonzero(np.isfinite(c))
+    if finite.size == 0:
+        return np.zeros_like(c)
+    c[:finite[0]] = c[finite[0]]
+    for i in range(finite[0] + 1, c.size):  # forward fill
+        if not np.isfinite(c[i]):
+            c[i] = c[i - 1]
+    return c
+
+
+def iqm_curve(results, variant, path, written, points=40):
+    grid = np.linspace(0, 1, points)
+    fig, ax = plt.subplots(figsize=(5.5, 3.8))
+    for (algo,), rs in _by(results, "algo").items():
+        by_task = {}
+        for r in rs:
+            frac = r.steps / r.steps[-1]
+            by_task.setdefault(r.run.task, []).append(np.interp(grid, frac, _filled(r.curve)))
+        groups = [np.array(v) for v in by_task.values()]
+        mid, lo, hi = [], [], []
+        for k in range(points):
+            col = [g[:, k] for g in groups]
+            mid.append(stats.iqm(np.concatenate(col)))
+            l, h = stats.stratified_bootstrap_ci(col, reps=300, seed=k)
+            lo.append(l)
+            hi.append(h)
+        ax.plot(grid, mid, color=_color(algo), label=f"{algo} ({len(rs)} runs, {len(groups)} tasks)")
+        ax.fill_between(grid, lo, hi, color=_color(algo), alpha=0.2, linewidth=0)
+    ax.set_xlabel("fraction of each task's budget")
+    ax.set_ylabel("IQM normalized training return")
+    ax.set_title(f"{variant}: IQM over tasks and seeds, 95% stratified bootstrap CI")
+    ax.legend(fontsize=7)
+    _save(fig, path, written)
+
+
+def reward_distributions(results, variant, path, written):
+    """Paper Fig. 5: the fake-reward histogram of GAIL and GAIL-VR (first seed) at the same
+    iterations, each normalized to a density over its own bins."""
+    pair = [r for r in results if r.run.algo in PAIR]
+    tasks = [t for t in dict.fromkeys(r.run.task for r in pair)
+             if {r.run.algo for r in pair if r.run.task == t} == set(PAIR)]
+    if not tasks:
+        return
+    fig, axes = plt.subplots(len(tasks), 3, figsize=(12, 3 * len(tasks)), squeeze=False)
+    for row, task in zip(axes, tasks):
+        first = {a: min((r for r in pair if r.run.task == task and r.run.algo == a), key=lambda r: r.run.seed)
+                 for a in PAIR}
+        n = min(len(r.steps) for r in first.values())
+        for ax, i in zip(row, (n // 3, 2 * n // 3, n - 1)):
+            for algo, r in first.items():
+                counts = r.histograms[i]
+                lo, hi = r.columns["reward_min"][i], r.columns["reward_max"][i]
+                edges = np.linspace(lo, hi, counts.size + 1)
+                width = max(hi - lo, 1e-12) / counts.size
+                med, sd = r.columns["reward_median"][i], r.columns["reward_std"][i]
+                ax.stairs(counts / counts.sum() / width, edges, color=_color(algo),
+                          label=f"{algo}: median {med:.3g}, std {sd:.3g}")
+            ax.set_title(f"{task}, {int(first['gail'].steps[i]):,} env steps", fontsize=9)
+            ax.set_xlabel("fake reward")
+            ax.legend(fontsize=7)
+    fig.suptitle(f"{variant}: fake-reward distributions at the same iterations (seed {first['gail'].run.seed})")
+    _save(fig, path, written)
+
+
+def dloss_gradnorm(results, variant, path, written):
+    """Paper Fig. 6: discriminator loss and the policy-gradient norm (log scale), mean over seeds."""
+    pair = [r for r in results if r.run.algo in PAIR]
+    tasks = list(dict.fromkeys(r.run.task for r in pair))
+    if not tasks:
+        return
+    fig, axes = plt.subplots(len(tasks), 2, figsize=(9, 3 * len(tasks)), squeeze=False)
+    for (ax_d, ax_g), task in zip(axes, tasks):
+        for (algo,), rs in _by([r for r in pair if r.run.task == task], "algo").items():
+            steps, d = _aligned(rs, "d_loss")
+            _, g = _aligned(rs, "policy_grad_norm")
+            ax_d.plot(steps, d.mean(axis=0), color=_color(algo), label=algo)
+            ax_g.plot(steps, g.mean(axis=0), color=_color(algo), label=algo)
+        ax_d.axhline(2 * math.log(2), color="k", linestyle=":", linewidth=0.8)  # chance: ln 4
+        ax_d.set_title(f"{task}: discriminator loss (dotted: chance, ln 4)", fontsize=9)
+        ax_g.set_yscale("log")
+        ax_g.set_title(f"{task}: policy-gradient norm", fontsize=9)
+        for ax in (ax_d, ax_g):
+            ax.set_xlabel("env steps")
+            ax.legend(fontsize=7)
+    _save(fig, path, written)
+
+
+def _variant_signature(spec, without):
+    return repr(sorted((k, repr(v)) for k, v in (spec or {}).items() if k not in without))
+
+
+def score_vs_demos(results, variants, path, written):
+    """Paper Fig. 4: final score IQM (95% CI) against demonstration episodes, for variants that
+    differ in demos alone."""
+    groups = {}
+    for name, spec in variants.items():
+        groups.setdefault(_variant_signature(spec, {"demos", "tasks", "algorithms", "seeds"}), []).append(name)
+    names = max(groups.values(), key=len)
+    demos_of = {r.run.variant: r.run.demos for r in results if r.run.variant in names}
+    if len(set(demos_of.values())) < 2:
+        return
+    sel = [r for r in results if r.run.variant in demos_of]
+    tasks = list(dict.fromkeys(r.run.task for r in sel))
+    fig, axes = _grid(len(tasks))
+    for ax, task in zip(axes, tasks):
+        for (algo,), rs in _by([r for r in sel if r.run.task == task], "algo").items():
+            xs = sorted({r.run.demos for r in rs})
+            pts = [[r.score for r in rs if r.run.demos == x] for x in xs]
+            mid = [stats.iqm(p) for p in pts]
+            ci = [stats.stratified_bootstrap_ci([p]) for p in pts]
+            err = [[m - c[0] for m, c in zip(mid, ci)], [c[1] - m for m, c in zip(mid, ci)]]
+            ax.errorbar(xs, mid, yerr=err, color=_color(algo), marker="o", capsize=3, label=algo)
+        ax.set_xscale("log")
+        ax.set_xticks(sorted(set(demos_of.values())), [str(x) for x in sorted(set(demos_of.values()))])
+        ax.set_title(task)
+        ax.set_xlabel("demonstration episodes")
+        ax.set_ylabel("final normalized score (IQM)")
+        ax.legend(fontsize=7)
+    _save(fig, path, written)
+
+
+def lambda_sweep(results, variants, path, written):
+    sel = [r for r in results if "vr_lambda" in (variants.get(r.run.variant) or {}).get("params", {})]
+    if len({r.run.params["vr_lambda"] for r in sel}) < 2:
+        return
+    tasks = list(dict.fromkeys(r.run.task for r in sel))
+    fig, axes = _grid(len(tasks))
+    for ax, task in zip(axes, tasks):
+        rs = [r for r in sel if r.run.task == task]
+        for scale in sorted({r.run.params.get("vr_scale", "per_step") for r in rs}):
+            sr = [r for r in rs if r.run.params.get("vr_scale", "per_step") == scale]
+            xs = sorted({r.run.params["vr_lambda"] for r in sr})
+            pts = [[r.score for r in sr if r.run.params["vr_lambda"] == x] for x in xs]
+            mid = [stats.iqm(p) for p in pts]
+            ci = [stats.stratified_bootstrap_ci([p]) for p in pts]
+            err = [[m - c[0] for m, c in zip(mid, ci)], [c[1] - m for m, c in zip(mid, ci)]]
+            ax.errorbar(xs, mid, yerr=err, marker="o", capsize=3, label=f"vr_scale {scale}")
+        base = [r.score for r in results if r.run.task == task and r.run.algo == "gail"]
+        if base:
+            ax.axhline(stats.iqm(base), color=_color("gail"), linestyle="--", label="gail")
+        ax.set_xscale("log")
+        ax.set_title(task)
+        ax.set_xlabel("vr_lambda")
+        ax.set_ylabel("final normalized score (IQM)")
+        ax.legend(fontsize=7)
+    _save(fig, path, written)
+
+
+def draw_all(results, variants, out):
+    os.makedirs(out, exist_ok=True)
+    written = []
+    tasks = {r.run.task for r in results}
+    for (variant,), rs in _by(results, "variant").items():
+        learning_curves(rs, variant, os.path.join(out, f"curves_{variant}.png"), written)
+        if len(tasks) > 1:
+            iqm_curve(rs, variant, os.path.join(out, f"iqm_curve_{variant}.png"), written)
+        reward_distributions(rs, variant, os.path.join(out, f"reward_distribution_{variant}.png"), written)
+        dloss_gradnorm(rs, variant, os.path.join(out, f"dloss_gradnorm_{variant}.png"), written)
+    if len(variants) > 1:
+        score_vs_demos(results, variants, os.path.join(out, "score_vs_demos.png"), written)
+        lambda_sweep(results, variants, os.path.join(out, "lambda_sweep.png"), written)
+    return written

@@ -1,0 +1,60 @@
+"""Runs one study run: train.launch with the simulation in-process, under its own ROS master on a
+free loopback port (so that parallel runs never share a graph), in the run's directory."""
+
+import json
+import os
+import shutil
+import socket
+import subprocess
+import time
+
+import yaml
+
+
+def free_port():
+    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def is_done(run, root):
+    return os.path.exists(os.path.join(run.directory(root), "result.txt"))
+
+
+def launch_command(run, out, threads, port):
+    return ["roslaunch", "-p", str(port), "gail_vr", "train.launch",
+            f"task:={run.task}", f"algo:={run.algo}", f"seed:={run.seed}", "sim_mode:=in_process",
+            f"num_trajectories:={run.demos}", f"subsample:={run.subsample}", f"num_envs:={run.num_envs}",
+            f"num_threads:={threads}", f"total_env_steps:={run.steps}", f"output_dir:={out}",
+            f"params:={os.path.join(out, 'params.yaml')}"]
+
+
+def execute(run, root, threads):
+    """Trains the run from scratch (a half-finished directory is cleared) and returns its wall
+    seconds; raises RuntimeError naming the log when no result was written."""
+    out = run.directory(root)
+    if os.path.isdir(out):
+        shutil.rmtree(out)
+    os.makedirs(out)
+    params = dict(run.params)
+    params.setdefault("plots", False)  # the study draws its own figures
+    with open(os.path.join(out, "params.yaml"), "w") as f:
+        yaml.safe_dump(params, f)
+    port = free_port()
+    env = dict(os.environ, ROS_MASTER_URI=f"http://127.0.0.1:{port}", ROS_IP="127.0.0.1",
+               ROS_HOSTNAME="127.0.0.1", ROS_LOG_DIR=os.path.join(out, "ros_log"))
+    cmd = launch_command(run, out, threads, port)
+    start = time.monotonic()
+    log_path = os.path.join(out, "train.log")
+    with open(log_path, "w") as log:
+        # The session ends when the trainer (a required node) does; roslaunch then reports it as
+        # "died", so its exit code says nothing: result.txt does.
+        subprocess.run(cmd, stdout=log, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL, env=env)
+    seconds = time.monotonic() - start
+    if not os.path.exists(os.path.join(out, "result.txt")):
+        raise RuntimeError(f"run {run.key} ended without a result (see {log_path})")
+    with open(os.path.join(out, "run.json"), "w") as f:
+        json.dump({"task": run.task, "variant": run.variant, "algorithm": run.algo, "seed": run.seed,
+                   "demos": run.demos, "total_env_steps": run.steps, "params": run.params,
+                   "threads": threads, "wall_seconds": seconds, "command": cmd}, f, indent=1)
+    return seconds

@@ -1,0 +1,125 @@
+"""The study runner: its statistics on fixed numbers, the study file's errors, and a tiny real study
+(inverted_pendulum, 2 algorithms x 2 seeds, train.launch in-process) run, resumed and aggregated."""
+
+import csv
+import math
+import os
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+package_dir = os.path.dirname(os.path.dirname(os.path.dirname(os.path.realpath(__file__))))
+sys.path.insert(0, os.path.join(package_dir, "scripts"))
+from gail_vr_study import spec, stats  # noqa: E402
+
+STUDY = os.path.join(package_dir, "scripts", "study")
+TINY = os.path.join(package_dir, "test", "python", "tiny_study.yaml")
+
+
+def test_iqm_cuts_a_quarter_from_each_end():
+    assert stats.iqm(np.arange(1, 9)) == 4.5            # mean of 3, 4, 5, 6
+    assert stats.iqm([100, 1, 10, 2, 3]) == 5.0         # sorted 1 2 3 10 100: mean of 2, 3, 10
+    assert stats.iqm([1.0, 2.0, 3.0]) == 2.0            # fewer than 4: the plain mean
+    assert math.isnan(stats.iqm([]))
+
+
+def test_bootstrap_ci_is_seeded_and_stratified():
+    x = [[0.1, 0.5, 0.9, 0.3, 0.7, 0.2, 0.8, 0.4, 0.6, 1.0]]
+    a = stats.stratified_bootstrap_ci(x, seed=3)
+    assert a == stats.stratified_bootstrap_ci(x, seed=3)
+    assert a != stats.stratified_bootstrap_ci(x, seed=4)
+    assert 0.1 < a[0] < stats.iqm(x[0]) < a[1] < 1.0
+    # Two values: a resample's mean is 0, 0.5 or 1; the 2.5% and 97.5% quantiles are the ends.
+    assert stats.stratified_bootstrap_ci([[0.0, 1.0]], statistic=np.mean) == (0.0, 1.0)
+    # Stratified: each task keeps its own count, so constant tasks give a point interval...
+    assert stats.stratified_bootstrap_ci([[0.0, 0.0], [1.0, 1.0]], statistic=np.mean) == (0.5, 0.5)
+    # ...where pooling them would not.
+    assert stats.stratified_bootstrap_ci([[0.0, 0.0, 1.0, 1.0]], statistic=np.mean) != (0.5, 0.5)
+
+
+def test_steps_to_threshold_and_late_drop_on_a_synthetic_curve():
+    steps = [2048, 4096, 6144, 8192, 10240]
+    curve = [math.nan, 0.5, 0.95, 1.1, 0.8]
+    assert stats.steps_to_threshold(steps, curve, 0.9) == 6144
+    assert stats.steps_to_threshold(steps, curve, 1.2) is None
+    assert stats.late_drop(curve) == pytest.approx(0.3)
+    assert stats.late_drop([0.2, 0.4]) == 0.0
+    np.testing.assert_allclose(stats.normalize([10.0, 55.0], 10.0, 100.0), [0.0, 0.5])
+
+
+def test_bad_study_files_are_refused_naming_the_problem(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("tasks: [hopper]\nalgorithms: [gail]\nseeds: [1]\nlamda: 0.1\n")
+    with pytest.raises(spec.StudyError, match="lamda"):
+        spec.load(str(bad), package_dir)
+    bad.write_text("tasks: [hopper]\nalgorithms: [gial]\nseeds: [1]\n")
+    with pytest.raises(spec.StudyError, match="unknown algorithm 'gial'"):
+        spec.load(str(bad), package_dir)
+    bad.write_text("tasks: [hoper]\nalgorithms: [gail]\nseeds: [1]\n")
+    with pytest.raises(spec.StudyError, match="unknown task 'hoper'"):
+        spec.load(str(bad), package_dir)
+    result = subprocess.run([sys.executable, STUDY, str(bad)], capture_output=True, text=True)
+    assert result.returncode == 2 and "hoper" in result.stderr
+
+
+def test_variants_expand_with_their_overrides():
+    name, runs, _ = spec.load(os.path.join(package_dir, "config", "studies", "paper.yaml"), package_dir)
+    assert name == "paper"
+    keys = {r.key: r for r in runs}
+    assert len(keys) == len(runs)
+    few = [r for r in runs if r.variant == "demos_1"]
+    assert few and all(r.demos == 1 for r in few)
+    long = [r for r in runs if r.variant == "long"]
+    assert long and all(r.steps == 3 * 1000000 for r in long if r.task == "hopper")
+
+
+def without_wall_clock(path):
+    rows = list(csv.DictReader(open(path)))
+    for r in rows:
+        del r["env_steps_per_sec"]
+    return rows
+
+
+def run_study(root, *args):
+    return subprocess.run([sys.executable, STUDY, TINY, "--root", str(root), *args], capture_output=True, text=True,
+                          timeout=600)
+
+
+def test_tiny_study_runs_resumes_prints_commands_and_aggregates(tmp_path):
+    first = run_study(tmp_path, "--jobs", "2")
+    assert first.returncode == 0, first.stdout + first.stderr
+    assert "4 runs, 0 done, 4 to run" in first.stdout
+    assert first.stdout.count("ok in") == 4
+    runs = tmp_path / "tiny_study" / "inverted_pendulum" / "default"
+    for algo in ("gail", "gail_vr"):
+        for seed in (1, 2):
+            d = runs / algo / str(seed)
+            assert (d / "result.txt").exists()
+            rows = list(csv.DictReader(open(d / "progress.csv")))
+            assert [int(r["env_steps"]) for r in rows] == [2048, 4096]  # 8 envs x 256 steps, 2 iterations
+    summary = list(csv.DictReader(open(tmp_path / "tiny_study" / "aggregate" / "summary.csv")))
+    assert [(r["algorithm"], r["seeds"]) for r in summary] == [("gail", "2"), ("gail_vr", "2")]
+    for f in ("curves_default.png", "reward_distribution_default.png", "dloss_gradnorm_default.png"):
+        assert (tmp_path / "tiny_study" / "aggregate" / f).stat().st_size > 10000
+
+    # Resume: only the run whose result is gone runs again, and the others stay as they were.
+    kept = (runs / "gail" / "1" / "progress.csv").stat().st_mtime_ns
+    redo = runs / "gail_vr" / "2"
+    before = without_wall_clock(redo / "progress.csv")
+    (redo / "result.txt").unlink()
+    cmds = run_study(tmp_path, "--print-commands")
+    assert cmds.returncode == 0 and cmds.stdout.strip().count("\n") == 0
+    assert cmds.stdout.strip().endswith("--run inverted_pendulum/default/gail_vr/2")
+    again = run_study(tmp_path, "--jobs", "2")
+    assert again.returncode == 0, again.stdout + again.stderr
+    assert "4 runs, 3 done, 1 to run" in again.stdout
+    assert (runs / "gail" / "1" / "progress.csv").stat().st_mtime_ns == kept
+    assert without_wall_clock(redo / "progress.csv") == before  # the same seed trains bitwise the same
+
+    out = tmp_path / "published"
+    agg = run_study(tmp_path, "--aggregate", "--out", str(out))
+    assert agg.returncode == 0 and "4 runs aggregated" in agg.stdout
+    assert (out / "summary.md").read_text().count("| inverted_pendulum |") == 2
+    assert len((out / "runs.csv").read_text().strip().splitlines()) == 5
