@@ -148,8 +148,9 @@ def speedup_lines(rows, fast="gail_vr", slow="gail"):
             continue
         a, b = r["steps_to_0.9_mean"], other["steps_to_0.9_mean"]
         if math.isfinite(a) and math.isfinite(b):
+            change = f"{100 * (1 - a / b):.0f}% fewer" if a <= b else f"{100 * (a / b - 1):.0f}% more"
             out.append(f"- {task} ({variant}): {fast} reaches 0.9 in {_steps(a)} env steps, {slow} in {_steps(b)}: "
-                       f"{100 * (1 - a / b):.0f}% fewer ({r['reached_0.9']} vs {other['reached_0.9']} seeds reach it)")
+                       f"{change} ({r['reached_0.9']} vs {other['reached_0.9']} seeds reach it)")
         else:
             out.append(f"- {task} ({variant}): 0.9 reached by {r['reached_0.9']} {fast} and "
                        f"{other['reached_0.9']} {slow} seeds: no step ratio")

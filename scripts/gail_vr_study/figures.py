@@ -103,7 +103,7 @@ def iqm_curve(results, variant, path, written, points=40):
         ax.fill_between(grid, lo, hi, color=_color(algo), alpha=0.2, linewidth=0)
     ax.set_xlabel("fraction of each task's budget")
     ax.set_ylabel("IQM normalized training return")
-    ax.set_title(f"{variant}: IQM over tasks and seeds, 95% stratified bootstrap CI")
+    ax.set_title(f"{variant}: IQM over tasks and seeds (95% CI)")
     ax.legend(fontsize=7)
     _save(fig, path, written)
 

@@ -105,6 +105,9 @@ def load(path, package_dir):
             for algo in algos:
                 if not os.path.exists(os.path.join(package_dir, "config", "algorithms", f"{algo}.yaml")):
                     raise StudyError(f"{source}: unknown algorithm '{algo}'")
+                if algo == "ppo":
+                    raise StudyError(f"{source}: a study compares imitation algorithms; ppo has no demonstrations "
+                                     "to score against (train experts with train_expert)")
                 for seed in seeds:
                     if not isinstance(seed, int) or seed < 0:
                         raise StudyError(f"{source}: seeds must be non-negative integers, got {seed!r}")

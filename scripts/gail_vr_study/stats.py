@@ -43,11 +43,17 @@ def steps_to_threshold(steps, curve, threshold=0.9):
     return None
 
 
-def late_drop(curve):
-    """Best value of the curve minus its final value (NaNs, before any episode ended, ignored)."""
+def late_drop(curve, window=10):
+    """Best minus final of the curve's moving average over `window` rows (the last `window` rows
+    are the final value), so that one noisy row is neither the best nor the end. NaNs (before any
+    episode ended) are left out."""
     c = np.asarray(curve, dtype=float)
     c = c[np.isfinite(c)]
-    return float(c.max() - c[-1]) if c.size else math.nan
+    if c.size == 0:
+        return math.nan
+    w = min(window, c.size)
+    smooth = np.convolve(c, np.ones(w) / w, mode="valid")
+    return float(smooth.max() - smooth[-1])
 
 
 def mean_ci_band(curves, reps=1000, confidence=0.95, seed=0):

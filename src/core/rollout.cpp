@@ -33,7 +33,7 @@ void RolloutBuffer::computeGae(double gamma, double lambda) {
   returns = advantages + values;
 }
 
-VarianceTerm varianceTerm(const RolloutBuffer& buffer, const Eigen::VectorXd& rewards, double gamma) {
+VarianceTerm varianceTerm(const RolloutBuffer& buffer, const Eigen::VectorXd& rewards, double gamma, bool centered) {
   const Eigen::Index n = buffer.size(), N = buffer.num_envs;
   if (rewards.size() != n) throw std::invalid_argument("varianceTerm: reward count differs from the rollout's");
   // Backward pass: discounted reward-to-go with the segment's bootstrap.
@@ -44,6 +44,7 @@ VarianceTerm varianceTerm(const RolloutBuffer& buffer, const Eigen::VectorXd& re
     rhat[i] = rewards[i] + gamma * next;
     deviation[i] = rhat[i] - buffer.values[i];
   }
+  if (centered) deviation.array() -= deviation.mean();
   VarianceTerm out;
   out.f = deviation.squaredNorm() / double(n);
   // Forward pass: discounted sum of the deviations of the segment's earlier samples.

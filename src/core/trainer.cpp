@@ -219,7 +219,7 @@ void Trainer::updateDiscriminator(IterationStats& stats) {
   Eigen::MatrixXd mb_policy(policy_x_.rows(), mb), mb_expert(expert_x_.rows(), mb);
   Eigen::VectorXd weights(mb);
   const bool vr = config_.algorithm == Algorithm::GailVr && config_.vr_lambda > 0;
-  VarianceRegularizer regularizer(config_.vr_lambda, config_.vr_scale, config_.gamma);
+  VarianceRegularizer regularizer(config_.vr_lambda, config_.vr_scale, config_.gamma, config_.vr_center);
   for (int epoch = 0; epoch < config_.disc_epochs; ++epoch) {
     // The critic is held fixed; Rhat and g are recomputed from the current discriminator.
     if (vr) regularizer.prepare(buffer_, disc.reward(policy_x_));

@@ -81,6 +81,7 @@ TrainerRosConfig loadTrainerRosConfig(const ros::NodeHandle& pnh) {
   c.disc_minibatches = readIntParam(pnh, "disc_minibatches", c.disc_minibatches, 1, 1 << 20);
   c.vr_lambda = readDoubleParam(pnh, "vr_lambda", c.vr_lambda, 0, 1e6);
   c.vr_scale = readEnum(pnh, "vr_scale", vrScaleName(c.vr_scale), parseVrScale);
+  c.vr_center = readBoolParam(pnh, "vr_center", c.vr_center);
 
   c.bc.epochs = readIntParam(pnh, "bc/epochs", c.algorithm == Algorithm::Bc ? 100 : 0, 0, 1 << 20);
   c.bc.batch_size = readIntParam(pnh, "bc/batch_size", c.bc.batch_size, 1, 1 << 20);
@@ -121,7 +122,7 @@ TrainerRosConfig loadTrainerRosConfig(const ros::NodeHandle& pnh) {
        unknownParams(pnh, {"algorithm", "total_env_steps", "num_steps", "env_groups", "gamma", "gae_lambda", "policy_hidden",
                            "value_hidden", "activation", "init_log_std", "policy", "value", "anneal_learning_rate",
                            "ppo", "normalize_obs", "obs_clip", "reward_normalization", "reward_clip", "discriminator",
-                           "disc_epochs", "disc_minibatches", "vr_lambda", "vr_scale", "bc", "reward_histogram_bins",
+                           "disc_epochs", "disc_minibatches", "vr_lambda", "vr_scale", "vr_center", "bc", "reward_histogram_bins",
                            "return_window", "sim_mode", "sim_namespaces", "task", "num_envs", "num_threads",
                            "max_episode_steps", "model_dir", "seed", "demo_service", "output_dir", "checkpoint_every",
                            "resume", "connect_timeout", "step_timeout", "eval_episodes", "plots"}))

@@ -90,10 +90,18 @@ TEST(VarianceTerm, GradientMatchesFiniteDifferencesOnRandomRollout) {
   for (Eigen::Index i = 0; i < b.size(); ++i) ends += b.terminated[i] + b.truncated[i];
   ASSERT_GT(ends, 4);
   const double gamma = 0.97;
-  const VarianceTerm t = varianceTerm(b, b.rewards, gamma);
-  Eigen::VectorXd r = b.rewards;
-  const Eigen::VectorXd numeric = numericalGradient(r, [&] { return varianceTerm(b, r, gamma).f; }, 1e-5);
-  EXPECT_LT(relativeError(t.g, numeric), 1e-9);
+  for (bool centered : {false, true}) {
+    const VarianceTerm t = varianceTerm(b, b.rewards, gamma, centered);
+    Eigen::VectorXd r = b.rewards;
+    const Eigen::VectorXd numeric =
+        numericalGradient(r, [&] { return varianceTerm(b, r, gamma, centered).f; }, 1e-5);
+    EXPECT_LT(relativeError(t.g, numeric), 1e-9) << (centered ? "centered" : "plain");
+  }
+  // One more unit of reward on every step more than doubles the plain f (the mean square grows
+  // with the deviations' common shift) on this rollout, and not the centered one (their variance).
+  Eigen::VectorXd up = b.rewards.array() + 1.0;
+  EXPECT_GT(varianceTerm(b, up, gamma).f, 2 * varianceTerm(b, b.rewards, gamma).f);
+  EXPECT_LT(varianceTerm(b, up, gamma, true).f, 2 * varianceTerm(b, b.rewards, gamma, true).f);
 }
 
 TEST(Rollout, ExplainedVarianceAndVariance) {

@@ -44,7 +44,9 @@ def test_steps_to_threshold_and_late_drop_on_a_synthetic_curve():
     curve = [math.nan, 0.5, 0.95, 1.1, 0.8]
     assert stats.steps_to_threshold(steps, curve, 0.9) == 6144
     assert stats.steps_to_threshold(steps, curve, 1.2) is None
-    assert stats.late_drop(curve) == pytest.approx(0.3)
+    assert stats.late_drop(curve, window=1) == pytest.approx(0.3)
+    # Averaged over 2 rows: 0.5 0.725 1.025 0.95 -> best 1.025, final 0.95.
+    assert stats.late_drop(curve, window=2) == pytest.approx(0.075)
     assert stats.late_drop([0.2, 0.4]) == 0.0
     np.testing.assert_allclose(stats.normalize([10.0, 55.0], 10.0, 100.0), [0.0, 0.5])
 

@@ -49,11 +49,14 @@ struct RolloutBuffer {
 // The GAIL-VR term of DESIGN 4.2 for fake rewards r (n): with
 //   Rhat(l) = sum_{t=l}^{e} gamma^{t-l} r_t + [cut with bootstrap] gamma^{e-l+1} V(s_{e+1}),
 //   f = (1/n) sum_l (Rhat(l) - V(s_l))^2 and df/dr_t = g_t = (2/n) sum_{l<=t, same segment} gamma^{t-l} (Rhat(l) - V(s_l)).
+// centered: the deviations d_l = Rhat(l) - V(s_l) less their mean, f their variance; g has the same
+// form with the centered deviations (the mean's own derivative sums to zero).
 struct VarianceTerm {
   double f = 0.0;
   Eigen::VectorXd g;  // (n)
 };
-VarianceTerm varianceTerm(const RolloutBuffer& buffer, const Eigen::VectorXd& rewards, double gamma);
+VarianceTerm varianceTerm(const RolloutBuffer& buffer, const Eigen::VectorXd& rewards, double gamma,
+                          bool centered = false);
 
 // 1 - Var(y - y_pred) / Var(y); NaN when Var(y) is 0.
 double explainedVariance(const Eigen::VectorXd& y_pred, const Eigen::VectorXd& y);

@@ -58,6 +58,7 @@ struct TrainerConfig {
   int disc_minibatches = 4;
   double vr_lambda = 0.1;  // gail_vr only: the loss is BCE - vr_lambda * vrScale(vr_scale, gamma) * f
   VrScale vr_scale = VrScale::PerStep;
+  bool vr_center = false;  // f the variance of Rhat - V instead of its mean square (variance_regularizer.h)
 
   BcConfig bc;  // bc: the algorithm itself; adversarial: warm start when bc.epochs > 0
   int reward_histogram_bins = 20;

@@ -21,11 +21,15 @@ double vrScale(VrScale s, double gamma);
 
 class VarianceRegularizer {
 public:
-  VarianceRegularizer(double lambda, VrScale scale, double gamma)
-      : lambda_(lambda), scale_(vrScale(scale, gamma)), gamma_(gamma) {}
+  // centered: f is the variance of the deviations Rhat - V rather than their mean square, so that
+  // the discriminator cannot grow f by moving every fake reward up at once (rollout.h).
+  VarianceRegularizer(double lambda, VrScale scale, double gamma, bool centered = false)
+      : lambda_(lambda), scale_(vrScale(scale, gamma)), gamma_(gamma), centered_(centered) {}
 
   // f and g_t of the rollout under these fake rewards (one per rollout column).
-  void prepare(const RolloutBuffer& rollout, const Eigen::VectorXd& rewards) { term_ = varianceTerm(rollout, rewards, gamma_); }
+  void prepare(const RolloutBuffer& rollout, const Eigen::VectorXd& rewards) {
+    term_ = varianceTerm(rollout, rewards, gamma_, centered_);
+  }
   // The weight w_i of rollout column i in a minibatch of `minibatch` of the rollout's n columns:
   // the loss gains -sum_b w_b r_b, an unbiased estimate of -lambda * scale * f's dependence on w.
   double weight(Eigen::Index i, Eigen::Index minibatch) const {
@@ -37,6 +41,7 @@ public:
 
 private:
   double lambda_, scale_, gamma_;
+  bool centered_;
   VarianceTerm term_;
 };
 
