@@ -202,14 +202,16 @@ def lambda_sweep(results, variants, path, written):
     fig, axes = _grid(len(tasks))
     for ax, task in zip(axes, tasks):
         rs = [r for r in sel if r.run.task == task]
-        for scale in sorted({r.run.params.get("vr_scale", "per_step") for r in rs}):
-            sr = [r for r in rs if r.run.params.get("vr_scale", "per_step") == scale]
+        form = lambda r: (r.run.params.get("vr_scale", "per_step"), bool(r.run.params.get("vr_center", False)))  # noqa: E731
+        for scale, centered in sorted({form(r) for r in rs}):
+            sr = [r for r in rs if form(r) == (scale, centered)]
             xs = sorted({r.run.params["vr_lambda"] for r in sr})
             pts = [[r.score for r in sr if r.run.params["vr_lambda"] == x] for x in xs]
             mid = [stats.iqm(p) for p in pts]
             ci = [stats.stratified_bootstrap_ci([p]) for p in pts]
             err = [[m - c[0] for m, c in zip(mid, ci)], [c[1] - m for m, c in zip(mid, ci)]]
-            ax.errorbar(xs, mid, yerr=err, marker="o", capsize=3, label=f"vr_scale {scale}")
+            ax.errorbar(xs, mid, yerr=err, marker="o", capsize=3,
+                        label=f"vr_scale {scale}" + (", centered" if centered else ""))
         base = [r.score for r in results if r.run.task == task and r.run.algo == "gail"]
         if base:
             ax.axhline(stats.iqm(base), color=_color("gail"), linestyle="--", label="gail")
