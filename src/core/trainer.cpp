@@ -32,13 +32,18 @@ std::string algorithmName(Algorithm a) {
   return "?";
 }
 
-
 bool isAdversarial(Algorithm a) { return a != Algorithm::Ppo && a != Algorithm::Bc; }
 
 RewardNormalization parseRewardNormalization(const std::string& name) {
   if (name == "none") return RewardNormalization::None;
   if (name == "return_std") return RewardNormalization::ReturnStd;
   throw std::invalid_argument("unknown reward_normalization '" + name + "' (expected none or return_std)");
+}
+
+DiscObsNormalizer parseDiscObsNormalizer(const std::string& name) {
+  if (name == "shared") return DiscObsNormalizer::Shared;
+  if (name == "expert") return DiscObsNormalizer::Expert;
+  throw std::invalid_argument("unknown disc_obs_normalizer '" + name + "' (expected shared or expert)");
 }
 
 void TrainerConfig::validate() const {
@@ -120,6 +125,11 @@ Trainer::Trainer(const TrainerConfig& config, VecEnv& env, const Demonstrations*
   // monitoring) must not move them, or the saved policy would see other inputs than it learned on.
   if (config_.algorithm == Algorithm::Bc) obs_norm_.setFrozen(true);
   return_norm_ = RunningNormalizer(1);
+  if (disc_ && config_.disc_obs_normalizer == DiscObsNormalizer::Expert) {
+    disc_norm_ = RunningNormalizer(od, config_.obs_clip);
+    disc_norm_.update(demos_->obs);
+    disc_norm_.setFrozen(true);
+  }
   running_return_ = Eigen::VectorXd::Zero(N);
 
   if (config_.bc.epochs > 0 && config_.algorithm != Algorithm::Ppo)
@@ -209,8 +219,13 @@ void Trainer::rollout(IterationStats& stats) {
 
 void Trainer::updateDiscriminator(IterationStats& stats) {
   Discriminator& disc = *disc_;
-  stack(obs_norm_.normalize(demos_->obs), demos_->actions, expert_x_);
-  stack(buffer_.obs, buffer_.env_actions, policy_x_);
+  if (config_.disc_obs_normalizer == DiscObsNormalizer::Expert) {
+    stack(disc_norm_.normalize(demos_->obs), demos_->actions, expert_x_);
+    stack(disc_norm_.normalize(raw_obs_), buffer_.env_actions, policy_x_);
+  } else {
+    stack(obs_norm_.normalize(demos_->obs), demos_->actions, expert_x_);
+    stack(buffer_.obs, buffer_.env_actions, policy_x_);
+  }
   const Eigen::Index n = buffer_.size(), M = expert_x_.cols();
   const Eigen::Index mb = n / config_.disc_minibatches;
   if (mb < 1) throw std::invalid_argument("disc_minibatches exceeds the rollout size");

@@ -77,6 +77,7 @@ TrainerRosConfig loadTrainerRosConfig(const ros::NodeHandle& pnh) {
   const bool penalized = c.algorithm == Algorithm::GailGp || c.algorithm == Algorithm::Wgail;
   c.discriminator.gp_coef = readDoubleParam(pnh, "discriminator/gp_coef", penalized ? 10.0 : 0.0, 0, 1e6);
   c.discriminator.max_grad_norm = readDoubleParam(pnh, "discriminator/max_grad_norm", 0.0, 0, 1e6);
+  c.disc_obs_normalizer = readEnum(pnh, "disc_obs_normalizer", "shared", parseDiscObsNormalizer);
   c.disc_epochs = readIntParam(pnh, "disc_epochs", c.disc_epochs, 1, 1000);
   c.disc_minibatches = readIntParam(pnh, "disc_minibatches", c.disc_minibatches, 1, 1 << 20);
   c.vr_lambda = readDoubleParam(pnh, "vr_lambda", c.vr_lambda, 0, 1e6);
@@ -122,8 +123,8 @@ TrainerRosConfig loadTrainerRosConfig(const ros::NodeHandle& pnh) {
        unknownParams(pnh, {"algorithm", "total_env_steps", "num_steps", "env_groups", "gamma", "gae_lambda", "policy_hidden",
                            "value_hidden", "activation", "init_log_std", "policy", "value", "anneal_learning_rate",
                            "ppo", "normalize_obs", "obs_clip", "reward_normalization", "reward_clip", "discriminator",
-                           "disc_epochs", "disc_minibatches", "vr_lambda", "vr_scale", "vr_center", "bc", "reward_histogram_bins",
-                           "return_window", "sim_mode", "sim_namespaces", "task", "num_envs", "num_threads",
+                           "disc_obs_normalizer", "disc_epochs", "disc_minibatches", "vr_lambda", "vr_scale",
+                           "vr_center", "bc", "reward_histogram_bins", "return_window", "sim_mode", "sim_namespaces", "task", "num_envs", "num_threads",
                            "max_episode_steps", "model_dir", "seed", "demo_service", "output_dir", "checkpoint_every",
                            "resume", "connect_timeout", "step_timeout", "eval_episodes", "plots"}))
     ROS_WARN("%s: unknown parameter ~%s (a typo?) is ignored", ros::this_node::getName().c_str(), p.c_str());

@@ -274,6 +274,27 @@ private:
   std::vector<int> steps_;
 };
 
+// disc_obs_normalizer expert: the discriminator's inputs keep the demonstrations' statistics while
+// the policy's normalizer follows the rollouts.
+TEST(Trainer, ExpertDiscriminatorNormalizerStaysWithTheDemonstrations) {
+  const Demonstrations demos = expertDemos(4, 5);
+  TrainerConfig c = smallConfig(Algorithm::Gail, 4 * 128 * 3);
+  c.disc_obs_normalizer = DiscObsNormalizer::Expert;
+  PointMassEnv env(4, 3);
+  Trainer t(c, env, &demos, 7);
+  RunningNormalizer expected(2, c.obs_clip);
+  expected.update(demos.obs);
+  t.train(nullptr);
+  EXPECT_EQ(t.discObsNormalizer().count(), expected.count());
+  EXPECT_EQ(std::memcmp(t.discObsNormalizer().mean().data(), expected.mean().data(), 2 * sizeof(double)), 0);
+  EXPECT_GT(t.obsNormalizer().count(), expected.count() + 3 * 4 * 128 - 1);  // the policy's moved on
+  c.disc_obs_normalizer = DiscObsNormalizer::Shared;
+  PointMassEnv env_b(4, 3);
+  Trainer shared(c, env_b, &demos, 7);
+  EXPECT_EQ(&shared.discObsNormalizer(), &shared.obsNormalizer());
+  EXPECT_THROW(parseDiscObsNormalizer("policy"), std::invalid_argument);
+}
+
 // A simulator node cannot save its state: a resumed run starts fresh episodes, and the running
 // discounted return of return_std restarts with them instead of carrying the old episodes' sums.
 class StatelessPointMass : public PointMassEnv {

@@ -30,6 +30,12 @@ bool isAdversarial(Algorithm a);
 enum class RewardNormalization { None, ReturnStd };
 RewardNormalization parseRewardNormalization(const std::string& name);  // none | return_std
 
+// The observation statistics the discriminator's inputs are normalized with. shared: the running
+// normalizer of policy and critic (it moves whenever the policy's states shift, under the
+// discriminator's weights). expert: the demonstrations' statistics, fixed for the whole run.
+enum class DiscObsNormalizer { Shared, Expert };
+DiscObsNormalizer parseDiscObsNormalizer(const std::string& name);  // shared | expert
+
 struct TrainerConfig {
   Algorithm algorithm = Algorithm::GailVr;
   int64_t total_env_steps = 1000000;
@@ -54,6 +60,7 @@ struct TrainerConfig {
   double reward_clip = 10.0;  // after return_std scaling
 
   DiscriminatorConfig discriminator;
+  DiscObsNormalizer disc_obs_normalizer = DiscObsNormalizer::Shared;
   int disc_epochs = 1;
   int disc_minibatches = 4;
   double vr_lambda = 0.1;  // gail_vr only: the loss is BCE - vr_lambda * vrScale(vr_scale, gamma) * f
@@ -106,6 +113,10 @@ public:
   Mlp& value() { return value_; }
   Discriminator* discriminator() { return disc_ ? &*disc_ : nullptr; }
   const RunningNormalizer& obsNormalizer() const { return obs_norm_; }
+  // The statistics the discriminator's inputs are normalized with (disc_obs_normalizer).
+  const RunningNormalizer& discObsNormalizer() const {
+    return config_.disc_obs_normalizer == DiscObsNormalizer::Expert ? disc_norm_ : obs_norm_;
+  }
   const TrainerConfig& config() const { return config_; }
   int64_t envSteps() const { return env_steps_; }
   int64_t iteration() const { return iteration_; }
@@ -132,6 +143,7 @@ private:
   std::unique_ptr<BehaviorCloning> bc_;
   RunningNormalizer obs_norm_;
   RunningNormalizer return_norm_;  // running std of the discounted return, for return_std
+  RunningNormalizer disc_norm_;    // disc_obs_normalizer expert: the demonstrations' statistics, frozen
   Eigen::VectorXd running_return_;  // (N)
 
   RolloutBuffer buffer_;

@@ -37,7 +37,6 @@ public:
   }
   // scale * f of the rewards last prepared: f in the units the loss uses.
   double scaledTerm() const { return scale_ * term_.f; }
-  double scale() const { return scale_; }
 
 private:
   double lambda_, scale_, gamma_;
