@@ -120,6 +120,10 @@ def test_tiny_study_runs_resumes_prints_commands_and_aggregates(tmp_path):
     assert (runs / "gail" / "1" / "progress.csv").stat().st_mtime_ns == kept
     assert without_wall_clock(redo / "progress.csv") == before  # the same seed trains bitwise the same
 
+    part = run_study(tmp_path, "--aggregate", "--only", "*/gail/*", "--out", str(tmp_path / "part"))
+    assert part.returncode == 0 and "2 runs aggregated" in part.stdout
+    assert run_study(tmp_path, "--only", "hopper/*").returncode == 2
+
     out = tmp_path / "published"
     agg = run_study(tmp_path, "--aggregate", "--out", str(out))
     assert agg.returncode == 0 and "4 runs aggregated" in agg.stdout
