@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Sets up and builds (scripts/setup.sh), then builds and runs every test (gtest and rostest)
+# Sets up and builds (scripts/setup.sh), then builds and runs every test (gtest, rostest, pytest)
 # and prints the pass/fail counts. Exits non-zero on any failure or when no test ran.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
