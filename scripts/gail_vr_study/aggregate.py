@@ -54,7 +54,8 @@ def collect(runs, root):
     return done, missing
 
 
-def _group(results, *fields):
+def group_by(results, *fields):
+    """Runs by the tuple of their run's fields, in the order they came."""
     out = {}
     for r in results:
         out.setdefault(tuple(getattr(r.run, f) for f in fields), []).append(r)
@@ -88,11 +89,11 @@ def _summary_row(task, variant, algo, groups):
 def summarize(results):
     """Rows per task x variant x algorithm, then per variant x algorithm over all tasks ('all',
     stratified by task), in the order the runs came."""
-    rows = [_summary_row(t, v, a, [rs]) for (t, v, a), rs in _group(results, "task", "variant", "algo").items()]
+    rows = [_summary_row(t, v, a, [rs]) for (t, v, a), rs in group_by(results, "task", "variant", "algo").items()]
     tasks = list(dict.fromkeys(r.run.task for r in results))
     if len(tasks) > 1:
-        for (v, a), rs in _group(results, "variant", "algo").items():
-            by_task = _group(rs, "task")
+        for (v, a), rs in group_by(results, "variant", "algo").items():
+            by_task = group_by(rs, "task")
             rows.append(_summary_row("all", v, a, [by_task[(t,)] for t in tasks if (t,) in by_task]))
     return rows
 

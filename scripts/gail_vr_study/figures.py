@@ -13,6 +13,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from . import stats  # noqa: E402
+from .aggregate import group_by  # noqa: E402
 
 COLORS = {"gail_vr": "tab:red", "gail": "tab:blue", "gail_gp": "tab:green", "wgail": "tab:purple", "bc": "tab:gray",
           "ppo": "black"}
@@ -21,13 +22,6 @@ PAIR = ("gail", "gail_vr")
 
 def _color(algo):
     return COLORS.get(algo, None)
-
-
-def _by(results, *fields):
-    out = {}
-    for r in results:
-        out.setdefault(tuple(getattr(r.run, f) for f in fields), []).append(r)
-    return out
 
 
 def _grid(n):
@@ -57,7 +51,7 @@ def learning_curves(results, variant, path, written):
     tasks = list(dict.fromkeys(r.run.task for r in results))
     fig, axes = _grid(len(tasks))
     for ax, task in zip(axes, tasks):
-        for (algo,), rs in _by([r for r in results if r.run.task == task], "algo").items():
+        for (algo,), rs in group_by([r for r in results if r.run.task == task], "algo").items():
             steps, curves = _aligned(rs)
             m, lo, hi = stats.mean_ci_band(curves)
             ax.plot(steps, m, color=_color(algo), label=f"{algo} ({len(rs)})")
@@ -86,7 +80,7 @@ def _filled(curve):
 def iqm_curve(results, variant, path, written, points=40):
     grid = np.linspace(0, 1, points)
     fig, ax = plt.subplots(figsize=(5.5, 3.8))
-    for (algo,), rs in _by(results, "algo").items():
+    for (algo,), rs in group_by(results, "algo").items():
         by_task = {}
         for r in rs:
             frac = r.steps / r.steps[-1]
@@ -145,7 +139,7 @@ def dloss_gradnorm(results, variant, path, written):
         return
     fig, axes = plt.subplots(len(tasks), 2, figsize=(9, 3 * len(tasks)), squeeze=False)
     for (ax_d, ax_g), task in zip(axes, tasks):
-        for (algo,), rs in _by([r for r in pair if r.run.task == task], "algo").items():
+        for (algo,), rs in group_by([r for r in pair if r.run.task == task], "algo").items():
             steps, d = _aligned(rs, "d_loss")
             _, g = _aligned(rs, "policy_grad_norm")
             ax_d.plot(steps, d.mean(axis=0), color=_color(algo), label=algo)
@@ -158,6 +152,14 @@ def dloss_gradnorm(results, variant, path, written):
             ax.set_xlabel("env steps")
             ax.legend(fontsize=7)
     _save(fig, path, written)
+
+
+def _iqm_errorbar(ax, xs, scores, **style):
+    """IQM of each x's scores with its 95% bootstrap CI as error bars."""
+    mid = [stats.iqm(p) for p in scores]
+    ci = [stats.stratified_bootstrap_ci([p]) for p in scores]
+    err = [[m - c[0] for m, c in zip(mid, ci)], [c[1] - m for m, c in zip(mid, ci)]]
+    ax.errorbar(xs, mid, yerr=err, marker="o", capsize=3, **style)
 
 
 def _variant_signature(spec, without):
@@ -178,13 +180,10 @@ def score_vs_demos(results, variants, path, written):
     tasks = list(dict.fromkeys(r.run.task for r in sel))
     fig, axes = _grid(len(tasks))
     for ax, task in zip(axes, tasks):
-        for (algo,), rs in _by([r for r in sel if r.run.task == task], "algo").items():
+        for (algo,), rs in group_by([r for r in sel if r.run.task == task], "algo").items():
             xs = sorted({r.run.demos for r in rs})
-            pts = [[r.score for r in rs if r.run.demos == x] for x in xs]
-            mid = [stats.iqm(p) for p in pts]
-            ci = [stats.stratified_bootstrap_ci([p]) for p in pts]
-            err = [[m - c[0] for m, c in zip(mid, ci)], [c[1] - m for m, c in zip(mid, ci)]]
-            ax.errorbar(xs, mid, yerr=err, color=_color(algo), marker="o", capsize=3, label=algo)
+            _iqm_errorbar(ax, xs, [[r.score for r in rs if r.run.demos == x] for x in xs], color=_color(algo),
+                          label=algo)
         ax.set_xscale("log")
         ax.set_xticks(sorted(set(demos_of.values())), [str(x) for x in sorted(set(demos_of.values()))])
         ax.set_title(task)
@@ -206,12 +205,8 @@ def lambda_sweep(results, variants, path, written):
         for scale, centered in sorted({form(r) for r in rs}):
             sr = [r for r in rs if form(r) == (scale, centered)]
             xs = sorted({r.run.params["vr_lambda"] for r in sr})
-            pts = [[r.score for r in sr if r.run.params["vr_lambda"] == x] for x in xs]
-            mid = [stats.iqm(p) for p in pts]
-            ci = [stats.stratified_bootstrap_ci([p]) for p in pts]
-            err = [[m - c[0] for m, c in zip(mid, ci)], [c[1] - m for m, c in zip(mid, ci)]]
-            ax.errorbar(xs, mid, yerr=err, marker="o", capsize=3,
-                        label=f"vr_scale {scale}" + (", centered" if centered else ""))
+            _iqm_errorbar(ax, xs, [[r.score for r in sr if r.run.params["vr_lambda"] == x] for x in xs],
+                          label=f"vr_scale {scale}" + (", centered" if centered else ""))
         base = [r.score for r in results if r.run.task == task and r.run.algo == "gail"]
         if base:
             ax.axhline(stats.iqm(base), color=_color("gail"), linestyle="--", label="gail")
@@ -227,7 +222,7 @@ def draw_all(results, variants, out):
     os.makedirs(out, exist_ok=True)
     written = []
     tasks = {r.run.task for r in results}
-    for (variant,), rs in _by(results, "variant").items():
+    for (variant,), rs in group_by(results, "variant").items():
         learning_curves(rs, variant, os.path.join(out, f"curves_{variant}.png"), written)
         if len(tasks) > 1:
             iqm_curve(rs, variant, os.path.join(out, f"iqm_curve_{variant}.png"), written)

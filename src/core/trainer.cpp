@@ -129,6 +129,7 @@ Trainer::Trainer(const TrainerConfig& config, VecEnv& env, const Demonstrations*
     disc_norm_ = RunningNormalizer(od, config_.obs_clip);
     disc_norm_.update(demos_->obs);
     disc_norm_.setFrozen(true);
+    stack(disc_norm_.normalize(demos_->obs), demos_->actions, expert_x_);  // fixed for the run
   }
   running_return_ = Eigen::VectorXd::Zero(N);
 
@@ -220,7 +221,6 @@ void Trainer::rollout(IterationStats& stats) {
 void Trainer::updateDiscriminator(IterationStats& stats) {
   Discriminator& disc = *disc_;
   if (config_.disc_obs_normalizer == DiscObsNormalizer::Expert) {
-    stack(disc_norm_.normalize(demos_->obs), demos_->actions, expert_x_);
     stack(disc_norm_.normalize(raw_obs_), buffer_.env_actions, policy_x_);
   } else {
     stack(obs_norm_.normalize(demos_->obs), demos_->actions, expert_x_);

@@ -124,9 +124,10 @@ TrainerRosConfig loadTrainerRosConfig(const ros::NodeHandle& pnh) {
                            "value_hidden", "activation", "init_log_std", "policy", "value", "anneal_learning_rate",
                            "ppo", "normalize_obs", "obs_clip", "reward_normalization", "reward_clip", "discriminator",
                            "disc_obs_normalizer", "disc_epochs", "disc_minibatches", "vr_lambda", "vr_scale",
-                           "vr_center", "bc", "reward_histogram_bins", "return_window", "sim_mode", "sim_namespaces", "task", "num_envs", "num_threads",
-                           "max_episode_steps", "model_dir", "seed", "demo_service", "output_dir", "checkpoint_every",
-                           "resume", "connect_timeout", "step_timeout", "eval_episodes", "plots"}))
+                           "vr_center", "bc", "reward_histogram_bins", "return_window", "sim_mode", "sim_namespaces",
+                           "task", "num_envs", "num_threads", "max_episode_steps", "model_dir", "seed", "demo_service",
+                           "output_dir", "checkpoint_every", "resume", "connect_timeout", "step_timeout",
+                           "eval_episodes", "plots"}))
     ROS_WARN("%s: unknown parameter ~%s (a typo?) is ignored", ros::this_node::getName().c_str(), p.c_str());
   return out;
 }

@@ -77,6 +77,13 @@ double randomReturn(uint64_t seed) {
   return total / episodes;
 }
 
+// The running statistics of the demonstrations' observations alone.
+RunningNormalizer statisticsOf(const Demonstrations& demos, double clip) {
+  RunningNormalizer n(demos.obsDim(), clip);
+  n.update(demos.obs);
+  return n;
+}
+
 TrainerConfig smallConfig(Algorithm algo, int64_t steps) {
   TrainerConfig c;
   c.algorithm = algo;
@@ -282,8 +289,7 @@ TEST(Trainer, ExpertDiscriminatorNormalizerStaysWithTheDemonstrations) {
   c.disc_obs_normalizer = DiscObsNormalizer::Expert;
   PointMassEnv env(4, 3);
   Trainer t(c, env, &demos, 7);
-  RunningNormalizer expected(2, c.obs_clip);
-  expected.update(demos.obs);
+  const RunningNormalizer expected = statisticsOf(demos, c.obs_clip);
   t.train(nullptr);
   EXPECT_EQ(t.discObsNormalizer().count(), expected.count());
   EXPECT_EQ(std::memcmp(t.discObsNormalizer().mean().data(), expected.mean().data(), 2 * sizeof(double)), 0);
@@ -342,8 +348,7 @@ TEST(Trainer, BcKeepsTheDemonstrationsNormalizer) {
   c.bc.epochs = 3;
   PointMassEnv env(4, 3);
   Trainer t(c, env, &demos, 7);
-  RunningNormalizer expected(2, c.obs_clip);
-  expected.update(demos.obs);
+  const RunningNormalizer expected = statisticsOf(demos, c.obs_clip);
   t.train(nullptr);
   EXPECT_EQ(t.iteration(), 3);
   EXPECT_EQ(t.obsNormalizer().count(), expected.count());
