@@ -42,7 +42,11 @@ Eigen::VectorXd Discriminator::rewardSlope(const Eigen::VectorXd& logits) const 
 
 Eigen::VectorXd Discriminator::reward(const Eigen::MatrixXd& x) {
   const Eigen::VectorXd z = logits(x);
-  if (config_.loss == DiscriminatorLoss::Wasserstein) return z;
+  // The Wasserstein loss fixes the critic only up to a constant, and with the raw critic as reward
+  // that constant is a per-step bonus (or cost) of staying alive: once it drifts below zero a
+  // policy on a terminating task learns to fall at once. The batch's lowest critic value is the
+  // reward's zero, so every reward is >= 0 like GAIL's -log(1 - D).
+  if (config_.loss == DiscriminatorLoss::Wasserstein) return (z.array() - z.minCoeff()).matrix();
   return z.unaryExpr([](double v) { return softplus(v); });
 }
 

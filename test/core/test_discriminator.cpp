@@ -82,7 +82,7 @@ TEST(GailVr, VarianceTermWeightGradientMatchesFiniteDifferences) {
   EXPECT_LT(relativeError(analytic, numericalGradient(d.net().params(), f)), 1e-7);
 }
 
-// The regularized loss BCE(w) - lambda * scale * f(w) of both scales, through the regularizer's
+// The regularized loss BCE(w) - lambda * term(f(w)) of every form, through the regularizer's
 // minibatch weights on the whole rollout (|B| = n): its gradient against central differences.
 class RegularizedLoss : public ::testing::TestWithParam<VrScale> {};
 
@@ -99,7 +99,6 @@ TEST_P(RegularizedLoss, GradientMatchesFiniteDifferences) {
     b.terminated[i] = i == 7;
     b.truncated[i] = i == 13;
   }
-  EXPECT_DOUBLE_EQ(vrScale(scale, gamma), scale == VrScale::Paper ? 1.0 : 0.01);
   VarianceRegularizer reg(lambda, scale, gamma);
   reg.prepare(b, d.reward(x));
   Eigen::VectorXd weights(b.size());
@@ -108,14 +107,16 @@ TEST_P(RegularizedLoss, GradientMatchesFiniteDifferences) {
   const Eigen::VectorXd analytic = d.net().grad();
   auto loss = [&] {
     return d.lossAndGradient(expert, x, nullptr, Eigen::VectorXd()) -
-           lambda * vrScale(scale, gamma) * varianceTerm(b, d.reward(x), gamma).f;
+           lambda * vrTerm(scale, gamma, varianceTerm(b, d.reward(x), gamma).f);
   };
   EXPECT_LT(relativeError(analytic, numericalGradient(d.net().params(), loss)), 1e-7);
-  EXPECT_DOUBLE_EQ(reg.scaledTerm(), vrScale(scale, gamma) * varianceTerm(b, d.reward(x), gamma).f);
+  const double f = varianceTerm(b, d.reward(x), gamma).f;
+  const double expected[] = {f, 0.01 * f, std::log(f + 1e-12)};  // paper, per_step (gamma 0.9), log
+  EXPECT_NEAR(reg.scaledTerm(), expected[int(scale)], 1e-12 * std::abs(expected[int(scale)]));
   EXPECT_EQ(parseVrScale(vrScaleName(scale)), scale);
 }
 
-INSTANTIATE_TEST_SUITE_P(Scales, RegularizedLoss, ::testing::Values(VrScale::Paper, VrScale::PerStep));
+INSTANTIATE_TEST_SUITE_P(Scales, RegularizedLoss, ::testing::Values(VrScale::Paper, VrScale::PerStep, VrScale::Log));
 
 TEST(GailVr, UnknownScaleIsRefusedNamingIt) {
   try {
@@ -142,6 +143,20 @@ TEST(Discriminator, LearnsToSeparateAndRewardsFollowTheLogit) {
   const Eigen::VectorXd z = d.logits(policy.leftCols(5));
   const Eigen::VectorXd r = d.reward(policy.leftCols(5));
   for (int b = 0; b < 5; ++b) EXPECT_NEAR(r[b], -std::log(1 - sigmoid(z[b])), 1e-9);
+}
+
+// wgail's reward is the critic less the batch's lowest value: shifting the critic by a constant
+// (which the Wasserstein loss cannot see) changes no reward, and none is below 0.
+TEST(Discriminator, WassersteinRewardIsTheCriticAboveTheBatchMinimum) {
+  Rng rng(14);
+  Discriminator d(3, config(DiscriminatorLoss::Wasserstein, 10.0), rng);
+  const Eigen::MatrixXd x = randomMatrix(3, 9, rng);
+  const Eigen::VectorXd z = d.logits(x), r = d.reward(x);
+  EXPECT_EQ(r.minCoeff(), 0.0);
+  for (int b = 0; b < 9; ++b) EXPECT_NEAR(r[b], z[b] - z.minCoeff(), 1e-12);
+  d.net().params().tail(1).array() -= 5.0;  // the output bias: every critic value 5 lower
+  EXPECT_NEAR(d.logits(x)[0], z[0] - 5.0, 1e-9);
+  EXPECT_LT((d.reward(x) - r).cwiseAbs().maxCoeff(), 1e-9);
 }
 
 }  // namespace

@@ -2,7 +2,7 @@
 // Discriminators of the adversarial family over inputs x = [normalized obs; action] (columns).
 //   gail / gail_vr: D = sigmoid(logit), expert label 1, BCE with logits, reward softplus(logit) = -log(1 - D).
 //   gail_gp: BCE + kappa * E[(|grad_x logit(x_hat)| - 1)^2] on uniform interpolates x_hat.
-//   wgail:   critic c = logit (linear), L = E_policy[c] - E_expert[c] + kappa * GP, reward c.
+//   wgail:   critic c = logit (linear), L = E_policy[c] - E_expert[c] + kappa * GP, reward c - min_batch c.
 // gail_vr adds -lambda * f(w), f the variance term of rollout.h (see DESIGN 4.2).
 #include <Eigen/Dense>
 #include <string>
@@ -41,7 +41,7 @@ public:
   Discriminator() = default;
   Discriminator(int input_dim, const DiscriminatorConfig& config, Rng& rng);
 
-  // Fake rewards of inputs (input x B).
+  // Fake rewards of inputs (input x B); wgail's are shifted so that the batch's lowest is 0.
   Eigen::VectorXd reward(const Eigen::MatrixXd& x);
   // dr/dlogit at the given logits.
   Eigen::VectorXd rewardSlope(const Eigen::VectorXd& logits) const;

@@ -63,7 +63,7 @@ struct TrainerConfig {
   DiscObsNormalizer disc_obs_normalizer = DiscObsNormalizer::Shared;
   int disc_epochs = 1;
   int disc_minibatches = 4;
-  double vr_lambda = 0.1;  // gail_vr only: the loss is BCE - vr_lambda * vrScale(vr_scale, gamma) * f
+  double vr_lambda = 0.1;  // gail_vr only: the loss is BCE - vr_lambda * vrTerm(vr_scale, gamma, f)
   VrScale vr_scale = VrScale::PerStep;
   bool vr_center = false;  // f the variance of Rhat - V instead of its mean square (variance_regularizer.h)
 
@@ -83,7 +83,7 @@ struct IterationStats {
   double true_return = 0;             // mean over the last return_window finished episodes
   // Discriminator (adversarial algorithms).
   double d_loss = 0, disc_gp = 0;
-  double vr_term = 0;  // vrScale(vr_scale, gamma) * f of the final fake rewards (every adversarial algorithm)
+  double vr_term = 0;  // vrTerm(vr_scale, gamma, f) of the final fake rewards (every adversarial algorithm)
   double disc_expert_accuracy = 0, disc_policy_accuracy = 0;
   // Training reward statistics (fake reward for adversarial, scaled true reward for ppo).
   double reward_mean = 0, reward_std = 0, reward_median = 0, reward_min = 0, reward_max = 0;

@@ -1,6 +1,6 @@
 #pragma once
-// The GAIL-VR regularizer (DESIGN 4.2): the discriminator minimizes BCE - lambda * scale * f(w),
-// f the variance term of rollout.h, the critic held fixed. It owns lambda, gamma and the scale,
+// The GAIL-VR regularizer (DESIGN 4.2): the discriminator minimizes BCE - lambda * term(f(w)),
+// f the variance term of rollout.h, the critic held fixed. It owns lambda, gamma and the form,
 // recomputes f and g_t from the current fake rewards once per discriminator epoch, and gives each
 // minibatch column its weight in the unbiased minibatch estimate of the term's gradient.
 #include <Eigen/Dense>
@@ -10,38 +10,48 @@
 
 namespace gail_vr {
 
-// paper: scale 1, f in return units (the paper's loss; its lambda range 0.01 - 0.43 belongs to
-// this form). per_step: scale (1 - gamma)^2, f in per-step reward units, so that lambda means the
-// same for every horizon (f grows with the squared effective horizon; at gamma 0.99 per_step's
-// lambda is the paper's times 10^4).
-enum class VrScale { Paper, PerStep };
-VrScale parseVrScale(const std::string& name);  // paper | per_step
+// How f enters the loss BCE - lambda * term(f):
+//   paper:    term f, f in return units (the paper's loss; its lambda range 0.01 - 0.43 belongs
+//             to this form).
+//   per_step: term (1 - gamma)^2 f, f in per-step reward units, so that lambda means the same for
+//             every horizon (at gamma 0.99 per_step's lambda is the paper's times 10^4).
+//   log:      term log f. Both linear forms are unbounded below: the discriminator can raise f
+//             without end by moving the fake rewards, and the runs do (docs/RESULTS.md, vr_probe).
+//             Under the log the push, lambda * grad f / f, fades as f grows, so BCE's pull wins at a
+//             finite f; no scale of f changes it, so lambda is the same for every horizon.
+enum class VrScale { Paper, PerStep, Log };
+VrScale parseVrScale(const std::string& name);  // paper | per_step | log
 std::string vrScaleName(VrScale s);
-double vrScale(VrScale s, double gamma);
+double vrTerm(VrScale s, double gamma, double f);       // term(f)
+double vrTermSlope(VrScale s, double gamma, double f);  // d term / d f
 
 class VarianceRegularizer {
 public:
   // centered: f is the variance of the deviations Rhat - V rather than their mean square, so that
   // the discriminator cannot grow f by moving every fake reward up at once (rollout.h).
   VarianceRegularizer(double lambda, VrScale scale, double gamma, bool centered = false)
-      : lambda_(lambda), scale_(vrScale(scale, gamma)), gamma_(gamma), centered_(centered) {}
+      : lambda_(lambda), scale_(scale), gamma_(gamma), centered_(centered) {}
 
   // f and g_t of the rollout under these fake rewards (one per rollout column).
   void prepare(const RolloutBuffer& rollout, const Eigen::VectorXd& rewards) {
     term_ = varianceTerm(rollout, rewards, gamma_, centered_);
+    slope_ = vrTermSlope(scale_, gamma_, term_.f);
   }
   // The weight w_i of rollout column i in a minibatch of `minibatch` of the rollout's n columns:
-  // the loss gains -sum_b w_b r_b, an unbiased estimate of -lambda * scale * f's dependence on w.
+  // the loss gains -sum_b w_b r_b, an unbiased estimate of -lambda * term(f)'s dependence on w.
   double weight(Eigen::Index i, Eigen::Index minibatch) const {
-    return lambda_ * scale_ * double(term_.g.size()) / double(minibatch) * term_.g[i];
+    return lambda_ * slope_ * double(term_.g.size()) / double(minibatch) * term_.g[i];
   }
-  // scale * f of the rewards last prepared: f in the units the loss uses.
-  double scaledTerm() const { return scale_ * term_.f; }
+  // term(f) of the rewards last prepared: what lambda multiplies in the loss.
+  double scaledTerm() const { return vrTerm(scale_, gamma_, term_.f); }
 
 private:
-  double lambda_, scale_, gamma_;
+  double lambda_;
+  VrScale scale_;
+  double gamma_;
   bool centered_;
   VarianceTerm term_;
+  double slope_ = 0;
 };
 
 }  // namespace gail_vr
