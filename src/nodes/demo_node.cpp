@@ -13,6 +13,9 @@ int main(int argc, char** argv) {
   } catch (const gail_vr::ConfigError& e) {
     ROS_FATAL("%s: %s", ros::this_node::getName().c_str(), e.what());
     return 2;
+  } catch (const std::exception& e) {  // e.g. ros::InvalidNameException for a malformed topic name
+    ROS_FATAL("%s: %s", ros::this_node::getName().c_str(), e.what());
+    return 1;
   }
   return 0;
 }

@@ -13,5 +13,8 @@ int main(int argc, char** argv) {
   } catch (const gail_vr::ConfigError& e) {
     ROS_FATAL("%s: %s", ros::this_node::getName().c_str(), e.what());
     return 2;
+  } catch (const std::exception& e) {
+    ROS_FATAL("%s: %s", ros::this_node::getName().c_str(), e.what());
+    return 1;
   }
 }

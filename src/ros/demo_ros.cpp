@@ -4,7 +4,9 @@
 #include <std_msgs/String.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 
 #include "gail_vr/ros/msgs.h"
 #include "gail_vr/demo/conversions.h"
@@ -21,16 +23,16 @@ DemoNodeConfig loadDemoNodeConfig(const ros::NodeHandle& pnh) {
   } catch (const std::invalid_argument& e) {
     throw ConfigError(paramLabel("format") + ": " + e.what());
   }
-  c.read.topics.transition = readStringParam(pnh, "transition_topic", c.read.topics.transition);
-  c.read.topics.info = readStringParam(pnh, "info_topic", c.read.topics.info);
-  c.read.topics.joint_states = readStringParam(pnh, "joint_state_topic", c.read.topics.joint_states);
-  c.read.topics.action = readStringParam(pnh, "action_topic", c.read.topics.action);
+  c.read.topics.transition = readNameParam(pnh, "transition_topic", c.read.topics.transition);
+  c.read.topics.info = readNameParam(pnh, "info_topic", c.read.topics.info);
+  c.read.topics.joint_states = readNameParam(pnh, "joint_state_topic", c.read.topics.joint_states);
+  c.read.topics.action = readNameParam(pnh, "action_topic", c.read.topics.action);
   c.read.pair_tolerance = readDoubleParam(pnh, "pair_tolerance", c.read.pair_tolerance, 0, 3600);
   c.read.episode_gap = readDoubleParam(pnh, "episode_gap", c.read.episode_gap, 1e-9, 86400);
   c.read.obs_dim = readIntParam(pnh, "obs_dim", 0, 0, 1 << 20);
   c.read.act_dim = readIntParam(pnh, "act_dim", 0, 0, 1 << 20);
   c.task = readStringParam(pnh, "task", "");
-  c.task_info_service = readStringParam(pnh, "task_info_service", "");
+  c.task_info_service = readNameParam(pnh, "task_info_service", "");
   c.num_trajectories = readIntParam(pnh, "num_trajectories", 0, 0, 1 << 24);
   c.subsample = readIntParam(pnh, "subsample", 1, 1, 1 << 20);
   c.seed = readUint64Param(pnh, "seed", 0);
@@ -147,11 +149,11 @@ void DemoRos::run() {
   // Live: every time an episode ends, the recording so far is written to a temporary bag and
   // read back with the file reader, so live and file mode apply the same rules and give the
   // same dataset.
-  char tmpl[] = "/tmp/gail_vr_live_XXXXXX";
-  const int fd = mkstemp(tmpl);
-  if (fd >= 0) close(fd);
-  const std::string tmp = std::string(tmpl) + ".bag";
-  std::remove(tmpl);
+  char tmpl[] = "/tmp/gail_vr_live_XXXXXX.bag";
+  const int fd = mkstemps(tmpl, 4);  // created here, exclusively: no planted file or link is followed
+  if (fd < 0) throw ConfigError(std::string("live: cannot create a temporary bag in /tmp: ") + std::strerror(errno));
+  close(fd);
+  const std::string tmp = tmpl;
   while (ros::ok()) {
     std::vector<gail_vr::Transition::ConstPtr> batch;
     {
@@ -166,21 +168,17 @@ void DemoRos::run() {
       episode_ended |= m->terminated || m->truncated;
     }
     if (!episode_ended || live_episodes_ >= config_.num_trajectories) continue;
+    // Only whole episodes: the transitions after the last episode end wait for the next round.
+    size_t last_end = received_.size();
+    while (last_end > 0 && !(received_[last_end - 1]->terminated || received_[last_end - 1]->truncated)) --last_end;
     try {
       rosbag::Bag bag(tmp, rosbag::bagmode::Write);
-      for (const auto& m : received_) bag.write(config_.read.topics.transition, m->header.stamp, *m);
+      for (size_t i = 0; i < last_end; ++i)
+        bag.write(config_.read.topics.transition, received_[i]->header.stamp, *received_[i]);
       bag.close();
     } catch (const std::exception& e) {
       fail(std::string("live: cannot write ") + tmp + ": " + e.what());
       continue;
-    }
-    // Only whole episodes: the transitions after the last episode end wait for the next round.
-    size_t last_end = received_.size();
-    while (last_end > 0 && !(received_[last_end - 1]->terminated || received_[last_end - 1]->truncated)) --last_end;
-    if (last_end != received_.size()) {
-      rosbag::Bag bag(tmp, rosbag::bagmode::Write);
-      for (size_t i = 0; i < last_end; ++i) bag.write(config_.read.topics.transition, received_[i]->header.stamp, *received_[i]);
-      bag.close();
     }
     ++live_episodes_;
     serve({tmp}, "live " + config_.read.topics.transition, true);

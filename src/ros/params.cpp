@@ -1,5 +1,7 @@
 #include "gail_vr/ros/params.h"
 
+#include <ros/names.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -50,6 +52,14 @@ std::string readStringParam(const ros::NodeHandle& pnh, const std::string& name,
   if (!pnh.getParam(name, v)) return def;
   if (v.getType() != XmlRpc::XmlRpcValue::TypeString) fail(name, "a string", v);
   return std::string(v);
+}
+
+std::string readNameParam(const ros::NodeHandle& pnh, const std::string& name, const std::string& def) {
+  const std::string value = readStringParam(pnh, name, def);
+  std::string why;
+  if (!value.empty() && !ros::names::validate(value, why))
+    throw ConfigError(paramLabel(name) + ": '" + value + "' is not a valid ROS name: " + why);
+  return value;
 }
 
 bool readBoolParam(const ros::NodeHandle& pnh, const std::string& name, bool def) {

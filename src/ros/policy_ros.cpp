@@ -11,13 +11,13 @@ namespace gail_vr {
 PolicyNodeConfig loadPolicyNodeConfig(const ros::NodeHandle& pnh) {
   PolicyNodeConfig c;
   c.policy = readStringParam(pnh, "policy", "");
-  c.sim_namespace = readStringParam(pnh, "sim_namespace", c.sim_namespace);
+  c.sim_namespace = readNameParam(pnh, "sim_namespace", c.sim_namespace);
   c.task = readStringParam(pnh, "task", "");
   c.episodes = readIntParam(pnh, "episodes", c.episodes, 0, 1 << 30);
   c.stochastic = readBoolParam(pnh, "stochastic", c.stochastic);
   c.seed = readUint64Param(pnh, "seed", c.seed);
-  c.transition_topic = readStringParam(pnh, "transition_topic", c.transition_topic);
-  c.info_topic = readStringParam(pnh, "info_topic", c.info_topic);
+  c.transition_topic = readNameParam(pnh, "transition_topic", c.transition_topic);
+  c.info_topic = readNameParam(pnh, "info_topic", c.info_topic);
   c.wait_for_subscribers = readIntParam(pnh, "wait_for_subscribers", c.wait_for_subscribers, 0, 1000);
   c.start_delay = readDoubleParam(pnh, "start_delay", c.start_delay, 0, 3600);
   c.max_rate = readDoubleParam(pnh, "max_rate", c.max_rate, 0, 1e9);

@@ -41,6 +41,12 @@ RosVecEnv::RosVecEnv(ros::NodeHandle nh, const RosVecEnvConfig& config) : config
     gail_vr::GetTaskInfo info;
     if (!node->info_srv.call(info)) throw SimulatorLost("simulator " + node->ns + ": get_task_info failed");
     const auto& r = info.response;
+    if (r.num_envs < 1 || r.obs_dim < 1 || r.act_dim < 1 || r.action_low.size() != r.act_dim ||
+        r.action_high.size() != r.act_dim)
+      throw SimulatorLost("simulator " + node->ns + ": get_task_info reply has num_envs " + std::to_string(r.num_envs) +
+                          ", obs_dim " + std::to_string(r.obs_dim) + ", act_dim " + std::to_string(r.act_dim) +
+                          " and " + std::to_string(r.action_low.size()) + "/" + std::to_string(r.action_high.size()) +
+                          " action bounds: expected dimensions >= 1 and act_dim bounds each");
     const Eigen::VectorXd low = Eigen::Map<const Eigen::VectorXd>(r.action_low.data(), Eigen::Index(r.action_low.size()));
     const Eigen::VectorXd high = Eigen::Map<const Eigen::VectorXd>(r.action_high.data(), Eigen::Index(r.action_high.size()));
     if (k == 0) {
@@ -91,7 +97,7 @@ void RosVecEnv::reset(Eigen::MatrixXd& obs) {
     gail_vr::Reset srv;
     if (!node->reset_srv.call(srv))
       throw SimulatorLost("simulator " + node->ns + ": reset service call failed (did the node die?)");
-    const std::string problem = stepBatchFromMsg(srv.response.batch, part_);
+    const std::string problem = stepBatchFromMsg(srv.response.batch, 0, node->num_envs, obs_dim_, part_);
     if (!problem.empty()) throw SimulatorLost("simulator " + node->ns + ": bad reset reply: " + problem);
     copyInto(part_, node->first_env, all);
   }
@@ -150,14 +156,10 @@ void RosVecEnv::finishStep(int first, StepResult& out) {
                             ")");
       queue_.callOne(left);  // replies of other ranges in flight are kept in their entries
     }
-    const std::string problem = stepBatchFromMsg(*f->reply, part_);
+    const std::string problem =
+        stepBatchFromMsg(*f->reply, f->first_env - node->first_env, f->num_envs, obs_dim_, part_);
     if (!problem.empty())
-      throw SimulatorLost("simulator " + node->ns + " refused step " + std::to_string(seq) + ": " + problem);
-    if (int(part_.reward.size()) != f->num_envs || int(f->reply->first_env) != f->first_env - node->first_env)
-      throw SimulatorLost("simulator " + node->ns + " answered step " + std::to_string(seq) + " for envs from " +
-                          std::to_string(f->reply->first_env) + " (" + std::to_string(part_.reward.size()) +
-                          " envs), expected " + std::to_string(f->first_env - node->first_env) + " (" +
-                          std::to_string(f->num_envs) + ")");
+      throw SimulatorLost("simulator " + node->ns + ": bad reply to step " + std::to_string(seq) + ": " + problem);
     copyInto(part_, f->first_env - first, out);
     node->in_flight.erase(f);
   }

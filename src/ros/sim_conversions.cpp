@@ -62,10 +62,16 @@ void errorToMsg(uint64_t seq, const std::string& reason, int first_env, int num_
   msg.diverged.clear();
 }
 
-std::string stepBatchFromMsg(const gail_vr::StepBatch& msg, StepResult& batch) {
+std::string stepBatchFromMsg(const gail_vr::StepBatch& msg, int first_env, int num_envs, int obs_dim,
+                             StepResult& batch) {
   if (msg.error) return "StepResult seq " + std::to_string(msg.seq) + " is an error reply: " + msg.error_message;
   const size_t n = msg.num_envs, d = msg.obs_dim;
   std::ostringstream s;
+  if (msg.first_env != uint32_t(first_env) || n != size_t(num_envs) || d != size_t(obs_dim)) {
+    s << "StepResult seq " << msg.seq << " is for envs from " << msg.first_env << " (" << n << " envs, obs_dim " << d
+      << "), expected envs from " << first_env << " (" << num_envs << " envs, obs_dim " << obs_dim << ")";
+    return s.str();
+  }
   auto check = [&](const char* field, size_t actual, size_t expected) {
     if (s.tellp() == 0 && actual != expected)
       s << "StepResult seq " << msg.seq << ": " << field << " has " << actual << " values, expected " << expected

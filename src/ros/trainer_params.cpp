@@ -1,5 +1,7 @@
 // The trainer node's parameters (config/algorithms/*.yaml and config/tasks/*.yaml are loaded
 // into its private namespace by train.launch). Every one is read once and validated here.
+#include <ros/names.h>
+
 #include <algorithm>
 
 #include "gail_vr/ros/trainer_ros.h"
@@ -96,6 +98,11 @@ TrainerRosConfig loadTrainerRosConfig(const ros::NodeHandle& pnh) {
     throw ConfigError(paramLabel("sim_mode") + " must be 'ros' or 'in_process', got '" + o.sim_mode + "'");
   o.sim_namespaces = readStringListParam(pnh, "sim_namespaces", o.sim_namespaces);
   if (o.sim_namespaces.empty()) throw ConfigError(paramLabel("sim_namespaces") + " must name at least one simulator");
+  for (const std::string& ns : o.sim_namespaces) {
+    std::string why;
+    if (!ros::names::validate(ns, why))
+      throw ConfigError(paramLabel("sim_namespaces") + ": '" + ns + "' is not a valid ROS name: " + why);
+  }
   o.task = readStringParam(pnh, "task", o.task);
   if (o.sim_mode == "in_process" && o.task.empty())
     throw ConfigError(paramLabel("task") + " is required with ~sim_mode in_process");
@@ -104,7 +111,7 @@ TrainerRosConfig loadTrainerRosConfig(const ros::NodeHandle& pnh) {
   o.max_episode_steps = readIntParam(pnh, "max_episode_steps", o.max_episode_steps, 0, 1 << 30);
   o.model_dir = readStringParam(pnh, "model_dir", o.model_dir);
   o.seed = readUint64Param(pnh, "seed", o.seed);
-  o.demo_service = readStringParam(pnh, "demo_service", o.demo_service);
+  o.demo_service = readNameParam(pnh, "demo_service", o.demo_service);
   o.output_dir = readStringParam(pnh, "output_dir", o.output_dir);
   if (o.output_dir.empty()) throw ConfigError(paramLabel("output_dir") + " must not be empty");
   o.checkpoint_every = readIntParam(pnh, "checkpoint_every", o.checkpoint_every, 0, 1 << 30);

@@ -5,7 +5,11 @@
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <ros/package.h>
 #include <std_msgs/Float64.h>
+#include <fcntl.h>
+#include <spawn.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <cmath>
@@ -34,6 +38,26 @@ void makeDirs(const std::string& path) {
     }
     if (i < path.size()) partial += path[i];
   }
+}
+
+// Runs argv (argv[0] looked up in PATH) without a shell, so that no character of an argument
+// (a quote in output_dir) can become a command; its stdout goes to /dev/null. Returns the exit
+// status, -1 when it could not be started or did not exit normally.
+int runWithoutShell(const std::vector<std::string>& argv) {
+  std::vector<char*> args;
+  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  pid_t pid;
+  const int err = posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (err != 0) return -1;
+  int status;
+  while (::waitpid(pid, &status, 0) < 0)
+    if (errno != EINTR) return -1;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
 bool fileExists(const std::string& path) {
@@ -343,11 +367,10 @@ void TrainerRos::finish(Trainer& trainer, VecEnv& env, const Demonstrations& dem
   }
   if (o.plots) {
     const std::string script = ros::package::getPath("gail_vr") + "/scripts/plot_run.sh";
-    const std::string cmd = "bash '" + script + "' '" + o.output_dir + "' > /dev/null";
-    if (std::system(cmd.c_str()) == 0)
+    if (runWithoutShell({"bash", script, o.output_dir}) == 0)
       result += "plots: " + o.output_dir + "/*.png\n";
     else
-      ROS_WARN("plotting failed: %s", cmd.c_str());
+      ROS_WARN("plotting failed: bash %s %s", script.c_str(), o.output_dir.c_str());
   }
   result += "checkpoint: " + o.output_dir + "/checkpoint.ck\ncsv: " + o.output_dir + "/progress.csv\n";
   std::ofstream(o.output_dir + "/result.txt") << result;

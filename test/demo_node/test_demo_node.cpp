@@ -327,6 +327,15 @@ TEST(DemoNodeLive, ReplayLaunchServesTheFileModeDataset) {
 
 // --- bad input: one case per kind -----------------------------------------------------------------
 
+// A parameter that no request can fix: the node exits at start (2) naming it.
+TEST(DemoNodeBadInput, MalformedTopicNameExitsNamingIt) {
+  DemoNode node(uniqueName("bad_topic"), {"_live:=true", "_num_trajectories:=1", "_transition_topic:=bad name"});
+  ASSERT_TRUE(node.process().wait(20)) << node.describe();
+  EXPECT_EQ(node.process().status(), 2) << node.describe();
+  EXPECT_NE(node.describe().find("~transition_topic: 'bad name' is not a valid ROS name"), std::string::npos)
+      << node.describe();
+}
+
 TEST(DemoNodeBadInput, MissingFile) {
   const std::string path = g_dir->file("no_such.bag");
   expectRejected("missing", {"_bags:=" + path}, {path, "cannot open the bag"});

@@ -58,7 +58,7 @@ TEST(SimConversions, StepBatchRoundTripIsBitwise) {
   // env-major: env 1's observation is obs[5 .. 10)
   for (int i = 0; i < 5; ++i) EXPECT_EQ(msg.obs[size_t(5 + i)], b.obs(i, 1));
   StepResult back;
-  ASSERT_EQ(stepBatchFromMsg(msg, back), "");
+  ASSERT_EQ(stepBatchFromMsg(msg, 6, 3, 5, back), "");
   EXPECT_TRUE(bitwiseEqual(back.obs, b.obs));
   EXPECT_TRUE(bitwiseEqual(back.final_obs, b.final_obs));
   EXPECT_TRUE(bitwiseEqual(back.reward, b.reward));
@@ -66,14 +66,21 @@ TEST(SimConversions, StepBatchRoundTripIsBitwise) {
   EXPECT_EQ(back.truncated, b.truncated);
   EXPECT_EQ(back.diverged, b.diverged);
 
+  // A reply for another range or dimension is refused before anything is copied.
+  const StepResult kept = back;
+  EXPECT_EQ(stepBatchFromMsg(msg, 5, 3, 5, back),
+            "StepResult seq 42 is for envs from 6 (3 envs, obs_dim 5), expected envs from 5 (3 envs, obs_dim 5)");
+  EXPECT_NE(stepBatchFromMsg(msg, 6, 2, 5, back).find("expected envs from 6 (2 envs, obs_dim 5)"), std::string::npos);
+  EXPECT_NE(stepBatchFromMsg(msg, 6, 3, 4, back).find("expected envs from 6 (3 envs, obs_dim 4)"), std::string::npos);
+  EXPECT_TRUE(bitwiseEqual(back.obs, kept.obs));
   msg.reward.pop_back();
-  EXPECT_NE(stepBatchFromMsg(msg, back).find("reward has 2 values, expected 3"), std::string::npos);
+  EXPECT_NE(stepBatchFromMsg(msg, 6, 3, 5, back).find("reward has 2 values, expected 3"), std::string::npos);
   errorToMsg(43, "act_dim is 2, expected 3", 2, 3, 5, msg);
   EXPECT_TRUE(msg.error);
   EXPECT_EQ(msg.first_env, 2u);
   EXPECT_EQ(msg.num_envs, 3u);
   EXPECT_TRUE(msg.obs.empty());
-  EXPECT_NE(stepBatchFromMsg(msg, back).find("act_dim is 2"), std::string::npos);
+  EXPECT_NE(stepBatchFromMsg(msg, 2, 3, 5, back).find("act_dim is 2"), std::string::npos);
 }
 
 TEST(SimConversions, ActionShapeIsChecked) {

@@ -302,6 +302,10 @@ TEST(TrainSession, PublishesFiniteStatisticsAndWritesOutputs) {
     for (const char* png : {"d_loss.png", "advantage_variance.png", "return.png"})
       EXPECT_TRUE(test::fileExists(dir + "/" + png)) << png;
   }
+  // output_dir ends in "/run 1'; touch <its parent>/injected; echo '": no shell ever read it.
+  const size_t cut = dir.find("/run 1'");
+  ASSERT_NE(cut, std::string::npos) << dir;
+  EXPECT_FALSE(test::fileExists(dir.substr(0, cut) + "/injected"));
 }
 
 TEST(TrainSession, InProcessTwinGivesBitwiseTheSameRun) {

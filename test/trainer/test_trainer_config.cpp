@@ -200,6 +200,7 @@ TEST(TrainerConfig, BadParameterIsRefusedNamingIt) {
       {{"_total_env_steps:=0"}, "~total_env_steps must be a number in [1, "},
       {{"_step_timeout:=0"}, "~step_timeout must be a number in"},
       {{"_sim_mode:=in_process"}, "~task is required with ~sim_mode in_process"},
+      {{"_demo_service:=bad name"}, "~demo_service: 'bad name' is not a valid ROS name"},
       // Found only once the environment and the demonstrations are there.
       {{"_sim_mode:=in_process", "_task:=hopper", "_num_envs:=1", "_resume:=true", "_output_dir:=" + dir.path()},
        "~resume is true but " + dir.path() + "/checkpoint.ck does not exist"},

@@ -31,8 +31,11 @@ void stepBatchToMsg(const StepResult& batch, uint64_t seq, int first_env, gail_v
 void errorToMsg(uint64_t seq, const std::string& reason, int first_env, int num_envs, int obs_dim,
                 gail_vr::StepBatch& msg);
 
-// msg -> batch; returns the problem (an error reply, inconsistent array sizes) or empty.
-std::string stepBatchFromMsg(const gail_vr::StepBatch& msg, StepResult& batch);
+// msg -> batch, when it is the batch asked for: envs [first_env, first_env + num_envs) of obs_dim.
+// Returns the problem (an error reply, another range or dimension, inconsistent array sizes) or
+// empty; `batch` is unchanged on a problem, so no reply can write past the caller's buffers.
+std::string stepBatchFromMsg(const gail_vr::StepBatch& msg, int first_env, int num_envs, int obs_dim,
+                             StepResult& batch);
 
 // The GetTaskInfo response of a simulator.
 void taskInfoToMsg(const TaskInfo& info, gail_vr::GetTaskInfo::Response& res);
