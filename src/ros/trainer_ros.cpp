@@ -279,7 +279,13 @@ int TrainerRos::run() {
     const std::string ck_path = o.output_dir + "/checkpoint.ck";
     if (o.resume) {
       if (!fileExists(ck_path)) throw ConfigError(paramLabel("resume") + " is true but " + ck_path + " does not exist");
-      trainer.load(Checkpoint::read(ck_path));
+      const Checkpoint ck = Checkpoint::read(ck_path);
+      // Tasks of one shape (walker2d and half_cheetah are both 17 / 6) would load and then
+      // restore one model's simulator state into another's.
+      if (ck.has("task") && ck.getBytes("task") != trainer_task_)
+        throw ConfigError(paramLabel("resume") + ": " + ck_path + " was written by a session on task '" +
+                          ck.getBytes("task") + "', this one runs '" + trainer_task_ + "'");
+      trainer.load(ck);
       ROS_INFO("resumed from %s at iteration %lld (%lld env steps)", ck_path.c_str(), (long long)trainer.iteration(),
                (long long)trainer.envSteps());
     }

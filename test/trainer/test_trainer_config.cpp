@@ -178,6 +178,20 @@ TEST(TrainerResume, FinishedRunContinuedWithALargerTotalEqualsTheStraightRun) {
   ASSERT_NO_FATAL_FAILURE(expectSameRuns(a.path(), b.path(), 2 * k));
   const test::Csv csv = test::readCsv(b / "progress.csv");
   EXPECT_EQ(csv.value(0, "learning_rate"), csv.value(csv.rows.size() - 1, "learning_rate"));
+
+  // Another task's session refuses the checkpoint by name and leaves it as it was (ppo: no
+  // demonstrations of walker2d's shape are needed to get that far).
+  const std::string before = test::readText(b / "checkpoint.ck");
+  ASSERT_NO_FATAL_FAILURE(templateParams("trainer_continue_b", {{"output_dir", b.path()},
+                                                                {"task", std::string("walker2d")},
+                                                                {"algorithm", std::string("ppo")},
+                                                                {"resume", true}}));
+  EXPECT_EQ(runToEnd("trainer_continue_b", b, "trainer_3.log", &log), 2) << log;
+  EXPECT_NE(log.find("~resume: " + b / "checkpoint.ck" +
+                     " was written by a session on task 'hopper', this one runs 'walker2d'"),
+            std::string::npos)
+      << log;
+  EXPECT_EQ(test::readText(b / "checkpoint.ck"), before);
   if (HasFailure()) a.keep(), b.keep();
 }
 
