@@ -111,22 +111,42 @@ void Checkpoint::write(const std::string& path) const {
   }
   append(out, fnv1a(out.data(), out.size()));
 
-  const std::string tmp = path + ".tmp";
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  // A name of this process's own, created exclusively (O_EXCL also refuses a planted symlink):
+  // two writers never share a temporary file. The old checkpoint stays until the rename.
+  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
   if (fd < 0) throw CheckpointError(path + ": cannot create " + tmp + ": " + std::strerror(errno));
+  auto fail = [&](const std::string& what, int err) {
+    ::close(fd);
+    ::unlink(tmp.c_str());
+    throw CheckpointError(path + ": " + what + " failed: " + std::strerror(err));
+  };
   size_t done = 0;
   while (done < out.size()) {
     const ssize_t n = ::write(fd, out.data() + done, out.size() - done);
-    if (n < 0) {
-      const int err = errno;
-      ::close(fd);
-      throw CheckpointError(path + ": write failed: " + std::strerror(err));
-    }
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) fail("write of " + tmp, errno);
     done += size_t(n);
   }
-  if (::fsync(fd) != 0 || ::close(fd) != 0) throw CheckpointError(path + ": fsync/close failed");
-  if (std::rename(tmp.c_str(), path.c_str()) != 0)
-    throw CheckpointError(path + ": rename from " + tmp + " failed: " + std::strerror(errno));
+  if (::fsync(fd) != 0) fail("fsync of " + tmp, errno);
+  if (::close(fd) != 0) {
+    const int err = errno;
+    ::unlink(tmp.c_str());
+    throw CheckpointError(path + ": close of " + tmp + " failed: " + std::strerror(err));
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    const int err = errno;
+    ::unlink(tmp.c_str());
+    throw CheckpointError(path + ": rename from " + tmp + " failed: " + std::strerror(err));
+  }
+  // The rename itself is durable only once the directory is.
+  const size_t slash = path.rfind('/');
+  const std::string dir = slash == std::string::npos ? "." : slash == 0 ? "/" : path.substr(0, slash);
+  const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dfd < 0) throw CheckpointError(path + ": cannot open its directory " + dir + ": " + std::strerror(errno));
+  const int synced = ::fsync(dfd), err = errno;
+  ::close(dfd);
+  if (synced != 0) throw CheckpointError(path + ": fsync of its directory " + dir + " failed: " + std::strerror(err));
 }
 
 Checkpoint Checkpoint::read(const std::string& path) {

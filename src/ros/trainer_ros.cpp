@@ -7,6 +7,7 @@
 #include <std_msgs/Float64.h>
 #include <fcntl.h>
 #include <spawn.h>
+#include <sys/file.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -60,6 +61,25 @@ int runWithoutShell(const std::vector<std::string>& argv) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
+// An exclusive lock on dir/.lock (released by the kernel however the process ends), holding the
+// owner's pid: a second session on the directory would truncate the first one's CSV.
+int lockOutputDir(const std::string& dir) {
+  const std::string path = dir + "/.lock";
+  const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW, 0644);
+  if (fd < 0) throw ConfigError(paramLabel("output_dir") + ": cannot open " + path + ": " + std::strerror(errno));
+  if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+    char owner[32] = {0};
+    const ssize_t n = ::pread(fd, owner, sizeof owner - 1, 0);
+    ::close(fd);
+    throw ConfigError(paramLabel("output_dir") + ": " + dir + " is in use by another trainer (pid " +
+                      (n > 0 ? std::string(owner, size_t(n)) : std::string("?")) + ", " + path + ")");
+  }
+  const std::string pid = std::to_string(::getpid());
+  if (::ftruncate(fd, 0) != 0 || ::pwrite(fd, pid.data(), pid.size(), 0) != ssize_t(pid.size()))
+    ROS_WARN("%s: cannot write the pid into the lock", path.c_str());
+  return fd;
+}
+
 bool fileExists(const std::string& path) {
   struct stat st;
   return ::stat(path.c_str(), &st) == 0;
@@ -98,6 +118,10 @@ double stddev(const std::vector<double>& v) {
 }
 
 }  // namespace
+
+TrainerRos::~TrainerRos() {
+  if (output_lock_ >= 0) ::close(output_lock_);
+}
 
 TrainerRos::TrainerRos(ros::NodeHandle nh, ros::NodeHandle pnh)
     : nh_(nh), pnh_(pnh), config_(loadTrainerRosConfig(pnh)) {
@@ -244,6 +268,8 @@ int TrainerRos::run() {
 
   std::unique_ptr<VecEnv> env;
   try {
+    makeDirs(o.output_dir);
+    output_lock_ = lockOutputDir(o.output_dir);
     if (o.sim_mode == "in_process") {
       SimConfig sim;
       sim.task = o.task;
@@ -274,7 +300,6 @@ int TrainerRos::run() {
       ROS_INFO("demonstrations: %zu trajectories, %ld pairs, mean return %.2f", demos.trajectories.size(),
                long(demos.size()), demos.meanReturn());
     }
-    makeDirs(o.output_dir);
     Trainer trainer(config_.trainer, *env, config_.trainer.algorithm == Algorithm::Ppo ? nullptr : &demos, o.seed);
     const std::string ck_path = o.output_dir + "/checkpoint.ck";
     if (o.resume) {
@@ -314,6 +339,9 @@ int TrainerRos::run() {
         std::fflush(stdout);
         csv_ << csvRow(s) << '\n';
         csv_.flush();
+        if (!csv_)
+          throw std::runtime_error("cannot write iteration " + std::to_string(s.iteration) + " to " + csv_path +
+                                   " (disk full?); the last checkpoint in " + o.output_dir + " is kept");
         publish(s);
         bool requested;
         {
@@ -379,7 +407,10 @@ void TrainerRos::finish(Trainer& trainer, VecEnv& env, const Demonstrations& dem
       ROS_WARN("plotting failed: bash %s %s", script.c_str(), o.output_dir.c_str());
   }
   result += "checkpoint: " + o.output_dir + "/checkpoint.ck\ncsv: " + o.output_dir + "/progress.csv\n";
-  std::ofstream(o.output_dir + "/result.txt") << result;
+  std::ofstream out(o.output_dir + "/result.txt");
+  out << result;
+  out.close();
+  if (!out) throw std::runtime_error("cannot write " + o.output_dir + "/result.txt (disk full?)");
   std::printf("\n=== result ===\n%s", result.c_str());
   std::fflush(stdout);
 }

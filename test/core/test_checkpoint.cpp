@@ -45,6 +45,33 @@ TEST(Checkpoint, RoundTripIsBitwise) {
   std::remove((path + "2").c_str());
 }
 
+// Temporary files are created exclusively: a symlink planted at any name the writer might use
+// is never followed, the file it points to is untouched, and the old checkpoint stays.
+TEST(Checkpoint, PlantedTemporaryLinksAreNotFollowed) {
+  const std::string path = tempPath("planted.ck"), victim = tempPath("victim.txt");
+  std::ofstream(victim) << "precious";
+  Checkpoint old_ck, new_ck;
+  old_ck.putInt("iteration", 1);
+  new_ck.putInt("iteration", 2);
+  old_ck.write(path);
+  const std::string own_tmp = path + ".tmp." + std::to_string(::getpid());
+  ASSERT_EQ(::symlink(victim.c_str(), (path + ".tmp").c_str()), 0);
+  ASSERT_EQ(::symlink(victim.c_str(), own_tmp.c_str()), 0);
+  try {
+    new_ck.write(path);
+    ADD_FAILURE() << "wrote through " << own_tmp;
+  } catch (const CheckpointError& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot create " + own_tmp + ": File exists"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(readAll(victim), "precious");
+  EXPECT_EQ(Checkpoint::read(path).getInt("iteration"), 1);
+  std::remove(own_tmp.c_str());
+  new_ck.write(path);  // with the link gone the write goes through; the other planted name is ignored
+  EXPECT_EQ(Checkpoint::read(path).getInt("iteration"), 2);
+  EXPECT_EQ(readAll(victim), "precious");
+  for (const std::string& f : {path, path + ".tmp", victim}) std::remove(f.c_str());
+}
+
 TEST(Checkpoint, EveryFlippedByteIsRejected) {
   Checkpoint ck;
   ck.put("a", Eigen::VectorXd::LinSpaced(5, 0, 1));

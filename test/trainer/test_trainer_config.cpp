@@ -195,6 +195,35 @@ TEST(TrainerResume, FinishedRunContinuedWithALargerTotalEqualsTheStraightRun) {
   if (HasFailure()) a.keep(), b.keep();
 }
 
+// A second trainer on a session's output_dir is refused at start, naming the first one's pid;
+// the first runs on and ends normally.
+TEST(TrainerConfig, SecondTrainerOnOneOutputDirIsRefused) {
+  TempDir dir("gail_vr_test_two_trainers");
+  std::atomic<int64_t> last_iteration{0};
+  ros::NodeHandle nh;
+  ros::Subscriber sub = nh.subscribe<gail_vr::TrainingStats>(
+      "/trainer_first/stats", 100, [&](const gail_vr::TrainingStats::ConstPtr& m) { last_iteration = m->iteration; });
+  ASSERT_NO_FATAL_FAILURE(templateParams("trainer_first", {{"output_dir", dir.path()}, {"total_env_steps", 1.0e8}}));
+  ChildProcess first({GAIL_VR_TRAINER_NODE, "__name:=trainer_first"}, dir / "first.log");
+  ASSERT_TRUE(waitUntil([&] { return last_iteration >= 2 || !first.running(); }, 90)) << first.log();
+  ASSERT_TRUE(first.running()) << first.log();
+  ASSERT_NO_FATAL_FAILURE(templateParams("trainer_second", {{"output_dir", dir.path()}}));
+  std::string log;
+  EXPECT_EQ(runToEnd("trainer_second", dir, "second.log", &log), 2) << log;
+  EXPECT_NE(log.find("~output_dir: " + dir.path() + " is in use by another trainer (pid " + std::to_string(first.pid())),
+            std::string::npos)
+      << log;
+  const int64_t before = last_iteration;
+  ASSERT_TRUE(waitUntil([&] { return last_iteration >= before + 2 || !first.running(); }, 60)) << first.log();
+  first.signal(SIGINT);
+  ASSERT_TRUE(first.wait(30)) << first.log();
+  EXPECT_EQ(first.status(), 0) << first.log();
+  const int64_t saved = Checkpoint::read(dir / "checkpoint.ck").getInt("iteration");
+  EXPECT_GE(saved, before + 2);
+  EXPECT_EQ(int64_t(test::readCsv(dir / "progress.csv").rows.size()), saved) << "the first trainer's CSV is whole";
+  if (HasFailure()) dir.keep();
+}
+
 TEST(TrainerConfig, BadParameterIsRefusedNamingIt) {
   TempDir dir("gail_vr_test_bad_config");
   struct Case {

@@ -54,6 +54,7 @@ TrainerRosConfig loadTrainerRosConfig(const ros::NodeHandle& pnh);
 class TrainerRos {
 public:
   TrainerRos(ros::NodeHandle nh, ros::NodeHandle pnh);
+  ~TrainerRos();
   // Trains until total_env_steps or shutdown; returns the process exit code (0 done, 1 failed).
   int run();
 
@@ -70,6 +71,7 @@ private:
   ros::ServiceServer save_srv_;
   std::ofstream csv_;
   std::string trainer_task_;
+  int output_lock_ = -1;  // flock on output_dir/.lock while this session owns the directory
 
   std::mutex save_mutex_;
   std::condition_variable save_cv_;
