@@ -6,6 +6,7 @@ int64 env_steps
 float64 env_steps_per_sec
 float64 learning_rate
 int32 episodes            # finished this iteration
+int32 diverged_envs       # env steps whose physics diverged (those envs were reset)
 float64 true_return       # running mean of the environment return (never used for training)
 float64 d_loss            # discriminator BCE (or Wasserstein) part
 float64 disc_gp           # gradient penalty, before its coefficient

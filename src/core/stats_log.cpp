@@ -15,6 +15,7 @@ void forEachScalar(const IterationStats& s, F&& f) {
   f("env_steps_per_sec", s.env_steps_per_sec);
   f("learning_rate", s.learning_rate);
   f("episodes", double(s.episodes));
+  f("diverged_envs", double(s.diverged_envs));
   f("true_return", s.true_return);
   f("d_loss", s.d_loss);
   f("disc_gp", s.disc_gp);

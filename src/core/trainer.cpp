@@ -204,6 +204,7 @@ void Trainer::rollout(IterationStats& stats) {
       for (size_t k = 0; k < cut_columns.size(); ++k) buffer_.bootstrap_values[c0 + cut_columns[k]] = v(0, Eigen::Index(k));
     }
     obs_.middleCols(first, n) = step_.obs;
+    stats.diverged_envs += int(step_.diverged.size());
   };
 
   for (int g = 0; g < G; ++g) act(0, groupFirst(g), groupFirst(g + 1) - groupFirst(g));
@@ -336,6 +337,10 @@ IterationStats Trainer::iterate() {
     stats.ppo = ppo_.update(policy_, value_, policy_opt_, value_opt_, buffer_, rng_);
   }
   obs_norm_.update(raw_obs_);
+  if (!policy_.net().params().allFinite() || !value_.params().allFinite())
+    throw TrainingDiverged("iteration " + std::to_string(iteration_) + " made the " +
+                           (policy_.net().params().allFinite() ? "critic's" : "policy's") +
+                           " weights non-finite (a learning rate too high?); training stops");
 
   stats.env_steps = env_steps_;
   stats.true_return = finished_returns_.empty()

@@ -177,6 +177,7 @@ void TrainerRos::publish(const IterationStats& s) {
   m.env_steps_per_sec = s.env_steps_per_sec;
   m.learning_rate = s.learning_rate;
   m.episodes = s.episodes;
+  m.diverged_envs = s.diverged_envs;
   m.true_return = s.true_return;
   m.d_loss = s.d_loss;
   m.disc_gp = s.disc_gp;
@@ -356,6 +357,14 @@ int TrainerRos::run() {
       completed.write(ck_path);
       ROS_ERROR("training stopped: wrote %s at iteration %lld; fix the simulator and restart with resume:=true",
                 ck_path.c_str(), (long long)completed.getInt("iteration"));
+      return 1;
+    } catch (const TrainingDiverged& e) {
+      // Nothing of the diverged iteration is saved: what is on disk is the last finite state.
+      const std::string kept = fileExists(ck_path) ? ck_path + " (iteration " +
+                                                         std::to_string(Checkpoint::read(ck_path).getInt("iteration")) +
+                                                         ") is the last finite state"
+                                                   : "no checkpoint had been written";
+      ROS_ERROR("%s: %s; %s", ros::this_node::getName().c_str(), e.what(), kept.c_str());
       return 1;
     }
     saveCheckpoint(trainer);

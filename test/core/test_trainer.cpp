@@ -328,6 +328,44 @@ TEST(Trainer, ResumeWithoutEnvStateRestartsTheRunningReturn) {
   EXPECT_EQ(again.get("return_norm.mean", 1), ck.get("return_norm.mean", 1));  // the statistics do carry over
 }
 
+// A point mass whose env 1 reports its physics diverged at every step, and whose rewards turn
+// NaN from env step `nan_after` on.
+class FaultyPointMass : public PointMassEnv {
+public:
+  FaultyPointMass(int n, uint64_t seed, int64_t nan_after) : PointMassEnv(n, seed), nan_after_(nan_after) {}
+  void stepRange(int first, const Eigen::MatrixXd& actions, StepResult& out) override {
+    PointMassEnv::stepRange(first, actions, out);
+    out.diverged.clear();
+    for (int j = 0; j < int(actions.cols()); ++j)
+      if (first + j == 1) out.diverged.push_back(j);
+    steps_ += actions.cols();
+    if (steps_ > nan_after_) out.reward.setConstant(std::nan(""));
+  }
+
+private:
+  int64_t nan_after_, steps_ = 0;
+};
+
+// Diverged env steps are counted per iteration; weights made non-finite stop the training
+// before they are used or saved, naming the iteration.
+TEST(Trainer, DivergedEnvsAreCountedAndNonFiniteWeightsStopTheTraining) {
+  const TrainerConfig c = smallConfig(Algorithm::Ppo, 4 * 128 * 4);
+  FaultyPointMass env(4, 3, 4 * 128);  // NaN rewards from the second iteration on
+  Trainer t(c, env, nullptr, 9);
+  const IterationStats first = t.iterate();
+  EXPECT_EQ(first.diverged_envs, c.num_steps);  // env 1 at every one of its steps
+  Checkpoint before;
+  t.save(before);
+  try {
+    t.iterate();
+    ADD_FAILURE() << "NaN rewards trained on";
+  } catch (const TrainingDiverged& e) {
+    EXPECT_NE(std::string(e.what()).find("iteration 2 made the policy's weights non-finite"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_TRUE(before.get("policy", t.policy().net().numParams()).allFinite());
+}
+
 // The first `episodes` episodes started are evaluated, in start order, whatever order they end
 // in. With 4 envs of lengths 1..4 and 6 episodes: episodes 0-3 start at the reset, env 0 starts
 // episodes 4 and 5 (its first two ends come first). Keeping the first 6 to finish instead gave

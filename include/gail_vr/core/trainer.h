@@ -6,6 +6,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -80,6 +81,7 @@ struct IterationStats {
   double learning_rate = 0;
   // True environment return (never used for training).
   int episodes = 0;                   // episodes finished this iteration
+  int diverged_envs = 0;              // env steps whose physics diverged (the env was reset, DESIGN 6)
   double true_return = 0;             // mean over the last return_window finished episodes
   // Discriminator (adversarial algorithms).
   double d_loss = 0, disc_gp = 0;
@@ -91,6 +93,13 @@ struct IterationStats {
   double advantage_variance = 0;          // before advantage normalization
   PpoStats ppo;
   BcStats bc;
+};
+
+// An iteration left the policy's or the critic's weights non-finite. Thrown before the weights
+// can be used or saved: the last checkpoint written is the last finite state.
+class TrainingDiverged : public std::runtime_error {
+public:
+  using std::runtime_error::runtime_error;
 };
 
 class Trainer {
