@@ -150,7 +150,8 @@ void RosVecEnv::finishStep(int first, StepResult& out) {
     const uint64_t seq = f->seq;
     while (!f->reply) {
       const ros::WallDuration left = deadline - ros::WallTime::now();
-      if (left <= ros::WallDuration(0) || !ros::ok())
+      if (!ros::ok()) throw SessionInterrupted("shutdown during step " + std::to_string(seq));
+      if (left <= ros::WallDuration(0))
         throw SimulatorLost("simulator " + node->ns + " did not answer step " + std::to_string(seq) + " within " +
                             std::to_string(config_.step_timeout) + " s (is the node alive? rosnode ping " + node->ns +
                             ")");

@@ -330,6 +330,15 @@ int TrainerRos::run() {
     const bool ros_mode = o.sim_mode == "ros";
     Checkpoint completed;
     if (ros_mode) trainer.save(completed);
+    auto saveCompleted = [&] {
+      completed.putBytes("task", trainer_task_);
+      completed.write(ck_path);
+    };
+    auto warnShutdown = [&](int64_t iteration) {
+      // Not ROS_WARN: after SIGINT roscpp has shut rosconsole down and that output would be lost.
+      std::fprintf(stderr, "[ WARN] %s: shutdown at iteration %lld: wrote %s (resume with resume:=true)\n",
+                   ros::this_node::getName().c_str(), (long long)iteration, ck_path.c_str());
+    };
     try {
       while (!trainer.done() && ros::ok()) {
         const IterationStats s = trainer.iterate();
@@ -353,11 +362,15 @@ int TrainerRos::run() {
       }
     } catch (const SimulatorLost& e) {
       ROS_ERROR("%s", e.what());
-      completed.putBytes("task", trainer_task_);
-      completed.write(ck_path);
+      saveCompleted();
       ROS_ERROR("training stopped: wrote %s at iteration %lld; fix the simulator and restart with resume:=true",
                 ck_path.c_str(), (long long)completed.getInt("iteration"));
       return 1;
+    } catch (const SessionInterrupted&) {
+      // Ctrl-C mid-rollout: the state after the last completed iteration is the one to resume.
+      saveCompleted();
+      warnShutdown(completed.getInt("iteration"));
+      return 0;
     } catch (const TrainingDiverged& e) {
       // Nothing of the diverged iteration is saved: what is on disk is the last finite state.
       const std::string kept = fileExists(ck_path) ? ck_path + " (iteration " +
@@ -369,9 +382,7 @@ int TrainerRos::run() {
     }
     saveCheckpoint(trainer);
     if (!trainer.done()) {
-      // Not ROS_WARN: after SIGINT roscpp has shut rosconsole down and that output would be lost.
-      std::fprintf(stderr, "[ WARN] %s: shutdown at iteration %lld: wrote %s (resume with resume:=true)\n",
-                   ros::this_node::getName().c_str(), (long long)trainer.iteration(), ck_path.c_str());
+      warnShutdown(trainer.iteration());
       return 0;
     }
     finish(trainer, *env, demos);

@@ -19,6 +19,7 @@
 #include <atomic>
 #include <cmath>
 #include <mutex>
+#include <thread>
 
 #include <gail_vr/GetDemonstrations.h>
 #include <gail_vr/RewardStats.h>
@@ -348,8 +349,9 @@ TEST(TrainSession, InProcessTwinGivesBitwiseTheSameRun) {
 
 namespace {
 // A trainer (parameters /trainer_lost from train_session.test) on a simulator node of its own;
-// after two iterations the node gets `sig` (SIGKILL: dies, SIGSTOP: stalls).
-void simulatorLoss(const std::string& sim_name, int sig) {
+// after two iterations the node gets `sig` (SIGKILL: dies, SIGSTOP: stalls). With `interrupt`
+// the trainer gets SIGINT while it waits for the stalled node: a clean stop, not a failure.
+void simulatorLoss(const std::string& sim_name, int sig, bool interrupt = false) {
   TempDir dir("gail_vr_test_" + sim_name);
   const std::string ns = "/" + sim_name;
   double step_timeout = 0;
@@ -371,6 +373,10 @@ void simulatorLoss(const std::string& sim_name, int sig) {
 
   const auto lost = test::SteadyClock::now();
   sim.signal(sig);
+  if (interrupt) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    trainer.signal(SIGINT);
+  }
   const bool exited = trainer.wait(step_timeout + 60);
   if (sig == SIGSTOP) sim.signal(SIGKILL);
   ASSERT_TRUE(exited) << "the trainer hangs after its simulator " << ns << " got signal " << sig;
@@ -378,13 +384,21 @@ void simulatorLoss(const std::string& sim_name, int sig) {
   ::testing::Test::RecordProperty("seconds_to_exit", std::to_string(seconds));
   const std::string log = trainer.log();
   EXPECT_LE(seconds, step_timeout + 4.0) << log;  // the wait, one iteration's learning, the checkpoint
-  EXPECT_EQ(trainer.status(), 1) << log;
-  EXPECT_NE(log.find("simulator " + ns + " did not answer step"), std::string::npos) << log;
-  EXPECT_NE(log.find("training stopped: wrote " + ck_path), std::string::npos) << log;
-
-  // The final checkpoint: readable, at the last iteration that completed (= the CSV's last row).
   Checkpoint ck;
   ASSERT_NO_THROW(ck = Checkpoint::read(ck_path)) << log;
+  if (interrupt) {
+    EXPECT_EQ(trainer.status(), 0) << log;
+    EXPECT_NE(log.find("shutdown at iteration " + std::to_string(ck.getInt("iteration")) + ": wrote " + ck_path),
+              std::string::npos)
+        << log;
+    EXPECT_EQ(log.find("did not answer"), std::string::npos) << log;
+  } else {
+    EXPECT_EQ(trainer.status(), 1) << log;
+    EXPECT_NE(log.find("simulator " + ns + " did not answer step"), std::string::npos) << log;
+    EXPECT_NE(log.find("training stopped: wrote " + ck_path), std::string::npos) << log;
+  }
+
+  // The final checkpoint: at the last iteration that completed (= the CSV's last row).
   const test::Csv csv = test::readCsv(dir / "progress.csv");
   EXPECT_GE(ck.getInt("iteration"), 2);
   EXPECT_EQ(ck.getInt("iteration"), int64_t(csv.rows.size()));
@@ -397,6 +411,10 @@ void simulatorLoss(const std::string& sim_name, int sig) {
 TEST(TrainSession, KilledSimulatorStopsTheTrainerWithACheckpoint) { simulatorLoss("sim_killed", SIGKILL); }
 
 TEST(TrainSession, StalledSimulatorStopsTheTrainerWithACheckpoint) { simulatorLoss("sim_stalled", SIGSTOP); }
+
+TEST(TrainSession, CtrlCWhileWaitingForTheSimulatorIsACleanStop) {
+  simulatorLoss("sim_paused", SIGSTOP, true);
+}
 
 int main(int argc, char** argv) {
   testing::InitGoogleTest(&argc, argv);

@@ -25,6 +25,12 @@ public:
   using std::runtime_error::runtime_error;
 };
 
+// ROS shut down (Ctrl-C) while a step was in flight: a stop, not a failure.
+class SessionInterrupted : public std::runtime_error {
+public:
+  using std::runtime_error::runtime_error;
+};
+
 struct RosVecEnvConfig {
   std::vector<std::string> sim_namespaces{"/sim"};
   double connect_timeout = 30.0;  // [s] wall time to wait for the nodes at start
