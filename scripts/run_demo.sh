@@ -10,6 +10,7 @@ export PATH=/usr/bin:$PATH
 set +u
 source "$root/build/.ws/devel/setup.bash"
 set -u
+source "$root/scripts/loopback.sh"
 out=${GAIL_VR_OUTPUT:-$root/build/runs/hopper_gail_vr}
 rm -rf "$out"
 start=$(date +%s)

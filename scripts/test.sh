@@ -12,6 +12,7 @@ cd "$ws"
 set +u
 source devel/setup.bash
 set -u
+source "$root/scripts/loopback.sh"
 status=0
 catkin_make run_tests -j"$(nproc)" || status=$?
 python3 - "$results" <<'PY' || status=1
