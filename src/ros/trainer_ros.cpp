@@ -134,13 +134,20 @@ TrainerRos::TrainerRos(ros::NodeHandle nh, ros::NodeHandle pnh)
 }
 
 bool TrainerRos::onSaveCheckpoint(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
-  // The loop writes it after the current iteration; wait for that (bounded) and report.
+  // The loop writes it after the current iteration; wait for that (bounded) and report. A call
+  // that arrives after the loop or is pending when it ends is answered at once: a waiting
+  // callback would hold the process's exit (the spinner joins it).
   std::unique_lock<std::mutex> lock(save_mutex_);
   const long before = saves_done_;
   save_requested_ = true;
-  if (!save_cv_.wait_for(lock, std::chrono::minutes(10), [&] { return saves_done_ > before; })) {
+  if (!save_cv_.wait_for(lock, std::chrono::minutes(10), [&] { return saves_done_ > before || loop_over_; })) {
     res.success = false;
     res.message = "no checkpoint within 10 minutes (is training stalled?)";
+    return true;
+  }
+  if (saves_done_ == before) {
+    res.success = false;
+    res.message = "the training loop has ended; " + (last_save_.empty() ? "no checkpoint was written" : last_save_);
     return true;
   }
   res.success = true;
@@ -264,8 +271,18 @@ void TrainerRos::saveCheckpoint(Trainer& trainer) {
 
 int TrainerRos::run() {
   const TrainerNodeOptions& o = config_.node;
-  ros::AsyncSpinner spinner(1);  // ~save_checkpoint; the lock-step replies have their own queue
+  // ~save_checkpoint, two threads so that calls do not queue behind each other; the lock-step
+  // replies have their own queue.
+  ros::AsyncSpinner spinner(2);
   spinner.start();
+  struct LoopOver {  // however run() leaves, waiting ~save_checkpoint calls are answered
+    TrainerRos& t;
+    ~LoopOver() {
+      std::lock_guard<std::mutex> lock(t.save_mutex_);
+      t.loop_over_ = true;
+      t.save_cv_.notify_all();
+    }
+  } loop_over{*this};
 
   std::unique_ptr<VecEnv> env;
   try {

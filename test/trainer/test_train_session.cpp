@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 #include <std_msgs/Float64.h>
+#include <std_srvs/Trigger.h>
 
 #include <atomic>
 #include <cmath>
@@ -373,11 +374,15 @@ void simulatorLoss(const std::string& sim_name, int sig, bool interrupt = false)
 
   const auto lost = test::SteadyClock::now();
   sim.signal(sig);
+  std::thread save_call;  // with interrupt: a ~save_checkpoint call waiting when SIGINT comes
+  std_srvs::Trigger trigger;
   if (interrupt) {
+    save_call = std::thread([&] { ros::service::call("/trainer_lost/save_checkpoint", trigger); });
     std::this_thread::sleep_for(std::chrono::milliseconds(500));
     trainer.signal(SIGINT);
   }
   const bool exited = trainer.wait(step_timeout + 60);
+  if (save_call.joinable()) save_call.join();
   if (sig == SIGSTOP) sim.signal(SIGKILL);
   ASSERT_TRUE(exited) << "the trainer hangs after its simulator " << ns << " got signal " << sig;
   const double seconds = std::chrono::duration<double>(trainer.exitTime() - lost).count();
@@ -392,6 +397,7 @@ void simulatorLoss(const std::string& sim_name, int sig, bool interrupt = false)
               std::string::npos)
         << log;
     EXPECT_EQ(log.find("did not answer"), std::string::npos) << log;
+    EXPECT_FALSE(trigger.response.success) << trigger.response.message;
   } else {
     EXPECT_EQ(trainer.status(), 1) << log;
     EXPECT_NE(log.find("simulator " + ns + " did not answer step"), std::string::npos) << log;

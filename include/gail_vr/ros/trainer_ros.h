@@ -77,6 +77,7 @@ private:
   std::condition_variable save_cv_;
   bool save_requested_ = false;
   long saves_done_ = 0;
+  bool loop_over_ = false;  // no further checkpoint will be written for a request
   std::string last_save_;
 };
 
