@@ -3,6 +3,9 @@
 #include <ros/names.h>
 
 #include <algorithm>
+#include <map>
+#include <set>
+#include <sstream>
 
 #include "gail_vr/ros/trainer_ros.h"
 
@@ -116,6 +119,7 @@ TrainerRosConfig loadTrainerRosConfig(const ros::NodeHandle& pnh) {
   if (o.output_dir.empty()) throw ConfigError(paramLabel("output_dir") + " must not be empty");
   o.checkpoint_every = readIntParam(pnh, "checkpoint_every", o.checkpoint_every, 0, 1 << 30);
   o.resume = readBoolParam(pnh, "resume", o.resume);
+  o.resume_force = readBoolParam(pnh, "resume_force", o.resume_force);
   o.connect_timeout = readDoubleParam(pnh, "connect_timeout", o.connect_timeout, 0.1, 86400);
   o.step_timeout = readDoubleParam(pnh, "step_timeout", o.step_timeout, 0.01, 86400);
   o.eval_episodes = readIntParam(pnh, "eval_episodes", o.eval_episodes, 0, 100000);
@@ -133,9 +137,57 @@ TrainerRosConfig loadTrainerRosConfig(const ros::NodeHandle& pnh) {
                            "disc_obs_normalizer", "disc_epochs", "disc_minibatches", "vr_lambda", "vr_scale",
                            "vr_center", "bc", "reward_histogram_bins", "return_window", "sim_mode", "sim_namespaces",
                            "task", "num_envs", "num_threads", "max_episode_steps", "model_dir", "seed", "demo_service",
-                           "output_dir", "checkpoint_every", "resume", "connect_timeout", "step_timeout",
+                           "output_dir", "checkpoint_every", "resume", "resume_force", "connect_timeout", "step_timeout",
                            "eval_episodes", "plots"}))
     ROS_WARN("%s: unknown parameter ~%s (a typo?) is ignored", ros::this_node::getName().c_str(), p.c_str());
+  return out;
+}
+
+std::string learningParams(const ros::NodeHandle& pnh) {
+  static const std::set<std::string> plumbing{
+      "output_dir",   "resume",        "resume_force", "total_env_steps", "checkpoint_every", "plots",
+      "eval_episodes", "sim_mode",     "sim_namespaces", "num_envs",      "num_threads",      "connect_timeout",
+      "step_timeout", "demo_service",  "model_dir",    "task"};
+  std::vector<std::string> names;
+  if (!pnh.getParamNames(names)) return {};
+  const std::string prefix = pnh.getNamespace() + "/";
+  std::map<std::string, std::string> lines;
+  for (const std::string& key : names) {
+    if (key.compare(0, prefix.size(), prefix) != 0) continue;
+    const std::string name = key.substr(prefix.size());
+    if (plumbing.count(name.substr(0, name.find('/')))) continue;
+    XmlRpc::XmlRpcValue v;
+    if (!pnh.getParam(name, v)) continue;
+    std::ostringstream text;
+    v.write(text);
+    lines[name] = text.str();
+  }
+  std::string out;
+  for (const auto& [name, value] : lines) out += name + ": " + value + "\n";
+  return out;
+}
+
+std::string learningParamChanges(const std::string& before, const std::string& now) {
+  auto parse = [](const std::string& text) {
+    std::map<std::string, std::string> m;
+    std::istringstream in(text);
+    std::string line;
+    while (std::getline(in, line)) {
+      const size_t colon = line.find(": ");
+      if (colon != std::string::npos) m[line.substr(0, colon)] = line.substr(colon + 2);
+    }
+    return m;
+  };
+  const auto a = parse(before), b = parse(now);
+  std::set<std::string> keys;
+  for (const auto& kv : a) keys.insert(kv.first);
+  for (const auto& kv : b) keys.insert(kv.first);
+  std::string out;
+  for (const std::string& k : keys) {
+    const auto x = a.find(k), y = b.find(k);
+    const std::string old_value = x == a.end() ? "(unset)" : x->second, new_value = y == b.end() ? "(unset)" : y->second;
+    if (old_value != new_value) out += (out.empty() ? "" : "; ") + k + ": " + old_value + " -> " + new_value;
+  }
   return out;
 }
 

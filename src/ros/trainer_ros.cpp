@@ -124,7 +124,7 @@ TrainerRos::~TrainerRos() {
 }
 
 TrainerRos::TrainerRos(ros::NodeHandle nh, ros::NodeHandle pnh)
-    : nh_(nh), pnh_(pnh), config_(loadTrainerRosConfig(pnh)) {
+    : nh_(nh), pnh_(pnh), config_(loadTrainerRosConfig(pnh)), learning_params_(learningParams(pnh)) {
   stats_pub_ = pnh_.advertise<gail_vr::TrainingStats>("stats", 10);
   rewards_pub_ = pnh_.advertise<gail_vr::RewardStats>("rewards", 10);
   adv_var_pub_ = pnh_.advertise<std_msgs::Float64>("advantage_variance", 10);
@@ -256,10 +256,16 @@ void TrainerRos::publish(const IterationStats& s) {
   diag_pub_.publish(diag);
 }
 
+void TrainerRos::stampSession(Checkpoint& ck) const {
+  ck.putBytes("task", trainer_task_);
+  ck.putBytes("session.learning_params", learning_params_);
+  ck.putBytes("session.demonstrations", demonstrations_id_);
+}
+
 void TrainerRos::saveCheckpoint(Trainer& trainer) {
   Checkpoint ck;
   trainer.save(ck);
-  ck.putBytes("task", trainer_task_);
+  stampSession(ck);
   const std::string path = config_.node.output_dir + "/checkpoint.ck";
   ck.write(path);
   std::lock_guard<std::mutex> lock(save_mutex_);
@@ -317,6 +323,12 @@ int TrainerRos::run() {
       demos = fetchDemonstrations();
       ROS_INFO("demonstrations: %zu trajectories, %ld pairs, mean return %.2f", demos.trajectories.size(),
                long(demos.size()), demos.meanReturn());
+      const uint64_t hash = fnv1a(reinterpret_cast<const char*>(demos.obs.data()), sizeof(double) * demos.obs.size()) ^
+                            fnv1a(reinterpret_cast<const char*>(demos.actions.data()), sizeof(double) * demos.actions.size());
+      char id[96];
+      std::snprintf(id, sizeof id, "%zu trajectories, %ld pairs, fnv1a %016llx", demos.trajectories.size(),
+                    long(demos.size()), (unsigned long long)hash);
+      demonstrations_id_ = id;
     }
     Trainer trainer(config_.trainer, *env, config_.trainer.algorithm == Algorithm::Ppo ? nullptr : &demos, o.seed);
     const std::string ck_path = o.output_dir + "/checkpoint.ck";
@@ -328,6 +340,18 @@ int TrainerRos::run() {
       if (ck.has("task") && ck.getBytes("task") != trainer_task_)
         throw ConfigError(paramLabel("resume") + ": " + ck_path + " was written by a session on task '" +
                           ck.getBytes("task") + "', this one runs '" + trainer_task_ + "'");
+      std::string changes;
+      if (ck.has("session.learning_params")) {
+        const std::string params = learningParamChanges(ck.getBytes("session.learning_params"), learning_params_);
+        if (!params.empty()) changes = "other learning parameters (" + params + ")";
+      }
+      if (ck.has("session.demonstrations") && ck.getBytes("session.demonstrations") != demonstrations_id_)
+        changes += std::string(changes.empty() ? "" : " and ") + "other demonstrations (" +
+                   ck.getBytes("session.demonstrations") + " -> " + demonstrations_id_ + ")";
+      if (!changes.empty() && !o.resume_force)
+        throw ConfigError(paramLabel("resume") + ": " + ck_path + " was written with " + changes +
+                          "; set ~resume_force true to resume anyway");
+      if (!changes.empty()) ROS_WARN("resuming despite %s (~resume_force)", changes.c_str());
       trainer.load(ck);
       ROS_INFO("resumed from %s at iteration %lld (%lld env steps)", ck_path.c_str(), (long long)trainer.iteration(),
                (long long)trainer.envSteps());
@@ -348,7 +372,7 @@ int TrainerRos::run() {
     Checkpoint completed;
     if (ros_mode) trainer.save(completed);
     auto saveCompleted = [&] {
-      completed.putBytes("task", trainer_task_);
+      stampSession(completed);
       completed.write(ck_path);
     };
     auto warnShutdown = [&](int64_t iteration) {

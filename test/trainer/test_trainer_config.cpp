@@ -192,6 +192,24 @@ TEST(TrainerResume, FinishedRunContinuedWithALargerTotalEqualsTheStraightRun) {
             std::string::npos)
       << log;
   EXPECT_EQ(test::readText(b / "checkpoint.ck"), before);
+
+  // Other learning parameters: refused, naming each change, unless ~resume_force.
+  std::map<std::string, XmlRpc::XmlRpcValue> changed{{"output_dir", b.path()},
+                                                     {"total_env_steps", double(3 * k * kPerIteration)},
+                                                     {"anneal_learning_rate", false},
+                                                     {"vr_lambda", 0.43},
+                                                     {"resume", true}};
+  ASSERT_NO_FATAL_FAILURE(templateParams("trainer_continue_b", changed));
+  EXPECT_EQ(runToEnd("trainer_continue_b", b, "trainer_4.log", &log), 2) << log;
+  EXPECT_NE(log.find("was written with other learning parameters (vr_lambda: 0.1 -> 0.43); set ~resume_force true"),
+            std::string::npos)
+      << log;
+  EXPECT_EQ(test::readText(b / "checkpoint.ck"), before);
+  changed["resume_force"] = true;
+  ASSERT_NO_FATAL_FAILURE(templateParams("trainer_continue_b", changed));
+  EXPECT_EQ(runToEnd("trainer_continue_b", b, "trainer_5.log", &log), 0) << log;
+  EXPECT_NE(log.find("resuming despite other learning parameters (vr_lambda: 0.1 -> 0.43)"), std::string::npos) << log;
+  EXPECT_EQ(Checkpoint::read(b / "checkpoint.ck").getInt("iteration"), 3 * k);
   if (HasFailure()) a.keep(), b.keep();
 }
 

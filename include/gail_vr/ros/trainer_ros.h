@@ -38,6 +38,7 @@ struct TrainerNodeOptions {
   std::string output_dir = "gail_vr_run";
   int checkpoint_every = 10;                      // iterations; 0: only at the end
   bool resume = false;                            // continue from <output_dir>/checkpoint.ck
+  bool resume_force = false;                      // resume despite other learning parameters or demonstrations
   double connect_timeout = 30, step_timeout = 10;  // [s]
   int eval_episodes = 10;                         // final evaluation (mean actions) and random baseline
   bool plots = true;                              // PNG plots at the end (gnuplot)
@@ -50,6 +51,14 @@ struct TrainerRosConfig {
 
 // Reads and validates every private parameter; throws ConfigError naming the bad one.
 TrainerRosConfig loadTrainerRosConfig(const ros::NodeHandle& pnh);
+
+// The private parameters that shape what is learned, one "name: value" line each in name order
+// (dictionaries flattened to a/b), as given: the session's plumbing (where it writes, how long it
+// runs, where its simulators and demonstrations come from, threads and timeouts) is left out.
+// A checkpoint keeps it, and a resume compares it (learningParamChanges).
+std::string learningParams(const ros::NodeHandle& pnh);
+// "name: old -> new" for every line that differs ("(unset)" for a missing one), "; "-separated.
+std::string learningParamChanges(const std::string& before, const std::string& now);
 
 class TrainerRos {
 public:
@@ -72,6 +81,9 @@ private:
   std::ofstream csv_;
   std::string trainer_task_;
   int output_lock_ = -1;  // flock on output_dir/.lock while this session owns the directory
+  // What a checkpoint of this session records of it, and a resume checks (session.* entries).
+  std::string learning_params_, demonstrations_id_;
+  void stampSession(Checkpoint& ck) const;
 
   std::mutex save_mutex_;
   std::condition_variable save_cv_;
