@@ -197,7 +197,7 @@ int main(int argc, char** argv) {
     for (size_t k = 0; k < pool.size(); ++k) {
       pool[k].resize(local.actDim(), n);
       for (Eigen::Index i = 0; i < pool[k].size(); ++i) pool[k].data()[i] = rng.uniform(-1, 1);
-      actionsToMsg(pool[k], 0, 0, msgs[k]);
+      actionsToMsg(pool[k], 0, 0, 0, msgs[k]);  // session: SimClient::exchange fills it in
     }
 
     const std::string name = "bench_sim_" + std::to_string(n);

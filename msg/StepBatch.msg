@@ -1,6 +1,7 @@
 # The reply to one ActionBatch (or to a reset): the state of the environments it stepped
 # ([first_env, first_env + num_envs); a reset reply has every env) after the step.
 std_msgs/Header header
+uint64 session             # the ActionBatch's session; a reset reply's is new (a random nonce per ~reset)
 uint64 seq                 # the ActionBatch's sequence number
 bool error                 # the ActionBatch was rejected; see error_message, nothing was stepped
 string error_message

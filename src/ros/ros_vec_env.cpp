@@ -78,7 +78,9 @@ RosVecEnv::RosVecEnv(ros::NodeHandle nh, const RosVecEnvConfig& config) : config
 }
 
 void RosVecEnv::onStep(size_t node, const gail_vr::StepBatch::ConstPtr& msg) {
-  // A seq that is not in flight is a late answer to a step already given up on.
+  // A seq that is not in flight is a late answer to a step already given up on; another
+  // session's reply (another client of the node, with the same seq) is not an answer at all.
+  if (msg->session != nodes_[node]->session) return;
   for (InFlight& f : nodes_[node]->in_flight)
     if (f.seq == msg->seq) f.reply = msg;
 }
@@ -99,6 +101,7 @@ void RosVecEnv::reset(Eigen::MatrixXd& obs) {
       throw SimulatorLost("simulator " + node->ns + ": reset service call failed (did the node die?)");
     const std::string problem = stepBatchFromMsg(srv.response.batch, 0, node->num_envs, obs_dim_, part_);
     if (!problem.empty()) throw SimulatorLost("simulator " + node->ns + ": bad reset reply: " + problem);
+    node->session = srv.response.batch.session;
     copyInto(part_, node->first_env, all);
   }
   obs = all.obs;
@@ -123,7 +126,8 @@ void RosVecEnv::startStep(int first, const Eigen::MatrixXd& actions) {
   for (auto& node : nodes_) {
     const int begin = std::max(first, node->first_env), end = std::min(first + n, node->first_env + node->num_envs);
     if (begin >= end) continue;
-    actionsToMsg(actions.middleCols(begin - first, end - begin), ++node->seq, begin - node->first_env, node->action_msg);
+    actionsToMsg(actions.middleCols(begin - first, end - begin), node->session, ++node->seq, begin - node->first_env,
+                 node->action_msg);
     node->action_pub.publish(node->action_msg);
     node->in_flight.push_back({node->seq, begin, end - begin, nullptr});
   }

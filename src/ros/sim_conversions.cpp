@@ -23,7 +23,9 @@ std::string actionsFromMsg(const gail_vr::ActionBatch& msg, int total_envs, int 
   return s.str();
 }
 
-void actionsToMsg(const Eigen::MatrixXd& actions, uint64_t seq, int first_env, gail_vr::ActionBatch& msg) {
+void actionsToMsg(const Eigen::MatrixXd& actions, uint64_t session, uint64_t seq, int first_env,
+                  gail_vr::ActionBatch& msg) {
+  msg.session = session;
   msg.seq = seq;
   msg.first_env = uint32_t(first_env);
   msg.num_envs = uint32_t(actions.cols());
@@ -31,7 +33,8 @@ void actionsToMsg(const Eigen::MatrixXd& actions, uint64_t seq, int first_env, g
   msg.actions.assign(actions.data(), actions.data() + actions.size());
 }
 
-void stepBatchToMsg(const StepResult& batch, uint64_t seq, int first_env, gail_vr::StepBatch& msg) {
+void stepBatchToMsg(const StepResult& batch, uint64_t session, uint64_t seq, int first_env, gail_vr::StepBatch& msg) {
+  msg.session = session;
   msg.seq = seq;
   msg.first_env = uint32_t(first_env);
   msg.error = false;
@@ -46,8 +49,9 @@ void stepBatchToMsg(const StepResult& batch, uint64_t seq, int first_env, gail_v
   msg.diverged.assign(batch.diverged.begin(), batch.diverged.end());
 }
 
-void errorToMsg(uint64_t seq, const std::string& reason, int first_env, int num_envs, int obs_dim,
+void errorToMsg(uint64_t session, uint64_t seq, const std::string& reason, int first_env, int num_envs, int obs_dim,
                 gail_vr::StepBatch& msg) {
+  msg.session = session;
   msg.seq = seq;
   msg.first_env = uint32_t(first_env);
   msg.error = true;

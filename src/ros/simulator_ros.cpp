@@ -141,6 +141,7 @@ void SimulatorRos::run() {
 void SimulatorRos::onAction(const gail_vr::ActionBatch::ConstPtr& msg) {
   Request r;
   r.kind = Request::kStep;
+  r.session = msg->session;
   r.seq = msg->seq;
   r.first_env = int(std::min<uint32_t>(msg->first_env, INT_MAX));
   r.num_envs = int(std::min<uint32_t>(msg->num_envs, INT_MAX));
@@ -212,6 +213,9 @@ void SimulatorRos::processRequests() {
 void SimulatorRos::doStep(Request& r) {
   if (!ready_) return reject(r, "no episode is running: call ~reset first (after the node starts or a simulation failure)");
   if (!r.problem.empty()) return reject(r, r.problem);
+  if (r.session != session_)
+    return reject(r, "session " + std::to_string(r.session) + " is not the simulator's current one: another client " +
+                         "has reset it since (or the batch is not from a client of this node); call ~reset");
   if (r.seq != expected_seq_)
     return reject(r, "seq " + std::to_string(r.seq) + (r.seq < expected_seq_ ? " is stale or a duplicate" : " skips ahead") +
                              ": expected " + std::to_string(expected_seq_) + " (the previous seq + 1)");
@@ -225,7 +229,7 @@ void SimulatorRos::doStep(Request& r) {
   }
   expected_seq_ = r.seq + 1;
   ++ticks_;
-  stepBatchToMsg(batch_, r.seq, r.first_env, msg_);
+  stepBatchToMsg(batch_, session_, r.seq, r.first_env, msg_);
   msg_.header.stamp = stamp();
   step_pub_.publish(msg_);
   if (!batch_.diverged.empty())
@@ -247,6 +251,11 @@ void SimulatorRos::doReset(Request& r) {
   }
   ready_ = true;
   expected_seq_ = 1;
+  // A nonce, never 0 (no session) and never the previous one: a client whose session another
+  // client's reset replaced is refused instead of stepping envs it no longer owns.
+  const uint64_t previous = session_;
+  do session_ = (uint64_t(session_rng_()) << 32) ^ session_rng_();
+  while (session_ == 0 || session_ == previous);
   const int n = env_->numEnvs();
   batch_.obs = obs_;
   batch_.final_obs = obs_;
@@ -255,7 +264,7 @@ void SimulatorRos::doReset(Request& r) {
   batch_.truncated.assign(size_t(n), 0);
   batch_.diverged.clear();
   ++ticks_;
-  stepBatchToMsg(batch_, 0, 0, msg_);
+  stepBatchToMsg(batch_, session_, 0, 0, msg_);
   msg_.header.stamp = stamp();
   r.reply->set_value(msg_);
   publishSideOutputs(true);
@@ -272,7 +281,7 @@ void SimulatorRos::reject(const Request& r, const std::string& reason) {
     ROS_WARN_THROTTLE(5.0, "%s: rejected ActionBatch seq %llu: %s (%lld rejected since start)",
                       pnh_.getNamespace().c_str(), static_cast<unsigned long long>(seq), reason.c_str(),
                       static_cast<long long>(rejected_));
-  errorToMsg(seq, reason, r.first_env, r.num_envs, env_->obsDim(), msg_);
+  errorToMsg(r.session, seq, reason, r.first_env, r.num_envs, env_->obsDim(), msg_);
   msg_.header.stamp = stamp();
   step_pub_.publish(msg_);
 }

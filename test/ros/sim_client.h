@@ -51,17 +51,19 @@ public:
     srv.request.seed = seed;
     if (!reset_.call(srv)) return false;
     out = srv.response.batch;
+    session_ = out.session;
     return true;
   }
 
-  // Publishes msg and returns the StepBatch carrying its seq (replies with other seqs are
-  // dropped as stale), or null after timeout_s.
-  gail_vr::StepBatch::ConstPtr exchange(const gail_vr::ActionBatch& msg, double timeout_s = 10) {
+  // Publishes msg (in the session of the last reset unless msg names one) and returns the
+  // StepBatch carrying its session and seq (other replies are dropped), or null after timeout_s.
+  gail_vr::StepBatch::ConstPtr exchange(gail_vr::ActionBatch msg, double timeout_s = 10) {
+    if (msg.session == 0) msg.session = session_;
     last_.reset();
     action_pub_.publish(msg);
     const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(timeout_s);
     for (;;) {
-      if (last_ && last_->seq == msg.seq) {
+      if (last_ && last_->seq == msg.seq && last_->session == msg.session) {
         gail_vr::StepBatch::ConstPtr r = last_;
         last_.reset();
         return r;
@@ -73,7 +75,10 @@ public:
     }
   }
 
+  uint64_t session() const { return session_; }
+
 private:
+  uint64_t session_ = 0;
   std::string ns_;
   ros::NodeHandle nh_;
   ros::CallbackQueue queue_;

@@ -49,7 +49,8 @@ TEST(SimConversions, StepBatchRoundTripIsBitwise) {
   b.truncated = {1, 0, 0};
   b.diverged = {0};
   gail_vr::StepBatch msg;
-  stepBatchToMsg(b, 42, 6, msg);
+  stepBatchToMsg(b, 77, 42, 6, msg);
+  EXPECT_EQ(msg.session, 77u);
   EXPECT_EQ(msg.seq, 42u);
   EXPECT_EQ(msg.first_env, 6u);
   EXPECT_FALSE(msg.error);
@@ -75,7 +76,8 @@ TEST(SimConversions, StepBatchRoundTripIsBitwise) {
   EXPECT_TRUE(bitwiseEqual(back.obs, kept.obs));
   msg.reward.pop_back();
   EXPECT_NE(stepBatchFromMsg(msg, 6, 3, 5, back).find("reward has 2 values, expected 3"), std::string::npos);
-  errorToMsg(43, "act_dim is 2, expected 3", 2, 3, 5, msg);
+  errorToMsg(78, 43, "act_dim is 2, expected 3", 2, 3, 5, msg);
+  EXPECT_EQ(msg.session, 78u);
   EXPECT_TRUE(msg.error);
   EXPECT_EQ(msg.first_env, 2u);
   EXPECT_EQ(msg.num_envs, 3u);
@@ -86,7 +88,8 @@ TEST(SimConversions, StepBatchRoundTripIsBitwise) {
 TEST(SimConversions, ActionShapeIsChecked) {
   const Eigen::MatrixXd a = Eigen::MatrixXd::Random(3, 4);
   gail_vr::ActionBatch msg;
-  actionsToMsg(a, 7, 0, msg);
+  actionsToMsg(a, 5, 7, 0, msg);
+  EXPECT_EQ(msg.session, 5u);
   EXPECT_EQ(msg.seq, 7u);
   EXPECT_EQ(msg.first_env, 0u);
   EXPECT_EQ(msg.num_envs, 4u);

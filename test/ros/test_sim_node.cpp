@@ -95,7 +95,7 @@ void resetBoth(test::SimClient& sim, MujocoVecEnv& local, uint64_t seed) {
 
 gail_vr::ActionBatch actionMsg(const Eigen::MatrixXd& a, uint64_t seq) {
   gail_vr::ActionBatch m;
-  actionsToMsg(a, seq, 0, m);
+  actionsToMsg(a, 0, seq, 0, m);  // session 0: SimClient::exchange fills in its own
   return m;
 }
 
@@ -228,6 +228,11 @@ TEST(SimNode, MalformedBatchesAreRejectedWithoutStateChange) {
     bad.push_back(b);
   }
   bad.push_back(Bad{"stale seq", actionMsg(ok, next - 1), {"seq 3", "stale", "expected 4"}});
+  {
+    Bad b{"another session", actionMsg(ok, next), {"is not the simulator's current one", "call ~reset"}};
+    b.msg.session = g_sim->session() + 1;
+    bad.push_back(b);
+  }
   bad.push_back(Bad{"seq 0", actionMsg(ok, 0), {"seq 0", "stale"}});
   bad.push_back(Bad{"skipped seq", actionMsg(ok, next + 5), {"seq 9", "skips ahead", "expected 4"}});
 
@@ -236,6 +241,7 @@ TEST(SimNode, MalformedBatchesAreRejectedWithoutStateChange) {
     ASSERT_TRUE(r) << b.what << ": no reply (the node must answer a malformed batch)";
     EXPECT_TRUE(r->error) << b.what;
     EXPECT_EQ(r->seq, b.msg.seq) << b.what;
+    EXPECT_EQ(r->session, b.msg.session ? b.msg.session : g_sim->session()) << b.what << ": the reply is the sender's";
     EXPECT_EQ(r->first_env, b.msg.first_env) << b.what << ": the reply names the batch's envs";
     for (const std::string& s : b.expect)
       EXPECT_NE(r->error_message.find(s), std::string::npos) << b.what << ": '" << r->error_message << "' lacks '" << s << "'";
@@ -248,6 +254,35 @@ TEST(SimNode, MalformedBatchesAreRejectedWithoutStateChange) {
 
 // The trainer's pipelined stepping through RosVecEnv: two ranges in flight at once (finished in
 // either order) give bitwise the in-process results of the same ranges.
+// A second client's reset starts a new session: the first client's next batch, with the seq the
+// node expects, is refused by name (it would otherwise step envs the other client now owns), and
+// the second client's reply never reaches the first (other session).
+TEST(SimNode, AnotherClientsResetEndsTheSession) {
+  ros::NodeHandle nh;
+  test::SimClient other(nh, g_sim_ns);
+  ASSERT_EQ(other.waitReady(20), "");
+  gail_vr::StepBatch r0;
+  ASSERT_TRUE(g_sim->reset(r0));
+  const uint64_t first = g_sim->session();
+  ASSERT_NE(first, 0u);
+  const Eigen::MatrixXd a = Eigen::MatrixXd::Zero(3, 4);
+  gail_vr::StepBatch::ConstPtr r = g_sim->exchange(actionMsg(a, 1));
+  ASSERT_TRUE(r && !r->error);
+  ASSERT_TRUE(other.reset(r0));
+  EXPECT_NE(other.session(), first);
+  r = g_sim->exchange(actionMsg(a, 2));
+  ASSERT_TRUE(r);
+  EXPECT_TRUE(r->error);
+  EXPECT_EQ(r->session, first);
+  EXPECT_NE(r->error_message.find("session " + std::to_string(first) + " is not the simulator's current one"),
+            std::string::npos)
+      << r->error_message;
+  r = other.exchange(actionMsg(a, 1));
+  ASSERT_TRUE(r);
+  EXPECT_FALSE(r->error) << r->error_message;
+  EXPECT_EQ(r->session, other.session());
+}
+
 TEST(SimNode, PipelinedRangesAreBitwiseTheInProcessEnv) {
   const SimConfig c = nodeConfig(g_sim_ns);
   MujocoVecEnv local(c);

@@ -71,6 +71,7 @@ private:
     ros::Publisher action_pub;
     ros::Subscriber step_sub;
     ros::ServiceClient reset_srv, info_srv;
+    uint64_t session = 0;  // of the node's last reset reply; replies of another session are not ours
     uint64_t seq = 0;  // of the last ActionBatch sent; the node expects +1 per batch after a reset
     std::vector<InFlight> in_flight;
     gail_vr::ActionBatch action_msg;

@@ -21,14 +21,15 @@ namespace gail_vr {
 std::string actionsFromMsg(const gail_vr::ActionBatch& msg, int total_envs, int act_dim, Eigen::MatrixXd& actions);
 
 // actions (act_dim x n) for envs [first_env, first_env + n) -> msg (reuses the message's capacity).
-void actionsToMsg(const Eigen::MatrixXd& actions, uint64_t seq, int first_env, gail_vr::ActionBatch& msg);
+void actionsToMsg(const Eigen::MatrixXd& actions, uint64_t session, uint64_t seq, int first_env,
+                  gail_vr::ActionBatch& msg);
 
 // A stepped batch of envs from first_env -> msg with error = false (reuses the message's
 // capacity; header untouched).
-void stepBatchToMsg(const StepResult& batch, uint64_t seq, int first_env, gail_vr::StepBatch& msg);
+void stepBatchToMsg(const StepResult& batch, uint64_t session, uint64_t seq, int first_env, gail_vr::StepBatch& msg);
 
 // A rejected batch: error = true, the seq, the reason, the range and dimensions, empty arrays.
-void errorToMsg(uint64_t seq, const std::string& reason, int first_env, int num_envs, int obs_dim,
+void errorToMsg(uint64_t session, uint64_t seq, const std::string& reason, int first_env, int num_envs, int obs_dim,
                 gail_vr::StepBatch& msg);
 
 // msg -> batch, when it is the batch asked for: envs [first_env, first_env + num_envs) of obs_dim.

@@ -29,6 +29,7 @@
 #include <future>
 #include <memory>
 #include <mutex>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -78,7 +79,7 @@ public:
 private:
   struct Request {
     enum Kind { kStep, kReset } kind = kStep;
-    uint64_t seq = 0;
+    uint64_t session = 0, seq = 0;
     int first_env = 0, num_envs = 0;  // kStep: the envs the batch steps, as sent
     Eigen::MatrixXd actions;  // (act_dim x num_envs), kStep with an empty problem
     std::string problem;      // kStep: why the batch is malformed
@@ -119,6 +120,8 @@ private:
   // Loop thread only.
   bool ready_ = false;            // reset since start (or since a simulation failure)
   uint64_t expected_seq_ = 1;     // previous accepted seq + 1
+  uint64_t session_ = 0;          // drawn at every reset; 0: none yet
+  std::random_device session_rng_;
   int64_t ticks_ = 0;             // clock: env-0 steps and resets since start, x dt
   int viz_countdown_ = 0;
   int64_t rejected_ = 0;
