@@ -122,6 +122,7 @@ TrainerRosConfig loadTrainerRosConfig(const ros::NodeHandle& pnh) {
   o.resume_force = readBoolParam(pnh, "resume_force", o.resume_force);
   o.connect_timeout = readDoubleParam(pnh, "connect_timeout", o.connect_timeout, 0.1, 86400);
   o.step_timeout = readDoubleParam(pnh, "step_timeout", o.step_timeout, 0.01, 86400);
+  o.demo_timeout = readDoubleParam(pnh, "demo_timeout", o.demo_timeout, 0.1, 1e7);
   o.eval_episodes = readIntParam(pnh, "eval_episodes", o.eval_episodes, 0, 100000);
   o.plots = readBoolParam(pnh, "plots", o.plots);
 
@@ -137,7 +138,7 @@ TrainerRosConfig loadTrainerRosConfig(const ros::NodeHandle& pnh) {
                            "disc_obs_normalizer", "disc_epochs", "disc_minibatches", "vr_lambda", "vr_scale",
                            "vr_center", "bc", "reward_histogram_bins", "return_window", "sim_mode", "sim_namespaces",
                            "task", "num_envs", "num_threads", "max_episode_steps", "model_dir", "seed", "demo_service",
-                           "output_dir", "checkpoint_every", "resume", "resume_force", "connect_timeout", "step_timeout",
+                           "output_dir", "checkpoint_every", "resume", "resume_force", "connect_timeout", "step_timeout", "demo_timeout",
                            "eval_episodes", "plots"}))
     ROS_WARN("%s: unknown parameter ~%s (a typo?) is ignored", ros::this_node::getName().c_str(), p.c_str());
   return out;
@@ -147,7 +148,7 @@ std::string learningParams(const ros::NodeHandle& pnh) {
   static const std::set<std::string> plumbing{
       "output_dir",   "resume",        "resume_force", "total_env_steps", "checkpoint_every", "plots",
       "eval_episodes", "sim_mode",     "sim_namespaces", "num_envs",      "num_threads",      "connect_timeout",
-      "step_timeout", "demo_service",  "model_dir",    "task"};
+      "step_timeout", "demo_timeout",  "demo_service", "model_dir",    "task"};
   std::vector<std::string> names;
   if (!pnh.getParamNames(names)) return {};
   const std::string prefix = pnh.getNamespace() + "/";

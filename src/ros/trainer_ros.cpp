@@ -163,11 +163,15 @@ Demonstrations TrainerRos::fetchDemonstrations() {
                              std::to_string(config_.node.connect_timeout) + " s (is demo_node running?)");
   gail_vr::GetDemonstrations srv;
   // pending: the node is still loading its bags (live: waiting for episodes); ask again.
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(config_.node.demo_timeout);
   for (;;) {
     if (!ros::service::call(srv_name, srv)) throw std::runtime_error("calling " + srv_name + " failed");
     if (srv.response.ok || !srv.response.pending) break;
     ROS_INFO_THROTTLE(5, "demonstrations from %s pending: %s", srv_name.c_str(), srv.response.error_message.c_str());
     if (!ros::ok()) throw std::runtime_error("shutdown while waiting for demonstrations from " + srv_name);
+    if (ros::WallTime::now() > deadline)
+      throw std::runtime_error("demonstrations from " + srv_name + " still pending after ~demo_timeout " +
+                               std::to_string(config_.node.demo_timeout) + " s: " + srv.response.error_message);
     ros::WallDuration(0.1).sleep();
   }
   if (!srv.response.ok) throw std::runtime_error(srv_name + " refused: " + srv.response.error_message);

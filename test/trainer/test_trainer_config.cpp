@@ -362,6 +362,20 @@ TEST(TrainerConfig, PendingDemonstrationsAreAwaitedAndARefusalStops) {
   EXPECT_EQ(g_demo_calls, 1);
   EXPECT_NE(log.find("/slow_demo/get_demonstrations refused: test: no such bag"), std::string::npos) << log;
   g_refuse = false;
+
+  // Pending for longer than ~demo_timeout: the trainer stops, saying what it waited for.
+  g_demo_calls = 0;
+  g_pending_answers = 1 << 30;
+  ASSERT_NO_FATAL_FAILURE(templateParams("trainer_starved", {{"output_dir", dir / "starved"},
+                                                             {"demo_timeout", 1.0},
+                                                             {"demo_service", "/slow_demo/get_demonstrations"}}));
+  EXPECT_EQ(runToEnd("trainer_starved", dir, "starved.log", &log), 1) << log;
+  EXPECT_GE(g_demo_calls, 2);
+  EXPECT_NE(log.find("demonstrations from /slow_demo/get_demonstrations still pending after ~demo_timeout 1"),
+            std::string::npos)
+      << log;
+  EXPECT_NE(log.find(": loading"), std::string::npos) << log;
+  g_pending_answers = 0;
   if (HasFailure()) dir.keep();
 }
 

@@ -40,6 +40,7 @@ struct TrainerNodeOptions {
   bool resume = false;                            // continue from <output_dir>/checkpoint.ck
   bool resume_force = false;                      // resume despite other learning parameters or demonstrations
   double connect_timeout = 30, step_timeout = 10;  // [s]
+  double demo_timeout = 3600;  // [s] the demonstration service may answer "pending" this long (live: a rosbag play)
   int eval_episodes = 10;                         // final evaluation (mean actions) and random baseline
   bool plots = true;                              // PNG plots at the end (gnuplot)
 };
