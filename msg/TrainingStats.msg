@@ -10,8 +10,8 @@ int32 diverged_envs       # env steps whose physics diverged (those envs were re
 float64 true_return       # running mean of the environment return (never used for training)
 float64 d_loss            # discriminator BCE (or Wasserstein) part
 float64 disc_gp           # gradient penalty, before its coefficient
-float64 vr_term           # GAIL-VR scale * f: f the mean squared deviation of the fake return from the critic
-string vr_scale           # the scale of vr_term and of the loss: paper (1) or per_step ((1 - gamma)^2)
+float64 vr_term           # GAIL-VR term(f) (what vr_lambda multiplies): f the mean squared deviation of the fake return from the critic
+string vr_scale           # the form of term: paper (f), per_step ((1 - gamma)^2 f) or log (log f)
 float64 disc_expert_accuracy
 float64 disc_policy_accuracy
 float64 reward_mean

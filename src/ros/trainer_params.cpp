@@ -96,9 +96,10 @@ TrainerRosConfig loadTrainerRosConfig(const ros::NodeHandle& pnh) {
   c.reward_histogram_bins = readIntParam(pnh, "reward_histogram_bins", c.reward_histogram_bins, 1, 10000);
   c.return_window = readIntParam(pnh, "return_window", c.return_window, 1, 100000);
 
-  o.sim_mode = readStringParam(pnh, "sim_mode", o.sim_mode);
-  if (o.sim_mode != "ros" && o.sim_mode != "in_process")
-    throw ConfigError(paramLabel("sim_mode") + " must be 'ros' or 'in_process', got '" + o.sim_mode + "'");
+  const std::string sim_mode = readStringParam(pnh, "sim_mode", "ros");
+  if (sim_mode != "ros" && sim_mode != "in_process")
+    throw ConfigError(paramLabel("sim_mode") + " must be 'ros' or 'in_process', got '" + sim_mode + "'");
+  o.sim_mode = sim_mode == "ros" ? SimMode::Ros : SimMode::InProcess;
   o.sim_namespaces = readStringListParam(pnh, "sim_namespaces", o.sim_namespaces);
   if (o.sim_namespaces.empty()) throw ConfigError(paramLabel("sim_namespaces") + " must name at least one simulator");
   for (const std::string& ns : o.sim_namespaces) {
@@ -106,14 +107,15 @@ TrainerRosConfig loadTrainerRosConfig(const ros::NodeHandle& pnh) {
     if (!ros::names::validate(ns, why))
       throw ConfigError(paramLabel("sim_namespaces") + ": '" + ns + "' is not a valid ROS name: " + why);
   }
-  o.task = readStringParam(pnh, "task", o.task);
-  if (o.sim_mode == "in_process" && o.task.empty())
+  o.sim.task = readStringParam(pnh, "task", "");
+  if (o.sim_mode == SimMode::InProcess && o.sim.task.empty())
     throw ConfigError(paramLabel("task") + " is required with ~sim_mode in_process");
-  o.num_envs = readIntParam(pnh, "num_envs", o.num_envs, 1, 4096);
-  o.num_threads = readIntParam(pnh, "num_threads", o.num_threads, 1, 256);
-  o.max_episode_steps = readIntParam(pnh, "max_episode_steps", o.max_episode_steps, 0, 1 << 30);
-  o.model_dir = readStringParam(pnh, "model_dir", o.model_dir);
+  o.sim.num_envs = readIntParam(pnh, "num_envs", 8, 1, 4096);
+  o.sim.num_threads = readIntParam(pnh, "num_threads", 2, 1, 256);
+  o.sim.max_episode_steps = readIntParam(pnh, "max_episode_steps", o.sim.max_episode_steps, 0, 1 << 30);
+  o.sim.model_dir = readStringParam(pnh, "model_dir", o.sim.model_dir);
   o.seed = readUint64Param(pnh, "seed", o.seed);
+  o.sim.seed = o.seed;
   o.demo_service = readNameParam(pnh, "demo_service", o.demo_service);
   o.output_dir = readStringParam(pnh, "output_dir", o.output_dir);
   if (o.output_dir.empty()) throw ConfigError(paramLabel("output_dir") + " must not be empty");

@@ -298,28 +298,24 @@ int TrainerRos::run() {
   try {
     makeDirs(o.output_dir);
     output_lock_ = lockOutputDir(o.output_dir);
-    if (o.sim_mode == "in_process") {
-      SimConfig sim;
-      sim.task = o.task;
-      sim.model_dir = o.model_dir.empty() ? ros::package::getPath("gail_vr") + "/models" : o.model_dir;
-      sim.num_envs = o.num_envs;
-      sim.num_threads = o.num_threads;
-      sim.seed = o.seed;
-      sim.max_episode_steps = o.max_episode_steps;
+    if (o.sim_mode == SimMode::InProcess) {
+      SimConfig sim = o.sim;
+      if (sim.model_dir.empty()) sim.model_dir = ros::package::getPath("gail_vr") + "/models";
       env = std::make_unique<MujocoVecEnv>(sim);
-      trainer_task_ = o.task;
+      trainer_task_ = sim.task;
     } else {
       RosVecEnvConfig rc;
       rc.sim_namespaces = o.sim_namespaces;
       rc.connect_timeout = o.connect_timeout;
       rc.step_timeout = o.step_timeout;
       auto ros_env = std::make_unique<RosVecEnv>(nh_, rc);
-      if (!o.task.empty() && o.task != ros_env->task())
-        throw ConfigError(paramLabel("task") + " is '" + o.task + "' but the simulators run '" + ros_env->task() + "'");
+      if (!o.sim.task.empty() && o.sim.task != ros_env->task())
+        throw ConfigError(paramLabel("task") + " is '" + o.sim.task + "' but the simulators run '" + ros_env->task() + "'");
       trainer_task_ = ros_env->task();
       env = std::move(ros_env);
     }
-    ROS_INFO("task %s: %d envs (%s), obs %d, act %d", trainer_task_.c_str(), env->numEnvs(), o.sim_mode.c_str(),
+    ROS_INFO("task %s: %d envs (%s), obs %d, act %d", trainer_task_.c_str(), env->numEnvs(),
+             o.sim_mode == SimMode::Ros ? "ros" : "in_process",
              env->obsDim(), env->actDim());
 
     Demonstrations demos;
@@ -372,7 +368,7 @@ int TrainerRos::run() {
     // A simulator lost mid-iteration leaves the trainer half-way through a rollout (iteration
     // counter, RNG, observations advanced): the failure path saves the state after the last
     // completed iteration instead, which is also what progress.csv ends with.
-    const bool ros_mode = o.sim_mode == "ros";
+    const bool ros_mode = o.sim_mode == SimMode::Ros;
     Checkpoint completed;
     if (ros_mode) trainer.save(completed);
     auto saveCompleted = [&] {

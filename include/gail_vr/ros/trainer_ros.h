@@ -24,15 +24,18 @@
 #include <std_srvs/Trigger.h>
 #include "gail_vr/core/trainer.h"
 #include "gail_vr/ros/params.h"
+#include "gail_vr/sim/mujoco_vec_env.h"
 
 namespace gail_vr {
 
+enum class SimMode { Ros, InProcess };  // the simulators behind ROS topics, or MuJoCo in the trainer
+
 struct TrainerNodeOptions {
-  std::string sim_mode = "ros";                   // ros | in_process
+  SimMode sim_mode = SimMode::Ros;
   std::vector<std::string> sim_namespaces{"/sim"};  // ros mode
-  std::string task;                               // in_process: required; ros: checked against the simulators
-  int num_envs = 8, num_threads = 2, max_episode_steps = 0;  // in_process
-  std::string model_dir;                          // in_process
+  // in_process: the simulator, seed = the trainer's (parameter defaults: 8 envs, 2 threads);
+  // ros: sim.task, when set, is checked against the simulators'.
+  SimConfig sim;
   uint64_t seed = 0;                              // trainer and (in_process) simulator seed
   std::string demo_service = "/demo/get_demonstrations";
   std::string output_dir = "gail_vr_run";
