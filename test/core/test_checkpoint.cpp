@@ -1,4 +1,6 @@
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -70,6 +72,42 @@ TEST(Checkpoint, PlantedTemporaryLinksAreNotFollowed) {
   EXPECT_EQ(Checkpoint::read(path).getInt("iteration"), 2);
   EXPECT_EQ(readAll(victim), "precious");
   for (const std::string& f : {path, path + ".tmp", victim}) std::remove(f.c_str());
+}
+
+// A writer killed (SIGKILL) at random points while it rewrites one checkpoint over and over:
+// every time, the file there loads, and it is one of the versions written, never a mix.
+TEST(Checkpoint, KilledWriterLeavesTheOldOrTheNewCheckpoint) {
+  const std::string path = tempPath("killed.ck");
+  Checkpoint first;
+  first.putInt("version", 0);
+  first.put("weights", Eigen::VectorXd::Zero(20000));
+  first.write(path);
+  Rng rng(5);
+  int64_t newest_seen = 0;
+  for (int round = 0; round < 40; ++round) {
+    const pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {  // rewrites version k with weights all k, k = 1, 2, ... until killed
+      for (int64_t k = 1;; ++k) {
+        Checkpoint ck;
+        ck.putInt("version", k);
+        ck.put("weights", Eigen::VectorXd::Constant(20000, double(k)));
+        ck.write(path);
+      }
+    }
+    ::usleep(useconds_t(1000 + rng.below(30000)));  // 1 - 31 ms: a write with its fsyncs takes a few
+    ::kill(child, SIGKILL);
+    int status;
+    ::waitpid(child, &status, 0);
+    Checkpoint back;
+    ASSERT_NO_THROW(back = Checkpoint::read(path)) << "round " << round;
+    const int64_t v = back.getInt("version");
+    EXPECT_TRUE((back.get("weights", 20000).array() == double(v)).all()) << "round " << round << ": a mixed file";
+    newest_seen = std::max(newest_seen, v);
+    ::unlink((path + ".tmp." + std::to_string(child)).c_str());  // the killed writer's unfinished temporary
+  }
+  EXPECT_GT(newest_seen, 0) << "no write ever completed: the kills came too early to test anything";
+  std::remove(path.c_str());
 }
 
 TEST(Checkpoint, EveryFlippedByteIsRejected) {
