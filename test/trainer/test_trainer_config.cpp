@@ -22,6 +22,8 @@
 #include <gail_vr/GetDemonstrations.h>
 #include <gail_vr/TrainingStats.h>
 
+#include "gail_vr/ros/msgs.h"
+
 #include "trainer_test_util.h"
 
 #ifndef GAIL_VR_TRAINER_NODE
@@ -376,6 +378,72 @@ TEST(TrainerConfig, PendingDemonstrationsAreAwaitedAndARefusalStops) {
       << log;
   EXPECT_NE(log.find(": loading"), std::string::npos) << log;
   g_pending_answers = 0;
+  if (HasFailure()) dir.keep();
+}
+
+namespace {
+// A hostile "simulator": right task info and reset, then to every ActionBatch first a
+// well-formed reply of another session (to be ignored), then one of the right session with a
+// wrong obs_dim (to be refused before anything is copied).
+constexpr uint64_t kFakeSession = 0x5eed;
+gail_vr::StepBatch fakeBatch(uint64_t session, uint64_t seq, uint32_t num_envs, uint32_t obs_dim) {
+  gail_vr::StepBatch b;
+  b.session = session;
+  b.seq = seq;
+  b.num_envs = num_envs;
+  b.obs_dim = obs_dim;
+  b.obs.assign(num_envs * obs_dim, 0.0);
+  b.final_obs = b.obs;
+  b.reward.assign(num_envs, 0.0);
+  b.terminated.assign(num_envs, false);
+  b.truncated.assign(num_envs, false);
+  return b;
+}
+}  // namespace
+
+TEST(TrainerConfig, HostileSimulatorRepliesAreIgnoredOrRefused) {
+  TempDir dir("gail_vr_test_hostile_sim");
+  ros::NodeHandle nh;
+  ros::Publisher step_pub = nh.advertise<gail_vr::StepBatch>("/fake_sim/step", 10);
+  std::atomic<int> actions{0};
+  ros::Subscriber action_sub = nh.subscribe<gail_vr::ActionBatch>(
+      "/fake_sim/action", 10, [&](const gail_vr::ActionBatch::ConstPtr& a) {
+        ++actions;
+        step_pub.publish(fakeBatch(a->session + 1, a->seq, a->num_envs, 11));
+        step_pub.publish(fakeBatch(a->session, a->seq, a->num_envs, 5));
+      });
+  using InfoCallback = boost::function<bool(gail_vr::GetTaskInfo::Request&, gail_vr::GetTaskInfo::Response&)>;
+  using ResetCallback = boost::function<bool(gail_vr::Reset::Request&, gail_vr::Reset::Response&)>;
+  const InfoCallback on_info = [](gail_vr::GetTaskInfo::Request&, gail_vr::GetTaskInfo::Response& res) {
+    res.task = "hopper";
+    res.num_envs = 2;
+    res.obs_dim = 11;
+    res.act_dim = 3;
+    res.max_episode_steps = 1000;
+    res.dt = 0.008;
+    res.action_low.assign(3, -1.0);
+    res.action_high.assign(3, 1.0);
+    return true;
+  };
+  const ResetCallback on_reset = [](gail_vr::Reset::Request&, gail_vr::Reset::Response& res) {
+    res.batch = fakeBatch(kFakeSession, 0, 2, 11);
+    return true;
+  };
+  ros::ServiceServer info = nh.advertiseService("/fake_sim/get_task_info", on_info);
+  ros::ServiceServer reset = nh.advertiseService("/fake_sim/reset", on_reset);
+  XmlRpc::XmlRpcValue sims;
+  sims[0] = std::string("/fake_sim");
+  ASSERT_NO_FATAL_FAILURE(templateParams("trainer_hostile", {{"output_dir", dir.path()},
+                                                             {"sim_mode", std::string("ros")},
+                                                             {"sim_namespaces", sims},
+                                                             {"step_timeout", 5.0}}));
+  std::string log;
+  EXPECT_EQ(runToEnd("trainer_hostile", dir, "trainer.log", &log), 1) << log;
+  EXPECT_EQ(actions, 1) << "the trainer stopped at its first step";
+  EXPECT_NE(log.find("simulator /fake_sim: bad reply to step 1: StepResult seq 1 is for envs from 0 (2 envs, obs_dim "
+                     "5), expected envs from 0 (2 envs, obs_dim 11)"),
+            std::string::npos)
+      << log;
   if (HasFailure()) dir.keep();
 }
 
