@@ -3,6 +3,8 @@
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <cerrno>
 #include <cmath>
@@ -14,6 +16,7 @@
 #include <stdexcept>
 
 #include "gail_vr/demo/demo_msgs.h"
+#include "gail_vr/demo/serialized_lengths.h"
 
 namespace gail_vr {
 
@@ -54,6 +57,36 @@ void checkFinite(const std::vector<double>& v, const std::string& what,
       fail(what + "[" + std::to_string(i) + "] is " + demoNumber(v[i]) + ", expected a finite value");
 }
 
+// rosbag trusts the record lengths inside a chunk: a corrupt one makes it read past its buffer
+// and the process dies (SIGSEGV; found by test_bad_input's byte-flip fuzz). So the bag is first
+// opened and every message read in a child process: a bag that kills the child is refused by
+// name instead of ending the reader. (Any exception there is left to the real read to report.)
+void probeInChild(const std::string& path) {
+  const pid_t pid = ::fork();
+  if (pid < 0) throw DemonstrationError(path, "", -1, std::string("cannot fork to probe the bag: ") + std::strerror(errno));
+  if (pid == 0) {
+    try {
+      rosbag::Bag bag(path, rosbag::bagmode::Read);
+      rosbag::View view(bag, kBeginningOfTime, ros::TIME_MAX);
+      std::vector<uint8_t> raw;
+      for (const rosbag::MessageInstance& m : view) {
+        raw.resize(m.size());
+        ros::serialization::OStream out(raw.data(), uint32_t(raw.size()));
+        m.write(out);
+      }
+    } catch (...) {
+    }
+    ::_exit(0);
+  }
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0)
+    if (errno != EINTR) return;
+  if (WIFSIGNALED(status))
+    throw DemonstrationError(path, "", -1,
+                             "corrupt bag: reading its records crashed rosbag (signal " +
+                                 std::to_string(WTERMSIG(status)) + "); the file is damaged");
+}
+
 class BagFile {
 public:
   explicit BagFile(const std::string& path) : path_(path) {
@@ -61,6 +94,7 @@ public:
     if (::stat(path.c_str(), &st) != 0)
       throw DemonstrationError(path, "", -1, std::string("cannot open the bag: ") + std::strerror(errno));
     if (S_ISDIR(st.st_mode)) throw DemonstrationError(path, "", -1, "is a directory, expected a bag file");
+    probeInChild(path);
     try {
       bag_.open(path, rosbag::bagmode::Read);
     } catch (const rosbag::BagUnindexedException&) {
@@ -131,9 +165,17 @@ public:
   template <class M>
   void forEach(const std::string& topic, const std::function<void(const M&, const ros::Time&, int64_t)>& f) {
     int64_t index = 0;
+    static const SerializedLengthCheck lengths(ros::message_traits::definition<M>());
+    std::vector<uint8_t> raw;
     try {
       rosbag::View view(bag_, rosbag::TopicQuery(topic), kBeginningOfTime, ros::TIME_MAX);
       for (auto it = view.begin(); it != view.end(); ++it, ++index) {
+        // Lengths first: the deserializer allocates whatever a corrupt length claims.
+        raw.resize(it->size());
+        ros::serialization::OStream out(raw.data(), uint32_t(raw.size()));
+        it->write(out);
+        const std::string problem = lengths.check(raw.data(), raw.size());
+        if (!problem.empty()) throw DemonstrationError(path_, topic, index, "corrupt message: " + problem);
         const boost::shared_ptr<M> msg = it->instantiate<M>();
         if (!msg)
           throw DemonstrationError(

@@ -2,16 +2,20 @@
 // the topic and the message index where they apply, and the expected against the actual value.
 #include <gtest/gtest.h>
 #include <std_msgs/String.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <limits>
 
 #include "demo_test_util.h"
+#include "gail_vr/core/rng.h"
 #include "gail_vr/demo/conversions.h"
+#include "gail_vr/demo/serialized_lengths.h"
 
 using namespace gail_vr;
 using namespace gail_vr::demo_test;
@@ -86,6 +90,87 @@ TEST(DemoBadInput, MissingFile) {
   const DemonstrationError e = readError(nativeOptions(path));
   expectMentions(e, path, {"No such file"});
   EXPECT_EQ(e.file(), path);
+}
+
+// The serialized bytes of one Transition, and the offset of its observation's length prefix.
+std::vector<uint8_t> serialize(const gail_vr::Transition& m, size_t& obs_length_at) {
+  std::vector<uint8_t> raw(ros::serialization::serializationLength(m));
+  ros::serialization::OStream out(raw.data(), uint32_t(raw.size()));
+  ros::serialization::serialize(out, m);
+  obs_length_at = 4 + 8 + 4 + m.header.frame_id.size() + 4 + 4;  // header (seq, stamp, frame_id), episode, step
+  return raw;
+}
+
+TEST(DemoBadInput, LengthsAreCheckedAgainstTheMessageSize) {
+  const gail_vr::Transition m = goodTransitions().front();
+  size_t at;
+  std::vector<uint8_t> raw = serialize(m, at);
+  const SerializedLengthCheck check(ros::message_traits::definition<gail_vr::Transition>());
+  EXPECT_EQ(check.check(raw.data(), raw.size()), "");
+  uint32_t claimed;
+  std::memcpy(&claimed, raw.data() + at, 4);
+  ASSERT_EQ(claimed, m.observation.size());
+  const uint32_t huge = 0xffffffffu;
+  std::memcpy(raw.data() + at, &huge, 4);
+  const size_t remain = raw.size() - at - 4;
+  EXPECT_EQ(check.check(raw.data(), raw.size()), "field observation claims 4294967295 float64 values (34359738360 "
+                                                 "bytes), " + std::to_string(remain) + " bytes remain");
+  std::memcpy(raw.data() + at, &claimed, 4);
+  raw.push_back(0);
+  EXPECT_EQ(check.check(raw.data(), raw.size()), "field message 1 bytes after the last field");
+  EXPECT_EQ(check.check(raw.data(), 10), "field stamp claims 1 time values (8 bytes), 6 bytes remain");
+}
+
+// In a bag: the claim is refused as a DemonstrationError at its message, before roscpp's
+// deserializer would allocate 32 GB for it.
+TEST(DemoBadInput, HugeLengthInABagIsRefusedNamingTheMessage) {
+  const std::vector<gail_vr::Transition> msgs = goodTransitions();
+  const std::string path = tempPath("huge.bag");
+  writeTransitions(path, msgs);
+  std::ifstream in(path, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  size_t at;
+  const std::vector<uint8_t> raw = serialize(msgs[3], at);
+  const size_t where = bytes.find(std::string(raw.begin(), raw.end()));
+  ASSERT_NE(where, std::string::npos) << "message 3 not found in the (uncompressed) bag";
+  bytes.replace(where + at, 4, std::string(4, '\xff'));
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
+  expectMentions(readError(nativeOptions(path)), path,
+                 {"/expert/transition", "message 3", "corrupt message: field observation claims 4294967295"});
+}
+
+// 2000 seeded single-byte flips of a small bag: every read ends in a DemonstrationError
+// or succeeds with the same episodes and pairs (rosbag keeps no checksum: a flipped value byte
+// reads as another value), never another exception, a crash or a large allocation.
+TEST(DemoBadInput, ByteFlipFuzzEndsInDemonstrationErrorsOnly) {
+  const std::string good = tempPath("fuzz_good.bag"), path = tempPath("fuzz.bag");
+  writeTransitions(good, goodTransitions());
+  std::ifstream in(good, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const LoadedDemonstrations reference = readDemonstrations(nativeOptions(good));
+  Rng rng(2026);
+  int refused = 0, read = 0;
+  for (int k = 0; k < 2000; ++k) {
+    std::string bad = bytes;
+    bad[rng.below(bad.size())] ^= char(1 + rng.below(255));
+    std::ofstream(path, std::ios::binary | std::ios::trunc) << bad;
+    try {
+      const LoadedDemonstrations d = readDemonstrations(nativeOptions(path));
+      ++read;
+      EXPECT_EQ(d.set.trajectories.size(), reference.set.trajectories.size()) << "mutation " << k;
+      EXPECT_EQ(d.set.size(), reference.set.size()) << "mutation " << k;
+    } catch (const DemonstrationError&) {
+      ++refused;
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << "mutation " << k << ": " << e.what();
+    }
+  }
+  struct rusage usage;
+  ::getrusage(RUSAGE_SELF, &usage);
+  EXPECT_LT(usage.ru_maxrss, 1 << 20) << "peak resident set above 1 GB (kB: " << usage.ru_maxrss << ")";
+  EXPECT_GT(refused, 100);
+  RecordProperty("refused", refused);
+  RecordProperty("read", read);
 }
 
 TEST(DemoBadInput, NotABag) {
