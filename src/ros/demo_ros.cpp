@@ -84,8 +84,9 @@ bool DemoRos::onGet(gail_vr::GetDemonstrations::Request&, gail_vr::GetDemonstrat
 
 void DemoRos::onTransition(const gail_vr::Transition::ConstPtr& msg) {
   // Validation happens on the whole recording in the loop (the bag reader's rules); here only queue.
+  const ros::Time arrival(ros::SteadyTime::now().toSec());
   std::lock_guard<std::mutex> lock(mutex_);
-  incoming_.push_back(msg);
+  incoming_.push_back({msg, arrival});
   wake_.notify_one();
 }
 
@@ -138,6 +139,43 @@ void DemoRos::serve(const std::vector<std::string>& bags, const std::string& sou
   }
 }
 
+void DemoRos::writeLiveBag(const std::string& path, const std::vector<std::vector<Arrival>>& episodes) const {
+  rosbag::Bag bag(path, rosbag::bagmode::Write);
+  for (size_t k = 0; k < episodes.size(); ++k)
+    for (const Arrival& a : episodes[k]) {
+      gail_vr::Transition m = *a.msg;
+      m.episode = uint32_t(k);
+      bag.write(config_.read.topics.transition, a.time, m);
+    }
+  bag.close();
+}
+
+void DemoRos::endLiveEpisode(const std::string& tmp) {
+  std::vector<Arrival> ended;
+  ended.swap(episode_);
+  if (int(accepted_.size()) >= config_.num_trajectories) return;  // served already
+  ++live_ended_;
+  std::vector<std::vector<Arrival>> candidate = accepted_;
+  candidate.push_back(std::move(ended));
+  try {
+    writeLiveBag(tmp, candidate);
+    BagReadOptions read = config_.read;
+    read.bags = {tmp};
+    readDemonstrations(read);
+  } catch (const std::exception& e) {
+    ROS_WARN("%s: live: episode %d (received %d) rejected: %s", ros::this_node::getName().c_str(),
+             int(accepted_.size()), live_ended_, e.what());
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (response_.pending)
+      response_.error_message = "live: " + std::to_string(accepted_.size()) + " of " +
+                                std::to_string(config_.num_trajectories) + " episodes so far; the last one was rejected: " +
+                                e.what();
+    return;
+  }
+  accepted_ = std::move(candidate);
+  serve({tmp}, "live " + config_.read.topics.transition, true);
+}
+
 void DemoRos::run() {
   ros::AsyncSpinner spinner(1);
   spinner.start();
@@ -146,42 +184,39 @@ void DemoRos::run() {
     ros::waitForShutdown();
     return;
   }
-  // Live: every time an episode ends, the recording so far is written to a temporary bag and
-  // read back with the file reader, so live and file mode apply the same rules and give the
-  // same dataset.
+  // Live: episodes are assembled as they arrive (a step 0 starts one, whatever its episode
+  // number, so a second `rosbag play` brings new episodes). When one ends, it is written with the
+  // episodes accepted so far to a temporary bag and read back with the file reader, so live and
+  // file mode apply the same rules and give the same dataset; an episode that fails them is
+  // dropped with its reason, and the ones before and after it count.
   char tmpl[] = "/tmp/gail_vr_live_XXXXXX.bag";
   const int fd = mkstemps(tmpl, 4);  // created here, exclusively: no planted file or link is followed
   if (fd < 0) throw ConfigError(std::string("live: cannot create a temporary bag in /tmp: ") + std::strerror(errno));
   close(fd);
   const std::string tmp = tmpl;
   while (ros::ok()) {
-    std::vector<gail_vr::Transition::ConstPtr> batch;
+    std::vector<Arrival> batch;
     {
       std::unique_lock<std::mutex> lock(mutex_);
       wake_.wait_for(lock, std::chrono::milliseconds(200), [&] { return !incoming_.empty(); });
       batch.assign(incoming_.begin(), incoming_.end());
       incoming_.clear();
     }
-    bool episode_ended = false;
-    for (const auto& m : batch) {
-      received_.push_back(m);
-      episode_ended |= m->terminated || m->truncated;
+    for (const Arrival& a : batch) {
+      const gail_vr::Transition& m = *a.msg;
+      if (m.step == 0 && !episode_.empty()) {
+        ROS_WARN("%s: live: dropped an episode of %zu steps that never ended (a new one started)",
+                 ros::this_node::getName().c_str(), episode_.size());
+        episode_.clear();
+      }
+      if (episode_.empty() && m.step != 0) {
+        ROS_WARN_THROTTLE(5, "%s: live: episode %u step %u arrived without its episode's step 0: dropped",
+                          ros::this_node::getName().c_str(), m.episode, m.step);
+        continue;
+      }
+      episode_.push_back(a);
+      if (m.terminated || m.truncated) endLiveEpisode(tmp);
     }
-    if (!episode_ended || live_episodes_ >= config_.num_trajectories) continue;
-    // Only whole episodes: the transitions after the last episode end wait for the next round.
-    size_t last_end = received_.size();
-    while (last_end > 0 && !(received_[last_end - 1]->terminated || received_[last_end - 1]->truncated)) --last_end;
-    try {
-      rosbag::Bag bag(tmp, rosbag::bagmode::Write);
-      for (size_t i = 0; i < last_end; ++i)
-        bag.write(config_.read.topics.transition, received_[i]->header.stamp, *received_[i]);
-      bag.close();
-    } catch (const std::exception& e) {
-      fail(std::string("live: cannot write ") + tmp + ": " + e.what());
-      continue;
-    }
-    ++live_episodes_;
-    serve({tmp}, "live " + config_.read.topics.transition, true);
   }
   std::remove(tmp.c_str());
 }

@@ -325,6 +325,46 @@ TEST(DemoNodeLive, ReplayLaunchServesTheFileModeDataset) {
   EXPECT_TRUE(launch.running()) << launch.describe();
 }
 
+// Live, fed by a publisher of the test: an episode with a NaN and one whose stamps go backwards
+// are rejected with their reasons and leave the others be; a second "playback" (episode numbers
+// from 0 again) brings new episodes. 2 are asked for: the good one and its replay.
+TEST(DemoNodeLive, BadEpisodesAreDroppedAndASecondPlaybackCounts) {
+  const std::string name = uniqueName("live_pub"), topic = "/" + name + "_transition";
+  ros::NodeHandle nh;
+  ros::Publisher pub = nh.advertise<gail_vr::Transition>(topic, 100);
+  DemoNode node(name, {"_live:=true", "_num_trajectories:=2", "_transition_topic:=" + topic});
+  ASSERT_TRUE(node.waitService(20)) << node.describe();
+  const double end = wallNow() + 20;
+  while (pub.getNumSubscribers() == 0 && wallNow() < end) sleepFor(0.02);
+  ASSERT_GT(pub.getNumSubscribers(), 0u) << node.describe();
+  auto episode = [&](uint32_t number, double nan_at, bool backwards) {
+    for (uint32_t t = 0; t < 3; ++t) {
+      gail_vr::Transition m;
+      m.header.stamp = ros::Time(10.0 + (backwards && t == 2 ? 0.0 : 0.1 * t));
+      m.episode = number;
+      m.step = t;
+      m.observation = {0.1 * t, 1.0, t == nan_at ? std::nan("") : 2.0};
+      m.action = {0.5};
+      m.reward = 1.0;
+      m.truncated = t == 2;
+      pub.publish(m);
+      sleepFor(0.01);
+    }
+  };
+  episode(0, 1, false);   // NaN observation at step 1: rejected
+  episode(1, -1, false);  // good
+  episode(2, -1, true);   // step 2 stamped before step 1: rejected
+  episode(0, -1, false);  // the good one again, as a second rosbag play would send it
+  const gail_vr::GetDemonstrations::Response r = node.waitFinal(20);
+  ASSERT_TRUE(r.ok) << r.error_message << "\n" << node.describe();
+  EXPECT_EQ(r.dataset.trajectory_lengths, (std::vector<uint32_t>{3, 3}));
+  const std::string log = node.describe();
+  EXPECT_NE(log.find("live: episode 0 (received 1) rejected"), std::string::npos) << log;
+  EXPECT_NE(log.find("observation"), std::string::npos) << log;
+  EXPECT_NE(log.find("live: episode 1 (received 3) rejected"), std::string::npos) << log;
+  EXPECT_NE(log.find("time goes backwards"), std::string::npos) << log;
+}
+
 // --- bad input: one case per kind -----------------------------------------------------------------
 
 // A parameter that no request can fix: the node exits at start (2) naming it.

@@ -61,9 +61,21 @@ private:
   std::mutex mutex_;  // guards everything below
   std::condition_variable wake_;
   gail_vr::GetDemonstrations::Response response_;
-  std::deque<gail_vr::Transition::ConstPtr> incoming_;  // live: from the callback to the loop
-  std::vector<gail_vr::Transition::ConstPtr> received_;  // live: loop only
-  int live_episodes_ = 0;
+  // Live: a transition with its arrival time (steady clock), the bag time of the recording, so
+  // that the reader sees arrival order and "time goes backwards" can fire on header stamps.
+  struct Arrival {
+    gail_vr::Transition::ConstPtr msg;
+    ros::Time time;
+  };
+  std::deque<Arrival> incoming_;  // live: from the callback to the loop
+  // Live, loop only: the episode being received, the whole episodes that passed validation
+  // (with the ones before them), and how many episodes have ended in all.
+  std::vector<Arrival> episode_;
+  std::vector<std::vector<Arrival>> accepted_;
+  int live_ended_ = 0;
+  // Live: writes the episodes to `path`, numbered 0, 1, ... in arrival order.
+  void writeLiveBag(const std::string& path, const std::vector<std::vector<Arrival>>& episodes) const;
+  void endLiveEpisode(const std::string& tmp);
 };
 
 }  // namespace gail_vr
