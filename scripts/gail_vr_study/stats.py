@@ -2,6 +2,7 @@
 bootstrap confidence intervals, steps to a threshold and late drop."""
 
 import math
+import warnings
 
 import numpy as np
 
@@ -57,13 +58,16 @@ def late_drop(curve, window=10):
 
 
 def mean_ci_band(curves, reps=1000, confidence=0.95, seed=0):
-    """Mean over rows (seeds) of equal-length curves and a percentile bootstrap band of it."""
+    """Mean over rows (seeds) of equal-length curves and a percentile bootstrap band of it; NaN
+    where no seed has a value yet (a run's first iterations before an episode ended)."""
     curves = np.asarray(curves, dtype=float)
-    m = np.nanmean(curves, axis=0)
-    if curves.shape[0] < 2:
-        return m, m, m
-    rng = np.random.default_rng(seed)
-    idx = rng.integers(0, curves.shape[0], (reps, curves.shape[0]))
-    boot = np.nanmean(curves[idx], axis=1)
-    alpha = (1 - confidence) / 2
-    return m, np.nanquantile(boot, alpha, axis=0), np.nanquantile(boot, 1 - alpha, axis=0)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)  # all-NaN columns give NaN, as wanted
+        m = np.nanmean(curves, axis=0)
+        if curves.shape[0] < 2:
+            return m, m, m
+        rng = np.random.default_rng(seed)
+        idx = rng.integers(0, curves.shape[0], (reps, curves.shape[0]))
+        boot = np.nanmean(curves[idx], axis=1)
+        alpha = (1 - confidence) / 2
+        return m, np.nanquantile(boot, alpha, axis=0), np.nanquantile(boot, 1 - alpha, axis=0)
