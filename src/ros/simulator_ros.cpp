@@ -46,6 +46,8 @@ SimulatorRosConfig loadSimulatorRosConfig(const ros::NodeHandle& pnh, const std:
   n.visualize = readBoolParam(pnh, "visualize", n.visualize);
   n.visualize_every = readIntParam(pnh, "visualize_every", n.visualize_every, 1, INT_MAX);
   n.publish_clock = readBoolParam(pnh, "publish_clock", n.publish_clock);
+  n.max_rate = readDoubleParam(pnh, "max_rate", n.max_rate, 0, 1e6);
+  n.idle_rate = readDoubleParam(pnh, "idle_rate", n.idle_rate, 0, 10);
   n.frame_prefix = readStringParam(pnh, "frame_prefix", n.frame_prefix);
 
   const std::vector<std::string> names = taskNames();
@@ -84,7 +86,7 @@ SimulatorRos::SimulatorRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::s
     : nh_(nh), pnh_(pnh), config_(loadSimulatorRosConfig(pnh, model_dir)) {
   for (const std::string& p : unknownParams(pnh_, {"task", "model", "model_dir", "num_envs", "seed", "max_episode_steps",
                                                     "num_threads", "frame_skip", "visualize", "visualize_every",
-                                                    "publish_clock", "frame_prefix"}))
+                                                    "max_rate", "idle_rate", "publish_clock", "frame_prefix"}))
     ROS_WARN("%s: ignoring unknown parameter ~%s", pnh_.getNamespace().c_str(), p.c_str());
   try {
     env_ = std::make_unique<MujocoVecEnv>(config_.sim);
@@ -110,7 +112,10 @@ SimulatorRos::SimulatorRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::s
   ++ticks_;
   publishSideOutputs(true);  // the model pose before the first reset, and the first clock tick
   const std::string viz =
-      config_.node.visualize ? "every " + std::to_string(config_.node.visualize_every) + " steps" : "off";
+      config_.node.visualize ? "every " + std::to_string(config_.node.visualize_every) + " steps (at most " +
+                                   std::to_string(int(config_.node.max_rate)) + " Hz; at rest " +
+                                   std::to_string(int(config_.node.idle_rate)) + " Hz)"
+                             : "off";
   ROS_INFO("%s: task %s, %d envs (obs %d, act %d, dt %g s, episodes of %d steps), seed %llu, %d threads, model %s; "
            "visualization %s, clock %s",
            pnh_.getNamespace().c_str(), info.task.c_str(), info.num_envs, info.obs_dim, info.act_dim, info.dt,
@@ -132,6 +137,14 @@ void SimulatorRos::run() {
     // Blocks on a condition variable until a callback is queued: no polling in the lock-step path.
     step_queue_.callAvailable(ros::WallDuration(0.1));
     processRequests();
+    // The robot stays visible at rest (rviz, `rostopic echo /joint_states`), and the last state
+    // of a burst of steps is shown once max_rate allows it. With publish_clock the stamp would
+    // repeat while idle (tf refuses repeated data), so then only stepping posts.
+    if (viz_) {
+      const double since = (ros::WallTime::now() - last_viz_).toSec();
+      const bool idle = config_.node.idle_rate > 0 && !config_.node.publish_clock && since >= 1.0 / config_.node.idle_rate;
+      if (idle || (viz_due_ && since * config_.node.max_rate >= 1.0)) postVisualization();
+    }
   }
   failPendingResets("the simulator is shutting down");
   spinner.stop();
@@ -293,9 +306,19 @@ void SimulatorRos::publishSideOutputs(bool force_visualization) {
     clock_pub_.publish(c);
   }
   if (viz_ && (force_visualization || --viz_countdown_ <= 0)) {
-    viz_countdown_ = config_.node.visualize_every;
-    viz_->post(env_->env(0).data(), stamp());
+    const double since = (ros::WallTime::now() - last_viz_).toSec();
+    if (force_visualization || config_.node.max_rate <= 0 || since * config_.node.max_rate >= 1.0)
+      postVisualization();
+    else
+      viz_due_ = true;  // the loop posts the then latest state
   }
+}
+
+void SimulatorRos::postVisualization() {
+  viz_countdown_ = config_.node.visualize_every;
+  viz_due_ = false;
+  last_viz_ = ros::WallTime::now();
+  viz_->post(env_->env(0).data(), stamp());
 }
 
 ros::Time SimulatorRos::stamp() const {

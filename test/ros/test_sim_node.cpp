@@ -330,6 +330,57 @@ TEST(SimNode, PipelinedRangesAreBitwiseTheInProcessEnv) {
   EXPECT_THROW(remote.finishStep(0, got0), std::logic_error) << "nothing is in flight";
 }
 
+// No client steps: env 0's joint states still come, at ~idle_rate (10 Hz), so that rviz and
+// `rostopic echo -n 1 /joint_states` see the robot at rest. Then a burst of steps as fast as
+// the round trip allows is shown at most max_rate (30 Hz) times a second, and its last state
+// does arrive.
+TEST(SimNode, RobotAtRestIsShownAndStepsAreRateLimited) {
+  ros::NodeHandle nh;
+  std::mutex mu;
+  std::vector<sensor_msgs::JointState::ConstPtr> got;
+  ros::Subscriber js = nh.subscribe<sensor_msgs::JointState>("/joint_states", 1000, [&](const sensor_msgs::JointState::ConstPtr& m) {
+    std::lock_guard<std::mutex> l(mu);
+    got.push_back(m);
+  });
+  const ros::WallTime connect_end = ros::WallTime::now() + ros::WallDuration(10);
+  while (js.getNumPublishers() == 0 && ros::WallTime::now() < connect_end) ros::WallDuration(0.01).sleep();
+  ASSERT_GT(js.getNumPublishers(), 0u);
+  ros::WallDuration(0.3).sleep();  // the connection settles
+  auto count = [&] {
+    std::lock_guard<std::mutex> l(mu);
+    return got.size();
+  };
+  const size_t before_rest = count();
+  ros::WallDuration(2.0).sleep();
+  const size_t at_rest = count() - before_rest;
+  EXPECT_GE(at_rest, 8u) << "2 s at rest";
+  EXPECT_LE(at_rest, 25u) << "2 s at rest";
+
+  const SimConfig c = nodeConfig(g_sim_ns);
+  MujocoVecEnv local(c);
+  ASSERT_NO_FATAL_FAILURE(resetBoth(*g_sim, local, c.seed));
+  Rng rng(uint64_t(g_action_seed) + 3);
+  StepResult ref;
+  const size_t before_burst = count();
+  const ros::WallTime start = ros::WallTime::now();
+  for (int t = 1; t <= 400; ++t) {
+    const Eigen::MatrixXd a = randomActions(rng, local.actDim(), local.numEnvs());
+    local.step(a, ref);
+    ASSERT_TRUE(g_sim->exchange(actionMsg(a, uint64_t(t))));
+  }
+  const double seconds = (ros::WallTime::now() - start).toSec();
+  ros::WallDuration(0.2).sleep();
+  const size_t shown = count() - before_burst;
+  RecordProperty("burst_seconds", std::to_string(seconds));
+  EXPECT_LE(double(shown), 30.0 * seconds + 3.0 + 0.2 * 10.0) << "400 steps in " << seconds << " s";
+  std::lock_guard<std::mutex> l(mu);
+  ASSERT_FALSE(got.empty());
+  const mjModel* m = local.model().get();
+  const mjData* d = local.env(0).data();
+  for (int j = 0; j < 6; ++j)
+    EXPECT_EQ(got.back()->position[size_t(j)], d->qpos[m->jnt_qposadr[j]]) << "the last state shown is the last step's";
+}
+
 TEST(SimNode, VisualizationOfEnv0) {
   ros::NodeHandle nh;
   std::mutex mu;

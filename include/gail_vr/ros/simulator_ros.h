@@ -44,6 +44,8 @@ namespace gail_vr {
 struct SimNodeOptions {
   bool visualize = true;       // joint_states, tf and markers of env 0
   int visualize_every = 1;     // publish the visualization every k env steps (and after a reset)
+  double max_rate = 30;        // [Hz] while stepping, at most this many visualizations per second (0: no cap)
+  double idle_rate = 10;       // [Hz, <= 10] env 0's state again while no client steps (0: off; not with publish_clock)
   bool publish_clock = false;  // /clock from the simulated time; stamps then use it too
   std::string frame_prefix;    // prepended to every tf frame (several simulator nodes in one rviz)
 };
@@ -124,6 +126,9 @@ private:
   std::random_device session_rng_;
   int64_t ticks_ = 0;             // clock: env-0 steps and resets since start, x dt
   int viz_countdown_ = 0;
+  ros::WallTime last_viz_;  // of the last visualization posted
+  bool viz_due_ = false;    // a step's visualization was held back by max_rate: post it when allowed
+  void postVisualization();
   int64_t rejected_ = 0;
   StepResult batch_;
   Eigen::MatrixXd obs_;
