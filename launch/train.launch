@@ -8,6 +8,15 @@
   <arg name="algo" default="gail_vr"/>         <!-- gail_vr | gail | gail_gp | wgail | bc | ppo -->
   <arg name="seed" default="0"/>
   <arg name="demos" default="$(find gail_vr)/data/demos/$(arg task).bag"/>
+  <!-- Where the demonstrations come from:
+         file:     demo_node reads $(arg demos);
+         live:     `rosbag play` of $(arg demos) feeds a live demo_node (replay.launch), so the session
+                   trains on what arrives over /expert/transition (num_trajectories must be > 0);
+         external: no demo_node here; the trainer asks $(arg demo_service), e.g. a demo_node of
+                   yours fed by a live source or your own rosbag play. -->
+  <arg name="demo_mode" default="file"/>
+  <arg name="demo_service" default="/demo/get_demonstrations"/>
+  <arg name="play_rate" default="1"/>          <!-- live: rosbag play's rate factor -->
   <arg name="num_trajectories" default="0"/>   <!-- 0: every episode of the bag -->
   <arg name="subsample" default="20"/>
   <arg name="num_envs" default="8"/>
@@ -34,13 +43,21 @@
     <param name="visualize_every" value="4"/>
   </node>
 
-  <node if="$(eval algo != 'ppo')" pkg="gail_vr" type="demo_node" name="demo" output="screen">
+  <node if="$(eval algo != 'ppo' and demo_mode == 'file')" pkg="gail_vr" type="demo_node" name="demo" output="screen">
     <param name="bags" value="$(arg demos)"/>
     <param name="task" value="$(arg task)"/>
     <param name="num_trajectories" value="$(arg num_trajectories)"/>
     <param name="subsample" value="$(arg subsample)"/>
     <param name="seed" value="$(arg seed)"/>
   </node>
+  <include if="$(eval algo != 'ppo' and demo_mode == 'live')" file="$(find gail_vr)/launch/replay.launch">
+    <arg name="bag" value="$(arg demos)"/>
+    <arg name="task" value="$(arg task)"/>
+    <arg name="num_trajectories" value="$(arg num_trajectories)"/>
+    <arg name="subsample" value="$(arg subsample)"/>
+    <arg name="seed" value="$(arg seed)"/>
+    <arg name="rate" value="$(arg play_rate)"/>
+  </include>
 
   <node pkg="gail_vr" type="trainer_node" name="trainer" output="screen" required="true">
     <rosparam command="load" file="$(find gail_vr)/config/tasks/$(arg task).yaml"/>
@@ -55,6 +72,7 @@
     <param name="env_groups" value="$(arg env_groups)"/>
     <param name="output_dir" value="$(arg output_dir)"/>
     <param name="resume" value="$(arg resume)"/>
+    <param name="demo_service" value="$(arg demo_service)"/>
   </node>
 
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find gail_vr)/config/rviz/sim.rviz"/>
