@@ -1,20 +1,33 @@
 #!/usr/bin/env bash
 # Sets up and builds (scripts/setup.sh), then builds and runs every test (gtest, rostest, pytest)
 # and prints the pass/fail counts. Exits non-zero on any failure or when no test ran.
+#   scripts/test.sh --asan   the same suite against a second build with AddressSanitizer and
+#                            UBSan (build/.ws/build_asan, devel_asan; any report fails its test)
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 "$root/scripts/setup.sh"
 export PATH=/usr/bin:$PATH
 ws="$root/build/.ws"
-results="$ws/build/test_results"
+build=build devel=devel
+args=()
+if [ "${1:-}" = --asan ]; then
+  build=build_asan devel=devel_asan
+  args=(--build "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCATKIN_DEVEL_PREFIX="$ws/$devel"
+        "-DCMAKE_CXX_FLAGS=-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer")
+  # roscpp's and MuJoCo's singletons are never freed: leaks at exit are not ours to report.
+  export ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1
+fi
+results="$ws/$build/test_results"
 rm -rf "$results"
 cd "$ws"
 set +u
-source devel/setup.bash
+source /opt/ros/*/setup.bash 2>/dev/null || true
+[ "$build" = build ] || catkin_make "${args[@]}" -j"$(nproc)"
+source "$devel/setup.bash"
 set -u
 source "$root/scripts/loopback.sh"
 status=0
-catkin_make run_tests -j"$(nproc)" || status=$?
+catkin_make run_tests "${args[@]}" -j"$(nproc)" || status=$?
 python3 - "$results" <<'PY' || status=1
 import glob, sys, xml.etree.ElementTree as ET
 tests = failures = skipped = 0
