@@ -2,9 +2,14 @@
 // (gail_vr::TrainerRos; parameters and topics in include/gail_vr/ros/trainer_ros.h).
 #include <ros/ros.h>
 
+#include <csignal>
+
 #include "gail_vr/ros/trainer_ros.h"
 
 int main(int argc, char** argv) {
+  // A file-size limit (ulimit -f) then fails a write with EFBIG, which the session reports like
+  // a full disk, instead of killing the process.
+  std::signal(SIGXFSZ, SIG_IGN);
   ros::init(argc, argv, "trainer");
   ros::NodeHandle nh, pnh("~");
   try {

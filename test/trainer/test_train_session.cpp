@@ -434,7 +434,10 @@ int main(int argc, char** argv) {
   if (result == 0) {  // on a failure the session's files stay for inspection
     std::error_code ec;
     const std::string dir = finishedSessionDir();
-    if (!dir.empty()) std::filesystem::remove_all(dir, ec);
+    // The whole /tmp/<anon> directory: output_dir's slashes (in its shell-looking tail) made
+    // directories below it too.
+    const size_t cut = dir.find("/run 1'");
+    if (cut != std::string::npos) std::filesystem::remove_all(dir.substr(0, cut), ec);
   }
   g_subs.clear();
   g_diag_sub.shutdown();

@@ -244,6 +244,27 @@ TEST(TrainerConfig, SecondTrainerOnOneOutputDirIsRefused) {
   if (HasFailure()) dir.keep();
 }
 
+// A disk that fills up, as a 64 kB file-size limit (prlimit): the CSV row that does not fit stops
+// the session with a clear error, and the checkpoint written before it is whole and loads.
+TEST(TrainerConfig, FullDiskStopsWithAClearErrorAndKeepsTheCheckpoint) {
+  TempDir dir("gail_vr_test_full_disk");
+  ASSERT_NO_FATAL_FAILURE(templateParams("trainer_full", {{"output_dir", dir.path()},
+                                                          {"total_env_steps", 1.0e7},
+                                                          {"checkpoint_every", 1}}));
+  ChildProcess p({"/usr/bin/prlimit", "--fsize=65536", GAIL_VR_TRAINER_NODE, "__name:=trainer_full"}, dir / "trainer.log");
+  ASSERT_TRUE(p.wait(120)) << p.log();
+  const std::string log = p.log();
+  EXPECT_EQ(p.status(), 1) << log;
+  EXPECT_NE(log.find("progress.csv (disk full?); the last checkpoint in " + dir.path() + " is kept"), std::string::npos)
+      << log;
+  Checkpoint ck;
+  ASSERT_NO_THROW(ck = Checkpoint::read(dir / "checkpoint.ck")) << log;
+  const int64_t rows = int64_t(test::readCsv(dir / "progress.csv").rows.size());
+  EXPECT_GE(ck.getInt("iteration"), rows - 1) << "the checkpoint is at the last whole row or the one before";
+  EXPECT_GT(rows, 10);
+  if (HasFailure()) dir.keep();
+}
+
 TEST(TrainerConfig, BadParameterIsRefusedNamingIt) {
   TempDir dir("gail_vr_test_bad_config");
   struct Case {
