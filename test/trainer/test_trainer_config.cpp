@@ -403,9 +403,10 @@ TEST(TrainerConfig, PendingDemonstrationsAreAwaitedAndARefusalStops) {
 }
 
 namespace {
-// A hostile "simulator": right task info and reset, then to every ActionBatch first a
-// well-formed reply of another session (to be ignored), then one of the right session with a
-// wrong obs_dim (to be refused before anything is copied).
+// A hostile "simulator": right task info and reset and a right answer to step 1; to step 2 first
+// a replay of that answer (an old seq, to be ignored), a well-formed reply of another session (to
+// be ignored), then one of the right session with a wrong obs_dim (to be refused before anything
+// is copied).
 constexpr uint64_t kFakeSession = 0x5eed;
 gail_vr::StepBatch fakeBatch(uint64_t session, uint64_t seq, uint32_t num_envs, uint32_t obs_dim) {
   gail_vr::StepBatch b;
@@ -430,6 +431,8 @@ TEST(TrainerConfig, HostileSimulatorRepliesAreIgnoredOrRefused) {
   ros::Subscriber action_sub = nh.subscribe<gail_vr::ActionBatch>(
       "/fake_sim/action", 10, [&](const gail_vr::ActionBatch::ConstPtr& a) {
         ++actions;
+        if (a->seq == 1) return step_pub.publish(fakeBatch(a->session, 1, a->num_envs, 11));
+        step_pub.publish(fakeBatch(a->session, 1, a->num_envs, 11));
         step_pub.publish(fakeBatch(a->session + 1, a->seq, a->num_envs, 11));
         step_pub.publish(fakeBatch(a->session, a->seq, a->num_envs, 5));
       });
@@ -460,8 +463,8 @@ TEST(TrainerConfig, HostileSimulatorRepliesAreIgnoredOrRefused) {
                                                              {"step_timeout", 5.0}}));
   std::string log;
   EXPECT_EQ(runToEnd("trainer_hostile", dir, "trainer.log", &log), 1) << log;
-  EXPECT_EQ(actions, 1) << "the trainer stopped at its first step";
-  EXPECT_NE(log.find("simulator /fake_sim: bad reply to step 1: StepResult seq 1 is for envs from 0 (2 envs, obs_dim "
+  EXPECT_EQ(actions, 2) << "the trainer stopped at its second step";
+  EXPECT_NE(log.find("simulator /fake_sim: bad reply to step 2: StepResult seq 2 is for envs from 0 (2 envs, obs_dim "
                      "5), expected envs from 0 (2 envs, obs_dim 11)"),
             std::string::npos)
       << log;
