@@ -1,8 +1,8 @@
 <launch>
   <!-- A training session: simulator + demonstrations + trainer.
          roslaunch gail_vr train.launch task:=hopper algo:=gail_vr seed:=1
-       Watch it:  rostopic echo /trainer/d_loss,  rqt_plot /trainer/advantage_variance/data,
-                  rostopic echo /trainer/stats,   rviz:=true shows env 0.
+       Watch it:  plot:=true opens live curves (rosrun gail_vr live_plot), rviz:=true shows env 0,
+                  rostopic echo /trainer/d_loss, rostopic echo /trainer/stats.
        Afterwards: $(arg output_dir) holds checkpoint.ck, progress.csv, *.png and result.txt. -->
   <arg name="task" default="hopper"/>
   <arg name="algo" default="gail_vr"/>         <!-- gail_vr | gail | gail_gp | wgail | bc | ppo -->
@@ -30,6 +30,7 @@
   <arg name="sim_mode" default="ros"/>         <!-- ros: a sim_node; in_process: MuJoCo inside the trainer -->
   <arg name="resume" default="false"/>
   <arg name="rviz" default="false"/>
+  <arg name="plot" default="false"/>           <!-- a live_plot window: return, D-loss, advantage variance, ... -->
   <!-- A YAML file of trainer parameters loaded after the task's and the algorithm's files, so that
        it overrides them (e.g. vr_lambda: 0.01, vr_scale: paper); the study runner writes one per run. -->
   <arg name="params" default=""/>
@@ -76,4 +77,7 @@
   </node>
 
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find gail_vr)/config/rviz/sim.rviz"/>
+  <node if="$(arg plot)" pkg="gail_vr" type="live_plot" name="live_plot">
+    <param name="trainer" value="/trainer"/>
+  </node>
 </launch>

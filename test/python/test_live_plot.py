@@ -1,0 +1,77 @@
+"""live_plot under Xvfb against a short session: a screenshot of its window (xwd) has curves drawn
+in every axes (non-background pixels inside each axes box the tool reports)."""
+
+import os
+import socket
+import struct
+import subprocess
+import time
+
+import numpy as np
+
+package_dir = os.path.dirname(os.path.dirname(os.path.dirname(os.path.realpath(__file__))))
+
+
+def free_port():
+    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def read_xwd(path):
+    """RGB pixels (height x width x 3) of a 24/32-bit TrueColor XWD file."""
+    data = open(path, "rb").read()
+    h = struct.unpack(">25I", data[:100])
+    header_size, width, height, byte_order, bpp, bytes_per_line, ncolors = h[0], h[4], h[5], h[7], h[11], h[12], h[19]
+    assert bpp == 32, f"bits per pixel {bpp}"
+    start = header_size + 12 * ncolors
+    raw = np.frombuffer(data[start:start + height * bytes_per_line], dtype=np.uint8).reshape(height, bytes_per_line)
+    px = raw[:, :4 * width].reshape(height, width, 4)
+    return px[:, :, [2, 1, 0]] if byte_order == 0 else px[:, :, [1, 2, 3]]  # LSBFirst: B G R x
+
+
+def test_live_plot_draws_every_curve_under_xvfb(tmp_path):
+    port, display = free_port(), f":{90 + free_port() % 100}"
+    env = dict(os.environ, ROS_MASTER_URI=f"http://127.0.0.1:{port}", ROS_IP="127.0.0.1", DISPLAY=display,
+               ROS_LOG_DIR=str(tmp_path / "ros_log"))
+    procs = []
+    try:
+        procs.append(subprocess.Popen(["Xvfb", display, "-screen", "0", "1400x900x24", "-nolisten", "tcp"],
+                                      stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL))
+        procs.append(subprocess.Popen(["rosmaster", "--core", "-p", str(port)], env=env,
+                                      stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL))
+        time.sleep(2)
+        plot_log = open(tmp_path / "live_plot.log", "w+")
+        procs.append(subprocess.Popen(["rosrun", "gail_vr", "live_plot", f"_save:={tmp_path / 'live.png'}"],
+                                      env=env, stdout=plot_log, stderr=subprocess.STDOUT))
+        time.sleep(3)  # subscribed before the session's first statistics
+        session = subprocess.run(
+            ["roslaunch", "-p", str(port), "gail_vr", "train.launch", "task:=inverted_pendulum", "algo:=gail",
+             "seed:=1", "sim_mode:=in_process", "num_envs:=2", "num_threads:=1", "total_env_steps:=8192",
+             f"output_dir:={tmp_path / 'run'}", f"params:={os.path.join(package_dir, 'test', 'trainer', 'tiny.yaml')}"],
+            env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL, timeout=240, text=True)
+        assert (tmp_path / "run" / "result.txt").exists(), session.stdout[-3000:]
+        boxes = {}
+        for _ in range(40):  # the tool prints its axes once it has drawn data
+            plot_log.seek(0)
+            boxes = {l.split()[1].rstrip(":"): [int(v) for v in l.split()[2:6]]
+                     for l in plot_log.read().splitlines() if l.startswith("axes ")}
+            if len(boxes) == 5:
+                break
+            time.sleep(0.5)
+        plot_log.seek(0)
+        assert len(boxes) == 5, plot_log.read()
+        time.sleep(1.5)  # a redraw with every iteration
+        shot = tmp_path / "window.xwd"
+        subprocess.run(["xwd", "-display", display, "-name", "gail_vr live plot", "-silent", "-out", str(shot)],
+                       check=True, timeout=30)
+        px = read_xwd(str(shot))
+        for name, (x0, y0, x1, y1) in boxes.items():
+            inside = px[y0 + 4:y1 - 4, x0 + 4:x1 - 4].astype(int)
+            drawn = int(np.count_nonzero(np.abs(inside - 255).sum(axis=2) > 60))
+            assert drawn > 30, f"axes {name} {boxes[name]}: {drawn} drawn pixels in the screenshot"
+        assert (tmp_path / "live.png").stat().st_size > 10000
+    finally:
+        for p in reversed(procs):
+            p.terminate()
+            p.wait(timeout=10)
