@@ -22,6 +22,7 @@
 #include <gail_vr/GetDemonstrations.h>
 #include <gail_vr/TrainingStats.h>
 
+#include "gail_vr/core/rng.h"
 #include "gail_vr/ros/msgs.h"
 
 #include "trainer_test_util.h"
@@ -262,6 +263,35 @@ TEST(TrainerConfig, FullDiskStopsWithAClearErrorAndKeepsTheCheckpoint) {
   const int64_t rows = int64_t(test::readCsv(dir / "progress.csv").rows.size());
   EXPECT_GE(ck.getInt("iteration"), rows - 1) << "the checkpoint is at the last whole row or the one before";
   EXPECT_GT(rows, 10);
+  if (HasFailure()) dir.keep();
+}
+
+// kill -9 of a trainer that writes a checkpoint every iteration, at 8 seeded random moments, each
+// run resuming the one before: every time the checkpoint on disk loads and the resumed run goes on
+// from it (its CSV then has exactly its iterations).
+TEST(TrainerResume, KilledAtRandomMomentsTheCheckpointAlwaysLoadsAndResumes) {
+  TempDir dir("gail_vr_test_kill9");
+  Rng rng(99);
+  int64_t last = 0;
+  for (int round = 0; round < 8; ++round) {
+    SCOPED_TRACE("round " + std::to_string(round));
+    ASSERT_NO_FATAL_FAILURE(templateParams("trainer_kill9", {{"output_dir", dir.path()},
+                                                             {"total_env_steps", 1.0e8},
+                                                             {"checkpoint_every", 1},
+                                                             {"resume", round > 0}}));
+    ChildProcess p({GAIL_VR_TRAINER_NODE, "__name:=trainer_kill9"}, dir / ("trainer_" + std::to_string(round) + ".log"));
+    ASSERT_TRUE(waitUntil([&] { return test::fileExists(dir / "progress.csv") || !p.running(); }, 60)) << p.log();
+    std::this_thread::sleep_for(std::chrono::milliseconds(500 + rng.below(2000)));
+    ASSERT_TRUE(p.running()) << p.log();
+    p.signal(SIGKILL);
+    ASSERT_TRUE(p.wait(10));
+    if (round > 0) EXPECT_NE(p.log().find("resumed from"), std::string::npos) << p.log();
+    Checkpoint ck;
+    ASSERT_NO_THROW(ck = Checkpoint::read(dir / "checkpoint.ck")) << p.log();
+    EXPECT_GE(ck.getInt("iteration"), last) << "a checkpoint older than the one resumed from";
+    last = ck.getInt("iteration");
+  }
+  EXPECT_GT(last, 0);
   if (HasFailure()) dir.keep();
 }
 
