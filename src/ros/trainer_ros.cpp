@@ -80,6 +80,16 @@ int lockOutputDir(const std::string& dir) {
   return fd;
 }
 
+// What a checkpoint records of the demonstrations a session trained on.
+std::string demonstrationsId(const Demonstrations& demos) {
+  const uint64_t hash = fnv1a(reinterpret_cast<const char*>(demos.obs.data()), sizeof(double) * demos.obs.size()) ^
+                        fnv1a(reinterpret_cast<const char*>(demos.actions.data()), sizeof(double) * demos.actions.size());
+  char id[96];
+  std::snprintf(id, sizeof id, "%zu trajectories, %ld pairs, fnv1a %016llx", demos.trajectories.size(),
+                long(demos.size()), (unsigned long long)hash);
+  return id;
+}
+
 bool fileExists(const std::string& path) {
   struct stat st;
   return ::stat(path.c_str(), &st) == 0;
@@ -266,6 +276,27 @@ void TrainerRos::stampSession(Checkpoint& ck) const {
   ck.putBytes("session.demonstrations", demonstrations_id_);
 }
 
+void TrainerRos::checkResumable(const Checkpoint& ck, const std::string& path) const {
+  // Tasks of one shape (walker2d and half_cheetah are both 17 / 6) would load and then restore
+  // one model's simulator state into another's.
+  if (ck.has("task") && ck.getBytes("task") != trainer_task_)
+    throw ConfigError(paramLabel("resume") + ": " + path + " was written by a session on task '" + ck.getBytes("task") +
+                      "', this one runs '" + trainer_task_ + "'");
+  std::string changes;
+  if (ck.has("session.learning_params")) {
+    const std::string params = learningParamChanges(ck.getBytes("session.learning_params"), learning_params_);
+    if (!params.empty()) changes = "other learning parameters (" + params + ")";
+  }
+  if (ck.has("session.demonstrations") && ck.getBytes("session.demonstrations") != demonstrations_id_)
+    changes += std::string(changes.empty() ? "" : " and ") + "other demonstrations (" +
+               ck.getBytes("session.demonstrations") + " -> " + demonstrations_id_ + ")";
+  if (changes.empty()) return;
+  if (!config_.node.resume_force)
+    throw ConfigError(paramLabel("resume") + ": " + path + " was written with " + changes +
+                      "; set ~resume_force true to resume anyway");
+  ROS_WARN("resuming despite %s (~resume_force)", changes.c_str());
+}
+
 void TrainerRos::saveCheckpoint(Trainer& trainer) {
   Checkpoint ck;
   trainer.save(ck);
@@ -323,35 +354,14 @@ int TrainerRos::run() {
       demos = fetchDemonstrations();
       ROS_INFO("demonstrations: %zu trajectories, %ld pairs, mean return %.2f", demos.trajectories.size(),
                long(demos.size()), demos.meanReturn());
-      const uint64_t hash = fnv1a(reinterpret_cast<const char*>(demos.obs.data()), sizeof(double) * demos.obs.size()) ^
-                            fnv1a(reinterpret_cast<const char*>(demos.actions.data()), sizeof(double) * demos.actions.size());
-      char id[96];
-      std::snprintf(id, sizeof id, "%zu trajectories, %ld pairs, fnv1a %016llx", demos.trajectories.size(),
-                    long(demos.size()), (unsigned long long)hash);
-      demonstrations_id_ = id;
+      demonstrations_id_ = demonstrationsId(demos);
     }
     Trainer trainer(config_.trainer, *env, config_.trainer.algorithm == Algorithm::Ppo ? nullptr : &demos, o.seed);
     const std::string ck_path = o.output_dir + "/checkpoint.ck";
     if (o.resume) {
       if (!fileExists(ck_path)) throw ConfigError(paramLabel("resume") + " is true but " + ck_path + " does not exist");
       const Checkpoint ck = Checkpoint::read(ck_path);
-      // Tasks of one shape (walker2d and half_cheetah are both 17 / 6) would load and then
-      // restore one model's simulator state into another's.
-      if (ck.has("task") && ck.getBytes("task") != trainer_task_)
-        throw ConfigError(paramLabel("resume") + ": " + ck_path + " was written by a session on task '" +
-                          ck.getBytes("task") + "', this one runs '" + trainer_task_ + "'");
-      std::string changes;
-      if (ck.has("session.learning_params")) {
-        const std::string params = learningParamChanges(ck.getBytes("session.learning_params"), learning_params_);
-        if (!params.empty()) changes = "other learning parameters (" + params + ")";
-      }
-      if (ck.has("session.demonstrations") && ck.getBytes("session.demonstrations") != demonstrations_id_)
-        changes += std::string(changes.empty() ? "" : " and ") + "other demonstrations (" +
-                   ck.getBytes("session.demonstrations") + " -> " + demonstrations_id_ + ")";
-      if (!changes.empty() && !o.resume_force)
-        throw ConfigError(paramLabel("resume") + ": " + ck_path + " was written with " + changes +
-                          "; set ~resume_force true to resume anyway");
-      if (!changes.empty()) ROS_WARN("resuming despite %s (~resume_force)", changes.c_str());
+      checkResumable(ck, ck_path);
       trainer.load(ck);
       ROS_INFO("resumed from %s at iteration %lld (%lld env steps)", ck_path.c_str(), (long long)trainer.iteration(),
                (long long)trainer.envSteps());

@@ -88,6 +88,9 @@ private:
   // What a checkpoint of this session records of it, and a resume checks (session.* entries).
   std::string learning_params_, demonstrations_id_;
   void stampSession(Checkpoint& ck) const;
+  // Throws ConfigError when the checkpoint at `path` belongs to another task, or (unless
+  // ~resume_force) to other learning parameters or demonstrations, naming each difference.
+  void checkResumable(const Checkpoint& ck, const std::string& path) const;
 
   std::mutex save_mutex_;
   std::condition_variable save_cv_;
