@@ -2,6 +2,7 @@
 
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
+#include <fcntl.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -65,6 +66,9 @@ void probeInChild(const std::string& path) {
   const pid_t pid = ::fork();
   if (pid < 0) throw DemonstrationError(path, "", -1, std::string("cannot fork to probe the bag: ") + std::strerror(errno));
   if (pid == 0) {
+    // Its only answer is how it ends: a crash report of rosbag's (or a sanitizer's) is not ours.
+    const int devnull = ::open("/dev/null", O_WRONLY);
+    if (devnull >= 0) ::dup2(devnull, STDERR_FILENO);
     try {
       rosbag::Bag bag(path, rosbag::bagmode::Read);
       rosbag::View view(bag, kBeginningOfTime, ros::TIME_MAX);

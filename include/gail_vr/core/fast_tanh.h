@@ -31,11 +31,11 @@ inline double expBounded(double y) {
   p = p * r + 0.5;
   p = p * r + 1.0;
   p = p * r + 1.0;
-  int64_t kbits, onebits;
+  uint64_t kbits, onebits;  // unsigned: the shift drops k's high bits by design (signed, that is UB)
   const double one = 1.0;
   std::memcpy(&kbits, &k, 8);
   std::memcpy(&onebits, &one, 8);
-  const int64_t scale_bits = onebits + (kbits << 52);  // 2^n
+  const uint64_t scale_bits = onebits + (kbits << 52);  // 2^n
   double scale;
   std::memcpy(&scale, &scale_bits, 8);
   return p * scale;
