@@ -97,8 +97,7 @@ bool onGate(gail_vr::GetDemonstrations::Request& req, gail_vr::GetDemonstrations
   const bool connected = waitUntil(allConnected, 30);
   {
     std::lock_guard<std::mutex> l(g_rx.mu);
-    ++g_rx.gate_calls;
-    g_rx.gate_saw_all_connections = connected;
+    if (++g_rx.gate_calls == 1) g_rx.gate_saw_all_connections = connected;
   }
   gail_vr::GetDemonstrations srv;
   srv.request = req;
@@ -184,7 +183,9 @@ TEST(TrainSession, PublishesFiniteStatisticsAndWritesOutputs) {
   }, 10);
 
   std::lock_guard<std::mutex> l(g_rx.mu);
-  EXPECT_EQ(g_rx.gate_calls, 1);
+  // One call, or more when /demo answered "pending" (still reading its bag) and the trainer asked
+  // again; the first already saw every connection.
+  EXPECT_GE(g_rx.gate_calls, 1);
   EXPECT_TRUE(g_rx.gate_saw_all_connections);
   RecordProperty("stats_messages", int(g_rx.stats.size()));
 
