@@ -34,6 +34,11 @@ def test_live_plot_draws_every_curve_under_xvfb(tmp_path):
     port, display = free_port(), f":{90 + free_port() % 100}"
     env = dict(os.environ, ROS_MASTER_URI=f"http://127.0.0.1:{port}", ROS_IP="127.0.0.1", DISPLAY=display,
                ROS_LOG_DIR=str(tmp_path / "ros_log"))
+    # catkin's run_tests environment caches the PYTHONPATH of the first configure, which on a
+    # fresh machine lacks the devel space's messages that live_plot imports.
+    devel = env.get("CMAKE_PREFIX_PATH", "").split(os.pathsep)[0]
+    env["PYTHONPATH"] = os.pathsep.join(p for p in [os.path.join(devel, "lib", "python3", "dist-packages"),
+                                                    env.get("PYTHONPATH", "")] if p)
     procs = []
     try:
         procs.append(subprocess.Popen(["Xvfb", display, "-screen", "0", "1400x900x24", "-nolisten", "tcp"],
