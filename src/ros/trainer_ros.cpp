@@ -478,10 +478,14 @@ void TrainerRos::finish(Trainer& trainer, VecEnv& env, const Demonstrations& dem
       ROS_WARN("plotting failed: bash %s %s", script.c_str(), o.output_dir.c_str());
   }
   result += "checkpoint: " + o.output_dir + "/checkpoint.ck\ncsv: " + o.output_dir + "/progress.csv\n";
-  std::ofstream out(o.output_dir + "/result.txt");
+  // Written whole, then renamed: result.txt is the session's last file, and whoever waits for it
+  // (a test, the study runner) must never read it half-written.
+  const std::string path = o.output_dir + "/result.txt", tmp = path + ".tmp." + std::to_string(::getpid());
+  std::ofstream out(tmp);
   out << result;
   out.close();
-  if (!out) throw std::runtime_error("cannot write " + o.output_dir + "/result.txt (disk full?)");
+  if (!out || std::rename(tmp.c_str(), path.c_str()) != 0)
+    throw std::runtime_error("cannot write " + path + " (disk full?)");
   std::printf("\n=== result ===\n%s", result.c_str());
   std::fflush(stdout);
 }
