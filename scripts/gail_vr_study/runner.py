@@ -17,6 +17,12 @@ def free_port():
         return s.getsockname()[1]
 
 
+def ros_env(port, log_dir):
+    """This process's environment for a ROS graph of its own: a master on the loopback port."""
+    return dict(os.environ, ROS_MASTER_URI=f"http://127.0.0.1:{port}", ROS_IP="127.0.0.1",
+                ROS_HOSTNAME="127.0.0.1", ROS_LOG_DIR=str(log_dir))
+
+
 def is_done(run, root):
     return os.path.exists(os.path.join(run.directory(root), "result.txt"))
 
@@ -41,8 +47,7 @@ def execute(run, root, threads):
     with open(os.path.join(out, "params.yaml"), "w") as f:
         yaml.safe_dump(params, f)
     port = free_port()
-    env = dict(os.environ, ROS_MASTER_URI=f"http://127.0.0.1:{port}", ROS_IP="127.0.0.1",
-               ROS_HOSTNAME="127.0.0.1", ROS_LOG_DIR=os.path.join(out, "ros_log"))
+    env = ros_env(port, os.path.join(out, "ros_log"))
     cmd = launch_command(run, out, threads, port)
     start = time.monotonic()
     log_path = os.path.join(out, "train.log")

@@ -114,10 +114,12 @@ void Checkpoint::write(const std::string& path) const {
   // A name of this process's own, created exclusively (O_EXCL also refuses a planted symlink):
   // two writers never share a temporary file. The old checkpoint stays until the rename.
   const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+  int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
   if (fd < 0) throw CheckpointError(path + ": cannot create " + tmp + ": " + std::strerror(errno));
-  auto fail = [&](const std::string& what, int err) {
-    ::close(fd);
+  // Every failure from here on leaves no descriptor and no temporary behind.
+  auto fail = [&](const std::string& what) {
+    const int err = errno;
+    if (fd >= 0) ::close(fd);
     ::unlink(tmp.c_str());
     throw CheckpointError(path + ": " + what + " failed: " + std::strerror(err));
   };
@@ -125,20 +127,14 @@ void Checkpoint::write(const std::string& path) const {
   while (done < out.size()) {
     const ssize_t n = ::write(fd, out.data() + done, out.size() - done);
     if (n < 0 && errno == EINTR) continue;
-    if (n < 0) fail("write of " + tmp, errno);
+    if (n < 0) fail("write of " + tmp);
     done += size_t(n);
   }
-  if (::fsync(fd) != 0) fail("fsync of " + tmp, errno);
-  if (::close(fd) != 0) {
-    const int err = errno;
-    ::unlink(tmp.c_str());
-    throw CheckpointError(path + ": close of " + tmp + " failed: " + std::strerror(err));
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    const int err = errno;
-    ::unlink(tmp.c_str());
-    throw CheckpointError(path + ": rename from " + tmp + " failed: " + std::strerror(err));
-  }
+  if (::fsync(fd) != 0) fail("fsync of " + tmp);
+  const int closed = ::close(fd);
+  fd = -1;
+  if (closed != 0) fail("close of " + tmp);
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) fail("rename from " + tmp);
   // The rename itself is durable only once the directory is.
   const size_t slash = path.rfind('/');
   const std::string dir = slash == std::string::npos ? "." : slash == 0 ? "/" : path.substr(0, slash);

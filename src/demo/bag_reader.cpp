@@ -171,21 +171,24 @@ public:
     int64_t index = 0;
     static const SerializedLengthCheck lengths(ros::message_traits::definition<M>());
     std::vector<uint8_t> raw;
+    M msg;
     try {
       rosbag::View view(bag_, rosbag::TopicQuery(topic), kBeginningOfTime, ros::TIME_MAX);
       for (auto it = view.begin(); it != view.end(); ++it, ++index) {
-        // Lengths first: the deserializer allocates whatever a corrupt length claims.
+        if (it->getDataType() != ros::message_traits::datatype<M>())
+          throw DemonstrationError(
+              path_, topic, index,
+              "message type is " + it->getDataType() + ", expected " + ros::message_traits::datatype<M>());
+        // The bytes once, their lengths checked before anything is deserialized from them: the
+        // deserializer allocates whatever a corrupt length claims.
         raw.resize(it->size());
         ros::serialization::OStream out(raw.data(), uint32_t(raw.size()));
         it->write(out);
         const std::string problem = lengths.check(raw.data(), raw.size());
         if (!problem.empty()) throw DemonstrationError(path_, topic, index, "corrupt message: " + problem);
-        const boost::shared_ptr<M> msg = it->instantiate<M>();
-        if (!msg)
-          throw DemonstrationError(
-              path_, topic, index,
-              "message type is " + it->getDataType() + ", expected " + ros::message_traits::datatype<M>());
-        f(*msg, it->getTime(), index);
+        ros::serialization::IStream in(raw.data(), uint32_t(raw.size()));
+        ros::serialization::deserialize(in, msg);
+        f(msg, it->getTime(), index);
       }
     } catch (const DemonstrationError&) {
       throw;

@@ -12,7 +12,6 @@ namespace {
 struct Field {
   std::string type, name;
   long count = 1;  // -1: variable length (a uint32 prefix), else the fixed count; 1 for a scalar
-  bool array = false;
 };
 
 using TypeMap = std::map<std::string, std::vector<Field>>;
@@ -40,7 +39,6 @@ std::vector<Field> parseFields(const std::string& block) {
       continue;  // blank, comment or constant
     const size_t bracket = f.type.find('[');
     if (bracket != std::string::npos) {
-      f.array = true;
       const std::string n = f.type.substr(bracket + 1, f.type.find(']') - bracket - 1);
       f.count = n.empty() ? -1 : std::stol(n);
       f.type = f.type.substr(0, bracket);

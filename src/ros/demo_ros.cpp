@@ -101,11 +101,8 @@ void DemoRos::fail(const std::string& error) {
   response_.error_message = error;
 }
 
-void DemoRos::serve(const std::vector<std::string>& bags, const std::string& source, bool live) {
+void DemoRos::serve(const LoadedDemonstrations& loaded, const std::string& source, bool live) {
   try {
-    BagReadOptions read = config_.read;
-    read.bags = bags;
-    const LoadedDemonstrations loaded = readDemonstrations(read);
     if (!config_.task.empty() && !loaded.summary.task.empty() && loaded.summary.task != config_.task)
       throw DemonstrationError(joinSources(loaded.summary.sources), config_.read.topics.info, -1,
                                "recorded on task '" + loaded.summary.task + "', expected '" + config_.task + "'");
@@ -157,11 +154,12 @@ void DemoRos::endLiveEpisode(const std::string& tmp) {
   ++live_ended_;
   std::vector<std::vector<Arrival>> candidate = accepted_;
   candidate.push_back(std::move(ended));
+  LoadedDemonstrations loaded;
   try {
     writeLiveBag(tmp, candidate);
     BagReadOptions read = config_.read;
     read.bags = {tmp};
-    readDemonstrations(read);
+    loaded = readDemonstrations(read);
   } catch (const std::exception& e) {
     ROS_WARN("%s: live: episode %d (received %d) rejected: %s", ros::this_node::getName().c_str(),
              int(accepted_.size()), live_ended_, e.what());
@@ -173,14 +171,18 @@ void DemoRos::endLiveEpisode(const std::string& tmp) {
     return;
   }
   accepted_ = std::move(candidate);
-  serve({tmp}, "live " + config_.read.topics.transition, true);
+  serve(loaded, "live " + config_.read.topics.transition, true);
 }
 
 void DemoRos::run() {
   ros::AsyncSpinner spinner(1);
   spinner.start();
   if (!config_.live) {
-    serve(config_.read.bags, joinSources(config_.read.bags), false);
+    try {
+      serve(readDemonstrations(config_.read), joinSources(config_.read.bags), false);
+    } catch (const std::exception& e) {
+      fail(e.what());
+    }
     ros::waitForShutdown();
     return;
   }

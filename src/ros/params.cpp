@@ -54,11 +54,15 @@ std::string readStringParam(const ros::NodeHandle& pnh, const std::string& name,
   return std::string(v);
 }
 
+void checkNameParam(const std::string& name, const std::string& value) {
+  std::string why;
+  if (!ros::names::validate(value, why))
+    throw ConfigError(paramLabel(name) + ": '" + value + "' is not a valid ROS name: " + why);
+}
+
 std::string readNameParam(const ros::NodeHandle& pnh, const std::string& name, const std::string& def) {
   const std::string value = readStringParam(pnh, name, def);
-  std::string why;
-  if (!value.empty() && !ros::names::validate(value, why))
-    throw ConfigError(paramLabel(name) + ": '" + value + "' is not a valid ROS name: " + why);
+  if (!value.empty()) checkNameParam(name, value);
   return value;
 }
 

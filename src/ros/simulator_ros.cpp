@@ -141,9 +141,9 @@ void SimulatorRos::run() {
     // of a burst of steps is shown once max_rate allows it. With publish_clock the stamp would
     // repeat while idle (tf refuses repeated data), so then only stepping posts.
     if (viz_) {
-      const double since = (ros::WallTime::now() - last_viz_).toSec();
-      const bool idle = config_.node.idle_rate > 0 && !config_.node.publish_clock && since >= 1.0 / config_.node.idle_rate;
-      if (idle || (viz_due_ && since * config_.node.max_rate >= 1.0)) postVisualization();
+      const bool idle = config_.node.idle_rate > 0 && !config_.node.publish_clock &&
+                        secondsSinceVisualization() * config_.node.idle_rate >= 1.0;
+      if (idle || (viz_due_ && maxRateAllows())) postVisualization();
     }
   }
   failPendingResets("the simulator is shutting down");
@@ -306,12 +306,17 @@ void SimulatorRos::publishSideOutputs(bool force_visualization) {
     clock_pub_.publish(c);
   }
   if (viz_ && (force_visualization || --viz_countdown_ <= 0)) {
-    const double since = (ros::WallTime::now() - last_viz_).toSec();
-    if (force_visualization || config_.node.max_rate <= 0 || since * config_.node.max_rate >= 1.0)
+    if (force_visualization || maxRateAllows())
       postVisualization();
     else
       viz_due_ = true;  // the loop posts the then latest state
   }
+}
+
+double SimulatorRos::secondsSinceVisualization() const { return (ros::WallTime::now() - last_viz_).toSec(); }
+
+bool SimulatorRos::maxRateAllows() const {
+  return config_.node.max_rate <= 0 || secondsSinceVisualization() * config_.node.max_rate >= 1.0;
 }
 
 void SimulatorRos::postVisualization() {

@@ -1,7 +1,5 @@
 // The trainer node's parameters (config/algorithms/*.yaml and config/tasks/*.yaml are loaded
 // into its private namespace by train.launch). Every one is read once and validated here.
-#include <ros/names.h>
-
 #include <algorithm>
 #include <map>
 #include <set>
@@ -102,11 +100,7 @@ TrainerRosConfig loadTrainerRosConfig(const ros::NodeHandle& pnh) {
   o.sim_mode = sim_mode == "ros" ? SimMode::Ros : SimMode::InProcess;
   o.sim_namespaces = readStringListParam(pnh, "sim_namespaces", o.sim_namespaces);
   if (o.sim_namespaces.empty()) throw ConfigError(paramLabel("sim_namespaces") + " must name at least one simulator");
-  for (const std::string& ns : o.sim_namespaces) {
-    std::string why;
-    if (!ros::names::validate(ns, why))
-      throw ConfigError(paramLabel("sim_namespaces") + ": '" + ns + "' is not a valid ROS name: " + why);
-  }
+  for (const std::string& ns : o.sim_namespaces) checkNameParam("sim_namespaces", ns);
   o.sim.task = readStringParam(pnh, "task", "");
   if (o.sim_mode == SimMode::InProcess && o.sim.task.empty())
     throw ConfigError(paramLabel("task") + " is required with ~sim_mode in_process");

@@ -2,20 +2,16 @@
 in every axes (non-background pixels inside each axes box the tool reports)."""
 
 import os
-import socket
 import struct
 import subprocess
+import sys
 import time
 
 import numpy as np
 
 package_dir = os.path.dirname(os.path.dirname(os.path.dirname(os.path.realpath(__file__))))
-
-
-def free_port():
-    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
+sys.path.insert(0, os.path.join(package_dir, "scripts"))
+from gail_vr_study.runner import free_port, ros_env  # noqa: E402
 
 
 def read_xwd(path):
@@ -32,8 +28,7 @@ def read_xwd(path):
 
 def test_live_plot_draws_every_curve_under_xvfb(tmp_path):
     port, display = free_port(), f":{90 + free_port() % 100}"
-    env = dict(os.environ, ROS_MASTER_URI=f"http://127.0.0.1:{port}", ROS_IP="127.0.0.1", DISPLAY=display,
-               ROS_LOG_DIR=str(tmp_path / "ros_log"))
+    env = dict(ros_env(port, tmp_path / "ros_log"), DISPLAY=display)
     # catkin's run_tests environment caches the PYTHONPATH of the first configure, which on a
     # fresh machine lacks the devel space's messages that live_plot imports.
     devel = env.get("CMAKE_PREFIX_PATH", "").split(os.pathsep)[0]

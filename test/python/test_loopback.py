@@ -4,11 +4,14 @@
 import os
 import socket
 import subprocess
+import sys
 import time
 
 import pytest
 
 package_dir = os.path.dirname(os.path.dirname(os.path.dirname(os.path.realpath(__file__))))
+sys.path.insert(0, os.path.join(package_dir, "scripts"))
+from gail_vr_study.runner import free_port  # noqa: E402
 
 
 def loopback_env():
@@ -41,9 +44,7 @@ def test_a_master_in_that_environment_is_not_reachable_from_the_network(tmp_path
     address = host_address()
     if address is None:
         pytest.skip("this host has no network address to test against")
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        port = s.getsockname()[1]
+    port = free_port()
     env = dict(loopback_env(), ROS_MASTER_URI=f"http://127.0.0.1:{port}", ROS_LOG_DIR=str(tmp_path))
     master = subprocess.Popen(["rosmaster", "--core", "-p", str(port)], env=env,
                               stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)

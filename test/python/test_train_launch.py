@@ -2,23 +2,18 @@
 demo_node and the session trains on what arrived (a short inverted_pendulum gail run)."""
 
 import os
-import socket
 import subprocess
+import sys
 
 package_dir = os.path.dirname(os.path.dirname(os.path.dirname(os.path.realpath(__file__))))
-
-
-def free_port():
-    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
+sys.path.insert(0, os.path.join(package_dir, "scripts"))
+from gail_vr_study.runner import free_port, ros_env  # noqa: E402
 
 
 def test_a_session_trains_on_a_rosbag_play(tmp_path):
     port = free_port()
     out = tmp_path / "run"
-    env = dict(os.environ, ROS_MASTER_URI=f"http://127.0.0.1:{port}", ROS_IP="127.0.0.1",
-               ROS_LOG_DIR=str(tmp_path / "ros_log"))
+    env = ros_env(port, tmp_path / "ros_log")
     cmd = ["roslaunch", "-p", str(port), "gail_vr", "train.launch", "task:=inverted_pendulum", "algo:=gail",
            "seed:=1", "sim_mode:=in_process", "demo_mode:=live", "play_rate:=20", "num_trajectories:=2", "num_envs:=2",
            "num_threads:=1", "total_env_steps:=4096", f"output_dir:={out}",

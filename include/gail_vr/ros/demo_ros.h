@@ -49,7 +49,7 @@ private:
   bool onGet(gail_vr::GetDemonstrations::Request& req, gail_vr::GetDemonstrations::Response& res);
   void onTransition(const gail_vr::Transition::ConstPtr& msg);
   // Validates and selects; publishes and stores the result or the error.
-  void serve(const std::vector<std::string>& bags, const std::string& source, bool live);
+  void serve(const LoadedDemonstrations& loaded, const std::string& source, bool live);
   void fail(const std::string& error);
 
   ros::NodeHandle nh_, pnh_;

@@ -24,6 +24,8 @@ std::string readStringParam(const ros::NodeHandle& pnh, const std::string& name,
 // A topic, service or namespace name, checked by ros::names::validate (a malformed one would
 // otherwise throw from subscribe/advertise far from the parameter). Empty is allowed.
 std::string readNameParam(const ros::NodeHandle& pnh, const std::string& name, const std::string& def);
+// Throws ConfigError naming the parameter when `value` is not a valid ROS name.
+void checkNameParam(const std::string& name, const std::string& value);
 bool readBoolParam(const ros::NodeHandle& pnh, const std::string& name, bool def);
 // An integer in [lo, hi] (an integral double is accepted, 4.5 is not).
 int readIntParam(const ros::NodeHandle& pnh, const std::string& name, int def, int lo, int hi);

@@ -129,6 +129,8 @@ private:
   ros::WallTime last_viz_;  // of the last visualization posted
   bool viz_due_ = false;    // a step's visualization was held back by max_rate: post it when allowed
   void postVisualization();
+  double secondsSinceVisualization() const;
+  bool maxRateAllows() const;  // a visualization now keeps within max_rate
   int64_t rejected_ = 0;
   StepResult batch_;
   Eigen::MatrixXd obs_;
