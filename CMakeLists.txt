@@ -62,7 +62,7 @@ target_include_directories(gail_vr_sim PUBLIC include ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(gail_vr_sim PUBLIC gail_vr_core mujoco::mujoco ${urdfdom_LIBRARIES} pthread)
 
 # --- tools (ROS-free command-line programs) -----------------------------------------------------
-foreach(tool train_expert evaluate_policy)
+foreach(tool train_expert)
   add_executable(${tool} src/tools/${tool}.cpp)
   target_link_libraries(${tool} gail_vr_sim)
   target_compile_definitions(${tool} PRIVATE GAIL_VR_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
@@ -86,7 +86,9 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_sim test/test_models.cpp test/sim/test_tasks.cpp test/sim/test_vec_env.cpp)
   target_link_libraries(test_sim gail_vr_sim gtest_main)
   target_compile_definitions(test_sim PRIVATE GAIL_VR_MODEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models"
-                                              GAIL_VR_URDF_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models/urdf")
+                                              GAIL_VR_URDF_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models/urdf"
+                                              GAIL_VR_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test"
+                                              GAIL_VR_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 endif()
 
 # --- benchmarks (not tests) -------------------------------------------------------------------

@@ -5,6 +5,7 @@ find_package(rosbag_storage REQUIRED)
 find_package(roscpp_serialization REQUIRED)
 find_package(rostime REQUIRED)
 find_package(cpp_common REQUIRED)
+find_package(roslib REQUIRED)  # ros::package::getPath for package:// mesh URIs (rospack, not the node API)
 
 add_library(gail_vr_demo
   src/demo/bag_format.cpp
@@ -23,9 +24,12 @@ add_dependencies(gail_vr_demo ${PROJECT_NAME}_generate_messages_cpp)
 # --- tools ---------------------------------------------------------------------------------------
 add_executable(inspect_demonstrations src/tools/inspect_demonstrations.cpp)
 target_link_libraries(inspect_demonstrations gail_vr_demo)
-add_executable(record_demonstrations src/tools/record_demonstrations.cpp)
-target_link_libraries(record_demonstrations gail_vr_demo gail_vr_sim)
-foreach(tool inspect_demonstrations record_demonstrations)
+foreach(tool record_demonstrations evaluate_policy)
+  add_executable(${tool} src/tools/${tool}.cpp)
+  target_link_libraries(${tool} gail_vr_demo gail_vr_sim ${roslib_LIBRARIES})
+  target_include_directories(${tool} SYSTEM PRIVATE ${roslib_INCLUDE_DIRS})
+endforeach()
+foreach(tool inspect_demonstrations record_demonstrations evaluate_policy)
   target_compile_definitions(${tool} PRIVATE GAIL_VR_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 endforeach()
 
@@ -38,6 +42,7 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_demo gail_vr_demo gail_vr_sim gtest_main)
   target_compile_definitions(test_demo PRIVATE
     GAIL_VR_MODEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models"
+    GAIL_VR_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
     GAIL_VR_INSPECT_TOOL="$<TARGET_FILE:inspect_demonstrations>"
     GAIL_VR_RECORD_TOOL="$<TARGET_FILE:record_demonstrations>")
   add_dependencies(test_demo inspect_demonstrations record_demonstrations)

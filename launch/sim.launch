@@ -12,6 +12,7 @@
   <arg name="visualize_every" default="1"/>
   <arg name="publish_clock" default="false"/> <!-- true: /clock from the simulation, /use_sim_time for everyone -->
   <arg name="rviz" default="false"/>
+  <arg name="sim_params" default=""/>         <!-- a YAML of further sim_node parameters (urdf: default_effort, actuators) -->
 
   <param name="/use_sim_time" value="$(arg publish_clock)"/>
 
@@ -20,11 +21,12 @@
     <param name="model" value="$(arg model)"/>
     <param name="num_envs" value="$(arg num_envs)"/>
     <param name="seed" value="$(arg seed)"/>
-    <param name="max_episode_steps" value="$(arg max_episode_steps)"/>
+    <param if="$(eval str(max_episode_steps) != '0')" name="max_episode_steps" value="$(arg max_episode_steps)"/>
     <param name="num_threads" value="$(arg num_threads)"/>
     <param name="visualize" value="$(arg visualize)"/>
     <param name="visualize_every" value="$(arg visualize_every)"/>
     <param name="publish_clock" value="$(arg publish_clock)"/>
+    <rosparam if="$(eval sim_params != '')" command="load" file="$(arg sim_params)"/>
   </node>
 
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find gail_vr)/config/rviz/sim.rviz"/>

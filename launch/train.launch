@@ -15,6 +15,7 @@
          external: no demo_node here; the trainer asks $(arg demo_service), e.g. a demo_node of
                    yours fed by a live source or your own rosbag play. -->
   <arg name="demo_mode" default="file"/>
+  <arg name="demo_format" default="native"/>   <!-- file mode: native | joint_state (a robot's /joint_states bag) -->
   <arg name="demo_service" default="/demo/get_demonstrations"/>
   <arg name="play_rate" default="1"/>          <!-- live: rosbag play's rate factor -->
   <arg name="num_trajectories" default="0"/>   <!-- 0: every episode of the bag -->
@@ -34,6 +35,10 @@
   <!-- A YAML file of trainer parameters loaded after the task's and the algorithm's files, so that
        it overrides them (e.g. vr_lambda: 0.01, vr_scale: paper); the study runner writes one per run. -->
   <arg name="params" default=""/>
+  <!-- Your own robot (docs/OWN_ROBOT.md): task:=urdf urdf:=robot.urdf, and a YAML of simulator
+       parameters (default_effort, actuators, max_episode_steps, frame_skip) for the sim_node. -->
+  <arg name="urdf" default=""/>
+  <arg name="sim_params" default=""/>
 
   <node if="$(eval sim_mode == 'ros')" pkg="gail_vr" type="sim_node" name="sim" output="log" required="true">
     <param name="task" value="$(arg task)"/>
@@ -42,10 +47,13 @@
     <param name="seed" value="$(arg seed)"/>
     <param name="visualize" value="$(arg rviz)"/>
     <param name="visualize_every" value="4"/>
+    <param if="$(eval urdf != '')" name="model" value="$(arg urdf)"/>
+    <rosparam if="$(eval sim_params != '')" command="load" file="$(arg sim_params)"/>
   </node>
 
   <node if="$(eval algo != 'ppo' and demo_mode == 'file')" pkg="gail_vr" type="demo_node" name="demo" output="screen">
     <param name="bags" value="$(arg demos)"/>
+    <param name="format" value="$(arg demo_format)"/>
     <param name="task" value="$(arg task)"/>
     <param name="num_trajectories" value="$(arg num_trajectories)"/>
     <param name="subsample" value="$(arg subsample)"/>

@@ -9,7 +9,7 @@ packages=(
   build-essential cmake git
   catkin ros-core-dev rosbash ros-message-generation ros-message-runtime
   libroscpp-dev librosbag-dev librostest-dev python3-rostest python3-roslaunch python3-rostopic python3-rosbag
-  python3-rosmaster python3-rosnode python3-rosservice
+  python3-rosmaster python3-rosnode python3-rosservice python3-sensor-msgs
   libstd-msgs-dev libstd-srvs-dev libsensor-msgs-dev libgeometry-msgs-dev libvisualization-msgs-dev
   libdiagnostic-msgs-dev libtf2-dev libtf2-ros-dev libtf2-msgs-dev libroslib-dev libros-rosgraph-msgs-dev
   libmujoco-dev libmujoco-samples libqhull-dev

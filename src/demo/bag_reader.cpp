@@ -319,6 +319,7 @@ void readJointState(BagFile& bag, const BagReadOptions& o, Dim& obs_dim, Dim& ac
   std::vector<Stamped> states, actions;
   std::vector<double> positions, action_values;
   std::vector<std::string> names;
+  bool with_velocity = false;  // as message 0: the observation is position, or position then velocity
   bag.forEach<sensor_msgs::JointState>(
       st_topic, [&](const sensor_msgs::JointState& m, const ros::Time& t, int64_t index) {
         auto fail = [&](const std::string& detail) {
@@ -326,6 +327,7 @@ void readJointState(BagFile& bag, const BagReadOptions& o, Dim& obs_dim, Dim& ac
         };
         if (index == 0) {
           names = m.name;
+          with_velocity = !m.velocity.empty();
         } else if (m.name != names) {
           size_t i = 0;
           while (i < m.name.size() && i < names.size() && m.name[i] == names[i]) ++i;
@@ -337,16 +339,19 @@ void readJointState(BagFile& bag, const BagReadOptions& o, Dim& obs_dim, Dim& ac
         if (!m.name.empty() && m.name.size() != m.position.size())
           fail("position has " + std::to_string(m.position.size()) + " values, expected one per name (" +
                std::to_string(m.name.size()) + ")");
-        if (!m.velocity.empty())
-          fail("velocity has " + std::to_string(m.velocity.size()) +
-               " values, expected none (the observation is position only)");
-        if (!m.effort.empty())
-          fail("effort has " + std::to_string(m.effort.size()) +
-               " values, expected none (the observation is position only)");
-        checkDim(obs_dim, m.position.size(), "position", index, fail);
+        if (with_velocity && m.velocity.size() != m.position.size())
+          fail("velocity has " + std::to_string(m.velocity.size()) + " values, expected one per position (" +
+               std::to_string(m.position.size()) + ")");
+        if (!with_velocity && !m.velocity.empty())
+          fail("velocity has " + std::to_string(m.velocity.size()) + " values, expected none (message 0 has none)");
+        // effort (a measurement) is not part of the observation: the command is the action topic.
+        checkDim(obs_dim, m.position.size() + m.velocity.size(), with_velocity ? "position + velocity" : "position",
+                 index, fail);
         checkFinite(m.position, "position", fail);
+        checkFinite(m.velocity, "velocity", fail);
         states.push_back({t, m.header.stamp, index});
         positions.insert(positions.end(), m.position.begin(), m.position.end());
+        positions.insert(positions.end(), m.velocity.begin(), m.velocity.end());
       });
   bag.forEach<std_msgs::Float64MultiArray>(
       act_topic, [&](const std_msgs::Float64MultiArray& m, const ros::Time& t, int64_t index) {

@@ -53,7 +53,14 @@ DemonstrationWriter::DemonstrationWriter(const std::string& path, int obs_dim, i
     throw DemonstrationError(path, "", -1, "start_time must be > 0 s, got " + demoNumber(options.start_time));
   if (!(options.episode_gap > 0) || !std::isfinite(options.episode_gap))
     throw DemonstrationError(path, "", -1, "episode_gap must be > 0 s, got " + demoNumber(options.episode_gap));
-  if (options_.observation_names.empty()) {
+  if (!options_.joint_names.empty()) {
+    if (options_.format != BagFormat::kJointState || !options_.observation_names.empty() ||
+        int(2 * options_.joint_names.size()) != obs_dim)
+      throw DemonstrationError(path, options_.topics.joint_states, -1,
+                               "joint_names (" + std::to_string(options_.joint_names.size()) +
+                                   ") need the joint_state format, no observation_names and obs_dim = 2 x joints, "
+                                   "got obs_dim " + std::to_string(obs_dim));
+  } else if (options_.observation_names.empty()) {
     for (int i = 0; i < obs_dim; ++i) options_.observation_names.push_back("obs_" + std::to_string(i));
   } else if (int(options_.observation_names.size()) != obs_dim) {
     throw DemonstrationError(path, options_.topics.joint_states, -1,
@@ -131,8 +138,15 @@ void DemonstrationWriter::write(const Eigen::Ref<const Eigen::VectorXd>& obs,
       sensor_msgs::JointState state;
       state.header.seq = uint32_t(num_steps_);
       state.header.stamp = t;
-      state.name = options_.observation_names;
-      state.position.assign(obs.data(), obs.data() + obs.size());
+      if (options_.joint_names.empty()) {
+        state.name = options_.observation_names;
+        state.position.assign(obs.data(), obs.data() + obs.size());
+      } else {
+        const Eigen::Index n = Eigen::Index(options_.joint_names.size());
+        state.name = options_.joint_names;
+        state.position.assign(obs.data(), obs.data() + n);
+        state.velocity.assign(obs.data() + n, obs.data() + 2 * n);
+      }
       std_msgs::Float64MultiArray act;
       act.layout.dim.resize(1);
       act.layout.dim[0].label = "action";

@@ -111,6 +111,7 @@ void taskInfoToMsg(const TaskInfo& info, gail_vr::GetTaskInfo::Response& res) {
   res.joint_names = info.joint_names;
   res.body_names = info.body_names;
   res.actuator_names = info.actuator_names;
+  res.observation_names = info.observation_names;
 }
 
 }  // namespace gail_vr

@@ -6,7 +6,9 @@
 #include <algorithm>
 #include <chrono>
 #include <climits>
+#include <cmath>
 #include <fstream>
+#include <sstream>
 
 #include "gail_vr/ros/sim_conversions.h"
 
@@ -29,6 +31,42 @@ bool endsWith(const std::string& s, const std::string& suffix) {
 
 bool readable(const std::string& path) { return std::ifstream(path).good(); }
 
+// ~actuators: {JOINT: {gear: G, ctrl_range: [LOW, HIGH]}, ...}, both keys optional.
+std::map<std::string, UrdfActuator> readActuators(const ros::NodeHandle& pnh) {
+  std::map<std::string, UrdfActuator> out;
+  XmlRpc::XmlRpcValue v;
+  if (!pnh.getParam("actuators", v)) return out;
+  if (v.getType() != XmlRpc::XmlRpcValue::TypeStruct)
+    throw ConfigError("~actuators must be a dictionary {joint: {gear: G, ctrl_range: [low, high]}}");
+  for (auto& [joint, spec] : v) {
+    const std::string key = "actuators/" + joint;
+    if (spec.getType() != XmlRpc::XmlRpcValue::TypeStruct)
+      throw ConfigError(paramLabel(key) + " must be a dictionary with gear and/or ctrl_range");
+    for (const auto& [field, value] : spec)
+      if (field != "gear" && field != "ctrl_range")
+        throw ConfigError(paramLabel(key + "/" + field) + ": unknown field (expected gear, ctrl_range)");
+    UrdfActuator a;
+    a.gear = readDoubleParam(pnh, key + "/gear", a.gear, 1e-9, 1e9);
+    if (spec.hasMember("ctrl_range")) {
+      XmlRpc::XmlRpcValue& r = spec["ctrl_range"];
+      auto number = [&](int i) {
+        const auto t = r[i].getType();
+        if (t == XmlRpc::XmlRpcValue::TypeInt) return double(int(r[i]));
+        if (t == XmlRpc::XmlRpcValue::TypeDouble) return double(r[i]);
+        throw ConfigError(paramLabel(key + "/ctrl_range") + " must hold two numbers");
+      };
+      if (r.getType() != XmlRpc::XmlRpcValue::TypeArray || r.size() != 2)
+        throw ConfigError(paramLabel(key + "/ctrl_range") + " must be a list [low, high]");
+      a.low = number(0);
+      a.high = number(1);
+      if (!(a.low < a.high) || !std::isfinite(a.low) || !std::isfinite(a.high))
+        throw ConfigError(paramLabel(key + "/ctrl_range") + " must be finite with low < high");
+    }
+    out[joint] = a;
+  }
+  return out;
+}
+
 }  // namespace
 
 SimulatorRosConfig loadSimulatorRosConfig(const ros::NodeHandle& pnh, const std::string& model_dir) {
@@ -42,6 +80,9 @@ SimulatorRosConfig loadSimulatorRosConfig(const ros::NodeHandle& pnh, const std:
   s.max_episode_steps = readIntParam(pnh, "max_episode_steps", s.max_episode_steps, 0, INT_MAX);
   s.num_threads = readIntParam(pnh, "num_threads", s.num_threads, 1, 256);
   s.frame_skip = readIntParam(pnh, "frame_skip", s.frame_skip, 1, 1000);
+  s.urdf.default_effort = readDoubleParam(pnh, "default_effort", s.urdf.default_effort, 0, 1e9);
+  s.urdf.actuators = readActuators(pnh);
+  s.urdf.package_path = [](const std::string& package) { return ros::package::getPath(package); };
   SimNodeOptions& n = c.node;
   n.visualize = readBoolParam(pnh, "visualize", n.visualize);
   n.visualize_every = readIntParam(pnh, "visualize_every", n.visualize_every, 1, INT_MAX);
@@ -57,6 +98,8 @@ SimulatorRosConfig loadSimulatorRosConfig(const ros::NodeHandle& pnh, const std:
     throw ConfigError("~task must be one of " + list + "urdf; got '" + s.task + "'");
   }
   if (s.task == "urdf" && s.model.empty()) throw ConfigError("~model (the URDF file) is required with ~task 'urdf'");
+  if (s.task != "urdf" && (s.urdf.default_effort > 0 || !s.urdf.actuators.empty()))
+    throw ConfigError("~default_effort and ~actuators apply to ~task 'urdf' only (~task is '" + s.task + "')");
   if (!s.model.empty()) {
     if (!readable(s.model)) throw ConfigError("~model: cannot read '" + s.model + "'");
     if (s.task != "urdf" && endsWith(s.model, ".urdf"))
@@ -85,7 +128,7 @@ std::string SimulatorRos::defaultModelDir() {
 SimulatorRos::SimulatorRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string& model_dir)
     : nh_(nh), pnh_(pnh), config_(loadSimulatorRosConfig(pnh, model_dir)) {
   for (const std::string& p : unknownParams(pnh_, {"task", "model", "model_dir", "num_envs", "seed", "max_episode_steps",
-                                                    "num_threads", "frame_skip", "visualize", "visualize_every",
+                                                    "num_threads", "frame_skip", "default_effort", "actuators", "visualize", "visualize_every",
                                                     "max_rate", "idle_rate", "publish_clock", "frame_prefix"}))
     ROS_WARN("%s: ignoring unknown parameter ~%s", pnh_.getNamespace().c_str(), p.c_str());
   try {
@@ -95,6 +138,7 @@ SimulatorRos::SimulatorRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::s
     throw ConfigError("cannot build the simulator for ~task '" + config_.sim.task + "' from " + model + ": " + e.what());
   }
   const TaskInfo& info = env_->info();
+  for (const std::string& w : info.warnings) ROS_WARN("%s: %s", pnh_.getNamespace().c_str(), w.c_str());
   taskInfoToMsg(info, info_msg_);
   obs_.resize(info.obs_dim, info.num_envs);
 
@@ -121,6 +165,15 @@ SimulatorRos::SimulatorRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::s
            pnh_.getNamespace().c_str(), info.task.c_str(), info.num_envs, info.obs_dim, info.act_dim, info.dt,
            info.max_episode_steps, static_cast<unsigned long long>(config_.sim.seed), config_.sim.num_threads,
            info.model_path.c_str(), viz.c_str(), config_.node.publish_clock ? "on" : "off");
+  if (!info.observation_names.empty()) {
+    std::string obs;
+    for (const std::string& n : info.observation_names) obs += (obs.empty() ? "" : ", ") + n;
+    std::ostringstream act;
+    for (int a = 0; a < info.act_dim; ++a)
+      act << (a ? ", " : "") << info.actuator_names[size_t(a)] << " [" << info.action_low[a] << ", "
+          << info.action_high[a] << "]";
+    ROS_INFO("%s: observation [%s]; action [%s]", pnh_.getNamespace().c_str(), obs.c_str(), act.str().c_str());
+  }
 }
 
 SimulatorRos::~SimulatorRos() {

@@ -4,7 +4,6 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "gail_vr/sim/urdf_task.h"
 
 namespace gail_vr {
 
@@ -41,9 +40,11 @@ MujocoVecEnv::MujocoVecEnv(const SimConfig& config) : config_(config) {
   std::shared_ptr<const Task> task;
   std::string path = config_.model;
   if (config_.task == "urdf") {
-    const UrdfRobot robot = readUrdf(path);
-    model_ = compileUrdf(path, robot);
-    task = std::make_shared<UrdfTask>(robot, config_.frame_skip);
+    UrdfRobot robot = readUrdf(path, config_.urdf);
+    model_ = compileUrdf(path, robot, config_.urdf);
+    info_.observation_names = urdfObservationNames(model_.get());
+    info_.warnings = robot.warnings;
+    task = std::make_shared<UrdfTask>(std::move(robot), config_.frame_skip);
   } else {
     if (path.empty()) path = defaultModelPath(config_.model_dir, config_.task);
     model_ = loadModel(path);

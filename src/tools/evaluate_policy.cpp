@@ -1,17 +1,51 @@
 // evaluate_policy: runs a policy checkpoint for K episodes (mean action by default) on its task
-// and prints every return and their mean and standard deviation.
+// and prints every return and their mean and standard deviation. For a URDF robot (no reward)
+// it measures how well the policy tracks recorded demonstrations instead.
 //   rosrun gail_vr evaluate_policy --policy data/experts/hopper.ck --episodes 10
+//   rosrun gail_vr evaluate_policy --policy run/checkpoint.ck --model robot.urdf \
+//       --reference robot.bag --reference-format joint_state
+#include <ros/package.h>
+
 #include <cmath>
 #include <cstdio>
 #include <numeric>
 
 #include "gail_vr/core/policy_io.h"
 #include "gail_vr/core/trainer.h"
+#include "gail_vr/demo/bag_reader.h"
 #include "gail_vr/sim/mujoco_vec_env.h"
 #include "gail_vr/tools/cli.h"
 #include "gail_vr/tools/policy_task.h"
 
 using namespace gail_vr;
+
+namespace {
+
+// RMS joint-position error between the policy's episodes (one env, consecutive resets) and the
+// first `episodes` reference trajectories, step by step over each reference's length; with
+// policy null, zero torque (the robot left to itself) for a baseline.
+double trackingError(PolicySnapshot* policy, MujocoVecEnv& env, const Demonstrations& ref, int episodes) {
+  const int npos = env.model()->nq;
+  const Eigen::VectorXd low = env.actionLow(), high = env.actionHigh();
+  Eigen::MatrixXd obs, actions = Eigen::MatrixXd::Zero(env.actDim(), 1);
+  StepResult step;
+  double sum = 0;
+  int64_t count = 0;
+  for (int k = 0; k < episodes; ++k) {
+    const Trajectory& tr = ref.trajectories[size_t(k)];
+    env.reset(obs);
+    for (Eigen::Index t = 0; t < tr.length; ++t) {
+      sum += (obs.col(0).head(npos) - ref.obs.col(tr.start + t).head(npos)).squaredNorm();
+      count += npos;
+      if (policy) actions = policy->act(obs, low, high);
+      env.step(actions, step);
+      obs = step.obs;
+    }
+  }
+  return std::sqrt(sum / double(count));
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   Cli cli("evaluate_policy", "Evaluates a policy checkpoint on its MuJoCo task.");
@@ -24,13 +58,47 @@ int main(int argc, char** argv) {
   const std::string& expert_opt =
       cli.option("expert", "", "expert checkpoint for the normalized score (default: the shipped data/experts/<task>.ck)");
   const int64_t& baselines = cli.integer("baselines", 1, "1: also evaluate the expert and a random policy");
+  const std::string& model = cli.option("model", "", "urdf task: the URDF file (package:// meshes need ROS_PACKAGE_PATH)");
+  const double& default_effort = cli.real("default-effort", 0, "urdf task: effort of joints without a limit");
+  const std::string& reference = cli.option("reference", "", "urdf task: demonstration bag to measure tracking against");
+  const std::string& reference_format = cli.option("reference-format", "native", "native | joint_state");
   if (!cli.parse(argc, argv)) return cli.exitCode();
   try {
     if (path.empty()) throw std::invalid_argument("--policy is required");
     PolicySnapshot snap = readPolicy(Checkpoint::read(path));
-    PolicyTask task = makePolicyTask(snap, path, task_opt, model_dir, uint64_t(seed), int(std::min<int64_t>(episodes, 8)), 0);
+    SimConfig config;
+    config.task = task_opt;
+    config.model = model;
+    config.model_dir = model_dir;
+    config.seed = uint64_t(seed);
+    config.num_envs = int(std::min<int64_t>(episodes, 8));
+    config.urdf.default_effort = default_effort;
+    config.urdf.package_path = [](const std::string& package) { return ros::package::getPath(package); };
+    PolicyTask task = makePolicyTask(snap, path, config);
     const SimConfig& sim = task.sim;
     MujocoVecEnv& env = *task.env;
+    if (reference.empty() && sim.task == "urdf")
+      throw std::invalid_argument("the urdf task has no reward: give --reference BAG to measure joint tracking");
+    if (!reference.empty()) {
+      if (sim.task != "urdf") throw std::invalid_argument("--reference measures joint tracking on the urdf task");
+      BagReadOptions ro;
+      ro.bags = {reference};
+      ro.format = parseBagFormat(reference_format);
+      ro.obs_dim = env.obsDim();
+      ro.act_dim = env.actDim();
+      const LoadedDemonstrations ref = readDemonstrations(ro);
+      const int k = int(std::min<int64_t>(episodes, int64_t(ref.set.trajectories.size())));
+      SimConfig one = sim;
+      one.num_envs = 1;
+      MujocoVecEnv policy_env(one), zero_env(one);
+      const double policy_error = trackingError(&snap, policy_env, ref.set, k);
+      const double zero_error = trackingError(nullptr, zero_env, ref.set, k);
+      std::printf("%s on %s: joint tracking error (RMS position) %.4f against %d episodes of %s; zero torque %.4f; "
+                  "ratio %.3f (seed %lld)\n",
+                  path.c_str(), env.info().model_path.c_str(), policy_error, k, reference.c_str(), zero_error,
+                  policy_error / zero_error, (long long)seed);
+      return 0;
+    }
     Rng rng{uint64_t(seed)};
     const std::vector<double> r = evaluatePolicy(snap.policy, snap.obs_norm, env, int(episodes), stochastic == 0, rng);
     const double mean = std::accumulate(r.begin(), r.end(), 0.0) / double(r.size());

@@ -1,9 +1,15 @@
-// record_demonstrations: runs a policy checkpoint on its task for K whole episodes in one
-// in-process MuJoCo env and records every step (observation before the step, the action sent
-// after clipping to the bounds, true reward, end flags, simulated time) to a demonstration bag
-// (gail_vr/demo/bag_format.h), then the info message. Prints each episode's return and the mean.
+// record_demonstrations: runs a policy checkpoint on its task (or, for a URDF robot, a scripted
+// PD controller) for K whole episodes in one in-process MuJoCo env and records every step
+// (observation before the step, the action sent after clipping to the bounds, true reward, end
+// flags, simulated time) to a demonstration bag (gail_vr/demo/bag_format.h), then the info
+// message. Prints each episode's return and the mean.
 //   rosrun gail_vr record_demonstrations --policy data/experts/hopper.ck --episodes 25 --output hopper.bag
+//   rosrun gail_vr record_demonstrations --task urdf --model robot.urdf --pd-target 0.8,-0.6 \
+//       --format joint_state --output robot.bag      # a robot's /joint_states + /expert/action
+#include <ros/package.h>
+
 #include <cstdio>
+#include <sstream>
 #include <stdexcept>
 
 #include "gail_vr/core/policy_io.h"
@@ -14,9 +20,60 @@
 
 using namespace gail_vr;
 
+namespace {
+
+std::vector<double> parseNumbers(const std::string& option, const std::string& text) {
+  std::vector<double> out;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    size_t used = 0;
+    double v = 0;
+    try {
+      v = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != item.size() || !std::isfinite(v))
+      throw std::invalid_argument("--" + option + ": '" + item + "' is not a finite number");
+    out.push_back(v);
+  }
+  return out;
+}
+
+// u = kp (target - q) - kd qdot per actuated joint, within the control range: a posture
+// controller standing in for a robot's own.
+struct PdController {
+  std::vector<int> qpos, dof;  // per actuator
+  std::vector<double> target;
+  double kp, kd;
+  PdController(const mjModel* m, std::vector<double> t, double kp_, double kd_) : target(std::move(t)), kp(kp_), kd(kd_) {
+    if (int(target.size()) != m->nu)
+      throw std::invalid_argument("--pd-target has " + std::to_string(target.size()) + " values, the robot has " +
+                                  std::to_string(m->nu) + " actuated joints");
+    for (int a = 0; a < m->nu; ++a) {
+      const int j = m->actuator_trnid[2 * a];
+      qpos.push_back(m->jnt_qposadr[j]);
+      dof.push_back(m->jnt_dofadr[j]);
+    }
+  }
+  Eigen::MatrixXd act(const mjModel* m, const Eigen::MatrixXd& obs) const {
+    Eigen::MatrixXd u(m->nu, 1);
+    for (int a = 0; a < m->nu; ++a) u(a, 0) = kp * (target[size_t(a)] - obs(qpos[size_t(a)], 0)) - kd * obs(m->nq + dof[size_t(a)], 0);
+    return u;
+  }
+};
+
+}  // namespace
+
 int main(int argc, char** argv) {
   Cli cli("record_demonstrations", "Records a policy checkpoint's episodes to a demonstration bag.");
-  const std::string& path = cli.option("policy", "", "policy or trainer checkpoint (required)");
+  const std::string& path = cli.option("policy", "", "policy or trainer checkpoint (or --pd-target)");
+  const std::string& pd_target = cli.option("pd-target", "", "urdf task: a PD controller's joint targets, one per actuator");
+  const double& kp = cli.real("kp", 20, "--pd-target: position gain [N m / rad]");
+  const double& kd = cli.real("kd", 2, "--pd-target: velocity gain [N m s / rad]");
+  const std::string& model = cli.option("model", "", "urdf task: the URDF file (package:// meshes need ROS_PACKAGE_PATH)");
+  const double& default_effort = cli.real("default-effort", 0, "urdf task: effort of joints without a limit");
   const int64_t& episodes = cli.integer("episodes", 10, "whole episodes to record");
   const std::string& output = cli.option("output", "", "bag file to write (required)");
   const std::string& task_opt = cli.option("task", "", "task (default: the checkpoint's)");
@@ -28,7 +85,9 @@ int main(int argc, char** argv) {
   const std::string& model_dir = cli.option("model-dir", defaultModelDir(), "directory of the task models");
   if (!cli.parse(argc, argv)) return cli.exitCode();
   try {
-    if (path.empty()) throw std::invalid_argument("--policy is required");
+    if (path.empty() == pd_target.empty()) throw std::invalid_argument("give one of --policy and --pd-target");
+    if (!pd_target.empty() && task_opt != "urdf")
+      throw std::invalid_argument("--pd-target drives a URDF robot: give --task urdf --model FILE");
     if (output.empty()) throw std::invalid_argument("--output is required");
     if (episodes < 1) throw std::invalid_argument("--episodes must be >= 1, got " + std::to_string(episodes));
     if (stochastic != 0 && stochastic != 1)
@@ -37,13 +96,37 @@ int main(int argc, char** argv) {
     wopt.format = parseBagFormat(format);
     wopt.compression = parseBagCompression(compression);
 
-    PolicySnapshot snap = readPolicy(Checkpoint::read(path));
-    PolicyTask task = makePolicyTask(snap, path, task_opt, model_dir, uint64_t(seed), 1, int(max_steps));
+    SimConfig config;
+    config.task = task_opt;
+    config.model = model;
+    config.model_dir = model_dir;
+    config.seed = uint64_t(seed);
+    config.max_episode_steps = int(max_steps);
+    config.urdf.default_effort = default_effort;
+    config.urdf.package_path = [](const std::string& package) { return ros::package::getPath(package); };
+    PolicyTask task;
+    PolicySnapshot snap;
+    std::unique_ptr<PdController> pd;
+    if (pd_target.empty()) {
+      snap = readPolicy(Checkpoint::read(path));
+      task = makePolicyTask(snap, path, config);
+    } else {
+      task.sim = config;
+      task.env = std::make_unique<MujocoVecEnv>(task.sim);
+      pd = std::make_unique<PdController>(task.env->model().get(), parseNumbers("pd-target", pd_target), kp, kd);
+    }
+    for (const std::string& w : task.env->info().warnings) std::fprintf(stderr, "record_demonstrations: %s\n", w.c_str());
     const SimConfig& sim = task.sim;
     MujocoVecEnv& env = *task.env;
+    if (sim.task == "urdf" && wopt.format == BagFormat::kJointState) {
+      const mjModel* m = env.model().get();
+      if (m->nq != m->njnt || m->nv != m->njnt) throw std::invalid_argument("the robot has joints with several dofs");
+      wopt.joint_names = env.info().joint_names;
+    }
 
     DemonstrationWriter writer(output, env.obsDim(), env.actDim(), wopt);
-    writer.setSource(sim.task, path, stochastic == 0, uint64_t(seed));
+    const std::string source = pd ? "pd-target " + pd_target : path;
+    writer.setSource(sim.task, source, pd || stochastic == 0, uint64_t(seed));
     const Eigen::VectorXd low = env.actionLow(), high = env.actionHigh();
     Rng rng{uint64_t(seed)};
     Eigen::MatrixXd obs, actions;
@@ -52,7 +135,9 @@ int main(int argc, char** argv) {
     env.reset(obs);
     while (writer.numEpisodes() < episodes) {
       const double sim_time = env.env(0).data()->time;  // of the observation about to be acted on
-      if (stochastic == 0) {
+      if (pd) {
+        actions = pd->act(env.model().get(), obs).cwiseMax(low).cwiseMin(high);
+      } else if (stochastic == 0) {
         actions = snap.act(obs, low, high);
       } else {
         snap.policy.sample(snap.obs_norm.normalize(obs), rng, actions, log_probs);
@@ -75,7 +160,7 @@ int main(int argc, char** argv) {
     double mean = 0;
     for (double r : writer.episodeReturns()) mean += r / double(writer.numEpisodes());
     std::printf("%s on %s: mean return %.2f over %d episodes (%s actions, seed %lld); wrote %s (%lld steps, %s, %s)\n",
-                path.c_str(), sim.task.c_str(), mean, writer.numEpisodes(), stochastic ? "sampled" : "mean",
+                source.c_str(), sim.task.c_str(), mean, writer.numEpisodes(), stochastic ? "sampled" : "mean",
                 (long long)seed, output.c_str(), (long long)writer.numSteps(), format.c_str(), compression.c_str());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "record_demonstrations: %s\n", e.what());

@@ -426,7 +426,24 @@ TEST(DemoBadInput, JointStateWrongDimensionNamesAndFields) {
     const std::string path = tempPath("velocity.bag");
     writeJointStates(path, s);
     expectMentions(readError(jointStateOptions(path)), path,
-                   {"/joint_states", "message 1", "velocity has 3 values, expected none"});
+                   {"/joint_states", "message 1", "velocity has 3 values, expected none (message 0 has none)"});
+  }
+  {
+    JointStateStream s = goodJointStates();
+    for (auto& js : s.states) js.velocity = {0, 0, 0};
+    s.states[6].velocity.pop_back();
+    const std::string path = tempPath("velocity_size.bag");
+    writeJointStates(path, s);
+    expectMentions(readError(jointStateOptions(path)), path,
+                   {"/joint_states", "message 6", "velocity has 2 values, expected one per position (3)"});
+  }
+  {
+    JointStateStream s = goodJointStates();
+    for (auto& js : s.states) js.velocity = {0, 0, 0};
+    s.states[3].velocity[1] = std::nan("");
+    const std::string path = tempPath("velocity_nan.bag");
+    writeJointStates(path, s);
+    expectMentions(readError(jointStateOptions(path)), path, {"/joint_states", "message 3", "velocity[1]"});
   }
   {
     JointStateStream s = goodJointStates();

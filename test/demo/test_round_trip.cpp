@@ -161,6 +161,42 @@ TEST(DemoRoundTrip, BagLayoutIsTheDocumentedOne) {
   EXPECT_EQ(a0->layout.dim[0].size, 3u);
 }
 
+TEST(DemoRoundTrip, RobotJointStatesCarryPositionThenVelocityBitExact) {
+  // A robot's layout: name = its joints, the observation = position then velocity (here the
+  // hopper's first 10 observation entries stand for 5 joints).
+  std::vector<RecordedEpisode> episodes = hopperEpisodes();
+  for (RecordedEpisode& ep : episodes) ep.obs = Eigen::MatrixXd(ep.obs.topRows(10));
+  const std::vector<std::string> joints = {"j0", "j1", "j2", "j3", "j4"};
+  const std::string path = tempPath("robot.bag");
+  DemonstrationWriterOptions w;
+  w.format = BagFormat::kJointState;
+  w.joint_names = joints;
+  writeEpisodes(episodes, path, w);
+
+  rosbag::Bag bag(path, rosbag::bagmode::Read);
+  rosbag::View states(bag, rosbag::TopicQuery("/joint_states"));
+  auto first = states.begin()->instantiate<sensor_msgs::JointState>();
+  ASSERT_TRUE(first);
+  EXPECT_EQ(first->name, joints);
+  ASSERT_EQ(first->position.size(), 5u);
+  ASSERT_EQ(first->velocity.size(), 5u);
+  EXPECT_EQ(first->position[4], episodes[0].obs(4, 0));
+  EXPECT_EQ(first->velocity[0], episodes[0].obs(5, 0));
+
+  BagReadOptions r = jointStateOptions(path);
+  const LoadedDemonstrations d = readDemonstrations(r);
+  ASSERT_EQ(d.set.obsDim(), 10);
+  ASSERT_EQ(d.set.trajectories.size(), episodes.size());
+  for (size_t k = 0; k < episodes.size(); ++k) {
+    const Trajectory& t = d.set.trajectories[k];
+    EXPECT_TRUE(bitwiseEqual(d.set.obs.middleCols(t.start, t.length), episodes[k].obs)) << k;
+    EXPECT_TRUE(bitwiseEqual(d.set.actions.middleCols(t.start, t.length), episodes[k].actions)) << k;
+  }
+
+  DemonstrationWriterOptions odd = w;  // 11 values are no position + velocity pair
+  EXPECT_THROW(DemonstrationWriter(tempPath("odd.bag"), 11, 3, odd), DemonstrationError);
+}
+
 TEST(DemoRoundTrip, SeveralFilesAreAppendedInOrder) {
   const std::string a = tempPath("a.bag"), b = tempPath("b.bag");
   writeEpisodes(hopperEpisodes(), a, {});

@@ -147,11 +147,46 @@ TEST(DemoTools, RecordThenRead) {
 TEST(DemoTools, RecordErrors) {
   const ToolRun no_policy = run(kRecord + " --output " + tempPath("x.bag"));
   EXPECT_EQ(no_policy.exit_code, 1);
-  EXPECT_TRUE(contains(no_policy.output, "--policy is required")) << no_policy.output;
+  EXPECT_TRUE(contains(no_policy.output, "give one of --policy and --pd-target")) << no_policy.output;
   const ToolRun bad_ck = run(kRecord + " --policy " + tempPath("none.ck") + " --output " + tempPath("x.bag"));
   EXPECT_EQ(bad_ck.exit_code, 1) << bad_ck.output;
   const ToolRun bad_format =
       run(kRecord + " --policy " + hopperPolicy() + " --format csv --output " + tempPath("x.bag"));
   EXPECT_EQ(bad_format.exit_code, 1);
   EXPECT_TRUE(contains(bad_format.output, "unknown bag format 'csv'")) << bad_format.output;
+}
+
+// A scripted PD controller on the URDF test robot (package:// meshes, resolved through the
+// package path given here), recorded in a robot's layout: joint names, position, velocity.
+TEST(DemoTools, RecordsAScriptedUrdfRobotAsJointStates) {
+  const std::string env = std::string("ROS_PACKAGE_PATH=") + GAIL_VR_SOURCE_DIR + " ";
+  const std::string arm = std::string(GAIL_VR_SOURCE_DIR) + "/test/urdf/gripper_arm.urdf";
+  const std::string bag = tempPath("arm.bag");
+  const std::string args = " --task urdf --model " + arm + " --format joint_state --episodes 2 --max-episode-steps 50";
+  const ToolRun ok = run(env + kRecord + args + " --default-effort 4 --pd-target 1.0,-1.2,0.03 --output " + bag);
+  ASSERT_EQ(ok.exit_code, 0) << ok.output;
+  EXPECT_TRUE(contains(ok.output, "joint 'elbow' has no effort limit: using the default effort 4")) << ok.output;
+  const LoadedDemonstrations d = readDemonstrations(jointStateOptions(bag));
+  ASSERT_EQ(d.set.trajectories.size(), 2u);
+  EXPECT_EQ(d.set.size(), 100);
+  ASSERT_EQ(d.set.obsDim(), 8);  // 4 joints (the mimic finger included): position, velocity
+  ASSERT_EQ(d.set.actDim(), 3);  // 3 motors (the mimic finger has none)
+  EXPECT_NEAR(d.set.obs(0, 49), 1.0, 0.3);   // the shoulder went towards its target
+  EXPECT_NEAR(d.set.obs(3, 49), d.set.obs(2, 49), 1e-3);  // the fingers move together
+  EXPECT_EQ(d.summary.policy, "pd-target 1.0,-1.2,0.03");
+  rosbag::Bag b(bag, rosbag::bagmode::Read);
+  rosbag::View states(b, rosbag::TopicQuery("/joint_states"));
+  EXPECT_EQ(states.begin()->instantiate<sensor_msgs::JointState>()->name,
+            (std::vector<std::string>{"shoulder", "elbow", "finger_left", "finger_right"}));
+
+  const ToolRun no_effort = run(env + kRecord + args + " --pd-target 1,1,0 --output " + tempPath("y.bag"));
+  EXPECT_EQ(no_effort.exit_code, 1);
+  EXPECT_TRUE(contains(no_effort.output, "joint 'elbow' has no positive effort limit")) << no_effort.output;
+  const ToolRun count = run(env + kRecord + args + " --default-effort 4 --pd-target 1,1 --output " + tempPath("y.bag"));
+  EXPECT_EQ(count.exit_code, 1);
+  EXPECT_TRUE(contains(count.output, "--pd-target has 2 values, the robot has 3 actuated joints")) << count.output;
+  const ToolRun no_path = run("ROS_PACKAGE_PATH=/nonexistent " + kRecord + args +
+                              " --default-effort 4 --pd-target 1,1,0 --output " + tempPath("y.bag"));
+  EXPECT_EQ(no_path.exit_code, 1);
+  EXPECT_TRUE(contains(no_path.output, "names package 'gail_vr', which is not on the ROS package path")) << no_path.output;
 }

@@ -582,6 +582,10 @@ TEST(SimNode, BadParameterExitsAtStartNamingIt) {
       {"_seed:=-3", "~seed"},
       {"_model:=/nonexistent/robot.xml", "~model: cannot read '/nonexistent/robot.xml'"},
       {"_task:=urdf", "~model (the URDF file) is required"},
+      {"_task:=hopper _default_effort:=3", "~default_effort and ~actuators apply to ~task 'urdf' only"},
+      // The URDF loader's message, its package:// meshes resolved through the ROS package path.
+      {"_task:=urdf _model:=" GAIL_VR_MODEL_DIR "/../test/urdf/gripper_arm.urdf",
+       "joint 'elbow' has no positive effort limit: give it one in the URDF, or a default effort (sim_node ~default_effort"},
   };
   int k = 0;
   for (const Case& c : cases) {

@@ -1,6 +1,13 @@
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <fstream>
+#include <sstream>
 
 #include "gail_vr/sim/mujoco_vec_env.h"
 #include "gail_vr/sim/urdf_task.h"
@@ -273,6 +280,139 @@ TEST(UrdfTask, ArmLoadsWithTheFileJointNamesLimitsAndEffortMotors) {
   EXPECT_LT(std::abs(s.obs(2, 1)), 0.1);    // the unactuated arm barely moved
   EXPECT_EQ(s.reward[0], 0.0);
   EXPECT_THROW(readUrdf("/nonexistent.urdf"), std::runtime_error);
+}
+
+
+// ---------------------------------------------------------------- a real robot description
+// test/urdf/gripper_arm.urdf: package:// STL meshes, a fixed joint, a continuous joint without an
+// effort limit, a mimic joint.
+
+std::string gripperArm() { return std::string(GAIL_VR_TEST_DIR) + "/urdf/gripper_arm.urdf"; }
+
+UrdfOptions armOptions() {
+  UrdfOptions o;
+  o.package_path = [](const std::string& p) { return p == "gail_vr" ? std::string(GAIL_VR_SOURCE_DIR) : ""; };
+  o.default_effort = 4;
+  return o;
+}
+
+std::string urdfError(const std::string& path, const UrdfOptions& options) {
+  try {
+    UrdfRobot robot = readUrdf(path, options);
+    compileUrdf(path, robot, options);
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// A directory of its own with a copy of the gripper arm's meshes/ and the arm's URDF with `from`
+// replaced by `to` as robot.urdf (so that relative mesh paths have a meaning).
+struct EditedArm {
+  std::string dir, path;
+  EditedArm(const std::string& from, const std::string& to) {
+    char tmpl[] = "/tmp/gail_vr_urdf_test_XXXXXX";
+    dir = mkdtemp(tmpl);
+    std::stringstream text;
+    text << std::ifstream(gripperArm()).rdbuf();
+    std::string s = text.str();
+    for (size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size()))
+      s.replace(at, from.size(), to);
+    path = dir + "/robot.urdf";
+    std::ofstream(path) << s;
+    mkdir((dir + "/meshes").c_str(), 0755);
+    for (const char* mesh : {"upper_arm.stl", "forearm.stl"})
+      std::ofstream(dir + "/meshes/" + mesh, std::ios::binary)
+          << std::ifstream(std::string(GAIL_VR_TEST_DIR) + "/urdf/meshes/" + mesh, std::ios::binary).rdbuf();
+  }
+  ~EditedArm() {
+    for (const char* mesh : {"upper_arm.stl", "forearm.stl"}) std::remove((dir + "/meshes/" + mesh).c_str());
+    rmdir((dir + "/meshes").c_str());
+    std::remove(path.c_str());
+    rmdir(dir.c_str());
+  }
+};
+
+TEST(UrdfTask, RealDescriptionLoadsWithMeshesFixedMimicAndDefaultEffort) {
+  SimConfig c;
+  c.task = "urdf";
+  c.model = gripperArm();
+  c.urdf = armOptions();
+  c.urdf.actuators["finger_left"] = {2.0, -1.0, 1.0};
+  MujocoVecEnv env(c);
+  const mjModel* m = env.model().get();
+  EXPECT_EQ(m->njnt, 4);   // shoulder, elbow, finger_left, finger_right; wrist_mount merged away
+  EXPECT_EQ(m->nmesh, 2);  // the two STL boxes, read through package://
+  EXPECT_EQ(m->neq, 1);    // the mimic constraint
+  EXPECT_EQ(env.info().joint_names, (std::vector<std::string>{"shoulder", "elbow", "finger_left", "finger_right"}));
+  EXPECT_EQ(env.info().actuator_names, (std::vector<std::string>{"shoulder", "elbow", "finger_left"}));
+  EXPECT_EQ(env.obsDim(), 8);
+  EXPECT_EQ(env.info().observation_names[0], "shoulder/position");
+  EXPECT_EQ(env.info().observation_names[7], "finger_right/velocity");
+  const double low[3] = {-8, -4, -1}, high[3] = {8, 4, 1};  // URDF effort, default effort, ~actuators range
+  for (int a = 0; a < 3; ++a) {
+    EXPECT_DOUBLE_EQ(env.info().action_low[a], low[a]);
+    EXPECT_DOUBLE_EQ(env.info().action_high[a], high[a]);
+  }
+  EXPECT_DOUBLE_EQ(m->actuator_gear[6 * 2], 2.0);
+  ASSERT_EQ(env.info().warnings.size(), 1u);
+  EXPECT_NE(env.info().warnings[0].find("joint 'elbow' has no effort limit: using the default effort 4"), std::string::npos);
+
+  // The right finger follows the left one; the hanging arm swings with a shoulder torque.
+  Eigen::MatrixXd obs;
+  env.reset(obs);
+  StepResult s;
+  const Eigen::Vector3d a(3.0, 0.0, 0.5);
+  for (int t = 0; t < 50; ++t) env.step(a, s);
+  EXPECT_GT(s.obs(2, 0), 0.02);
+  EXPECT_NEAR(s.obs(3, 0), s.obs(2, 0), 1e-3);
+  EXPECT_GT(s.obs(0, 0), 0.3);
+}
+
+TEST(UrdfTask, UnusableDescriptionsAreRefusedNamingWhatAndWhere) {
+  const std::string arm = gripperArm();
+  UrdfOptions no_default = armOptions();
+  no_default.default_effort = 0;
+  EXPECT_NE(urdfError(arm, no_default).find("joint 'elbow' has no positive effort limit"), std::string::npos);
+
+  UrdfOptions no_ros = armOptions();
+  no_ros.package_path = nullptr;
+  const std::string e1 = urdfError(arm, no_ros);
+  EXPECT_NE(e1.find("collision mesh 'package://gail_vr/test/urdf/meshes/"), std::string::npos) << e1;
+  EXPECT_NE(e1.find("needs the ROS package path"), std::string::npos) << e1;
+
+  UrdfOptions elsewhere = armOptions();
+  elsewhere.package_path = [](const std::string&) { return std::string(); };
+  EXPECT_NE(urdfError(arm, elsewhere).find("names package 'gail_vr', which is not on the ROS package path"),
+            std::string::npos);
+
+  const EditedArm dae("meshes/forearm.stl", "meshes/forearm.dae");
+  const std::string e2 = urdfError(dae.path, armOptions());
+  EXPECT_NE(e2.find("link 'forearm': collision mesh 'package://gail_vr/test/urdf/meshes/forearm.dae' is COLLADA"),
+            std::string::npos) << e2;
+  EXPECT_NE(e2.find("convert it to STL"), std::string::npos) << e2;
+
+  const EditedArm missing("package://gail_vr/test/urdf/meshes/forearm.stl", "meshes/nothing.stl");
+  const std::string e3 = urdfError(missing.path, armOptions());
+  EXPECT_NE(e3.find("collision mesh 'meshes/nothing.stl' resolves to '" + missing.dir +
+                    "/meshes/nothing.stl', which cannot be read"),
+            std::string::npos) << e3;
+
+  // A relative path is the URDF's directory's; file:// and absolute paths are taken as they are.
+  const EditedArm relative("package://gail_vr/test/urdf/meshes/", "meshes/");
+  EXPECT_EQ(urdfError(relative.path, no_ros), "");
+  const EditedArm file_uri("package://gail_vr/", "file://" + std::string(GAIL_VR_SOURCE_DIR) + "/");
+  EXPECT_EQ(urdfError(file_uri.path, no_ros), "");
+
+  UrdfOptions bad_act = armOptions();
+  bad_act.actuators["finger_right"] = {};
+  EXPECT_NE(urdfError(arm, bad_act).find("actuator options for 'finger_right', which is no actuated joint"),
+            std::string::npos);
+  bad_act.actuators = {{"wrist", {}}};
+  EXPECT_NE(urdfError(arm, bad_act).find("'wrist'"), std::string::npos);
+
+  const EditedArm floating("type=\"continuous\"", "type=\"floating\"");
+  EXPECT_NE(urdfError(floating.path, armOptions()).find("joint 'elbow' is floating or planar"), std::string::npos);
 }
 
 }  // namespace

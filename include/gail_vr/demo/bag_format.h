@@ -13,8 +13,12 @@
 //                       not care); optional for readers, always written by DemonstrationWriter.
 //
 // joint_state (the shape of a real robot's recording; no reward, no episode flags):
-//   /joint_states       sensor_msgs/JointState: name = the observation labels ("obs_0", ... unless
-//                       given), position = the observation (obs_dim), velocity and effort empty;
+//   /joint_states       sensor_msgs/JointState, either of two layouts (the same in every message):
+//                         a robot's: name = its joints, position and velocity one per joint, the
+//                         observation = position then velocity (a URDF task's layout);
+//                         generic: name = the observation labels ("obs_0", ... unless given),
+//                         position = the observation, velocity empty.
+//                       effort, if any, is ignored (a measurement; the command is the action).
 //                       header.stamp = bag time.
 //   /expert/action      std_msgs/Float64MultiArray: data = the action (act_dim) sent from that
 //                       observation, layout.dim = [{"action", act_dim, act_dim}], data_offset 0;

@@ -11,7 +11,7 @@
 //     a step after the episode's end; episode numbers with a hole; an episode without terminated or
 //     truncated at its end ("truncated bag");
 //   joint_state: a state or action without a partner within pair_tolerance; joint names or layout
-//     changing; velocity/effort present (the observation is position only); stamps going backwards;
+//     changing; velocity in some messages only or not one per position; stamps going backwards;
 //   an info message that disagrees with the data (dims, episode count, lengths, returns; zeros and
 //     empty arrays count as "not stated"), more than one of them, or different tasks in different files.
 // Each file is one recording: its episodes are read on their own and appended in file order.

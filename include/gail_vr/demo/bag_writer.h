@@ -28,7 +28,11 @@ struct DemonstrationWriterOptions {
   BagFormat format = BagFormat::kNative;
   BagCompression compression = BagCompression::kLz4;
   DemoTopics topics;
-  std::vector<std::string> observation_names;  // joint_state: JointState.name; empty: "obs_0", "obs_1", ...
+  // joint_state: with joint_names (a robot's layout), JointState.name = joint_names, position =
+  // the first half of the observation, velocity = the second (obs_dim = 2 x joints); without,
+  // name = observation_names (empty: "obs_0", "obs_1", ...) and position = the observation.
+  std::vector<std::string> joint_names;
+  std::vector<std::string> observation_names;
   double start_time = 1.0;                     // [s] bag time of the first observation (must be > 0)
   double episode_gap = 1.0;                    // [s] between the last step of an episode and the first of the next
 };

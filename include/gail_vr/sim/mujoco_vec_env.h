@@ -9,6 +9,7 @@
 #include "gail_vr/core/vec_env.h"
 #include "gail_vr/sim/mujoco_env.h"
 #include "gail_vr/sim/thread_pool.h"
+#include "gail_vr/sim/urdf_task.h"
 
 namespace gail_vr {
 
@@ -21,6 +22,7 @@ struct SimConfig {
   int max_episode_steps = 0;    // 0: the task's own limit
   int num_threads = 1;
   int frame_skip = 5;           // urdf task only
+  UrdfOptions urdf;             // urdf task only: package path, default effort, actuator gains and ranges
   void validate() const;        // throws std::invalid_argument naming the bad field
 };
 
@@ -30,6 +32,8 @@ struct TaskInfo {
   double dt = 0;  // seconds per env step
   Eigen::VectorXd action_low, action_high;
   std::vector<std::string> joint_names, body_names, actuator_names;
+  std::vector<std::string> observation_names;  // urdf task: urdfObservationNames; else empty
+  std::vector<std::string> warnings;           // what the model loader chose (urdf: default efforts)
 };
 
 class MujocoVecEnv : public VecEnv {

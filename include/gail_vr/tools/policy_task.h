@@ -15,17 +15,14 @@ struct PolicyTask {
   std::unique_ptr<MujocoVecEnv> env;
 };
 
-// Throws std::invalid_argument naming the checkpoint when it names no task (and none is given)
-// or when its obs/act dimensions differ from the task's.
-inline PolicyTask makePolicyTask(const PolicySnapshot& snap, const std::string& path, const std::string& task,
-                                 const std::string& model_dir, uint64_t seed, int num_envs, int max_episode_steps) {
+// `sim` with an empty task takes the checkpoint's. Throws std::invalid_argument naming the
+// checkpoint when it names no task (and none is given) or when its obs/act dimensions differ
+// from the task's.
+inline PolicyTask makePolicyTask(const PolicySnapshot& snap, const std::string& path, SimConfig sim) {
   PolicyTask out;
-  out.sim.task = task.empty() ? snap.task : task;
+  out.sim = std::move(sim);
+  if (out.sim.task.empty()) out.sim.task = snap.task;
   if (out.sim.task.empty()) throw std::invalid_argument(path + " names no task: pass --task");
-  out.sim.model_dir = model_dir;
-  out.sim.seed = seed;
-  out.sim.num_envs = num_envs;
-  out.sim.max_episode_steps = max_episode_steps;
   out.env = std::make_unique<MujocoVecEnv>(out.sim);
   const MujocoVecEnv& env = *out.env;
   if (env.obsDim() != snap.policy.obsDim() || env.actDim() != snap.policy.actDim())

@@ -1,0 +1,94 @@
+"""docs/OWN_ROBOT.md, command by command, on test/urdf/gripper_arm.urdf (package:// STL meshes,
+a fixed joint, a joint without an effort limit, a mimic joint): record a robot's /joint_states
+bag from a scripted controller, inspect it, look at the simulator's layout and its robot at
+rest, train with train.launch, and measure how well the policy tracks the demonstrations."""
+
+import os
+import re
+import signal
+import subprocess
+import sys
+import time
+
+import yaml
+
+package_dir = os.path.dirname(os.path.dirname(os.path.dirname(os.path.realpath(__file__))))
+sys.path.insert(0, os.path.join(package_dir, "scripts"))
+from gail_vr_study.runner import free_port, ros_env  # noqa: E402
+
+ARM = os.path.join(package_dir, "test", "urdf", "gripper_arm.urdf")
+SIM_PARAMS = os.path.join(package_dir, "test", "urdf", "gripper_arm_sim.yaml")
+
+
+def run(cmd, env, timeout=120):
+    p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL, env=env,
+                       timeout=timeout, text=True)
+    return p.returncode, p.stdout
+
+
+def test_a_urdf_robot_from_joint_states_to_a_tracking_policy(tmp_path):
+    port = free_port()
+    env = ros_env(port, tmp_path / "ros_log")
+    bag = str(tmp_path / "arm.bag")
+
+    # 1. The demonstrations: a PD controller on the simulated robot, recorded as a robot would be.
+    code, out = run(["rosrun", "gail_vr", "record_demonstrations", "--task", "urdf", "--model", ARM,
+                     "--default-effort", "4", "--pd-target", "1.0,-1.2,0.03", "--format", "joint_state",
+                     "--episodes", "10", "--max-episode-steps", "200", "--output", bag], env)
+    assert code == 0, out
+    assert "wrote " + bag + " (2000 steps, joint_state" in out, out
+
+    # 2. What the bag holds.
+    code, out = run(["rosrun", "gail_vr", "inspect_demonstrations", "--format", "joint_state", "--bag", bag], env)
+    assert code == 0, out
+    assert re.search(r"trajectories:\s+10 ", out) and re.search(r"obs_dim:\s+8\n", out), out
+    assert re.search(r"act_dim:\s+3\n", out), out
+
+    # 3. The simulator: its observation/action layout, and the robot at rest on /joint_states;
+    #    with a gentler gripper than the URDF's 5 N.
+    sim_params = tmp_path / "sim.yaml"
+    sim_params.write_text(open(SIM_PARAMS).read() + "actuators:\n  finger_left: {ctrl_range: [-1, 1]}\n")
+    sim = subprocess.Popen(["roslaunch", "-p", str(port), "gail_vr", "sim.launch", "task:=urdf", f"model:={ARM}",
+                            f"sim_params:={sim_params}"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                           stdin=subprocess.DEVNULL, env=env, text=True, start_new_session=True)
+    try:
+        info = ""
+        for _ in range(60):
+            code, info = run(["rosservice", "call", "/sim/get_task_info"], env, timeout=30)
+            if code == 0:
+                break
+            time.sleep(0.5)
+        assert code == 0, info
+        info = yaml.safe_load(info)
+        joints = ["shoulder", "elbow", "finger_left", "finger_right"]
+        assert info["observation_names"] == [j + "/position" for j in joints] + [j + "/velocity" for j in joints]
+        assert info["actuator_names"] == joints[:3]
+        assert info["action_high"] == [8.0, 4.0, 1.0]  # URDF effort, ~default_effort, ~actuators
+        assert info["max_episode_steps"] == 200
+        code, state = run(["rostopic", "echo", "-n", "1", "/joint_states"], env, timeout=30)
+        assert code == 0, state
+        assert yaml.safe_load(state.split("---")[0])["name"] == joints, state
+    finally:
+        os.killpg(sim.pid, signal.SIGINT)
+        log = sim.communicate(timeout=30)[0]
+    assert "joint 'elbow' has no effort limit: using the default effort 4" in log, log[-3000:]
+
+    # 4. Training on the bag through the three nodes.
+    run_dir = tmp_path / "run"
+    code, log = run(["roslaunch", "-p", str(port), "gail_vr", "train.launch", "task:=urdf", f"urdf:={ARM}",
+                     f"sim_params:={SIM_PARAMS}", f"demos:={bag}", "demo_format:=joint_state", "subsample:=1",
+                     "seed:=1", f"output_dir:={run_dir}"], env, timeout=600)
+    result = (run_dir / "result.txt").read_text() if (run_dir / "result.txt").exists() else ""
+    assert "task urdf, algorithm gail_vr, seed 1" in result, log[-3000:]
+    assert "demonstrations: 10 trajectories, 2000 pairs" in log, log[-3000:]
+
+    # 5. How well the policy's joint trajectories follow the demonstrations'.
+    code, out = run(["rosrun", "gail_vr", "evaluate_policy", "--policy", str(run_dir / "checkpoint.ck"), "--model",
+                     ARM, "--default-effort", "4", "--reference", bag, "--reference-format", "joint_state"], env)
+    assert code == 0, out
+    m = re.search(r"joint tracking error \(RMS position\) ([0-9.]+) .* zero torque ([0-9.]+); ratio ([0-9.]+)", out)
+    assert m, out
+    print(out)
+    error, zero, ratio = (float(g) for g in m.groups())
+    assert zero > 0.5, out  # the reach is large: left alone the arm hangs far from the demonstrations
+    assert error < 0.08 and ratio < 0.15, out
