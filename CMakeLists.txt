@@ -45,7 +45,10 @@ add_library(gail_vr_core
   src/core/rng.cpp
   src/core/rollout.cpp
   src/core/stats_log.cpp
+  src/core/policy_updater.cpp
+  src/core/reward_model.cpp
   src/core/trainer.cpp
+  src/core/trainer_config.cpp
   src/core/variance_regularizer.cpp
   src/core/vec_env.cpp)
 target_include_directories(gail_vr_core PUBLIC include)

@@ -131,7 +131,7 @@ void ppoEpoch(benchmark::State& state) {
 // --- Discriminator ------------------------------------------------------------------------------
 
 void discEpoch(benchmark::State& state, double gp_coef) {
-  constexpr int kSamples = 2048, kMinibatches = 4, kMb = kSamples / kMinibatches;
+  constexpr int kSamples = 2048, kMinibatches = 4;
   constexpr int kIn = kObs + kAct;
   Rng rng(4);
   gail_vr::DiscriminatorConfig config;  // BCE, 100x100 tanh, Adam 3e-4
@@ -144,23 +144,9 @@ void discEpoch(benchmark::State& state, double gp_coef) {
   const Eigen::MatrixXd expert = randomNormal(kIn, kSamples, rng, 0.5, 1.0);
   const Eigen::MatrixXd policy = randomNormal(kIn, kSamples, rng, 0.0, 1.0);
 
-  // One epoch as Trainer::updateDiscriminator does it: shuffle the policy samples, gather each
-  // minibatch (expert columns drawn at random), one step per minibatch.
-  std::vector<Eigen::Index> order(kSamples);
-  std::iota(order.begin(), order.end(), 0);
-  Eigen::MatrixXd mb_policy(kIn, kMb), mb_expert(kIn, kMb);
-  auto epoch = [&] {
-    double loss = 0;
-    rng.shuffle(order);
-    for (int m = 0; m < kMinibatches; ++m) {
-      for (Eigen::Index k = 0; k < kMb; ++k) {
-        mb_policy.col(k) = policy.col(order[m * kMb + k]);
-        mb_expert.col(k) = expert.col(Eigen::Index(rng.below(kSamples)));
-      }
-      loss += disc.step(mb_expert, mb_policy, nullptr, rng).loss;
-    }
-    return loss;
-  };
+  // One epoch of Discriminator::update, as a trainer runs it: shuffled policy minibatches, each
+  // with expert columns drawn at random, one step per minibatch.
+  auto epoch = [&] { return disc.update(expert, policy, 1, kMinibatches, rng).loss; };
   epoch();  // warm-up: sizes the workspaces
 
   const Eigen::VectorXd params0 = disc.net().params();

@@ -1,6 +1,7 @@
 #include "gail_vr/core/discriminator.h"
 
 #include <cmath>
+#include <numeric>
 #include <stdexcept>
 
 namespace gail_vr {
@@ -108,6 +109,41 @@ double Discriminator::lossAndGradient(const Eigen::MatrixXd& expert, const Eigen
     if (stats) stats->gp = gp;
   }
   return total;
+}
+
+DiscriminatorStepStats Discriminator::update(const Eigen::MatrixXd& expert, const Eigen::MatrixXd& policy, int epochs,
+                                             int minibatches, Rng& rng, VarianceRegularizer* regularizer) {
+  const Eigen::Index n = policy.cols(), M = expert.cols();
+  const Eigen::Index mb = n / minibatches;
+  if (mb < 1) throw std::invalid_argument("disc_minibatches exceeds the rollout size");
+  std::vector<Eigen::Index> order(static_cast<size_t>(n));
+  std::iota(order.begin(), order.end(), 0);
+  Eigen::MatrixXd mb_policy(policy.rows(), mb), mb_expert(expert.rows(), mb);
+  Eigen::VectorXd weights(mb);
+  DiscriminatorStepStats mean;
+  for (int epoch = 0; epoch < epochs; ++epoch) {
+    if (regularizer) regularizer->prepare(reward(policy));
+    rng.shuffle(order);
+    mean = DiscriminatorStepStats();
+    for (int m = 0; m < minibatches; ++m) {
+      for (Eigen::Index k = 0; k < mb; ++k) {
+        const Eigen::Index i = order[size_t(m * mb + k)];
+        mb_policy.col(k) = policy.col(i);
+        mb_expert.col(k) = expert.col(Eigen::Index(rng.below(uint64_t(M))));
+        if (regularizer) weights[k] = regularizer->weight(i, mb);
+      }
+      const DiscriminatorStepStats s = step(mb_expert, mb_policy, regularizer ? &weights : nullptr, rng);
+      mean.loss += s.loss;
+      mean.gp += s.gp;
+      mean.expert_accuracy += s.expert_accuracy;
+      mean.policy_accuracy += s.policy_accuracy;
+    }
+    mean.loss /= minibatches;
+    mean.gp /= minibatches;
+    mean.expert_accuracy /= minibatches;
+    mean.policy_accuracy /= minibatches;
+  }
+  return mean;
 }
 
 DiscriminatorStepStats Discriminator::step(const Eigen::MatrixXd& expert, const Eigen::MatrixXd& policy,

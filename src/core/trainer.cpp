@@ -10,70 +10,6 @@
 
 namespace gail_vr {
 
-Algorithm parseAlgorithm(const std::string& name) {
-  if (name == "ppo") return Algorithm::Ppo;
-  if (name == "gail_vr") return Algorithm::GailVr;
-  if (name == "gail") return Algorithm::Gail;
-  if (name == "gail_gp") return Algorithm::GailGp;
-  if (name == "wgail") return Algorithm::Wgail;
-  if (name == "bc") return Algorithm::Bc;
-  throw std::invalid_argument("unknown algorithm '" + name + "' (expected ppo, gail_vr, gail, gail_gp, wgail or bc)");
-}
-
-std::string algorithmName(Algorithm a) {
-  switch (a) {
-    case Algorithm::Ppo: return "ppo";
-    case Algorithm::GailVr: return "gail_vr";
-    case Algorithm::Gail: return "gail";
-    case Algorithm::GailGp: return "gail_gp";
-    case Algorithm::Wgail: return "wgail";
-    case Algorithm::Bc: return "bc";
-  }
-  return "?";
-}
-
-bool isAdversarial(Algorithm a) { return a != Algorithm::Ppo && a != Algorithm::Bc; }
-
-RewardNormalization parseRewardNormalization(const std::string& name) {
-  if (name == "none") return RewardNormalization::None;
-  if (name == "return_std") return RewardNormalization::ReturnStd;
-  throw std::invalid_argument("unknown reward_normalization '" + name + "' (expected none or return_std)");
-}
-
-DiscObsNormalizer parseDiscObsNormalizer(const std::string& name) {
-  if (name == "shared") return DiscObsNormalizer::Shared;
-  if (name == "expert") return DiscObsNormalizer::Expert;
-  throw std::invalid_argument("unknown disc_obs_normalizer '" + name + "' (expected shared or expert)");
-}
-
-void TrainerConfig::validate() const {
-  auto require = [](bool ok, const std::string& what) {
-    if (!ok) throw std::invalid_argument("invalid trainer config: " + what);
-  };
-  require(total_env_steps > 0, "total_env_steps must be > 0");
-  require(num_steps > 0, "num_steps must be > 0");
-  require(env_groups > 0, "env_groups must be > 0");
-  require(gamma > 0 && gamma <= 1, "gamma must be in (0, 1]");
-  require(gae_lambda >= 0 && gae_lambda <= 1, "gae_lambda must be in [0, 1]");
-  require(ppo.epochs > 0, "ppo.epochs must be > 0");
-  require(ppo.minibatches > 0, "ppo.minibatches must be > 0");
-  require(ppo.clip > 0, "ppo.clip must be > 0");
-  require(ppo.value_coef >= 0, "ppo.value_coef must be >= 0");
-  require(disc_epochs > 0, "disc_epochs must be > 0");
-  require(disc_minibatches > 0, "disc_minibatches must be > 0");
-  require(vr_lambda >= 0, "vr_lambda must be >= 0");
-  require(reward_histogram_bins > 0, "reward_histogram_bins must be > 0");
-  require(return_window > 0, "return_window must be > 0");
-  require(obs_clip > 0, "obs_clip must be > 0");
-  require(algorithm != Algorithm::Bc || bc.epochs > 0, "bc.epochs must be > 0 for algorithm bc");
-  require(!(algorithm == Algorithm::Gail || algorithm == Algorithm::GailVr) || discriminator.gp_coef == 0,
-          "discriminator.gp_coef must be 0 for " + algorithmName(algorithm) +
-              " (the gradient penalty is gail_gp's; use algorithm gail_gp)");
-  for (int h : policy_hidden) require(h > 0, "policy_hidden sizes must be > 0");
-  for (int h : value_hidden) require(h > 0, "value_hidden sizes must be > 0");
-  for (int h : discriminator.hidden) require(h > 0, "discriminator.hidden sizes must be > 0");
-}
-
 namespace {
 std::vector<int> withEnds(int in, const std::vector<int>& hidden, int out) {
   std::vector<int> sizes{in};
@@ -81,23 +17,10 @@ std::vector<int> withEnds(int in, const std::vector<int>& hidden, int out) {
   sizes.push_back(out);
   return sizes;
 }
-
-// [normalized obs; action] columns for the discriminator.
-void stack(const Eigen::MatrixXd& obs, const Eigen::MatrixXd& actions, Eigen::MatrixXd& out) {
-  out.resize(obs.rows() + actions.rows(), obs.cols());
-  out.topRows(obs.rows()) = obs;
-  out.bottomRows(actions.rows()) = actions;
-}
-
-DiscriminatorConfig discriminatorFor(const TrainerConfig& c) {
-  DiscriminatorConfig d = c.discriminator;
-  d.loss = c.algorithm == Algorithm::Wgail ? DiscriminatorLoss::Wasserstein : DiscriminatorLoss::Bce;
-  return d;
-}
 }  // namespace
 
 Trainer::Trainer(const TrainerConfig& config, VecEnv& env, const Demonstrations* demos, uint64_t seed)
-    : config_(config), env_(env), demos_(demos), rng_(seed), ppo_(config.ppo) {
+    : config_(config), env_(env), demos_(demos), rng_(seed) {
   config_.validate();
   const int N = env.numEnvs(), od = env.obsDim(), ad = env.actDim();
   if (config_.algorithm != Algorithm::Ppo) {
@@ -108,13 +31,19 @@ Trainer::Trainer(const TrainerConfig& config, VecEnv& env, const Demonstrations*
                                   std::to_string(demos_->actDim()) + ", the environment " + std::to_string(od) +
                                   "/" + std::to_string(ad));
   }
+  // The parts draw their initial weights from rng_ in this order: policy, critic, discriminator,
+  // behaviour cloning's split.
   policy_ = GaussianPolicy(od, ad, config_.policy_hidden, config_.activation, config_.init_log_std);
   policy_.init(rng_);
   value_ = Mlp(withEnds(od, config_.value_hidden, 1), config_.activation);
   value_.initOrthogonal(rng_, std::sqrt(2.0), 1.0);
-  policy_opt_ = Optimizer(config_.policy_optimizer, policy_.net().numParams());
-  value_opt_ = Optimizer(config_.value_optimizer, value_.numParams());
-  if (isAdversarial(config_.algorithm)) disc_.emplace(od + ad, discriminatorFor(config_), rng_);
+  if (isAdversarial(config_.algorithm)) {
+    auto adversarial = std::make_unique<AdversarialReward>(config_, *demos_, obs_norm_, rng_);
+    adversarial_ = adversarial.get();
+    reward_ = std::move(adversarial);
+  } else {
+    reward_ = std::make_unique<EnvironmentReward>();
+  }
 
   obs_norm_ = RunningNormalizer(od, config_.obs_clip);
   if (!config_.normalize_obs) obs_norm_.setFrozen(true);
@@ -125,17 +54,16 @@ Trainer::Trainer(const TrainerConfig& config, VecEnv& env, const Demonstrations*
   // monitoring) must not move them, or the saved policy would see other inputs than it learned on.
   if (config_.algorithm == Algorithm::Bc) obs_norm_.setFrozen(true);
   return_norm_ = RunningNormalizer(1);
-  if (disc_ && config_.disc_obs_normalizer == DiscObsNormalizer::Expert) {
-    disc_norm_ = RunningNormalizer(od, config_.obs_clip);
-    disc_norm_.update(demos_->obs);
-    disc_norm_.setFrozen(true);
-    stack(disc_norm_.normalize(demos_->obs), demos_->actions, expert_x_);  // fixed for the run
-  }
   running_return_ = Eigen::VectorXd::Zero(N);
 
+  std::unique_ptr<BehaviorCloning> bc;
   if (config_.bc.epochs > 0 && config_.algorithm != Algorithm::Ppo)
-    bc_ = std::make_unique<BehaviorCloning>(config_.bc, obs_norm_.normalize(demos_->obs), demos_->actions,
-                                            policy_.net().numParams(), rng_);
+    bc = std::make_unique<BehaviorCloning>(config_.bc, obs_norm_.normalize(demos_->obs), demos_->actions,
+                                           policy_.net().numParams(), rng_);
+  if (config_.algorithm == Algorithm::Bc)
+    updater_ = std::make_unique<BcUpdater>(config_, std::move(bc));
+  else
+    updater_ = std::make_unique<PpoUpdater>(config_, policy_, value_, std::move(bc));
 
   buffer_ = RolloutBuffer(N, config_.num_steps, od, ad);
   raw_obs_.resize(od, buffer_.size());
@@ -219,52 +147,6 @@ void Trainer::rollout(IterationStats& stats) {
   env_steps_ += buffer_.size();
 }
 
-void Trainer::updateDiscriminator(IterationStats& stats) {
-  Discriminator& disc = *disc_;
-  if (config_.disc_obs_normalizer == DiscObsNormalizer::Expert) {
-    stack(disc_norm_.normalize(raw_obs_), buffer_.env_actions, policy_x_);
-  } else {
-    stack(obs_norm_.normalize(demos_->obs), demos_->actions, expert_x_);
-    stack(buffer_.obs, buffer_.env_actions, policy_x_);
-  }
-  const Eigen::Index n = buffer_.size(), M = expert_x_.cols();
-  const Eigen::Index mb = n / config_.disc_minibatches;
-  if (mb < 1) throw std::invalid_argument("disc_minibatches exceeds the rollout size");
-  std::vector<Eigen::Index> order(n);
-  std::iota(order.begin(), order.end(), 0);
-  Eigen::MatrixXd mb_policy(policy_x_.rows(), mb), mb_expert(expert_x_.rows(), mb);
-  Eigen::VectorXd weights(mb);
-  const bool vr = config_.algorithm == Algorithm::GailVr && config_.vr_lambda > 0;
-  VarianceRegularizer regularizer(config_.vr_lambda, config_.vr_scale, config_.gamma, config_.vr_center);
-  for (int epoch = 0; epoch < config_.disc_epochs; ++epoch) {
-    // The critic is held fixed; Rhat and g are recomputed from the current discriminator.
-    if (vr) regularizer.prepare(buffer_, disc.reward(policy_x_));
-    rng_.shuffle(order);
-    double loss = 0, gp = 0, acc_e = 0, acc_p = 0;
-    for (int m = 0; m < config_.disc_minibatches; ++m) {
-      for (Eigen::Index k = 0; k < mb; ++k) {
-        const Eigen::Index i = order[m * mb + k];
-        mb_policy.col(k) = policy_x_.col(i);
-        mb_expert.col(k) = expert_x_.col(Eigen::Index(rng_.below(uint64_t(M))));
-        if (vr) weights[k] = regularizer.weight(i, mb);
-      }
-      const DiscriminatorStepStats s = disc.step(mb_expert, mb_policy, vr ? &weights : nullptr, rng_);
-      loss += s.loss;
-      gp += s.gp;
-      acc_e += s.expert_accuracy;
-      acc_p += s.policy_accuracy;
-    }
-    const double k = config_.disc_minibatches;
-    stats.d_loss = loss / k;
-    stats.disc_gp = gp / k;
-    stats.disc_expert_accuracy = acc_e / k;
-    stats.disc_policy_accuracy = acc_p / k;
-  }
-  buffer_.rewards = disc.reward(policy_x_);
-  regularizer.prepare(buffer_, buffer_.rewards);
-  stats.vr_term = regularizer.scaledTerm();
-}
-
 void Trainer::scaleRewards() {
   // Divide by the running std of the discounted return (per env, in time order), then clip.
   const int N = buffer_.num_envs;
@@ -305,37 +187,13 @@ IterationStats Trainer::iterate() {
   const auto start = std::chrono::steady_clock::now();
   IterationStats stats;
   stats.iteration = ++iteration_;
-  const double progress = double(iteration_ - 1) / double(num_iterations_);
-  const double lr = config_.anneal_learning_rate
-                        ? linearDecay(config_.policy_optimizer.learning_rate, progress)
-                        : config_.policy_optimizer.learning_rate;
-  policy_opt_.setLearningRate(lr);
-  value_opt_.setLearningRate(config_.anneal_learning_rate
-                                 ? linearDecay(config_.value_optimizer.learning_rate, progress)
-                                 : config_.value_optimizer.learning_rate);
-  stats.learning_rate = lr;
-
-  if (bc_) {
-    // bc: one epoch per iteration; warm start: all epochs before the first rollout.
-    const int epochs = config_.algorithm == Algorithm::Bc ? 1 : (iteration_ == 1 ? config_.bc.epochs : 0);
-    for (int k = 0; k < epochs; ++k) stats.bc = bc_->epoch(policy_, rng_);
-  }
-
+  stats.learning_rate = updater_->schedule(double(iteration_ - 1) / double(num_iterations_));
+  updater_->beforeRollout(iteration_, policy_, rng_, stats);
   rollout(stats);
-  if (config_.algorithm == Algorithm::Bc) {
-    buffer_.rewards = buffer_.true_rewards;  // monitoring only: bc does not learn from the rollout
-    fillRewardStats(stats);
-  } else {
-    if (disc_)
-      updateDiscriminator(stats);
-    else
-      buffer_.rewards = buffer_.true_rewards;
-    if (config_.reward_normalization == RewardNormalization::ReturnStd) scaleRewards();
-    fillRewardStats(stats);
-    buffer_.computeGae(config_.gamma, config_.gae_lambda);
-    stats.advantage_variance = variance(buffer_.advantages);
-    stats.ppo = ppo_.update(policy_, value_, policy_opt_, value_opt_, buffer_, rng_);
-  }
+  reward_->label(buffer_, raw_obs_, rng_, stats);
+  if (updater_->learnsFromRewards() && config_.reward_normalization == RewardNormalization::ReturnStd) scaleRewards();
+  fillRewardStats(stats);
+  updater_->update(policy_, value_, buffer_, rng_, stats);
   obs_norm_.update(raw_obs_);
   if (!policy_.net().params().allFinite() || !value_.params().allFinite())
     throw TrainingDiverged("iteration " + std::to_string(iteration_) + " made the " +
@@ -376,15 +234,10 @@ void Trainer::save(Checkpoint& ck) const {
   ck.putBytes("rng", rng_.state());
   writePolicy(ck, policy_, obs_norm_);
   ck.put("value", value_.params());
-  putOptimizer(ck, "policy_opt", policy_opt_);
-  putOptimizer(ck, "value_opt", value_opt_);
   putNormalizer(ck, "return_norm", return_norm_);
   ck.put("running_return", running_return_);
-  if (disc_) {
-    ck.put("disc", disc_->net().params());
-    putOptimizer(ck, "disc_opt", disc_->optimizer());
-  }
-  if (bc_) bc_->save(ck, "bc");
+  reward_->save(ck);
+  updater_->save(ck);
   ck.put("obs", toVector(obs_));
   ck.put("episode_return", episode_return_);
   ck.put("finished_returns", toVector(finished_returns_));
@@ -403,15 +256,10 @@ void Trainer::load(const Checkpoint& ck) {
   rng_.setState(ck.getBytes("rng"));
   policy_.net().params() = ck.get("policy", policy_.net().numParams());
   value_.params() = ck.get("value", value_.numParams());
-  getOptimizer(ck, "policy_opt", policy_opt_);
-  getOptimizer(ck, "value_opt", value_opt_);
   getNormalizer(ck, "obs_norm", obs_norm_);
   getNormalizer(ck, "return_norm", return_norm_);
-  if (disc_) {
-    disc_->net().params() = ck.get("disc", disc_->net().numParams());
-    getOptimizer(ck, "disc_opt", disc_->optimizer());
-  }
-  if (bc_) bc_->load(ck, "bc");
+  reward_->load(ck);
+  updater_->load(ck);
   const Eigen::VectorXd fr = ck.get("finished_returns", -1);
   finished_returns_.assign(fr.data(), fr.data() + fr.size());
   // An environment that cannot save its state (simulator nodes) keeps the episodes it was reset

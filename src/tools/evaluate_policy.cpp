@@ -2,8 +2,8 @@
 // and prints every return and their mean and standard deviation. For a URDF robot (no reward)
 // it measures how well the policy tracks recorded demonstrations instead.
 //   rosrun gail_vr evaluate_policy --policy data/experts/hopper.ck --episodes 10
-//   rosrun gail_vr evaluate_policy --policy run/checkpoint.ck --model robot.urdf \
-//       --reference robot.bag --reference-format joint_state
+//   rosrun gail_vr evaluate_policy --policy run/checkpoint.ck --model robot.urdf
+//       --reference robot.bag --reference-format joint_state     (one command)
 #include <ros/package.h>
 
 #include <cmath>

@@ -4,8 +4,8 @@
 // flags, simulated time) to a demonstration bag (gail_vr/demo/bag_format.h), then the info
 // message. Prints each episode's return and the mean.
 //   rosrun gail_vr record_demonstrations --policy data/experts/hopper.ck --episodes 25 --output hopper.bag
-//   rosrun gail_vr record_demonstrations --task urdf --model robot.urdf --pd-target 0.8,-0.6 \
-//       --format joint_state --output robot.bag      # a robot's /joint_states + /expert/action
+//   rosrun gail_vr record_demonstrations --task urdf --model robot.urdf --pd-target 0.8,-0.6
+//       --format joint_state --output robot.bag      (one command: a robot's /joint_states + /expert/action)
 #include <ros/package.h>
 
 #include <cstdio>

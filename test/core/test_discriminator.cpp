@@ -99,8 +99,8 @@ TEST_P(RegularizedLoss, GradientMatchesFiniteDifferences) {
     b.terminated[i] = i == 7;
     b.truncated[i] = i == 13;
   }
-  VarianceRegularizer reg(lambda, scale, gamma);
-  reg.prepare(b, d.reward(x));
+  VarianceRegularizer reg(b, lambda, scale, gamma);
+  reg.prepare(d.reward(x));
   Eigen::VectorXd weights(b.size());
   for (Eigen::Index i = 0; i < b.size(); ++i) weights[i] = reg.weight(i, b.size());
   d.lossAndGradient(expert, x, &weights, Eigen::VectorXd());

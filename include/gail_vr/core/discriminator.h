@@ -10,6 +10,7 @@
 
 #include "gail_vr/core/mlp.h"
 #include "gail_vr/core/optimizer.h"
+#include "gail_vr/core/variance_regularizer.h"
 
 namespace gail_vr {
 
@@ -51,6 +52,15 @@ public:
   // -(sum_b vr_weights_b * r(policy_b)) is added to the loss (the caller folds -lambda and n/|B| in).
   DiscriminatorStepStats step(const Eigen::MatrixXd& expert, const Eigen::MatrixXd& policy,
                               const Eigen::VectorXd* vr_weights, Rng& rng);
+
+  // One update on a rollout's columns: `epochs` passes over `policy` (input x n) in `minibatches`
+  // shuffled minibatches of n / minibatches columns, each paired with as many `expert` columns
+  // drawn uniformly with replacement, one step each. With a regularizer, its f and g_t are
+  // recomputed from the current rewards at every epoch's start and weight the policy columns.
+  // Returns the last epoch's means over its minibatches; throws std::invalid_argument when a
+  // minibatch would be empty.
+  DiscriminatorStepStats update(const Eigen::MatrixXd& expert, const Eigen::MatrixXd& policy, int epochs,
+                                int minibatches, Rng& rng, VarianceRegularizer* regularizer = nullptr);
 
   // The full minibatch loss and its gradient in net().grad(), without stepping (used by step and
   // by the gradient tests). `interpolation` (B) fixes the GP's mixing weights.

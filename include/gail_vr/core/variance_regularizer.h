@@ -27,14 +27,16 @@ double vrTermSlope(VrScale s, double gamma, double f);  // d term / d f
 
 class VarianceRegularizer {
 public:
-  // centered: f is the variance of the deviations Rhat - V rather than their mean square, so that
-  // the discriminator cannot grow f by moving every fake reward up at once (rollout.h).
-  VarianceRegularizer(double lambda, VrScale scale, double gamma, bool centered = false)
-      : lambda_(lambda), scale_(scale), gamma_(gamma), centered_(centered) {}
+  // The regularizer of one rollout (its values, bootstrap values and episode ends; the critic is
+  // held fixed), which must outlive it. centered: f is the variance of the deviations Rhat - V
+  // rather than their mean square, so that the discriminator cannot grow f by moving every fake
+  // reward up at once (rollout.h).
+  VarianceRegularizer(const RolloutBuffer& rollout, double lambda, VrScale scale, double gamma, bool centered = false)
+      : rollout_(rollout), lambda_(lambda), scale_(scale), gamma_(gamma), centered_(centered) {}
 
   // f and g_t of the rollout under these fake rewards (one per rollout column).
-  void prepare(const RolloutBuffer& rollout, const Eigen::VectorXd& rewards) {
-    term_ = varianceTerm(rollout, rewards, gamma_, centered_);
+  void prepare(const Eigen::VectorXd& rewards) {
+    term_ = varianceTerm(rollout_, rewards, gamma_, centered_);
     slope_ = vrTermSlope(scale_, gamma_, term_.f);
   }
   // The weight w_i of rollout column i in a minibatch of `minibatch` of the rollout's n columns:
@@ -46,6 +48,7 @@ public:
   double scaledTerm() const { return vrTerm(scale_, gamma_, term_.f); }
 
 private:
+  const RolloutBuffer& rollout_;
   double lambda_;
   VrScale scale_;
   double gamma_;

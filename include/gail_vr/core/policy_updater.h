@@ -1,0 +1,77 @@
+#pragma once
+// How the policy learns from a labelled rollout: the other half of an algorithm (reward_model.h
+// is the first; the Trainer composes the two).
+//   PpoUpdater   GAE on the rollout's rewards, then PPO on policy and critic; with bc.epochs > 0
+//                a behaviour-cloning warm start before the first rollout
+//   BcUpdater    behaviour cloning on the demonstrations, one epoch per iteration; the rollout is
+//                only monitored
+#include <cstdint>
+#include <memory>
+
+#include "gail_vr/core/bc.h"
+#include "gail_vr/core/checkpoint.h"
+#include "gail_vr/core/gaussian_policy.h"
+#include "gail_vr/core/mlp.h"
+#include "gail_vr/core/optimizer.h"
+#include "gail_vr/core/ppo.h"
+#include "gail_vr/core/rollout.h"
+#include "gail_vr/core/trainer_config.h"
+
+namespace gail_vr {
+
+class PolicyUpdater {
+public:
+  virtual ~PolicyUpdater() = default;
+  // Sets the learning rates for this fraction of the run; returns the policy's.
+  virtual double schedule(double progress) = 0;
+  // Before the rollout of iteration `iteration` (from 1).
+  virtual void beforeRollout(int64_t iteration, GaussianPolicy& policy, Rng& rng, IterationStats& stats) = 0;
+  // Whether the rollout's rewards drive the update (and so are scaled by reward_normalization).
+  virtual bool learnsFromRewards() const = 0;
+  // After the rollout, its rewards set.
+  virtual void update(GaussianPolicy& policy, Mlp& value, RolloutBuffer& rollout, Rng& rng, IterationStats& stats) = 0;
+  virtual bool done(int64_t iteration, int64_t env_steps) const = 0;
+  virtual void save(Checkpoint& ck) const = 0;
+  virtual void load(const Checkpoint& ck) = 0;  // throws CheckpointError on any mismatch
+};
+
+class PpoUpdater : public PolicyUpdater {
+public:
+  // warm_start: behaviour cloning run for config.bc.epochs before the first rollout, or null.
+  PpoUpdater(const TrainerConfig& config, const GaussianPolicy& policy, const Mlp& value,
+             std::unique_ptr<BehaviorCloning> warm_start);
+  double schedule(double progress) override;
+  void beforeRollout(int64_t iteration, GaussianPolicy& policy, Rng& rng, IterationStats& stats) override;
+  bool learnsFromRewards() const override { return true; }
+  void update(GaussianPolicy& policy, Mlp& value, RolloutBuffer& rollout, Rng& rng, IterationStats& stats) override;
+  bool done(int64_t, int64_t env_steps) const override { return env_steps >= config_.total_env_steps; }
+  void save(Checkpoint& ck) const override;  // "policy_opt", "value_opt", and the warm start's "bc/"
+  void load(const Checkpoint& ck) override;
+
+private:
+  TrainerConfig config_;
+  Optimizer policy_opt_, value_opt_;
+  Ppo ppo_;
+  std::unique_ptr<BehaviorCloning> warm_start_;
+};
+
+class BcUpdater : public PolicyUpdater {
+public:
+  explicit BcUpdater(const TrainerConfig& config, std::unique_ptr<BehaviorCloning> bc)
+      : config_(config), bc_(std::move(bc)) {}
+  double schedule(double) override { return config_.bc.optimizer.learning_rate; }
+  void beforeRollout(int64_t, GaussianPolicy& policy, Rng& rng, IterationStats& stats) override {
+    stats.bc = bc_->epoch(policy, rng);
+  }
+  bool learnsFromRewards() const override { return false; }
+  void update(GaussianPolicy&, Mlp&, RolloutBuffer&, Rng&, IterationStats&) override {}
+  bool done(int64_t iteration, int64_t) const override { return iteration >= config_.bc.epochs; }
+  void save(Checkpoint& ck) const override { bc_->save(ck, "bc"); }
+  void load(const Checkpoint& ck) override { bc_->load(ck, "bc"); }
+
+private:
+  TrainerConfig config_;
+  std::unique_ptr<BehaviorCloning> bc_;
+};
+
+}  // namespace gail_vr

@@ -1,0 +1,66 @@
+#pragma once
+// Where the rollout's training rewards come from: half of an algorithm (the other half is its
+// PolicyUpdater, policy_updater.h; the Trainer composes the two). An algorithm with another
+// reward (AIRL's shaped discriminator, say) is one more RewardModel.
+//   EnvironmentReward    the environment's own reward (ppo; bc, where it is only monitored)
+//   AdversarialReward    a discriminator of expert vs. policy pairs, updated on every rollout,
+//                        with the variance regularizer when vr_lambda > 0 (gail_vr)
+#include <Eigen/Dense>
+#include <memory>
+#include <string>
+
+#include "gail_vr/core/checkpoint.h"
+#include "gail_vr/core/demonstrations.h"
+#include "gail_vr/core/discriminator.h"
+#include "gail_vr/core/normalizer.h"
+#include "gail_vr/core/rollout.h"
+#include "gail_vr/core/trainer_config.h"
+
+namespace gail_vr {
+
+class RewardModel {
+public:
+  virtual ~RewardModel() = default;
+  // Sets rollout.rewards for the rollout just collected (a learning model learns from it first)
+  // and fills its part of stats. raw_obs holds the rollout's raw observations (rollout.obs holds
+  // them normalized with the policy's statistics).
+  virtual void label(RolloutBuffer& rollout, const Eigen::MatrixXd& raw_obs, Rng& rng, IterationStats& stats) = 0;
+  // Its learned state in a checkpoint; load throws CheckpointError on any mismatch.
+  virtual void save(Checkpoint&) const {}
+  virtual void load(const Checkpoint&) {}
+};
+
+class EnvironmentReward : public RewardModel {
+public:
+  void label(RolloutBuffer& rollout, const Eigen::MatrixXd&, Rng&, IterationStats&) override {
+    rollout.rewards = rollout.true_rewards;
+  }
+};
+
+class AdversarialReward : public RewardModel {
+public:
+  // The discriminator's inputs are [normalized obs; action]; with disc_obs_normalizer shared they
+  // are normalized with policy_norm (the running statistics of policy and critic, which must
+  // outlive this), with expert by the demonstrations' own, fixed. demos must outlive this too.
+  AdversarialReward(const TrainerConfig& config, const Demonstrations& demos, const RunningNormalizer& policy_norm,
+                    Rng& rng);
+  void label(RolloutBuffer& rollout, const Eigen::MatrixXd& raw_obs, Rng& rng, IterationStats& stats) override;
+  void save(Checkpoint& ck) const override;  // "disc", "disc_opt"
+  void load(const Checkpoint& ck) override;
+
+  Discriminator& discriminator() { return disc_; }
+  // The statistics the discriminator's inputs are normalized with.
+  const RunningNormalizer& inputNormalizer() const {
+    return config_.disc_obs_normalizer == DiscObsNormalizer::Expert ? expert_norm_ : policy_norm_;
+  }
+
+private:
+  TrainerConfig config_;
+  const Demonstrations& demos_;
+  const RunningNormalizer& policy_norm_;
+  RunningNormalizer expert_norm_;  // disc_obs_normalizer expert: the demonstrations' statistics, frozen
+  Discriminator disc_;
+  Eigen::MatrixXd expert_x_, policy_x_;
+};
+
+}  // namespace gail_vr

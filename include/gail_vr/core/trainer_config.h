@@ -1,0 +1,89 @@
+#pragma once
+// What a training session is told (TrainerConfig) and what each iteration reports
+// (IterationStats): shared by the trainer and its parts (reward_model.h, policy_updater.h).
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "gail_vr/core/bc.h"
+#include "gail_vr/core/discriminator.h"
+#include "gail_vr/core/mlp.h"
+#include "gail_vr/core/optimizer.h"
+#include "gail_vr/core/ppo.h"
+#include "gail_vr/core/variance_regularizer.h"
+
+namespace gail_vr {
+
+enum class Algorithm { Ppo, GailVr, Gail, GailGp, Wgail, Bc };
+Algorithm parseAlgorithm(const std::string& name);  // ppo | gail_vr | gail | gail_gp | wgail | bc
+std::string algorithmName(Algorithm a);
+bool isAdversarial(Algorithm a);
+
+enum class RewardNormalization { None, ReturnStd };
+RewardNormalization parseRewardNormalization(const std::string& name);  // none | return_std
+
+// The observation statistics the discriminator's inputs are normalized with. shared: the running
+// normalizer of policy and critic (it moves whenever the policy's states shift, under the
+// discriminator's weights). expert: the demonstrations' statistics, fixed for the whole run.
+enum class DiscObsNormalizer { Shared, Expert };
+DiscObsNormalizer parseDiscObsNormalizer(const std::string& name);  // shared | expert
+
+struct TrainerConfig {
+  Algorithm algorithm = Algorithm::GailVr;
+  int64_t total_env_steps = 1000000;
+  int num_steps = 2048;  // T: steps per env per iteration
+  // The envs are stepped in up to this many groups (one per env at most), in turn: pipelining,
+  // a simulator node steps one group while the trainer computes the next one's actions. The
+  // group sizes round the last bits of the policy's matrix products, so results are bitwise
+  // reproducible for a given env_groups (in-process or through nodes), not across values.
+  int env_groups = 1;
+  double gamma = 0.99, gae_lambda = 0.95;
+
+  std::vector<int> policy_hidden{64, 64}, value_hidden{64, 64};
+  Activation activation = Activation::Tanh;
+  double init_log_std = 0.0;
+  OptimizerConfig policy_optimizer, value_optimizer;
+  bool anneal_learning_rate = true;
+  PpoConfig ppo;
+
+  bool normalize_obs = true;
+  double obs_clip = 10.0;
+  RewardNormalization reward_normalization = RewardNormalization::None;
+  double reward_clip = 10.0;  // after return_std scaling
+
+  DiscriminatorConfig discriminator;
+  DiscObsNormalizer disc_obs_normalizer = DiscObsNormalizer::Shared;
+  int disc_epochs = 1;
+  int disc_minibatches = 4;
+  double vr_lambda = 0.1;  // gail_vr only: the loss is BCE - vr_lambda * vrTerm(vr_scale, gamma, f)
+  VrScale vr_scale = VrScale::PerStep;
+  bool vr_center = false;  // f the variance of Rhat - V instead of its mean square (variance_regularizer.h)
+
+  BcConfig bc;  // bc: the algorithm itself; adversarial: warm start when bc.epochs > 0
+  int reward_histogram_bins = 20;
+  int return_window = 10;  // episodes in the running mean of the true return
+
+  void validate() const;  // throws std::invalid_argument naming the bad field
+};
+
+struct IterationStats {
+  int64_t iteration = 0, env_steps = 0;
+  double env_steps_per_sec = 0;  // wall clock, the only non-deterministic field
+  double learning_rate = 0;
+  // True environment return (never used for training).
+  int episodes = 0;                   // episodes finished this iteration
+  int diverged_envs = 0;              // env steps whose physics diverged (the env was reset, DESIGN 6)
+  double true_return = 0;             // mean over the last return_window finished episodes
+  // Discriminator (adversarial algorithms).
+  double d_loss = 0, disc_gp = 0;
+  double vr_term = 0;  // vrTerm(vr_scale, gamma, f) of the final fake rewards (every adversarial algorithm)
+  double disc_expert_accuracy = 0, disc_policy_accuracy = 0;
+  // Training reward statistics (fake reward for adversarial, scaled true reward for ppo).
+  double reward_mean = 0, reward_std = 0, reward_median = 0, reward_min = 0, reward_max = 0;
+  std::vector<double> reward_histogram;  // counts in equal bins over [reward_min, reward_max]
+  double advantage_variance = 0;          // before advantage normalization
+  PpoStats ppo;
+  BcStats bc;
+};
+
+}  // namespace gail_vr

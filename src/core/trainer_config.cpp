@@ -1,0 +1,71 @@
+#include "gail_vr/core/trainer_config.h"
+
+#include <stdexcept>
+
+namespace gail_vr {
+
+Algorithm parseAlgorithm(const std::string& name) {
+  if (name == "ppo") return Algorithm::Ppo;
+  if (name == "gail_vr") return Algorithm::GailVr;
+  if (name == "gail") return Algorithm::Gail;
+  if (name == "gail_gp") return Algorithm::GailGp;
+  if (name == "wgail") return Algorithm::Wgail;
+  if (name == "bc") return Algorithm::Bc;
+  throw std::invalid_argument("unknown algorithm '" + name + "' (expected ppo, gail_vr, gail, gail_gp, wgail or bc)");
+}
+
+std::string algorithmName(Algorithm a) {
+  switch (a) {
+    case Algorithm::Ppo: return "ppo";
+    case Algorithm::GailVr: return "gail_vr";
+    case Algorithm::Gail: return "gail";
+    case Algorithm::GailGp: return "gail_gp";
+    case Algorithm::Wgail: return "wgail";
+    case Algorithm::Bc: return "bc";
+  }
+  return "?";
+}
+
+bool isAdversarial(Algorithm a) { return a != Algorithm::Ppo && a != Algorithm::Bc; }
+
+RewardNormalization parseRewardNormalization(const std::string& name) {
+  if (name == "none") return RewardNormalization::None;
+  if (name == "return_std") return RewardNormalization::ReturnStd;
+  throw std::invalid_argument("unknown reward_normalization '" + name + "' (expected none or return_std)");
+}
+
+DiscObsNormalizer parseDiscObsNormalizer(const std::string& name) {
+  if (name == "shared") return DiscObsNormalizer::Shared;
+  if (name == "expert") return DiscObsNormalizer::Expert;
+  throw std::invalid_argument("unknown disc_obs_normalizer '" + name + "' (expected shared or expert)");
+}
+
+void TrainerConfig::validate() const {
+  auto require = [](bool ok, const std::string& what) {
+    if (!ok) throw std::invalid_argument("invalid trainer config: " + what);
+  };
+  require(total_env_steps > 0, "total_env_steps must be > 0");
+  require(num_steps > 0, "num_steps must be > 0");
+  require(env_groups > 0, "env_groups must be > 0");
+  require(gamma > 0 && gamma <= 1, "gamma must be in (0, 1]");
+  require(gae_lambda >= 0 && gae_lambda <= 1, "gae_lambda must be in [0, 1]");
+  require(ppo.epochs > 0, "ppo.epochs must be > 0");
+  require(ppo.minibatches > 0, "ppo.minibatches must be > 0");
+  require(ppo.clip > 0, "ppo.clip must be > 0");
+  require(ppo.value_coef >= 0, "ppo.value_coef must be >= 0");
+  require(disc_epochs > 0, "disc_epochs must be > 0");
+  require(disc_minibatches > 0, "disc_minibatches must be > 0");
+  require(vr_lambda >= 0, "vr_lambda must be >= 0");
+  require(reward_histogram_bins > 0, "reward_histogram_bins must be > 0");
+  require(return_window > 0, "return_window must be > 0");
+  require(obs_clip > 0, "obs_clip must be > 0");
+  require(algorithm != Algorithm::Bc || bc.epochs > 0, "bc.epochs must be > 0 for algorithm bc");
+  require(!(algorithm == Algorithm::Gail || algorithm == Algorithm::GailVr) || discriminator.gp_coef == 0,
+          "discriminator.gp_coef must be 0 for " + algorithmName(algorithm) +
+              " (the gradient penalty is gail_gp's; use algorithm gail_gp)");
+  for (int h : policy_hidden) require(h > 0, "policy_hidden sizes must be > 0");
+  for (int h : value_hidden) require(h > 0, "value_hidden sizes must be > 0");
+  for (int h : discriminator.hidden) require(h > 0, "discriminator.hidden sizes must be > 0");
+}
+
+}  // namespace gail_vr
