@@ -44,6 +44,7 @@ add_library(gail_vr_core
   src/core/ppo.cpp
   src/core/rng.cpp
   src/core/rollout.cpp
+  src/core/session.cpp
   src/core/stats_log.cpp
   src/core/policy_updater.cpp
   src/core/reward_model.cpp
@@ -81,10 +82,13 @@ if(CATKIN_ENABLE_TESTING)
     test/core/test_ppo.cpp
     test/core/test_discriminator.cpp
     test/core/test_checkpoint.cpp
+    test/core/test_session.cpp
+    test/core/test_stats_log.cpp
     test/core/test_trainer.cpp)
   catkin_add_gtest(test_core ${GAIL_VR_CORE_TESTS})
   target_link_libraries(test_core gail_vr_core gtest_main)
   target_include_directories(test_core PRIVATE test)
+  target_compile_definitions(test_core PRIVATE GAIL_VR_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
   catkin_add_gtest(test_sim test/test_models.cpp test/sim/test_tasks.cpp test/sim/test_vec_env.cpp)
   target_link_libraries(test_sim gail_vr_sim gtest_main)

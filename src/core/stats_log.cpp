@@ -7,36 +7,12 @@
 namespace gail_vr {
 
 namespace {
-// name, value pairs in column order; one list so header and rows cannot drift apart.
+// name, value pairs in column order.
 template <typename F>
 void forEachScalar(const IterationStats& s, F&& f) {
-  f("iteration", double(s.iteration));
-  f("env_steps", double(s.env_steps));
-  f("env_steps_per_sec", s.env_steps_per_sec);
-  f("learning_rate", s.learning_rate);
-  f("episodes", double(s.episodes));
-  f("diverged_envs", double(s.diverged_envs));
-  f("true_return", s.true_return);
-  f("d_loss", s.d_loss);
-  f("disc_gp", s.disc_gp);
-  f("vr_term", s.vr_term);
-  f("disc_expert_accuracy", s.disc_expert_accuracy);
-  f("disc_policy_accuracy", s.disc_policy_accuracy);
-  f("reward_mean", s.reward_mean);
-  f("reward_std", s.reward_std);
-  f("reward_median", s.reward_median);
-  f("reward_min", s.reward_min);
-  f("reward_max", s.reward_max);
-  f("advantage_variance", s.advantage_variance);
-  f("value_loss", s.ppo.value_loss);
-  f("policy_loss", s.ppo.policy_loss);
-  f("policy_grad_norm", s.ppo.policy_grad_norm);
-  f("entropy", s.ppo.entropy);
-  f("approx_kl", s.ppo.approx_kl);
-  f("clip_fraction", s.ppo.clip_fraction);
-  f("explained_variance", s.ppo.explained_variance);
-  f("bc_train_nll", s.bc.train_nll);
-  f("bc_validation_nll", s.bc.validation_nll);
+#define GAIL_VR_VISIT(name, value) f(#name, double(value));
+  GAIL_VR_ITERATION_SCALARS(GAIL_VR_VISIT)
+#undef GAIL_VR_VISIT
 }
 
 std::string number(double v) {
@@ -56,6 +32,12 @@ std::string duration(double seconds) {
   return buf;
 }
 }  // namespace
+
+std::vector<std::string> iterationScalarNames() {
+  std::vector<std::string> names;
+  forEachScalar(IterationStats{}, [&](const char* name, double) { names.push_back(name); });
+  return names;
+}
 
 std::string csvHeader(int histogram_bins) {
   std::ostringstream out;

@@ -4,6 +4,7 @@
 // nodes (gail_vr_ros) and by the small test environments (test/).
 #include <Eigen/Dense>
 #include <cstdint>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -57,5 +58,19 @@ private:
 
 // Throws std::invalid_argument unless [first, first + count) is a non-empty range of num_envs envs.
 void checkEnvRange(int first, int count, int num_envs);
+
+// The simulator behind an environment did not answer in time or answered with an error (a
+// simulator node): training must stop (never train on stale data). The message names the
+// simulator and the step.
+class SimulatorLost : public std::runtime_error {
+public:
+  using std::runtime_error::runtime_error;
+};
+
+// The process was asked to stop (Ctrl-C) while a step was in flight: a stop, not a failure.
+class SessionInterrupted : public std::runtime_error {
+public:
+  using std::runtime_error::runtime_error;
+};
 
 }  // namespace gail_vr

@@ -18,19 +18,6 @@
 
 namespace gail_vr {
 
-// A simulator node did not answer in time or answered with an error: training must stop
-// (never train on stale data). The message names the node's namespace and the sequence number.
-class SimulatorLost : public std::runtime_error {
-public:
-  using std::runtime_error::runtime_error;
-};
-
-// ROS shut down (Ctrl-C) while a step was in flight: a stop, not a failure.
-class SessionInterrupted : public std::runtime_error {
-public:
-  using std::runtime_error::runtime_error;
-};
-
 struct RosVecEnvConfig {
   std::vector<std::string> sim_namespaces{"/sim"};
   double connect_timeout = 30.0;  // [s] wall time to wait for the nodes at start

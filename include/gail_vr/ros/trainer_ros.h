@@ -1,6 +1,7 @@
 #pragma once
 // TrainerRos: a training session as a ROS node (DESIGN §5). Gets the demonstrations from
-// demo_node, steps simulator nodes (RosVecEnv) or in-process MuJoCo envs, runs the Trainer and
+// demo_node, steps simulator nodes (RosVecEnv) or in-process MuJoCo envs, runs the Trainer in a
+// TrainingSession (gail_vr/core/session.h: output_dir, CSV, resume, checkpoints, the result) and
 // publishes every iteration:
 //   ~stats               gail_vr/TrainingStats   everything of DESIGN §4.5
 //   ~rewards             gail_vr/RewardStats     fake-reward mean, std, median, min, max, histogram
@@ -13,7 +14,6 @@
 
 #include <atomic>
 #include <condition_variable>
-#include <fstream>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -22,6 +22,7 @@
 #include "gail_vr/ros/msgs.h"
 
 #include <std_srvs/Trigger.h>
+#include "gail_vr/core/session.h"
 #include "gail_vr/core/trainer.h"
 #include "gail_vr/ros/params.h"
 #include "gail_vr/sim/mujoco_vec_env.h"
@@ -67,7 +68,6 @@ std::string learningParamChanges(const std::string& before, const std::string& n
 class TrainerRos {
 public:
   TrainerRos(ros::NodeHandle nh, ros::NodeHandle pnh);
-  ~TrainerRos();
   // Trains until total_env_steps or shutdown; returns the process exit code (0 done, 1 failed).
   int run();
 
@@ -75,16 +75,12 @@ private:
   bool onSaveCheckpoint(std_srvs::Trigger::Request& req, std_srvs::Trigger::Response& res);
   Demonstrations fetchDemonstrations();
   void publish(const IterationStats& s);
-  void saveCheckpoint(Trainer& trainer);
-  void finish(Trainer& trainer, VecEnv& env, const Demonstrations& demos);
 
   ros::NodeHandle nh_, pnh_;
   TrainerRosConfig config_;
   ros::Publisher stats_pub_, rewards_pub_, adv_var_pub_, d_loss_pub_, diag_pub_;
   ros::ServiceServer save_srv_;
-  std::ofstream csv_;
   std::string trainer_task_;
-  int output_lock_ = -1;  // flock on output_dir/.lock while this session owns the directory
   // What a checkpoint of this session records of it, and a resume checks (session.* entries).
   std::string learning_params_, demonstrations_id_;
   void stampSession(Checkpoint& ck) const;
