@@ -12,6 +12,7 @@ add_library(gail_vr_demo
   src/demo/bag_reader.cpp
   src/demo/bag_writer.cpp
   src/demo/conversions.cpp
+  src/demo/episode_assembler.cpp
   src/demo/serialized_lengths.cpp
   src/demo/summary.cpp)
 target_include_directories(gail_vr_demo PUBLIC include ${CATKIN_DEVEL_PREFIX}/${CATKIN_GLOBAL_INCLUDE_DESTINATION})

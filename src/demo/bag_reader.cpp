@@ -17,7 +17,9 @@
 #include <stdexcept>
 
 #include "gail_vr/demo/demo_msgs.h"
+#include "gail_vr/demo/episode_assembler.h"
 #include "gail_vr/demo/serialized_lengths.h"
+#include "reader_checks.h"
 
 namespace gail_vr {
 
@@ -26,37 +28,6 @@ namespace {
 // Every message, also one at bag time 0 (View's default range starts at ros::TIME_MIN = 1 ns and
 // would silently skip it).
 const ros::Time kBeginningOfTime(0, 0);
-
-std::string seconds(const ros::Time& t) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%u.%09u s", t.sec, t.nsec);
-  return buf;
-}
-
-// Where a dimension was fixed, for "expected N (...)".
-struct Dim {
-  int value = 0;
-  std::string origin;  // "BagReadOptions::obs_dim", "as in message 0", "as in a.bag"
-};
-
-void checkDim(Dim& dim, size_t actual, const std::string& what, int64_t index,
-              const std::function<void(const std::string&)>& fail) {
-  if (dim.value == 0) {
-    if (actual == 0) fail(what + " is empty, expected at least one value");
-    dim.value = int(actual);
-    dim.origin = "as in message " + std::to_string(index);
-  } else if (actual != size_t(dim.value)) {
-    fail(what + " has " + std::to_string(actual) + " values, expected " + std::to_string(dim.value) + " (" +
-         dim.origin + ")");
-  }
-}
-
-void checkFinite(const std::vector<double>& v, const std::string& what,
-                 const std::function<void(const std::string&)>& fail) {
-  for (size_t i = 0; i < v.size(); ++i)
-    if (!std::isfinite(v[i]))
-      fail(what + "[" + std::to_string(i) + "] is " + demoNumber(v[i]) + ", expected a finite value");
-}
 
 // rosbag trusts the record lengths inside a chunk: a corrupt one makes it read past its buffer
 // and the process dies (SIGSEGV; found by test_bad_input's byte-flip fuzz). So the bag is first
@@ -202,19 +173,8 @@ private:
   rosbag::Bag bag_;
 };
 
-// One episode as read: observations and actions flat, pair after pair.
-struct Episode {
-  std::vector<double> obs, act;
-  double ret = 0;
-  bool ended = false, terminated = false;
-  uint32_t last_step = 0;
-  ros::Time last_stamp;
-  int64_t last_index = -1;
-  ros::Time last_time;
-};
-
 struct FileData {
-  std::vector<Episode> episodes;
+  std::vector<AssembledEpisode> episodes;
   bool has_info = false;
   gail_vr::DemonstrationInfo info;
   int64_t num_messages = 0;
@@ -231,68 +191,19 @@ void readInfo(BagFile& bag, const std::string& topic, FileData& out) {
   out.num_messages += int64_t(n);
 }
 
-void readNative(BagFile& bag, const BagReadOptions& o, Dim& obs_dim, Dim& act_dim, FileData& out) {
+void readNative(BagFile& bag, const BagReadOptions& o, DemoDim& obs_dim, DemoDim& act_dim, FileData& out) {
   const std::string& topic = o.topics.transition;
   const std::string hint = bag.hasMessagesOn(o.topics.joint_states)
                                ? "; " + o.topics.joint_states + " has messages: is it a joint_state bag?"
                                : "";
   out.num_messages += int64_t(bag.checkTopic<gail_vr::Transition>(topic, true, hint));
-  std::map<uint32_t, Episode> episodes;
+  TransitionAssembler assembler(bag.path(), topic, obs_dim, act_dim);
   bag.forEach<gail_vr::Transition>(topic, [&](const gail_vr::Transition& m, const ros::Time& t, int64_t index) {
-    auto fail = [&](const std::string& detail) {
-      throw DemonstrationError(bag.path(), topic, index,
-                               "episode " + std::to_string(m.episode) + " step " + std::to_string(m.step) +
-                                   " (t = " + seconds(t) + "): " + detail);
-    };
-    checkDim(obs_dim, m.observation.size(), "observation", index, fail);
-    checkDim(act_dim, m.action.size(), "action", index, fail);
-    checkFinite(m.observation, "observation", fail);
-    checkFinite(m.action, "action", fail);
-    if (!std::isfinite(m.reward)) fail("reward is " + demoNumber(m.reward) + ", expected a finite value");
-    const bool is_new = !episodes.count(m.episode);
-    Episode& ep = episodes[m.episode];
-    if (is_new) {
-      if (m.step != 0) fail("the episode's first message has step " + std::to_string(m.step) + ", expected step 0");
-    } else {
-      if (ep.ended)
-        fail("the episode already ended at step " + std::to_string(ep.last_step) + " (message " +
-             std::to_string(ep.last_index) + ", " + (ep.terminated ? "terminated" : "truncated") +
-             "), expected no further step");
-      if (m.step != ep.last_step + 1)
-        fail("step numbering gap: expected step " + std::to_string(ep.last_step + 1) + ", got step " +
-             std::to_string(m.step) + " (previous message " + std::to_string(ep.last_index) + ")");
-      if (m.header.stamp < ep.last_stamp)
-        fail("time goes backwards: header.stamp is " + seconds(m.header.stamp) +
-             ", expected >= " + seconds(ep.last_stamp) + " (step " + std::to_string(ep.last_step) + ", message " +
-             std::to_string(ep.last_index) + ")");
-    }
-    ep.obs.insert(ep.obs.end(), m.observation.begin(), m.observation.end());
-    ep.act.insert(ep.act.end(), m.action.begin(), m.action.end());
-    ep.ret += m.reward;
-    ep.ended = m.terminated || m.truncated;
-    ep.terminated = m.terminated;
-    ep.last_step = m.step;
-    ep.last_stamp = m.header.stamp;
-    ep.last_index = index;
-    ep.last_time = t;
+    assembler.add(m.episode, m, t, index);
   });
-  for (const auto& [number, ep] : episodes)
-    if (!ep.ended)
-      throw DemonstrationError(bag.path(), topic, ep.last_index,
-                               "truncated bag: episode " + std::to_string(number) + " stops at step " +
-                                   std::to_string(ep.last_step) + " (t = " + seconds(ep.last_time) +
-                                   ") with neither terminated nor truncated set, expected its last step to end it");
-  uint32_t expected = 0;
-  for (const auto& [number, ep] : episodes) {
-    if (number != expected)
-      throw DemonstrationError(bag.path(), topic, -1,
-                               "episode numbers have a hole: the next episode after " +
-                                   (expected == 0 ? std::string("the start") : std::to_string(expected - 1)) + " is " +
-                                   std::to_string(number) + ", expected " + std::to_string(expected) +
-                                   " (no message of episode " + std::to_string(expected) + ")");
-    out.episodes.push_back(ep);
-    ++expected;
-  }
+  out.episodes = assembler.wholeEpisodes();
+  obs_dim = assembler.obsDim();
+  act_dim = assembler.actDim();
 }
 
 void checkLayout(const std_msgs::MultiArrayLayout& layout, size_t values,
@@ -305,7 +216,7 @@ void checkLayout(const std_msgs::MultiArrayLayout& layout, size_t values,
     fail("layout.dim describes " + std::to_string(product) + " values, data has " + std::to_string(values));
 }
 
-void readJointState(BagFile& bag, const BagReadOptions& o, Dim& obs_dim, Dim& act_dim, FileData& out) {
+void readJointState(BagFile& bag, const BagReadOptions& o, DemoDim& obs_dim, DemoDim& act_dim, FileData& out) {
   const std::string &st_topic = o.topics.joint_states, &act_topic = o.topics.action;
   const std::string hint =
       bag.hasMessagesOn(o.topics.transition) ? "; " + o.topics.transition + " has messages: is it a native bag?" : "";
@@ -405,7 +316,7 @@ void readJointState(BagFile& bag, const BagReadOptions& o, Dim& obs_dim, Dim& ac
                                    seconds(s.stamp) + ", expected >= " + seconds(prev.stamp) + " (message " +
                                    std::to_string(prev.index) + " of the same episode)");
     }
-    Episode& ep = out.episodes.back();
+    AssembledEpisode& ep = out.episodes.back();
     ep.obs.insert(ep.obs.end(), positions.begin() + long(pairs[p].state * od),
                   positions.begin() + long((pairs[p].state + 1) * od));
     ep.act.insert(ep.act.end(), action_values.begin() + long(pairs[p].action * ad),
@@ -493,7 +404,7 @@ std::string joinSources(const std::vector<std::string>& sources) {
 
 LoadedDemonstrations readDemonstrations(const BagReadOptions& options) {
   options.validate();
-  Dim obs_dim{options.obs_dim, "BagReadOptions::obs_dim"}, act_dim{options.act_dim, "BagReadOptions::act_dim"};
+  DemoDim obs_dim{options.obs_dim, "BagReadOptions::obs_dim"}, act_dim{options.act_dim, "BagReadOptions::act_dim"};
   std::vector<FileData> files;
   DemonstrationSummary summary;
   summary.format = options.format;
@@ -530,34 +441,10 @@ LoadedDemonstrations readDemonstrations(const BagReadOptions& options) {
     files.push_back(std::move(f));
   }
 
-  const Eigen::Index od = obs_dim.value, ad = act_dim.value;
-  Eigen::Index total = 0;
-  for (const FileData& f : files)
-    for (const Episode& ep : f.episodes) total += Eigen::Index(ep.obs.size()) / od;
-  LoadedDemonstrations out;
-  Demonstrations& set = out.set;
-  set.obs.resize(od, total);
-  set.actions.resize(ad, total);
-  Eigen::Index start = 0;
-  for (const FileData& f : files) {
-    for (const Episode& ep : f.episodes) {
-      const Eigen::Index len = Eigen::Index(ep.obs.size()) / od;
-      // Column-major (dim x M) storage is pair after pair, as the episode's flat vectors.
-      std::memcpy(set.obs.data() + start * od, ep.obs.data(), sizeof(double) * ep.obs.size());
-      std::memcpy(set.actions.data() + start * ad, ep.act.data(), sizeof(double) * ep.act.size());
-      set.trajectories.push_back({start, len, ep.ret});
-      summary.returns.push_back(ep.ret);
-      summary.lengths.push_back(int64_t(len));
-      if (options.format == BagFormat::kNative) ++(ep.terminated ? summary.num_terminated : summary.num_truncated);
-      start += len;
-    }
-  }
-  summary.obs_dim = int(od);
-  summary.act_dim = int(ad);
-  summary.num_trajectories = int64_t(set.trajectories.size());
-  summary.num_pairs = int64_t(total);
-  out.summary = std::move(summary);
-  return out;
+  std::vector<AssembledEpisode> episodes;
+  for (FileData& f : files)
+    for (AssembledEpisode& ep : f.episodes) episodes.push_back(std::move(ep));
+  return toDemonstrations(episodes, obs_dim.value, act_dim.value, std::move(summary));
 }
 
 Demonstrations selectTrajectories(const LoadedDemonstrations& demos, int num_trajectories, int subsample, Rng& rng) {

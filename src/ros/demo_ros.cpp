@@ -1,12 +1,8 @@
 #include "gail_vr/ros/demo_ros.h"
 
-#include <rosbag/bag.h>
 #include <std_msgs/String.h>
-#include <unistd.h>
 
-#include <cerrno>
 #include <cstdio>
-#include <cstring>
 
 #include "gail_vr/ros/msgs.h"
 #include "gail_vr/demo/conversions.h"
@@ -101,21 +97,12 @@ void DemoRos::fail(const std::string& error) {
   response_.error_message = error;
 }
 
-void DemoRos::serve(const LoadedDemonstrations& loaded, const std::string& source, bool live) {
+void DemoRos::serve(const LoadedDemonstrations& loaded, const std::string& source) {
   try {
     if (!config_.task.empty() && !loaded.summary.task.empty() && loaded.summary.task != config_.task)
       throw DemonstrationError(joinSources(loaded.summary.sources), config_.read.topics.info, -1,
                                "recorded on task '" + loaded.summary.task + "', expected '" + config_.task + "'");
     const int available = int(loaded.set.trajectories.size());
-    if (live && available < config_.num_trajectories) {
-      std::lock_guard<std::mutex> lock(mutex_);
-      response_.ok = false;
-      response_.pending = true;
-      response_.error_message =
-          "live: " + std::to_string(available) + " of " + std::to_string(config_.num_trajectories) + " episodes so far";
-      ROS_INFO("%s", response_.error_message.c_str());
-      return;
-    }
     Rng rng(config_.seed);
     const int wanted = config_.num_trajectories > 0 ? config_.num_trajectories : available;
     const Demonstrations selected = selectTrajectories(loaded, wanted, config_.subsample, rng);
@@ -136,42 +123,65 @@ void DemoRos::serve(const LoadedDemonstrations& loaded, const std::string& sourc
   }
 }
 
-void DemoRos::writeLiveBag(const std::string& path, const std::vector<std::vector<Arrival>>& episodes) const {
-  rosbag::Bag bag(path, rosbag::bagmode::Write);
-  for (size_t k = 0; k < episodes.size(); ++k)
-    for (const Arrival& a : episodes[k]) {
-      gail_vr::Transition m = *a.msg;
-      m.episode = uint32_t(k);
-      bag.write(config_.read.topics.transition, a.time, m);
-    }
-  bag.close();
+void DemoRos::setPending(const std::string& message) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  response_.ok = false;
+  response_.pending = true;
+  response_.error_message = message;
 }
 
-void DemoRos::endLiveEpisode(const std::string& tmp) {
-  std::vector<Arrival> ended;
-  ended.swap(episode_);
+void DemoRos::receive(const Arrival& a) {
+  const gail_vr::Transition& m = *a.msg;
+  const int64_t index = live_index_++;
   if (int(accepted_.size()) >= config_.num_trajectories) return;  // served already
-  ++live_ended_;
-  std::vector<std::vector<Arrival>> candidate = accepted_;
-  candidate.push_back(std::move(ended));
-  LoadedDemonstrations loaded;
-  try {
-    writeLiveBag(tmp, candidate);
-    BagReadOptions read = config_.read;
-    read.bags = {tmp};
-    loaded = readDemonstrations(read);
-  } catch (const std::exception& e) {
-    ROS_WARN("%s: live: episode %d (received %d) rejected: %s", ros::this_node::getName().c_str(),
-             int(accepted_.size()), live_ended_, e.what());
-    std::lock_guard<std::mutex> lock(mutex_);
-    if (response_.pending)
-      response_.error_message = "live: " + std::to_string(accepted_.size()) + " of " +
-                                std::to_string(config_.num_trajectories) + " episodes so far; the last one was rejected: " +
-                                e.what();
+  if (m.step == 0) {
+    if (receiving_) {
+      ROS_WARN("%s: live: dropped an episode of %d steps that never ended (a new one started)",
+               ros::this_node::getName().c_str(), live_steps_);
+      assembler_->drop(live_key_);
+    }
+    receiving_ = true;
+    ++live_key_;
+    ++live_started_;
+    live_steps_ = 0;
+  } else if (!receiving_) {
+    if (!skipping_)
+      ROS_WARN_THROTTLE(5, "%s: live: episode %u step %u arrived without its episode's step 0: dropped",
+                        ros::this_node::getName().c_str(), m.episode, m.step);
     return;
   }
-  accepted_ = std::move(candidate);
-  serve(loaded, "live " + config_.read.topics.transition, true);
+  skipping_ = false;
+  bool ended = false;
+  try {
+    ended = assembler_->add(live_key_, m, a.time, index);
+    ++live_steps_;
+  } catch (const DemonstrationError& e) {
+    // The rest of this episode is skipped quietly; the ones before and after it count.
+    assembler_->drop(live_key_);
+    receiving_ = false;
+    skipping_ = true;
+    ROS_WARN("%s: live: episode %d (received %d) rejected: %s", ros::this_node::getName().c_str(),
+             int(accepted_.size()), live_started_, e.what());
+    setPending("live: " + std::to_string(accepted_.size()) + " of " + std::to_string(config_.num_trajectories) +
+               " episodes so far; the last one was rejected: " + e.what());
+    return;
+  }
+  if (!ended) return;
+  receiving_ = false;
+  accepted_.push_back(assembler_->take(live_key_));
+  const std::string so_far =
+      "live: " + std::to_string(accepted_.size()) + " of " + std::to_string(config_.num_trajectories) + " episodes so far";
+  if (int(accepted_.size()) < config_.num_trajectories) {
+    ROS_INFO("%s", so_far.c_str());
+    setPending(so_far);
+    return;
+  }
+  const std::string source = "live " + config_.read.topics.transition;
+  DemonstrationSummary summary;
+  summary.format = BagFormat::kNative;
+  summary.sources = {source};
+  summary.num_messages = live_index_;
+  serve(toDemonstrations(accepted_, assembler_->obsDim().value, assembler_->actDim().value, summary), source);
 }
 
 void DemoRos::run() {
@@ -179,23 +189,20 @@ void DemoRos::run() {
   spinner.start();
   if (!config_.live) {
     try {
-      serve(readDemonstrations(config_.read), joinSources(config_.read.bags), false);
+      serve(readDemonstrations(config_.read), joinSources(config_.read.bags));
     } catch (const std::exception& e) {
       fail(e.what());
     }
     ros::waitForShutdown();
     return;
   }
-  // Live: episodes are assembled as they arrive (a step 0 starts one, whatever its episode
-  // number, so a second `rosbag play` brings new episodes). When one ends, it is written with the
-  // episodes accepted so far to a temporary bag and read back with the file reader, so live and
-  // file mode apply the same rules and give the same dataset; an episode that fails them is
-  // dropped with its reason, and the ones before and after it count.
-  char tmpl[] = "/tmp/gail_vr_live_XXXXXX.bag";
-  const int fd = mkstemps(tmpl, 4);  // created here, exclusively: no planted file or link is followed
-  if (fd < 0) throw ConfigError(std::string("live: cannot create a temporary bag in /tmp: ") + std::strerror(errno));
-  close(fd);
-  const std::string tmp = tmpl;
+  // Live: episodes are assembled as they arrive, each message checked once by the file reader's
+  // rules (TransitionAssembler). A step 0 starts an episode, whatever its number, so a second
+  // `rosbag play` brings new episodes; an episode that fails a rule is dropped with its reason,
+  // and the ones before and after it count.
+  assembler_ = std::make_unique<TransitionAssembler>(
+      "live", config_.read.topics.transition, DemoDim{config_.read.obs_dim, "BagReadOptions::obs_dim"},
+      DemoDim{config_.read.act_dim, "BagReadOptions::act_dim"});
   while (ros::ok()) {
     std::vector<Arrival> batch;
     {
@@ -204,23 +211,8 @@ void DemoRos::run() {
       batch.assign(incoming_.begin(), incoming_.end());
       incoming_.clear();
     }
-    for (const Arrival& a : batch) {
-      const gail_vr::Transition& m = *a.msg;
-      if (m.step == 0 && !episode_.empty()) {
-        ROS_WARN("%s: live: dropped an episode of %zu steps that never ended (a new one started)",
-                 ros::this_node::getName().c_str(), episode_.size());
-        episode_.clear();
-      }
-      if (episode_.empty() && m.step != 0) {
-        ROS_WARN_THROTTLE(5, "%s: live: episode %u step %u arrived without its episode's step 0: dropped",
-                          ros::this_node::getName().c_str(), m.episode, m.step);
-        continue;
-      }
-      episode_.push_back(a);
-      if (m.terminated || m.truncated) endLiveEpisode(tmp);
-    }
+    for (const Arrival& a : batch) receive(a);
   }
-  std::remove(tmp.c_str());
 }
 
 }  // namespace gail_vr

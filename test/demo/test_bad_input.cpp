@@ -13,6 +13,7 @@
 #include <limits>
 
 #include "demo_test_util.h"
+#include "gail_vr/demo/episode_assembler.h"
 #include "gail_vr/core/rng.h"
 #include "gail_vr/demo/conversions.h"
 #include "gail_vr/demo/serialized_lengths.h"
@@ -544,4 +545,39 @@ TEST(DemoBadInput, DemonstrationSetMessage) {
   m = good;
   m.obs_dim = 0;
   expectError(m, "expected both > 0");
+}
+
+// The assembler the file reader and live mode share, fed directly: a refused message leaves its
+// episode as it was (the right message can follow), and dimensions fixed by a dropped episode
+// still hold for the next ones.
+TEST(DemoAssembler, RefusedMessagesAreNotKeptAndEpisodesAreTakenWhole) {
+  TransitionAssembler a("live", "/expert/transition", DemoDim{}, DemoDim{});
+  auto msg = [](uint32_t step, std::vector<double> obs, bool end) {
+    gail_vr::Transition m;
+    m.step = step;
+    m.header.stamp = ros::Time(1.0 + step);
+    m.observation = std::move(obs);
+    m.action = {0.5};
+    m.reward = 2.0;
+    m.truncated = end;
+    return m;
+  };
+  EXPECT_FALSE(a.add(7, msg(0, {1, 2}, false), ros::Time(1), 0));
+  try {
+    a.add(7, msg(1, {1, std::nan("")}, false), ros::Time(2), 1);
+    FAIL() << "a NaN was kept";
+  } catch (const DemonstrationError& e) {
+    EXPECT_NE(std::string(e.what()).find("live: topic /expert/transition, message 1: episode 0 step 1"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_TRUE(a.add(7, msg(1, {3, 4}, true), ros::Time(3), 2));  // step 1 again: the refused one left no trace
+  const AssembledEpisode ep = a.take(7);
+  EXPECT_EQ(ep.obs, (std::vector<double>{1, 2, 3, 4}));
+  EXPECT_EQ(ep.ret, 4.0);
+  EXPECT_TRUE(ep.ended);
+  EXPECT_TRUE(a.wholeEpisodes().empty());
+  EXPECT_EQ(a.obsDim().value, 2);
+  EXPECT_THROW(a.add(8, msg(0, {1, 2, 3}, false), ros::Time(4), 3), DemonstrationError);  // 3 values, 2 fixed
+  EXPECT_THROW(a.add(9, msg(1, {1, 2}, false), ros::Time(4), 4), DemonstrationError);     // no step 0
 }

@@ -23,5 +23,5 @@ def test_a_session_trains_on_a_rosbag_play(tmp_path):
     result = (out / "result.txt").read_text() if (out / "result.txt").exists() else ""
     assert "task inverted_pendulum, algorithm gail, seed 1" in result, log[-3000:]
     assert "demonstrations: 2 trajectories" in log, log[-3000:]
-    assert "serving demonstrations" in log and "gail_vr_live_" in log, log[-3000:]  # its bag of what arrived
+    assert "serving demonstrations" in log and "sources:       live /expert/transition" in log, log[-3000:]
     assert "normalized score" in result

@@ -15,6 +15,7 @@
 
 #include <condition_variable>
 #include <deque>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -22,6 +23,7 @@
 #include <gail_vr/GetDemonstrations.h>
 
 #include "gail_vr/demo/bag_reader.h"
+#include "gail_vr/demo/episode_assembler.h"
 #include "gail_vr/ros/params.h"
 
 namespace gail_vr {
@@ -49,7 +51,8 @@ private:
   bool onGet(gail_vr::GetDemonstrations::Request& req, gail_vr::GetDemonstrations::Response& res);
   void onTransition(const gail_vr::Transition::ConstPtr& msg);
   // Validates and selects; publishes and stores the result or the error.
-  void serve(const LoadedDemonstrations& loaded, const std::string& source, bool live);
+  void serve(const LoadedDemonstrations& loaded, const std::string& source);
+  void setPending(const std::string& message);
   void fail(const std::string& error);
 
   ros::NodeHandle nh_, pnh_;
@@ -61,21 +64,24 @@ private:
   std::mutex mutex_;  // guards everything below
   std::condition_variable wake_;
   gail_vr::GetDemonstrations::Response response_;
-  // Live: a transition with its arrival time (steady clock), the bag time of the recording, so
-  // that the reader sees arrival order and "time goes backwards" can fire on header stamps.
+  // Live: a transition with its arrival time (steady clock), which stands for the bag time in
+  // messages; "time goes backwards" is checked on the header stamps.
   struct Arrival {
     gail_vr::Transition::ConstPtr msg;
     ros::Time time;
   };
   std::deque<Arrival> incoming_;  // live: from the callback to the loop
-  // Live, loop only: the episode being received, the whole episodes that passed validation
-  // (with the ones before them), and how many episodes have ended in all.
-  std::vector<Arrival> episode_;
-  std::vector<std::vector<Arrival>> accepted_;
-  int live_ended_ = 0;
-  // Live: writes the episodes to `path`, numbered 0, 1, ... in arrival order.
-  void writeLiveBag(const std::string& path, const std::vector<std::vector<Arrival>>& episodes) const;
-  void endLiveEpisode(const std::string& tmp);
+  // Live, loop only: the assembler of the episode being received, the whole episodes accepted,
+  // and the counts for messages.
+  std::unique_ptr<TransitionAssembler> assembler_;
+  std::vector<AssembledEpisode> accepted_;
+  uint32_t live_key_ = 0;       // the assembler's key of the episode being received
+  bool receiving_ = false;      // an episode is open
+  bool skipping_ = false;       // the rest of a rejected episode is arriving
+  int live_started_ = 0;        // episodes started in all
+  int live_steps_ = 0;          // steps of the open episode
+  int64_t live_index_ = 0;      // messages received in all (their index on the topic)
+  void receive(const Arrival& a);
 };
 
 }  // namespace gail_vr
