@@ -51,6 +51,10 @@ Eigen::VectorXd Discriminator::reward(const Eigen::MatrixXd& x) {
   return z.unaryExpr([](double v) { return softplus(v); });
 }
 
+Eigen::VectorXd Discriminator::regularizedReward(const Eigen::MatrixXd& x) {
+  return config_.loss == DiscriminatorLoss::Wasserstein ? logits(x) : reward(x);
+}
+
 double Discriminator::lossAndGradient(const Eigen::MatrixXd& expert, const Eigen::MatrixXd& policy,
                                       const Eigen::VectorXd* vr_weights, const Eigen::VectorXd& interpolation,
                                       DiscriminatorStepStats* stats) {
@@ -122,7 +126,7 @@ DiscriminatorStepStats Discriminator::update(const Eigen::MatrixXd& expert, cons
   Eigen::VectorXd weights(mb);
   DiscriminatorStepStats mean;
   for (int epoch = 0; epoch < epochs; ++epoch) {
-    if (regularizer) regularizer->prepare(reward(policy));
+    if (regularizer) regularizer->prepare(regularizedReward(policy));
     rng.shuffle(order);
     mean = DiscriminatorStepStats();
     for (int m = 0; m < minibatches; ++m) {

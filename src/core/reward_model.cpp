@@ -44,7 +44,7 @@ void AdversarialReward::label(RolloutBuffer& rollout, const Eigen::MatrixXd& raw
   }
   // f and g_t of the regularizer come from the critic's values of this rollout, held fixed.
   VarianceRegularizer regularizer(rollout, config_.vr_lambda, config_.vr_scale, config_.gamma, config_.vr_center);
-  const bool regularized = config_.algorithm == Algorithm::GailVr && config_.vr_lambda > 0;
+  const bool regularized = config_.vr_lambda > 0;
   const DiscriminatorStepStats s = disc_.update(expert_x_, policy_x_, config_.disc_epochs, config_.disc_minibatches,
                                                 rng, regularized ? &regularizer : nullptr);
   stats.d_loss = s.loss;
@@ -52,8 +52,10 @@ void AdversarialReward::label(RolloutBuffer& rollout, const Eigen::MatrixXd& raw
   stats.disc_expert_accuracy = s.expert_accuracy;
   stats.disc_policy_accuracy = s.policy_accuracy;
   rollout.rewards = disc_.reward(policy_x_);
-  regularizer.prepare(rollout.rewards);
-  stats.vr_term = regularizer.scaledTerm();  // reported for every adversarial algorithm
+  // Reported for every adversarial algorithm, of the rewards the regularizer acts on.
+  regularizer.prepare(disc_.config().loss == DiscriminatorLoss::Wasserstein ? disc_.regularizedReward(policy_x_)
+                                                                            : rollout.rewards);
+  stats.vr_term = regularizer.scaledTerm();
 }
 
 void AdversarialReward::save(Checkpoint& ck) const {

@@ -56,6 +56,11 @@ void TrainerConfig::validate() const {
   require(disc_epochs > 0, "disc_epochs must be > 0");
   require(disc_minibatches > 0, "disc_minibatches must be > 0");
   require(vr_lambda >= 0, "vr_lambda must be >= 0");
+  require(algorithm != Algorithm::GailVr || vr_lambda > 0,
+          "vr_lambda must be > 0 for gail_vr (gail_vr is gail with the variance regularizer; algorithm gail is "
+          "the one without)");
+  require(isAdversarial(algorithm) || vr_lambda == 0,
+          "vr_lambda must be 0 for " + algorithmName(algorithm) + " (the regularizer acts on a discriminator's reward)");
   require(reward_histogram_bins > 0, "reward_histogram_bins must be > 0");
   require(return_window > 0, "return_window must be > 0");
   require(obs_clip > 0, "obs_clip must be > 0");

@@ -83,7 +83,7 @@ TrainerRosConfig loadTrainerRosConfig(const ros::NodeHandle& pnh) {
   c.disc_obs_normalizer = readEnum(pnh, "disc_obs_normalizer", "shared", parseDiscObsNormalizer);
   c.disc_epochs = readIntParam(pnh, "disc_epochs", c.disc_epochs, 1, 1000);
   c.disc_minibatches = readIntParam(pnh, "disc_minibatches", c.disc_minibatches, 1, 1 << 20);
-  c.vr_lambda = readDoubleParam(pnh, "vr_lambda", c.vr_lambda, 0, 1e6);
+  c.vr_lambda = readDoubleParam(pnh, "vr_lambda", c.algorithm == Algorithm::GailVr ? kGailVrLambda : 0.0, 0, 1e6);
   c.vr_scale = readEnum(pnh, "vr_scale", vrScaleName(c.vr_scale), parseVrScale);
   c.vr_center = readBoolParam(pnh, "vr_center", c.vr_center);
 

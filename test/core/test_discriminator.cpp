@@ -82,15 +82,23 @@ TEST(GailVr, VarianceTermWeightGradientMatchesFiniteDifferences) {
   EXPECT_LT(relativeError(analytic, numericalGradient(d.net().params(), f)), 1e-7);
 }
 
-// The regularized loss BCE(w) - lambda * term(f(w)) of every form, through the regularizer's
-// minibatch weights on the whole rollout (|B| = n): its gradient against central differences.
-class RegularizedLoss : public ::testing::TestWithParam<VrScale> {};
+// The regularized loss L(w) - lambda * term(f(w)) of every form, on every discriminator it can
+// sit on (gail's BCE, gail_gp's BCE + gradient penalty, wgail's Wasserstein loss), through the
+// regularizer's minibatch weights on the whole rollout (|B| = n): its gradient against central
+// differences.
+struct Regularized {
+  VrScale scale;
+  DiscriminatorLoss loss;
+  double gp_coef;
+};
+
+class RegularizedLoss : public ::testing::TestWithParam<Regularized> {};
 
 TEST_P(RegularizedLoss, GradientMatchesFiniteDifferences) {
-  const VrScale scale = GetParam();
+  const Regularized p = GetParam();
   const double gamma = 0.9, lambda = 0.2;
   Rng rng(21);
-  Discriminator d(4, config(DiscriminatorLoss::Bce, 0.0), rng);
+  Discriminator d(4, config(p.loss, p.gp_coef), rng);
   RolloutBuffer b(2, 12, 4, 1);
   const Eigen::MatrixXd x = randomMatrix(4, b.size(), rng), expert = randomMatrix(4, b.size(), rng);
   for (Eigen::Index i = 0; i < b.size(); ++i) {
@@ -99,24 +107,32 @@ TEST_P(RegularizedLoss, GradientMatchesFiniteDifferences) {
     b.terminated[i] = i == 7;
     b.truncated[i] = i == 13;
   }
-  VarianceRegularizer reg(b, lambda, scale, gamma);
-  reg.prepare(d.reward(x));
+  Eigen::VectorXd interpolation(b.size());  // the gradient penalty's mixing weights, fixed
+  for (Eigen::Index i = 0; i < b.size(); ++i) interpolation[i] = rng.uniform(0, 1);
+  VarianceRegularizer reg(b, lambda, p.scale, gamma);
+  reg.prepare(d.regularizedReward(x));
   Eigen::VectorXd weights(b.size());
   for (Eigen::Index i = 0; i < b.size(); ++i) weights[i] = reg.weight(i, b.size());
-  d.lossAndGradient(expert, x, &weights, Eigen::VectorXd());
+  d.lossAndGradient(expert, x, &weights, interpolation);
   const Eigen::VectorXd analytic = d.net().grad();
   auto loss = [&] {
-    return d.lossAndGradient(expert, x, nullptr, Eigen::VectorXd()) -
-           lambda * vrTerm(scale, gamma, varianceTerm(b, d.reward(x), gamma).f);
+    return d.lossAndGradient(expert, x, nullptr, interpolation) -
+           lambda * vrTerm(p.scale, gamma, varianceTerm(b, d.regularizedReward(x), gamma).f);
   };
   EXPECT_LT(relativeError(analytic, numericalGradient(d.net().params(), loss)), 1e-7);
-  const double f = varianceTerm(b, d.reward(x), gamma).f;
+  const double f = varianceTerm(b, d.regularizedReward(x), gamma).f;
   const double expected[] = {f, 0.01 * f, std::log(f + 1e-12)};  // paper, per_step (gamma 0.9), log
-  EXPECT_NEAR(reg.scaledTerm(), expected[int(scale)], 1e-12 * std::abs(expected[int(scale)]));
-  EXPECT_EQ(parseVrScale(vrScaleName(scale)), scale);
+  EXPECT_NEAR(reg.scaledTerm(), expected[int(p.scale)], 1e-12 * std::abs(expected[int(p.scale)]));
+  EXPECT_EQ(parseVrScale(vrScaleName(p.scale)), p.scale);
 }
 
-INSTANTIATE_TEST_SUITE_P(Scales, RegularizedLoss, ::testing::Values(VrScale::Paper, VrScale::PerStep, VrScale::Log));
+INSTANTIATE_TEST_SUITE_P(
+    ScalesAndLosses, RegularizedLoss,
+    ::testing::Values(Regularized{VrScale::Paper, DiscriminatorLoss::Bce, 0}, Regularized{VrScale::PerStep, DiscriminatorLoss::Bce, 0},
+                      Regularized{VrScale::Log, DiscriminatorLoss::Bce, 0},
+                      Regularized{VrScale::Paper, DiscriminatorLoss::Bce, 10},         // gail_gp
+                      Regularized{VrScale::PerStep, DiscriminatorLoss::Wasserstein, 10},  // wgail
+                      Regularized{VrScale::Log, DiscriminatorLoss::Wasserstein, 10}));
 
 TEST(GailVr, UnknownScaleIsRefusedNamingIt) {
   try {

@@ -99,6 +99,7 @@ TrainerConfig smallConfig(Algorithm algo, int64_t steps) {
   c.discriminator.optimizer.learning_rate = 1e-3;
   c.disc_minibatches = 4;
   c.reward_normalization = algo == Algorithm::Ppo ? RewardNormalization::ReturnStd : RewardNormalization::None;
+  c.vr_lambda = algo == Algorithm::GailVr ? kGailVrLambda : 0.0;
   return c;
 }
 
@@ -443,6 +444,46 @@ TEST(Trainer, BadConfigAndDemonstrationsAreRefusedWithTheirName) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("discriminator.gp_coef must be 0 for gail"), std::string::npos) << e.what();
   }
+  // gail_vr without its regularizer would be gail under another name; ppo and bc have no
+  // discriminator for it to act on.
+  auto refusal = [&](Algorithm algo, double lambda) {
+    TrainerConfig cfg = smallConfig(algo, 1000);
+    cfg.vr_lambda = lambda;
+    try {
+      cfg.validate();
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(refusal(Algorithm::GailVr, 0).find("vr_lambda must be > 0 for gail_vr"), std::string::npos);
+  EXPECT_NE(refusal(Algorithm::Ppo, 0.1).find("vr_lambda must be 0 for ppo"), std::string::npos);
+  EXPECT_NE(refusal(Algorithm::Bc, 0.1).find("vr_lambda must be 0 for bc"), std::string::npos);
+}
+
+// vr_lambda on every adversarial algorithm: the regularizer changes what gail_gp's and wgail's
+// discriminators learn (and gail's: gail with it is gail_vr, bit for bit), and vr_term reports
+// the same term in both cases.
+TEST(Trainer, TheRegularizerActsOnEveryAdversarialAlgorithm) {
+  const Demonstrations demos = expertDemos(5, 5);
+  auto run = [&](Algorithm algo, double lambda) {
+    PointMassEnv env(4, 3);
+    TrainerConfig c = smallConfig(algo, 4 * 128 * 2);
+    if (algo == Algorithm::GailGp || algo == Algorithm::Wgail) c.discriminator.gp_coef = 10;
+    c.vr_lambda = lambda;
+    Trainer t(c, env, &demos, 3);
+    IterationStats s;
+    while (!t.done()) s = t.iterate();
+    return std::make_pair(Eigen::VectorXd(t.discriminator()->net().params()), s.vr_term);
+  };
+  for (Algorithm algo : {Algorithm::GailGp, Algorithm::Wgail}) {
+    const auto plain = run(algo, 0), regularized = run(algo, 0.1);
+    EXPECT_NE(plain.first, regularized.first) << algorithmName(algo);
+    EXPECT_TRUE(std::isfinite(plain.second) && std::isfinite(regularized.second)) << algorithmName(algo);
+  }
+  const auto gail = run(Algorithm::Gail, kGailVrLambda), gail_vr = run(Algorithm::GailVr, kGailVrLambda);
+  EXPECT_EQ(gail.first, gail_vr.first);
+  EXPECT_EQ(gail.second, gail_vr.second);
 }
 
 }  // namespace

@@ -44,7 +44,11 @@ public:
 
   // Fake rewards of inputs (input x B); wgail's are shifted so that the batch's lowest is 0.
   Eigen::VectorXd reward(const Eigen::MatrixXd& x);
-  // dr/dlogit at the given logits.
+  // The rewards the variance regularizer acts on: reward(x) for BCE; for the Wasserstein loss
+  // the critic's output itself (reward(x) before the batch's shift, which the loss cannot
+  // differentiate through).
+  Eigen::VectorXd regularizedReward(const Eigen::MatrixXd& x);
+  // dr/dlogit at the given logits (of regularizedReward).
   Eigen::VectorXd rewardSlope(const Eigen::VectorXd& logits) const;
   Eigen::VectorXd logits(const Eigen::MatrixXd& x) { return net_.forward(x).row(0).transpose(); }
 

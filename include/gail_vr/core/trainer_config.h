@@ -28,6 +28,8 @@ RewardNormalization parseRewardNormalization(const std::string& name);  // none 
 enum class DiscObsNormalizer { Shared, Expert };
 DiscObsNormalizer parseDiscObsNormalizer(const std::string& name);  // shared | expert
 
+constexpr double kGailVrLambda = 0.1;
+
 struct TrainerConfig {
   Algorithm algorithm = Algorithm::GailVr;
   int64_t total_env_steps = 1000000;
@@ -55,7 +57,11 @@ struct TrainerConfig {
   DiscObsNormalizer disc_obs_normalizer = DiscObsNormalizer::Shared;
   int disc_epochs = 1;
   int disc_minibatches = 4;
-  double vr_lambda = 0.1;  // gail_vr only: the loss is BCE - vr_lambda * vrTerm(vr_scale, gamma, f)
+  // Every adversarial algorithm: > 0 adds the variance regularizer to its discriminator, whose
+  // loss becomes L - vr_lambda * vrTerm(vr_scale, gamma, f) (DESIGN 4.2; for wgail L is the
+  // Wasserstein loss, for gail_gp it includes the penalty). gail_vr is gail with it, so needs > 0
+  // (kGailVrLambda is its shipped value); 0 leaves gail, gail_gp and wgail as published.
+  double vr_lambda = 0.0;
   VrScale vr_scale = VrScale::PerStep;
   bool vr_center = false;  // f the variance of Rhat - V instead of its mean square (variance_regularizer.h)
 
