@@ -15,9 +15,10 @@
          external: no demo_node here; the trainer asks $(arg demo_service), e.g. a demo_node of
                    yours fed by a live source or your own rosbag play. -->
   <arg name="demo_mode" default="file"/>
-  <arg name="demo_format" default="native"/>   <!-- file mode: native | joint_state (a robot's /joint_states bag) -->
+  <arg name="demo_format" default="native"/>   <!-- native | joint_state (a robot's /joint_states + /expert/action bag) -->
   <arg name="demo_service" default="/demo/get_demonstrations"/>
   <arg name="play_rate" default="1"/>          <!-- live: rosbag play's rate factor -->
+  <arg name="pair_tolerance" default="0.001"/> <!-- joint_state: [s] between a state and its command (live: arrival times) -->
   <arg name="num_trajectories" default="0"/>   <!-- 0: every episode of the bag -->
   <arg name="subsample" default="20"/>
   <arg name="num_envs" default="8"/>
@@ -54,6 +55,7 @@
   <node if="$(eval algo != 'ppo' and demo_mode == 'file')" pkg="gail_vr" type="demo_node" name="demo" output="screen">
     <param name="bags" value="$(arg demos)"/>
     <param name="format" value="$(arg demo_format)"/>
+    <param name="pair_tolerance" value="$(arg pair_tolerance)"/>
     <param name="task" value="$(arg task)"/>
     <param name="num_trajectories" value="$(arg num_trajectories)"/>
     <param name="subsample" value="$(arg subsample)"/>
@@ -61,11 +63,13 @@
   </node>
   <include if="$(eval algo != 'ppo' and demo_mode == 'live')" file="$(find gail_vr)/launch/replay.launch">
     <arg name="bag" value="$(arg demos)"/>
+    <arg name="format" value="$(arg demo_format)"/>
     <arg name="task" value="$(arg task)"/>
     <arg name="num_trajectories" value="$(arg num_trajectories)"/>
     <arg name="subsample" value="$(arg subsample)"/>
     <arg name="seed" value="$(arg seed)"/>
     <arg name="rate" value="$(arg play_rate)"/>
+    <arg name="pair_tolerance" value="$(arg pair_tolerance)"/>
   </include>
 
   <node pkg="gail_vr" type="trainer_node" name="trainer" output="screen" required="true">

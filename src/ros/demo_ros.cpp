@@ -1,8 +1,12 @@
 #include "gail_vr/ros/demo_ros.h"
 
+#include <rosbag/bag.h>
 #include <std_msgs/String.h>
+#include <unistd.h>
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 
 #include "gail_vr/ros/msgs.h"
 #include "gail_vr/demo/conversions.h"
@@ -35,8 +39,6 @@ DemoNodeConfig loadDemoNodeConfig(const ros::NodeHandle& pnh) {
   c.live = readBoolParam(pnh, "live", false);
   c.connect_timeout = readDoubleParam(pnh, "connect_timeout", c.connect_timeout, 0.1, 86400);
   if (!c.live && c.read.bags.empty()) throw ConfigError(paramLabel("bags") + " must name at least one bag (or set ~live)");
-  if (c.live && c.read.format != BagFormat::kNative)
-    throw ConfigError(paramLabel("live") + " needs ~format native (episode ends are only marked there)");
   if (c.live && c.num_trajectories == 0)
     throw ConfigError(paramLabel("num_trajectories") + " must be > 0 with ~live (how many episodes to wait for)");
   for (const std::string& p :
@@ -66,10 +68,18 @@ DemoRos::DemoRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh), 
   summary_pub_ = pnh_.advertise<std_msgs::String>("summary", 1, true);
   response_.ok = false;
   response_.pending = true;  // file mode: still loading (not an error); live: waiting for episodes
-  response_.error_message = config_.live ? "live: waiting for episodes on " + config_.read.topics.transition : "loading";
+  response_.error_message = !config_.live ? "loading"
+                            : "live: waiting for episodes on " + (config_.read.format == BagFormat::kNative
+                                                                      ? config_.read.topics.transition
+                                                                      : config_.read.topics.joint_states + " and " +
+                                                                            config_.read.topics.action);
   get_srv_ = pnh_.advertiseService("get_demonstrations", &DemoRos::onGet, this);
-  if (config_.live)
-    transition_sub_ = nh_.subscribe(config_.read.topics.transition, 10000, &DemoRos::onTransition, this);
+  if (config_.live && config_.read.format == BagFormat::kNative) {
+    subs_.push_back(nh_.subscribe(config_.read.topics.transition, 10000, &DemoRos::onTransition, this));
+  } else if (config_.live) {
+    subs_.push_back(nh_.subscribe(config_.read.topics.joint_states, 10000, &DemoRos::onJointState, this));
+    subs_.push_back(nh_.subscribe(config_.read.topics.action, 10000, &DemoRos::onAction, this));
+  }
 }
 
 bool DemoRos::onGet(gail_vr::GetDemonstrations::Request&, gail_vr::GetDemonstrations::Response& res) {
@@ -83,6 +93,20 @@ void DemoRos::onTransition(const gail_vr::Transition::ConstPtr& msg) {
   const ros::Time arrival(ros::SteadyTime::now().toSec());
   std::lock_guard<std::mutex> lock(mutex_);
   incoming_.push_back({msg, arrival});
+  wake_.notify_one();
+}
+
+void DemoRos::onJointState(const sensor_msgs::JointState::ConstPtr& msg) {
+  const ros::Time arrival(ros::SteadyTime::now().toSec());
+  std::lock_guard<std::mutex> lock(mutex_);
+  robot_incoming_.push_back({msg, nullptr, arrival});
+  wake_.notify_one();
+}
+
+void DemoRos::onAction(const std_msgs::Float64MultiArray::ConstPtr& msg) {
+  const ros::Time arrival(ros::SteadyTime::now().toSec());
+  std::lock_guard<std::mutex> lock(mutex_);
+  robot_incoming_.push_back({nullptr, msg, arrival});
   wake_.notify_one();
 }
 
@@ -160,15 +184,23 @@ void DemoRos::receive(const Arrival& a) {
     assembler_->drop(live_key_);
     receiving_ = false;
     skipping_ = true;
-    ROS_WARN("%s: live: episode %d (received %d) rejected: %s", ros::this_node::getName().c_str(),
-             int(accepted_.size()), live_started_, e.what());
-    setPending("live: " + std::to_string(accepted_.size()) + " of " + std::to_string(config_.num_trajectories) +
-               " episodes so far; the last one was rejected: " + e.what());
+    reject(e.what());
     return;
   }
   if (!ended) return;
   receiving_ = false;
-  accepted_.push_back(assembler_->take(live_key_));
+  accept(assembler_->take(live_key_), assembler_->obsDim().value, assembler_->actDim().value);
+}
+
+void DemoRos::reject(const std::string& reason) {
+  ROS_WARN("%s: live: episode %d (received %d) rejected: %s", ros::this_node::getName().c_str(), int(accepted_.size()),
+           live_started_, reason.c_str());
+  setPending("live: " + std::to_string(accepted_.size()) + " of " + std::to_string(config_.num_trajectories) +
+             " episodes so far; the last one was rejected: " + reason);
+}
+
+void DemoRos::accept(AssembledEpisode episode, int obs_dim, int act_dim) {
+  accepted_.push_back(std::move(episode));
   const std::string so_far =
       "live: " + std::to_string(accepted_.size()) + " of " + std::to_string(config_.num_trajectories) + " episodes so far";
   if (int(accepted_.size()) < config_.num_trajectories) {
@@ -176,12 +208,58 @@ void DemoRos::receive(const Arrival& a) {
     setPending(so_far);
     return;
   }
-  const std::string source = "live " + config_.read.topics.transition;
+  const bool native = config_.read.format == BagFormat::kNative;
+  const std::string source =
+      "live " + (native ? config_.read.topics.transition : config_.read.topics.joint_states + " + " + config_.read.topics.action);
   DemonstrationSummary summary;
-  summary.format = BagFormat::kNative;
+  summary.format = config_.read.format;
   summary.sources = {source};
   summary.num_messages = live_index_;
-  serve(toDemonstrations(accepted_, assembler_->obsDim().value, assembler_->actDim().value, summary), source);
+  serve(toDemonstrations(accepted_, obs_dim, act_dim, summary), source);
+}
+
+void DemoRos::endRobotEpisode(const std::string& tmp) {
+  // A robot's episode ends with a pause (~episode_gap): its states and commands, at their arrival
+  // times, go through the file reader's joint_state rules (pairing, names, sizes) once.
+  std::vector<RobotArrival> ended;
+  ended.swap(robot_episode_);
+  if (int(accepted_.size()) >= config_.num_trajectories) return;  // served already
+  ++live_started_;
+  LoadedDemonstrations loaded;
+  try {
+    {
+      rosbag::Bag bag(tmp, rosbag::bagmode::Write);
+      for (const RobotArrival& a : ended) {
+        if (a.state)
+          bag.write(config_.read.topics.joint_states, a.time, *a.state);
+        else
+          bag.write(config_.read.topics.action, a.time, *a.action);
+      }
+    }
+    BagReadOptions read = config_.read;
+    read.bags = {tmp};
+    if (!accepted_.empty()) {
+      read.obs_dim = robot_obs_dim_;
+      read.act_dim = robot_act_dim_;
+    }
+    loaded = readDemonstrations(read);
+  } catch (const std::exception& e) {
+    reject(e.what());
+    return;
+  }
+  robot_obs_dim_ = loaded.set.obsDim();
+  robot_act_dim_ = loaded.set.actDim();
+  for (const Trajectory& t : loaded.set.trajectories) {
+    if (int(accepted_.size()) >= config_.num_trajectories) break;
+    AssembledEpisode ep;
+    const Eigen::MatrixXd obs = loaded.set.obs.middleCols(t.start, t.length);
+    const Eigen::MatrixXd act = loaded.set.actions.middleCols(t.start, t.length);
+    ep.obs.assign(obs.data(), obs.data() + obs.size());
+    ep.act.assign(act.data(), act.data() + act.size());
+    ep.ret = t.true_return;
+    ep.ended = true;
+    accept(std::move(ep), robot_obs_dim_, robot_act_dim_);
+  }
 }
 
 void DemoRos::run() {
@@ -200,6 +278,32 @@ void DemoRos::run() {
   // rules (TransitionAssembler). A step 0 starts an episode, whatever its number, so a second
   // `rosbag play` brings new episodes; an episode that fails a rule is dropped with its reason,
   // and the ones before and after it count.
+  if (config_.read.format == BagFormat::kJointState) {
+    char tmpl[] = "/tmp/gail_vr_live_XXXXXX.bag";
+    const int fd = mkstemps(tmpl, 4);  // created here, exclusively: no planted file or link is followed
+    if (fd < 0) throw ConfigError(std::string("live: cannot create a temporary bag in /tmp: ") + std::strerror(errno));
+    close(fd);
+    const std::string tmp = tmpl;
+    ros::Time last_arrival;
+    while (ros::ok()) {
+      std::vector<RobotArrival> batch;
+      {
+        std::unique_lock<std::mutex> lock(mutex_);
+        wake_.wait_for(lock, std::chrono::milliseconds(50), [&] { return !robot_incoming_.empty(); });
+        batch.assign(robot_incoming_.begin(), robot_incoming_.end());
+        robot_incoming_.clear();
+      }
+      for (RobotArrival& a : batch) {
+        live_index_++;
+        robot_episode_.push_back(std::move(a));
+        last_arrival = robot_episode_.back().time;
+      }
+      const ros::Time now(ros::SteadyTime::now().toSec());
+      if (!robot_episode_.empty() && (now - last_arrival).toSec() > config_.read.episode_gap) endRobotEpisode(tmp);
+    }
+    std::remove(tmp.c_str());
+    return;
+  }
   assembler_ = std::make_unique<TransitionAssembler>(
       "live", config_.read.topics.transition, DemoDim{config_.read.obs_dim, "BagReadOptions::obs_dim"},
       DemoDim{config_.read.act_dim, "BagReadOptions::act_dim"});

@@ -92,3 +92,61 @@ def test_a_urdf_robot_from_joint_states_to_a_tracking_policy(tmp_path):
     error, zero, ratio = (float(g) for g in m.groups())
     assert zero > 0.5, out  # the reach is large: left alone the arm hangs far from the demonstrations
     assert error < 0.08 and ratio < 0.15, out
+
+
+def dataset(env, service):
+    """The dataset a demo_node serves, once it is ready (None if it is not within a minute)."""
+    for _ in range(120):
+        code, out = run(["rosservice", "call", service], env, timeout=30)
+        if code == 0:
+            reply = yaml.safe_load(out)
+            if reply["ok"]:
+                return reply["dataset"]
+        time.sleep(0.25)
+    return None
+
+
+def test_a_robot_bag_played_live_trains_on_the_file_modes_demonstrations(tmp_path):
+    port = free_port()
+    env = ros_env(port, tmp_path / "ros_log")
+    bag = str(tmp_path / "arm.bag")
+    code, out = run(["rosrun", "gail_vr", "record_demonstrations", "--task", "urdf", "--model", ARM,
+                     "--default-effort", "4", "--pd-target", "1.0,-1.2,0.03", "--format", "joint_state",
+                     "--episodes", "2", "--max-episode-steps", "200", "--output", bag], env)
+    assert code == 0, out
+    # States and commands are paired by arrival time: at a quarter of real time the steps are
+    # 40 ms apart, far more than twice the tolerance, which is far more than the jitter.
+    run_dir = tmp_path / "run"
+    session = subprocess.Popen(
+        ["roslaunch", "-p", str(port), "gail_vr", "train.launch", "task:=urdf", f"urdf:={ARM}",
+         f"sim_params:={SIM_PARAMS}", f"demos:={bag}", "demo_format:=joint_state", "demo_mode:=live",
+         "play_rate:=0.25", "pair_tolerance:=0.012", "num_trajectories:=2", "subsample:=1", "seed:=1",
+         "total_env_steps:=4096", f"params:={os.path.join(package_dir, 'test', 'trainer', 'tiny.yaml')}",
+         f"output_dir:={run_dir}"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
+        env=env, text=True, start_new_session=True)
+    try:
+        # The same bag read by a file-mode demo_node beside the session's live one (asked first:
+        # the session, and its master, end soon after the live one serves).
+        file_node = subprocess.Popen(["rosrun", "gail_vr", "demo_node", "__name:=file_demo", f"_bags:={bag}",
+                                      "_format:=joint_state", "_num_trajectories:=2", "_subsample:=1", "_seed:=1",
+                                      "_task:=urdf"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                                     stdin=subprocess.DEVNULL, env=env, text=True, start_new_session=True)
+        try:
+            from_file = dataset(env, "/file_demo/get_demonstrations")
+            live = dataset(env, "/demo/get_demonstrations")
+        finally:
+            os.killpg(file_node.pid, signal.SIGINT)
+            file_node.communicate(timeout=30)
+        log = session.communicate(timeout=300)[0]
+    finally:
+        if session.poll() is None:
+            os.killpg(session.pid, signal.SIGINT)
+            session.communicate(timeout=30)
+    assert live is not None, "the live demo_node never served: " + log[-3000:]
+    assert from_file is not None
+    assert live["trajectory_lengths"] == from_file["trajectory_lengths"] == [200, 200]
+    assert live["observations"] == from_file["observations"]  # pair for pair, bit for bit
+    assert live["actions"] == from_file["actions"]
+    assert "demonstrations: 2 trajectories, 400 pairs" in log, log[-3000:]
+    result = (run_dir / "result.txt").read_text() if (run_dir / "result.txt").exists() else ""
+    assert "task urdf, algorithm gail_vr, seed 1" in result, log[-3000:]

@@ -1,7 +1,9 @@
 #pragma once
 // DemoRos: the demonstration node (DESIGN §5). Reads expert bags (gail_vr/demo, file mode) or
-// listens to the same topics while `rosbag play` replays them (~live), validates everything
-// against the task, and serves the dataset:
+// listens to the same topics while `rosbag play` (or a robot) publishes them (~live; native:
+// episodes by their step numbers and end flags; joint_state: states and commands paired by
+// arrival time, episodes split on pauses of ~episode_gap), validates everything against the
+// task, and serves the dataset:
 //   ~demonstrations      gail_vr/DemonstrationSet (latched): the selected trajectories
 //   ~summary             std_msgs/String (latched): the summary, or the error
 //   ~get_demonstrations  gail_vr/GetDemonstrations: ok + dataset, or the error (pending in live
@@ -50,6 +52,8 @@ public:
 private:
   bool onGet(gail_vr::GetDemonstrations::Request& req, gail_vr::GetDemonstrations::Response& res);
   void onTransition(const gail_vr::Transition::ConstPtr& msg);
+  void onJointState(const sensor_msgs::JointState::ConstPtr& msg);
+  void onAction(const std_msgs::Float64MultiArray::ConstPtr& msg);
   // Validates and selects; publishes and stores the result or the error.
   void serve(const LoadedDemonstrations& loaded, const std::string& source);
   void setPending(const std::string& message);
@@ -59,7 +63,7 @@ private:
   DemoNodeConfig config_;
   ros::Publisher set_pub_, summary_pub_;
   ros::ServiceServer get_srv_;
-  ros::Subscriber transition_sub_;
+  std::vector<ros::Subscriber> subs_;  // live: the transition topic, or joint states and actions
 
   std::mutex mutex_;  // guards everything below
   std::condition_variable wake_;
@@ -82,6 +86,22 @@ private:
   int live_steps_ = 0;          // steps of the open episode
   int64_t live_index_ = 0;      // messages received in all (their index on the topic)
   void receive(const Arrival& a);
+  // Live, either format: an episode that passed (served once enough have) or failed the rules.
+  void accept(AssembledEpisode episode, int obs_dim, int act_dim);
+  void reject(const std::string& reason);
+
+  // Live joint_state: states and commands with their arrival times (steady clock: the bag time
+  // of a recording), the pause-delimited episode being received, and the dimensions of the first
+  // accepted one.
+  struct RobotArrival {
+    sensor_msgs::JointState::ConstPtr state;        // or
+    std_msgs::Float64MultiArray::ConstPtr action;
+    ros::Time time;
+  };
+  std::deque<RobotArrival> robot_incoming_;
+  std::vector<RobotArrival> robot_episode_;
+  int robot_obs_dim_ = 0, robot_act_dim_ = 0;
+  void endRobotEpisode(const std::string& tmp);
 };
 
 }  // namespace gail_vr
