@@ -5,7 +5,7 @@
 // publishes every iteration:
 //   ~stats               gail_vr/TrainingStats   everything of DESIGN §4.5
 //   ~rewards             gail_vr/RewardStats     fake-reward mean, std, median, min, max, histogram
-//   ~advantage_variance  std_msgs/Float64        (rqt_plot /trainer/advantage_variance/data)
+//   ~advantage_variance  std_msgs/Float64        (live_plot draws it; rqt_plot, if you have rqt)
 //   ~d_loss              std_msgs/Float64
 //   /diagnostics         diagnostic_msgs/DiagnosticArray
 //   ~save_checkpoint     std_srvs/Trigger: writes <output_dir>/checkpoint.ck after the current iteration
