@@ -11,6 +11,11 @@ import numpy as np
 from . import stats
 
 THRESHOLD = 0.9
+# The state a run ends in, for finding why it failed (a saturated discriminator: D-loss near 0,
+# both accuracies near 1, the advantage variance gone): medians over its last FINAL_WINDOW
+# iterations, in runs.csv as final_<name>.
+FINAL_WINDOW = 50
+FINAL_COLUMNS = ["d_loss", "disc_expert_accuracy", "disc_policy_accuracy", "advantage_variance", "vr_term", "entropy"]
 
 
 class RunResult:
@@ -33,6 +38,7 @@ class RunResult:
         self.steps_to_threshold = stats.steps_to_threshold(self.steps, self.curve, THRESHOLD)
         self.late_drop = stats.late_drop(self.curve)
         self.final_training = float(self.curve[-1])
+        self.final = {c: float(np.median(self.columns[c][-FINAL_WINDOW:])) for c in FINAL_COLUMNS}
 
 
 def _number(text, pattern, directory):
@@ -115,11 +121,13 @@ def write_tables(results, rows, out):
     with open(os.path.join(out, "runs.csv"), "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(["task", "variant", "algorithm", "seed", "env_steps", "policy_return", "random_return",
-                    "expert_return", "score", "steps_to_0.9", "late_drop", "final_training_score"])
+                    "expert_return", "score", "steps_to_0.9", "late_drop", "final_training_score"] +
+                   ["final_" + c for c in FINAL_COLUMNS])
         for r in results:
             w.writerow([r.run.task, r.run.variant, r.run.algo, r.run.seed, int(r.steps[-1]), r.policy, r.random,
                         r.expert, f"{r.score:.6f}", "" if r.steps_to_threshold is None else int(r.steps_to_threshold),
-                        f"{r.late_drop:.6f}", f"{r.final_training:.6f}"])
+                        f"{r.late_drop:.6f}", f"{r.final_training:.6f}"] +
+                       [f"{r.final[c]:.6g}" for c in FINAL_COLUMNS])
     with open(os.path.join(out, "summary.csv"), "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=SUMMARY_FIELDS)
         w.writeheader()

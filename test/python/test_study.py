@@ -4,6 +4,7 @@
 import csv
 import math
 import os
+import statistics
 import subprocess
 import sys
 
@@ -129,3 +130,9 @@ def test_tiny_study_runs_resumes_prints_commands_and_aggregates(tmp_path):
     assert agg.returncode == 0 and "4 runs aggregated" in agg.stdout
     assert (out / "summary.md").read_text().count("| inverted_pendulum |") == 2
     assert len((out / "runs.csv").read_text().strip().splitlines()) == 5
+    # Each run's end state: the median of its last iterations (at most 50; these runs have fewer).
+    table = list(csv.DictReader(open(out / "runs.csv")))
+    row = next(r for r in table if r["algorithm"] == "gail" and r["seed"] == "1")
+    d_loss = [float(r["d_loss"]) for r in csv.DictReader(open(runs / "gail" / "1" / "progress.csv"))][-50:]
+    assert float(row["final_d_loss"]) == pytest.approx(statistics.median(d_loss), rel=1e-5)
+    assert 0 <= float(row["final_disc_expert_accuracy"]) <= 1
