@@ -183,11 +183,13 @@ TEST(TrainerResume, FinishedRunContinuedWithALargerTotalEqualsTheStraightRun) {
   EXPECT_EQ(csv.value(0, "learning_rate"), csv.value(csv.rows.size() - 1, "learning_rate"));
 
   // Another task's session refuses the checkpoint by name and leaves it as it was (ppo: no
-  // demonstrations of walker2d's shape are needed to get that far).
+  // demonstrations of walker2d's shape are needed to get that far; no discriminator, so no
+  // vr_lambda from gail_vr's file either).
   const std::string before = test::readText(b / "checkpoint.ck");
   ASSERT_NO_FATAL_FAILURE(templateParams("trainer_continue_b", {{"output_dir", b.path()},
                                                                 {"task", std::string("walker2d")},
                                                                 {"algorithm", std::string("ppo")},
+                                                                {"vr_lambda", 0.0},
                                                                 {"resume", true}}));
   EXPECT_EQ(runToEnd("trainer_continue_b", b, "trainer_3.log", &log), 2) << log;
   EXPECT_NE(log.find("~resume: " + b / "checkpoint.ck" +
