@@ -1,0 +1,31 @@
+#!/bin/bash
+# Fingerprints of the trainer's numbers, for refactors that must not change them: 10 short
+# in-process sessions (hopper, seed 3, 6000 env steps) covering every algorithm and the options
+# that take other code paths. Prints, per session, the md5 of progress.csv without its
+# wall-clock column and of checkpoint.ck. Run it before and after a change and diff the two:
+#   scripts/bitwise_check.sh /tmp/before > before.txt; ...; scripts/bitwise_check.sh /tmp/after > after.txt
+#   diff before.txt after.txt
+# Needs the build of scripts/setup.sh; takes about a minute on 2 cores.
+set -eo pipefail  # not -u: ROS's setup.bash reads unset variables
+root="$(cd "$(dirname "$0")/.." && pwd)"
+out=${1:?usage: bitwise_check.sh OUTPUT_DIR}
+source "$root/build/.ws/devel/setup.bash"
+source "$root/scripts/loopback.sh"
+export PATH=/usr/bin:$PATH
+rm -rf "$out"; mkdir -p "$out"
+printf 'bc: {epochs: 3}\n' > "$out/warm_start.yaml"
+printf 'reward_normalization: return_std\ndisc_obs_normalizer: expert\ndisc_epochs: 2\n' > "$out/scaled.yaml"
+printf 'vr_center: true\nvr_scale: log\n' > "$out/centered_log.yaml"
+port=$(python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
+run() {
+  local name=$1; shift
+  roslaunch -p "$port" gail_vr train.launch task:=hopper seed:=3 sim_mode:=in_process num_envs:=4 num_threads:=1 \
+    total_env_steps:=6000 num_trajectories:=2 plot:=false output_dir:="$out/$name" "$@" > "$out/$name.log" 2>&1
+  echo "$(cut -d, -f1,2,4- "$out/$name/progress.csv" | md5sum | cut -c1-12)" \
+       "$(md5sum < "$out/$name/checkpoint.ck" | cut -c1-12) $name"
+}
+for a in ppo gail gail_vr gail_gp wgail bc; do run $a algo:=$a; done
+run gail_vr_warm_start algo:=gail_vr params:="$out/warm_start.yaml"
+run gail_scaled algo:=gail params:="$out/scaled.yaml"
+run gail_vr_scaled algo:=gail_vr params:="$out/scaled.yaml"
+run gail_vr_centered_log algo:=gail_vr params:="$out/centered_log.yaml"
