@@ -21,9 +21,17 @@ SIM_PARAMS = os.path.join(package_dir, "test", "urdf", "gripper_arm_sim.yaml")
 
 
 def run(cmd, env, timeout=120):
-    p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL, env=env,
-                       timeout=timeout, text=True)
-    return p.returncode, p.stdout
+    """Exit code and output of cmd; on a timeout its whole process group (a roslaunch's nodes too)
+    is killed before the error is raised."""
+    p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL, env=env,
+                         text=True, start_new_session=True)
+    try:
+        out = p.communicate(timeout=timeout)[0]
+    except subprocess.TimeoutExpired:
+        os.killpg(p.pid, signal.SIGKILL)
+        p.communicate()
+        raise
+    return p.returncode, out
 
 
 def test_a_urdf_robot_from_joint_states_to_a_tracking_policy(tmp_path):
