@@ -163,6 +163,11 @@ int TrainingSession::run(Trainer& trainer, VecEnv& env, const Demonstrations& de
   // completed iteration instead, which is also what progress.csv ends with.
   Checkpoint completed;
   if (options_.keep_completed) trainer.save(completed);
+  auto checkpointNow = [&] {
+    Checkpoint ck;
+    trainer.save(ck);
+    writeCheckpoint(ck, trainer.iteration());
+  };
   auto warnShutdown = [&](int64_t iteration) {
     // Straight to stderr: after a SIGINT the node's logging may already be shut down.
     std::fprintf(stderr, "[ WARN] %s: shutdown at iteration %lld: wrote %s (resume with resume:=true)\n",
@@ -183,11 +188,7 @@ int TrainingSession::run(Trainer& trainer, VecEnv& env, const Demonstrations& de
                                  " (disk full?); the last checkpoint in " + dir + " is kept");
       if (hooks_.iterated) hooks_.iterated(s);
       const bool requested = hooks_.save_requested && hooks_.save_requested();
-      if (requested || (options_.checkpoint_every > 0 && s.iteration % options_.checkpoint_every == 0)) {
-        Checkpoint ck;
-        trainer.save(ck);
-        writeCheckpoint(ck, trainer.iteration());
-      }
+      if (requested || (options_.checkpoint_every > 0 && s.iteration % options_.checkpoint_every == 0)) checkpointNow();
     }
   } catch (const SimulatorLost& e) {
     log(hooks_.error, e.what());
@@ -210,9 +211,7 @@ int TrainingSession::run(Trainer& trainer, VecEnv& env, const Demonstrations& de
     log(hooks_.error, options_.name + ": " + e.what() + "; " + kept);
     return 1;
   }
-  Checkpoint ck;
-  trainer.save(ck);
-  writeCheckpoint(ck, trainer.iteration());
+  checkpointNow();
   if (!trainer.done()) {
     warnShutdown(trainer.iteration());
     return 0;

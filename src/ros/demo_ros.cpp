@@ -262,6 +262,16 @@ void DemoRos::endRobotEpisode(const std::string& tmp) {
   }
 }
 
+// Waits up to `wait` for the callbacks to queue something and takes all of it.
+template <typename T>
+std::vector<T> DemoRos::drain(std::deque<T>& queue, std::chrono::milliseconds wait) {
+  std::unique_lock<std::mutex> lock(mutex_);
+  wake_.wait_for(lock, wait, [&] { return !queue.empty(); });
+  std::vector<T> batch(std::make_move_iterator(queue.begin()), std::make_move_iterator(queue.end()));
+  queue.clear();
+  return batch;
+}
+
 void DemoRos::run() {
   ros::AsyncSpinner spinner(1);
   spinner.start();
@@ -272,51 +282,42 @@ void DemoRos::run() {
       fail(e.what());
     }
     ros::waitForShutdown();
-    return;
+  } else if (config_.read.format == BagFormat::kNative) {
+    runLiveNative();
+  } else {
+    runLiveJointState();
   }
-  // Live: episodes are assembled as they arrive, each message checked once by the file reader's
-  // rules (TransitionAssembler). A step 0 starts an episode, whatever its number, so a second
-  // `rosbag play` brings new episodes; an episode that fails a rule is dropped with its reason,
-  // and the ones before and after it count.
-  if (config_.read.format == BagFormat::kJointState) {
-    char tmpl[] = "/tmp/gail_vr_live_XXXXXX.bag";
-    const int fd = mkstemps(tmpl, 4);  // created here, exclusively: no planted file or link is followed
-    if (fd < 0) throw ConfigError(std::string("live: cannot create a temporary bag in /tmp: ") + std::strerror(errno));
-    close(fd);
-    const std::string tmp = tmpl;
-    ros::Time last_arrival;
-    while (ros::ok()) {
-      std::vector<RobotArrival> batch;
-      {
-        std::unique_lock<std::mutex> lock(mutex_);
-        wake_.wait_for(lock, std::chrono::milliseconds(50), [&] { return !robot_incoming_.empty(); });
-        batch.assign(robot_incoming_.begin(), robot_incoming_.end());
-        robot_incoming_.clear();
-      }
-      for (RobotArrival& a : batch) {
-        live_index_++;
-        robot_episode_.push_back(std::move(a));
-        last_arrival = robot_episode_.back().time;
-      }
-      const ros::Time now(ros::SteadyTime::now().toSec());
-      if (!robot_episode_.empty() && (now - last_arrival).toSec() > config_.read.episode_gap) endRobotEpisode(tmp);
-    }
-    std::remove(tmp.c_str());
-    return;
-  }
+}
+
+void DemoRos::runLiveNative() {
+  // Episodes are assembled as they arrive, each message checked once by the file reader's rules
+  // (TransitionAssembler). A step 0 starts an episode, whatever its number, so a second `rosbag
+  // play` brings new episodes; an episode that fails a rule is dropped with its reason, and the
+  // ones before and after it count.
   assembler_ = std::make_unique<TransitionAssembler>(
       "live", config_.read.topics.transition, DemoDim{config_.read.obs_dim, "BagReadOptions::obs_dim"},
       DemoDim{config_.read.act_dim, "BagReadOptions::act_dim"});
+  while (ros::ok())
+    for (const Arrival& a : drain(incoming_, std::chrono::milliseconds(200))) receive(a);
+}
+
+void DemoRos::runLiveJointState() {
+  char tmpl[] = "/tmp/gail_vr_live_XXXXXX.bag";
+  const int fd = mkstemps(tmpl, 4);  // created here, exclusively: no planted file or link is followed
+  if (fd < 0) throw ConfigError(std::string("live: cannot create a temporary bag in /tmp: ") + std::strerror(errno));
+  close(fd);
+  const std::string tmp = tmpl;
   while (ros::ok()) {
-    std::vector<Arrival> batch;
-    {
-      std::unique_lock<std::mutex> lock(mutex_);
-      wake_.wait_for(lock, std::chrono::milliseconds(200), [&] { return !incoming_.empty(); });
-      batch.assign(incoming_.begin(), incoming_.end());
-      incoming_.clear();
+    // Short waits: the end of an episode is noticed as a pause of episode_gap.
+    for (RobotArrival& a : drain(robot_incoming_, std::chrono::milliseconds(50))) {
+      ++live_index_;
+      robot_episode_.push_back(std::move(a));
     }
-    for (const Arrival& a : batch) receive(a);
+    const ros::Time now(ros::SteadyTime::now().toSec());
+    if (!robot_episode_.empty() && (now - robot_episode_.back().time).toSec() > config_.read.episode_gap)
+      endRobotEpisode(tmp);
   }
+  std::remove(tmp.c_str());
 }
 
 }  // namespace gail_vr

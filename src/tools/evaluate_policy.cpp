@@ -4,8 +4,6 @@
 //   rosrun gail_vr evaluate_policy --policy data/experts/hopper.ck --episodes 10
 //   rosrun gail_vr evaluate_policy --policy run/checkpoint.ck --model robot.urdf
 //       --reference robot.bag --reference-format joint_state     (one command)
-#include <ros/package.h>
-
 #include <cmath>
 #include <cstdio>
 #include <numeric>
@@ -66,14 +64,9 @@ int main(int argc, char** argv) {
   try {
     if (path.empty()) throw std::invalid_argument("--policy is required");
     PolicySnapshot snap = readPolicy(Checkpoint::read(path));
-    SimConfig config;
-    config.task = task_opt;
-    config.model = model;
-    config.model_dir = model_dir;
-    config.seed = uint64_t(seed);
-    config.num_envs = int(std::min<int64_t>(episodes, 8));
-    config.urdf.default_effort = default_effort;
-    config.urdf.package_path = [](const std::string& package) { return ros::package::getPath(package); };
+    SimConfig config = toolSimConfig(task_opt, model, model_dir, uint64_t(seed), default_effort);
+    // Tracking runs the episodes one after another in one env; returns are evaluated in parallel.
+    config.num_envs = reference.empty() ? int(std::min<int64_t>(episodes, 8)) : 1;
     PolicyTask task = makePolicyTask(snap, path, config);
     const SimConfig& sim = task.sim;
     MujocoVecEnv& env = *task.env;
@@ -88,10 +81,8 @@ int main(int argc, char** argv) {
       ro.act_dim = env.actDim();
       const LoadedDemonstrations ref = readDemonstrations(ro);
       const int k = int(std::min<int64_t>(episodes, int64_t(ref.set.trajectories.size())));
-      SimConfig one = sim;
-      one.num_envs = 1;
-      MujocoVecEnv policy_env(one), zero_env(one);
-      const double policy_error = trackingError(&snap, policy_env, ref.set, k);
+      MujocoVecEnv zero_env(sim);
+      const double policy_error = trackingError(&snap, env, ref.set, k);
       const double zero_error = trackingError(nullptr, zero_env, ref.set, k);
       std::printf("%s on %s: joint tracking error (RMS position) %.4f against %d episodes of %s; zero torque %.4f; "
                   "ratio %.3f (seed %lld)\n",

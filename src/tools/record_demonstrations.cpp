@@ -6,8 +6,6 @@
 //   rosrun gail_vr record_demonstrations --policy data/experts/hopper.ck --episodes 25 --output hopper.bag
 //   rosrun gail_vr record_demonstrations --task urdf --model robot.urdf --pd-target 0.8,-0.6
 //       --format joint_state --output robot.bag      (one command: a robot's /joint_states + /expert/action)
-#include <ros/package.h>
-
 #include <cstdio>
 #include <sstream>
 #include <stdexcept>
@@ -96,14 +94,8 @@ int main(int argc, char** argv) {
     wopt.format = parseBagFormat(format);
     wopt.compression = parseBagCompression(compression);
 
-    SimConfig config;
-    config.task = task_opt;
-    config.model = model;
-    config.model_dir = model_dir;
-    config.seed = uint64_t(seed);
+    SimConfig config = toolSimConfig(task_opt, model, model_dir, uint64_t(seed), default_effort);
     config.max_episode_steps = int(max_steps);
-    config.urdf.default_effort = default_effort;
-    config.urdf.package_path = [](const std::string& package) { return ros::package::getPath(package); };
     PolicyTask task;
     PolicySnapshot snap;
     std::unique_ptr<PdController> pd;

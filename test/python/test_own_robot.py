@@ -34,15 +34,20 @@ def run(cmd, env, timeout=120):
     return p.returncode, out
 
 
+def record(env, bag, episodes):
+    """A PD controller on the simulated robot, recorded as a robot would be (joint_state)."""
+    return run(["rosrun", "gail_vr", "record_demonstrations", "--task", "urdf", "--model", ARM, "--default-effort", "4",
+                "--pd-target", "1.0,-1.2,0.03", "--format", "joint_state", "--episodes", str(episodes),
+                "--max-episode-steps", "200", "--output", bag], env)
+
+
 def test_a_urdf_robot_from_joint_states_to_a_tracking_policy(tmp_path):
     port = free_port()
     env = ros_env(port, tmp_path / "ros_log")
     bag = str(tmp_path / "arm.bag")
 
-    # 1. The demonstrations: a PD controller on the simulated robot, recorded as a robot would be.
-    code, out = run(["rosrun", "gail_vr", "record_demonstrations", "--task", "urdf", "--model", ARM,
-                     "--default-effort", "4", "--pd-target", "1.0,-1.2,0.03", "--format", "joint_state",
-                     "--episodes", "10", "--max-episode-steps", "200", "--output", bag], env)
+    # 1. The demonstrations.
+    code, out = record(env, bag, 10)
     assert code == 0, out
     assert "wrote " + bag + " (2000 steps, joint_state" in out, out
 
@@ -118,9 +123,7 @@ def test_a_robot_bag_played_live_trains_on_the_file_modes_demonstrations(tmp_pat
     port = free_port()
     env = ros_env(port, tmp_path / "ros_log")
     bag = str(tmp_path / "arm.bag")
-    code, out = run(["rosrun", "gail_vr", "record_demonstrations", "--task", "urdf", "--model", ARM,
-                     "--default-effort", "4", "--pd-target", "1.0,-1.2,0.03", "--format", "joint_state",
-                     "--episodes", "2", "--max-episode-steps", "200", "--output", bag], env)
+    code, out = record(env, bag, 2)
     assert code == 0, out
     # States and commands are paired by arrival time: at a quarter of real time the steps are
     # 40 ms apart, far more than twice the tolerance, which is far more than the jitter.

@@ -15,6 +15,7 @@
 #include <ros/callback_queue.h>
 #include <ros/ros.h>
 
+#include <chrono>
 #include <condition_variable>
 #include <deque>
 #include <memory>
@@ -86,6 +87,10 @@ private:
   int live_steps_ = 0;          // steps of the open episode
   int64_t live_index_ = 0;      // messages received in all (their index on the topic)
   void receive(const Arrival& a);
+  template <typename T>
+  std::vector<T> drain(std::deque<T>& queue, std::chrono::milliseconds wait);
+  void runLiveNative();
+  void runLiveJointState();
   // Live, either format: an episode that passed (served once enough have) or failed the rules.
   void accept(AssembledEpisode episode, int obs_dim, int act_dim);
   void reject(const std::string& reason);

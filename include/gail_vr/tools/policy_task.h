@@ -1,6 +1,8 @@
 #pragma once
 // A policy checkpoint on its MuJoCo task, as the tools run it: the task is the checkpoint's
 // unless given, and its dimensions must be the policy's.
+#include <ros/package.h>
+
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -14,6 +16,20 @@ struct PolicyTask {
   SimConfig sim;
   std::unique_ptr<MujocoVecEnv> env;
 };
+
+// The tools' simulator: `task` (empty: the checkpoint's), `model` (the URDF of task urdf, whose
+// package:// meshes are resolved through the ROS package path), one env.
+inline SimConfig toolSimConfig(const std::string& task, const std::string& model, const std::string& model_dir,
+                               uint64_t seed, double default_effort) {
+  SimConfig c;
+  c.task = task;
+  c.model = model;
+  c.model_dir = model_dir;
+  c.seed = seed;
+  c.urdf.default_effort = default_effort;
+  c.urdf.package_path = [](const std::string& package) { return ros::package::getPath(package); };
+  return c;
+}
 
 // `sim` with an empty task takes the checkpoint's. Throws std::invalid_argument naming the
 // checkpoint when it names no task (and none is given) or when its obs/act dimensions differ
