@@ -32,6 +32,7 @@ catkin_package(
 
 # --- gail_vr_core: Eigen and std only (no ROS header) -----------------------------------------
 add_library(gail_vr_core
+  src/core/airl.cpp
   src/core/bc.cpp
   src/core/checkpoint.cpp
   src/core/demonstrations.cpp
@@ -81,6 +82,7 @@ if(CATKIN_ENABLE_TESTING)
     test/core/test_rollout.cpp
     test/core/test_ppo.cpp
     test/core/test_discriminator.cpp
+    test/core/test_airl.cpp
     test/core/test_checkpoint.cpp
     test/core/test_session.cpp
     test/core/test_stats_log.cpp

@@ -5,6 +5,8 @@ uint32 obs_dim
 uint32 act_dim
 float64[] observations       # num_pairs x obs_dim, row-major (pair 0 first)
 float64[] actions            # num_pairs x act_dim, row-major
+float64[] next_observations  # num_pairs x obs_dim: the observation after each pair (AIRL's s'), or empty
+uint8[] has_next             # num_pairs flags: 1 where next_observations holds it (not after an episode's last pair)
 uint32[] trajectory_starts   # index of each trajectory's first pair
 uint32[] trajectory_lengths
 float64[] trajectory_returns # whole-episode true returns (NaN when the source has no reward)

@@ -29,3 +29,4 @@ run gail_vr_warm_start algo:=gail_vr params:="$out/warm_start.yaml"
 run gail_scaled algo:=gail params:="$out/scaled.yaml"
 run gail_vr_scaled algo:=gail_vr params:="$out/scaled.yaml"
 run gail_vr_centered_log algo:=gail_vr params:="$out/centered_log.yaml"
+run airl algo:=airl

@@ -115,7 +115,7 @@ double Discriminator::lossAndGradient(const Eigen::MatrixXd& expert, const Eigen
   return total;
 }
 
-DiscriminatorStepStats Discriminator::update(const Eigen::MatrixXd& expert, const Eigen::MatrixXd& policy, int epochs,
+DiscriminatorStepStats MinibatchDiscriminator::update(const Eigen::MatrixXd& expert, const Eigen::MatrixXd& policy, int epochs,
                                              int minibatches, Rng& rng, VarianceRegularizer* regularizer) {
   const Eigen::Index n = policy.cols(), M = expert.cols();
   const Eigen::Index mb = n / minibatches;

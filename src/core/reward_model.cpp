@@ -35,9 +35,9 @@ AdversarialReward::AdversarialReward(const TrainerConfig& config, const Demonstr
   }
 }
 
-void AdversarialReward::label(RolloutBuffer& rollout, const Eigen::MatrixXd& raw_obs, Rng& rng, IterationStats& stats) {
+void AdversarialReward::label(RolloutBuffer& rollout, Rng& rng, IterationStats& stats) {
   if (config_.disc_obs_normalizer == DiscObsNormalizer::Expert) {
-    stack(expert_norm_.normalize(raw_obs), rollout.env_actions, policy_x_);
+    stack(expert_norm_.normalize(rollout.raw_obs), rollout.env_actions, policy_x_);
   } else {
     stack(policy_norm_.normalize(demos_.obs), demos_.actions, expert_x_);
     stack(rollout.obs, rollout.env_actions, policy_x_);
@@ -56,6 +56,71 @@ void AdversarialReward::label(RolloutBuffer& rollout, const Eigen::MatrixXd& raw
   regularizer.prepare(disc_.config().loss == DiscriminatorLoss::Wasserstein ? disc_.regularizedReward(policy_x_)
                                                                             : rollout.rewards);
   stats.vr_term = regularizer.scaledTerm();
+}
+
+AirlReward::AirlReward(const TrainerConfig& config, const Demonstrations& demos, const RunningNormalizer& policy_norm,
+                       GaussianPolicy& policy, Rng& rng)
+    : config_(config),
+      policy_norm_(policy_norm),
+      policy_(policy),
+      disc_(demos.obsDim(), demos.actDim(), config.discriminator, config.airl_state_only, config.gamma, rng) {
+  const Eigen::Index M = demos.numWithNext();
+  if (M == 0 || Eigen::Index(demos.has_next.size()) != demos.size())
+    throw std::invalid_argument(
+        "airl needs demonstrations with next observations (every pair but an episode's last has one); this set has "
+        "none");
+  expert_obs_.resize(demos.obsDim(), M);
+  expert_actions_.resize(demos.actDim(), M);
+  expert_next_.resize(demos.obsDim(), M);
+  for (Eigen::Index j = 0, k = 0; j < demos.size(); ++j)
+    if (demos.has_next[size_t(j)]) {
+      expert_obs_.col(k) = demos.obs.col(j);
+      expert_actions_.col(k) = demos.actions.col(j);
+      expert_next_.col(k++) = demos.next_obs.col(j);
+    }
+  if (config_.disc_obs_normalizer == DiscObsNormalizer::Expert) {
+    expert_norm_ = RunningNormalizer(demos.obsDim(), config_.obs_clip);
+    expert_norm_.update(demos.obs);
+    expert_norm_.setFrozen(true);
+  }
+}
+
+void AirlReward::label(RolloutBuffer& rollout, Rng& rng, IterationStats& stats) {
+  const RunningNormalizer& norm = *inputNormalizer();
+  // The expert's log pi under the current policy (it moves every iteration), the rollout's from
+  // its sampling (the policy has not moved since). The expert's states never end an episode.
+  Eigen::VectorXd expert_log_probs;
+  policy_.logProb(policy_norm_.normalize(expert_obs_), expert_actions_, expert_log_probs);
+  disc_.pack(norm.normalize(expert_obs_), expert_actions_, norm.normalize(expert_next_),
+             Eigen::VectorXd::Ones(expert_obs_.cols()), expert_log_probs, expert_x_);
+  Eigen::VectorXd continues(rollout.size());
+  for (Eigen::Index i = 0; i < rollout.size(); ++i) continues[i] = rollout.terminated[size_t(i)] ? 0.0 : 1.0;
+  disc_.pack(norm.normalize(rollout.raw_obs), rollout.env_actions, norm.normalize(rollout.raw_next_obs), continues,
+             rollout.log_probs, policy_x_);
+
+  VarianceRegularizer regularizer(rollout, config_.vr_lambda, config_.vr_scale, config_.gamma, config_.vr_center);
+  const DiscriminatorStepStats s = disc_.update(expert_x_, policy_x_, config_.disc_epochs, config_.disc_minibatches,
+                                                rng, config_.vr_lambda > 0 ? &regularizer : nullptr);
+  stats.d_loss = s.loss;
+  stats.disc_expert_accuracy = s.expert_accuracy;
+  stats.disc_policy_accuracy = s.policy_accuracy;
+  rollout.rewards = disc_.reward(policy_x_);
+  regularizer.prepare(rollout.rewards);
+  stats.vr_term = regularizer.scaledTerm();
+}
+
+void AirlReward::save(Checkpoint& ck) const {
+  ck.put("airl_g", disc_.g().params());
+  ck.put("airl_h", disc_.h().params());
+  putOptimizer(ck, "airl_g_opt", disc_.gOptimizer());
+  putOptimizer(ck, "airl_h_opt", disc_.hOptimizer());
+}
+
+void AirlReward::load(const Checkpoint& ck) {
+  disc_.g().params() = ck.get("airl_g", disc_.g().numParams());
+  disc_.h().params() = ck.get("airl_h", disc_.h().numParams());
+  getOptimizer(ck, "airl_g_opt", disc_.gOptimizer());
+  getOptimizer(ck, "airl_h_opt", disc_.hOptimizer());
 }
 
 void AdversarialReward::save(Checkpoint& ck) const {

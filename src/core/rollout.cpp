@@ -10,6 +10,8 @@ RolloutBuffer::RolloutBuffer(int num_envs_, int num_steps_, int obs_dim, int act
   if (num_envs <= 0 || num_steps <= 0) throw std::invalid_argument("RolloutBuffer needs num_envs, num_steps > 0");
   const Eigen::Index n = size();
   obs.setZero(obs_dim, n);
+  raw_obs.setZero(obs_dim, n);
+  raw_next_obs.setZero(obs_dim, n);
   actions.setZero(act_dim, n);
   env_actions.setZero(act_dim, n);
   log_probs.setZero(n);

@@ -37,7 +37,9 @@ Trainer::Trainer(const TrainerConfig& config, VecEnv& env, const Demonstrations*
   policy_.init(rng_);
   value_ = Mlp(withEnds(od, config_.value_hidden, 1), config_.activation);
   value_.initOrthogonal(rng_, std::sqrt(2.0), 1.0);
-  if (isAdversarial(config_.algorithm)) {
+  if (config_.algorithm == Algorithm::Airl) {
+    reward_ = std::make_unique<AirlReward>(config_, *demos_, obs_norm_, policy_, rng_);
+  } else if (isAdversarial(config_.algorithm)) {
     auto adversarial = std::make_unique<AdversarialReward>(config_, *demos_, obs_norm_, rng_);
     adversarial_ = adversarial.get();
     reward_ = std::move(adversarial);
@@ -66,7 +68,6 @@ Trainer::Trainer(const TrainerConfig& config, VecEnv& env, const Demonstrations*
     updater_ = std::make_unique<PpoUpdater>(config_, policy_, value_, std::move(bc));
 
   buffer_ = RolloutBuffer(N, config_.num_steps, od, ad);
-  raw_obs_.resize(od, buffer_.size());
   const int64_t per_iteration = int64_t(N) * config_.num_steps;
   num_iterations_ = std::max<int64_t>(1, (config_.total_env_steps + per_iteration - 1) / per_iteration);
   episode_return_ = Eigen::VectorXd::Zero(N);
@@ -88,7 +89,7 @@ void Trainer::rollout(IterationStats& stats) {
   auto act = [&](int t, int first, int n) {
     const Eigen::Index c0 = buffer_.index(t, first);
     group_obs = obs_.middleCols(first, n);
-    raw_obs_.middleCols(c0, n) = group_obs;
+    buffer_.raw_obs.middleCols(c0, n) = group_obs;
     obs_norm_.normalize(group_obs, norm_obs);
     policy_.sample(norm_obs, rng_, actions, log_probs);
     buffer_.obs.middleCols(c0, n) = norm_obs;
@@ -110,6 +111,8 @@ void Trainer::rollout(IterationStats& stats) {
       buffer_.terminated[i] = step_.terminated[j];
       buffer_.truncated[i] = step_.truncated[j] && !step_.terminated[j];
       buffer_.bootstrap_values[i] = 0.0;
+      buffer_.raw_next_obs.col(i) =
+          step_.terminated[j] || step_.truncated[j] ? step_.final_obs.col(j) : step_.obs.col(j);
       episode_return_[e] += step_.reward[j];
       if (step_.terminated[j] || step_.truncated[j]) {
         finished_returns_.push_back(episode_return_[e]);
@@ -190,11 +193,11 @@ IterationStats Trainer::iterate() {
   stats.learning_rate = updater_->schedule(double(iteration_ - 1) / double(num_iterations_));
   updater_->beforeRollout(iteration_, policy_, rng_, stats);
   rollout(stats);
-  reward_->label(buffer_, raw_obs_, rng_, stats);
+  reward_->label(buffer_, rng_, stats);
   if (updater_->learnsFromRewards() && config_.reward_normalization == RewardNormalization::ReturnStd) scaleRewards();
   fillRewardStats(stats);
   updater_->update(policy_, value_, buffer_, rng_, stats);
-  obs_norm_.update(raw_obs_);
+  obs_norm_.update(buffer_.raw_obs);
   if (!policy_.net().params().allFinite() || !value_.params().allFinite())
     throw TrainingDiverged("iteration " + std::to_string(iteration_) + " made the " +
                            (policy_.net().params().allFinite() ? "critic's" : "policy's") +

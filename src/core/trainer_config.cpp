@@ -11,7 +11,9 @@ Algorithm parseAlgorithm(const std::string& name) {
   if (name == "gail_gp") return Algorithm::GailGp;
   if (name == "wgail") return Algorithm::Wgail;
   if (name == "bc") return Algorithm::Bc;
-  throw std::invalid_argument("unknown algorithm '" + name + "' (expected ppo, gail_vr, gail, gail_gp, wgail or bc)");
+  if (name == "airl") return Algorithm::Airl;
+  throw std::invalid_argument("unknown algorithm '" + name +
+                              "' (expected ppo, gail_vr, gail, gail_gp, wgail, bc or airl)");
 }
 
 std::string algorithmName(Algorithm a) {
@@ -22,6 +24,7 @@ std::string algorithmName(Algorithm a) {
     case Algorithm::GailGp: return "gail_gp";
     case Algorithm::Wgail: return "wgail";
     case Algorithm::Bc: return "bc";
+    case Algorithm::Airl: return "airl";
   }
   return "?";
 }
@@ -64,10 +67,12 @@ void TrainerConfig::validate() const {
   require(reward_histogram_bins > 0, "reward_histogram_bins must be > 0");
   require(return_window > 0, "return_window must be > 0");
   require(obs_clip > 0, "obs_clip must be > 0");
+  require(algorithm == Algorithm::Airl || !airl_state_only, "airl_state_only is airl's");
   require(algorithm != Algorithm::Bc || bc.epochs > 0, "bc.epochs must be > 0 for algorithm bc");
-  require(!(algorithm == Algorithm::Gail || algorithm == Algorithm::GailVr) || discriminator.gp_coef == 0,
+  require(!(algorithm == Algorithm::Gail || algorithm == Algorithm::GailVr || algorithm == Algorithm::Airl) ||
+              discriminator.gp_coef == 0,
           "discriminator.gp_coef must be 0 for " + algorithmName(algorithm) +
-              " (the gradient penalty is gail_gp's; use algorithm gail_gp)");
+              " (the gradient penalty is gail_gp's and wgail's)");
   for (int h : policy_hidden) require(h > 0, "policy_hidden sizes must be > 0");
   for (int h : value_hidden) require(h > 0, "value_hidden sizes must be > 0");
   for (int h : discriminator.hidden) require(h > 0, "discriminator.hidden sizes must be > 0");

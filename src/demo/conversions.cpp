@@ -29,6 +29,13 @@ void demonstrationsToMsg(const Demonstrations& set, const std::string& task, con
   // The column-major (dim x M) storage is the row-major (M x dim) layout of the message.
   msg.observations.assign(set.obs.data(), set.obs.data() + set.obs.size());
   msg.actions.assign(set.actions.data(), set.actions.data() + set.actions.size());
+  if (Eigen::Index(set.has_next.size()) == set.size() && set.next_obs.cols() == set.size()) {
+    msg.next_observations.assign(set.next_obs.data(), set.next_obs.data() + set.next_obs.size());
+    msg.has_next = set.has_next;
+  } else {
+    msg.next_observations.clear();
+    msg.has_next.clear();
+  }
   msg.trajectory_starts.clear();
   msg.trajectory_lengths.clear();
   msg.trajectory_returns.clear();
@@ -55,6 +62,14 @@ Demonstrations demonstrationsFromMsg(const gail_vr::DemonstrationSet& msg, const
   if (msg.actions.size() != pairs * ad)
     fail("actions has " + std::to_string(msg.actions.size()) + " values, expected pairs x act_dim = " +
          std::to_string(pairs) + " x " + std::to_string(ad) + " = " + std::to_string(pairs * ad));
+  const bool successors = !msg.has_next.empty();
+  if (successors && (msg.has_next.size() != pairs || msg.next_observations.size() != pairs * od))
+    fail("has_next has " + std::to_string(msg.has_next.size()) + " flags and next_observations " +
+         std::to_string(msg.next_observations.size()) + " values, expected one flag and obs_dim values per pair (" +
+         std::to_string(pairs) + " pairs), or both empty");
+  if (!successors && !msg.next_observations.empty())
+    fail("next_observations has " + std::to_string(msg.next_observations.size()) +
+         " values but has_next is empty, expected both or neither");
   const size_t k = msg.trajectory_starts.size();
   if (msg.trajectory_lengths.size() != k || msg.trajectory_returns.size() != k)
     fail("trajectory_starts, trajectory_lengths and trajectory_returns have " + std::to_string(k) + ", " +
@@ -78,6 +93,14 @@ Demonstrations demonstrationsFromMsg(const gail_vr::DemonstrationSet& msg, const
     if (!std::isfinite(msg.observations[i]))
       fail("observations[" + std::to_string(i) + "] (pair " + std::to_string(i / od) + ", component " +
            std::to_string(i % od) + ") is " + demoNumber(msg.observations[i]) + ", expected a finite value");
+  for (size_t i = 0; i < msg.has_next.size(); ++i) {
+    if (msg.has_next[i] > 1)
+      fail("has_next[" + std::to_string(i) + "] is " + std::to_string(msg.has_next[i]) + ", expected 0 or 1");
+    for (size_t c = 0; msg.has_next[i] && c < od; ++c)
+      if (!std::isfinite(msg.next_observations[i * od + c]))
+        fail("next_observations[" + std::to_string(i * od + c) + "] (pair " + std::to_string(i) + ", component " +
+             std::to_string(c) + ") is " + demoNumber(msg.next_observations[i * od + c]) + ", expected a finite value");
+  }
   for (size_t i = 0; i < msg.actions.size(); ++i)
     if (!std::isfinite(msg.actions[i]))
       fail("actions[" + std::to_string(i) + "] (pair " + std::to_string(i / ad) + ", component " +
@@ -88,6 +111,11 @@ Demonstrations demonstrationsFromMsg(const gail_vr::DemonstrationSet& msg, const
   if (pairs > 0) {
     std::memcpy(set.obs.data(), msg.observations.data(), sizeof(double) * msg.observations.size());
     std::memcpy(set.actions.data(), msg.actions.data(), sizeof(double) * msg.actions.size());
+  }
+  if (successors) {
+    set.next_obs.resize(Eigen::Index(od), Eigen::Index(pairs));
+    if (pairs > 0) std::memcpy(set.next_obs.data(), msg.next_observations.data(), sizeof(double) * pairs * od);
+    set.has_next = msg.has_next;
   }
   for (size_t i = 0; i < k; ++i)
     set.trajectories.push_back(

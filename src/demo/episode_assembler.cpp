@@ -104,6 +104,7 @@ LoadedDemonstrations toDemonstrations(const std::vector<AssembledEpisode>& episo
     if (summary.format == BagFormat::kNative) ++(ep.terminated ? summary.num_terminated : summary.num_truncated);
     start += len;
   }
+  set.deriveSuccessors();
   summary.obs_dim = obs_dim;
   summary.act_dim = act_dim;
   summary.num_trajectories = int64_t(set.trajectories.size());

@@ -136,7 +136,7 @@ TEST(Trainer, GailVrImitatesTheScriptedExpert) {
 
 TEST(Trainer, SameSeedGivesBitwiseEqualParametersAndStatistics) {
   const Demonstrations demos = expertDemos(5, 5);
-  for (Algorithm algo : {Algorithm::GailVr, Algorithm::GailGp, Algorithm::Wgail, Algorithm::Ppo}) {
+  for (Algorithm algo : {Algorithm::GailVr, Algorithm::GailGp, Algorithm::Wgail, Algorithm::Ppo, Algorithm::Airl}) {
     std::vector<Eigen::VectorXd> params;
     std::vector<double> losses;
     for (int run = 0; run < 2; ++run) {
@@ -206,30 +206,35 @@ TEST(Trainer, EnvGroupsArePipelined) {
 // running straight through.
 TEST(Trainer, ResumeFromCheckpointContinuesBitwise) {
   const Demonstrations demos = expertDemos(5, 5);
-  const TrainerConfig c = smallConfig(Algorithm::GailVr, 4 * 128 * 10);
-  PointMassEnv env_a(4, 3);
-  Trainer straight(c, env_a, &demos, 9);
-  straight.iterate();
-  straight.iterate();
-  Checkpoint ck;
-  straight.save(ck);
-  const std::string path = ::testing::TempDir() + "/gail_vr_resume_" + std::to_string(::getpid()) + ".ck";
-  ck.write(path);
-  const IterationStats s_straight = straight.iterate();
+  for (Algorithm algo : {Algorithm::GailVr, Algorithm::Airl}) {
+    TrainerConfig c = smallConfig(algo, 4 * 128 * 10);
+    c.vr_lambda = kGailVrLambda;  // airl with the regularizer: its every part is in the checkpoint
+    PointMassEnv env_a(4, 3);
+    Trainer straight(c, env_a, &demos, 9);
+    straight.iterate();
+    straight.iterate();
+    Checkpoint ck;
+    straight.save(ck);
+    const std::string path = ::testing::TempDir() + "/gail_vr_resume_" + std::to_string(::getpid()) + ".ck";
+    ck.write(path);
+    const IterationStats s_straight = straight.iterate();
 
-  // A fresh environment and trainer with other seeds: everything comes from the checkpoint.
-  PointMassEnv env_b(4, 777);
-  Trainer resumed(c, env_b, &demos, 1234);
-  EXPECT_THROW(resumed.load(Checkpoint::read(path + ".missing")), CheckpointError);
-  resumed.load(Checkpoint::read(path));
-  EXPECT_EQ(resumed.iteration(), 2);
-  const IterationStats s_resumed = resumed.iterate();
-  EXPECT_EQ(std::memcmp(&s_straight.d_loss, &s_resumed.d_loss, sizeof(double)), 0);
-  EXPECT_EQ(std::memcmp(&s_straight.advantage_variance, &s_resumed.advantage_variance, sizeof(double)), 0);
-  EXPECT_EQ(std::memcmp(straight.policy().net().params().data(), resumed.policy().net().params().data(),
-                        sizeof(double) * size_t(straight.policy().net().numParams())),
-            0);
-  std::remove(path.c_str());
+    // A fresh environment and trainer with other seeds: everything comes from the checkpoint.
+    PointMassEnv env_b(4, 777);
+    Trainer resumed(c, env_b, &demos, 1234);
+    EXPECT_THROW(resumed.load(Checkpoint::read(path + ".missing")), CheckpointError);
+    resumed.load(Checkpoint::read(path));
+    EXPECT_EQ(resumed.iteration(), 2);
+    const IterationStats s_resumed = resumed.iterate();
+    const std::string name = algorithmName(algo);
+    EXPECT_EQ(std::memcmp(&s_straight.d_loss, &s_resumed.d_loss, sizeof(double)), 0) << name;
+    EXPECT_EQ(std::memcmp(&s_straight.advantage_variance, &s_resumed.advantage_variance, sizeof(double)), 0) << name;
+    EXPECT_EQ(std::memcmp(straight.policy().net().params().data(), resumed.policy().net().params().data(),
+                          sizeof(double) * size_t(straight.policy().net().numParams())),
+              0)
+        << name;
+    std::remove(path.c_str());
+  }
 }
 
 // A trainer checkpoint is also a policy checkpoint: the restored policy acts bitwise alike.
@@ -459,6 +464,38 @@ TEST(Trainer, BadConfigAndDemonstrationsAreRefusedWithTheirName) {
   EXPECT_NE(refusal(Algorithm::GailVr, 0).find("vr_lambda must be > 0 for gail_vr"), std::string::npos);
   EXPECT_NE(refusal(Algorithm::Ppo, 0.1).find("vr_lambda must be 0 for ppo"), std::string::npos);
   EXPECT_NE(refusal(Algorithm::Bc, 0.1).find("vr_lambda must be 0 for bc"), std::string::npos);
+  // airl learns from transitions: a set without successors is refused, not trained on nothing.
+  Demonstrations no_successors = expertDemos(1, 1);
+  no_successors.has_next.assign(size_t(no_successors.size()), 0);
+  try {
+    Trainer t(smallConfig(Algorithm::Airl, 1000), env, &no_successors, 1);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("airl needs demonstrations with next observations"), std::string::npos)
+        << e.what();
+  }
+  TrainerConfig state_only = smallConfig(Algorithm::Gail, 1000);
+  state_only.airl_state_only = true;
+  EXPECT_THROW(state_only.validate(), std::invalid_argument);
+}
+
+// AIRL from the same 20 episodes: its reward f - log pi, with f = g + gamma h' - h learned from
+// expert transitions, drives PPO to the expert's return.
+TEST(Trainer, AirlImitatesTheScriptedExpert) {
+  const Demonstrations demos = expertDemos(20, 5);
+  const double expert = demos.meanReturn(), random = randomReturn(6);
+  for (bool state_only : {false, true}) {
+    PointMassEnv env(8, 2);
+    TrainerConfig c = smallConfig(Algorithm::Airl, 150000);
+    c.airl_state_only = state_only;
+    Trainer t(c, env, &demos, 2);
+    IterationStats last;
+    t.train([&](const IterationStats& s) { last = s; });
+    const double score = (meanReturn(t, 7) - random) / (expert - random);
+    std::printf("AIRL%s point mass: normalized score %.3f, d_loss %.3f\n", state_only ? " (state-only g)" : "", score,
+                last.d_loss);
+    EXPECT_GT(score, 0.8) << "state_only " << state_only;
+  }
 }
 
 // vr_lambda on every adversarial algorithm: the regularizer changes what gail_gp's and wgail's

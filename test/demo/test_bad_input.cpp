@@ -545,6 +545,23 @@ TEST(DemoBadInput, DemonstrationSetMessage) {
   m = good;
   m.obs_dim = 0;
   expectError(m, "expected both > 0");
+  m = good;
+  m.has_next.pop_back();
+  expectError(m, "has_next has 9 flags and next_observations 40 values, expected one flag and obs_dim values per pair");
+  m = good;
+  m.has_next.clear();
+  expectError(m, "next_observations has 40 values but has_next is empty");
+  m = good;
+  m.has_next[2] = 7;
+  expectError(m, "has_next[2] is 7, expected 0 or 1");
+  m = good;
+  m.next_observations[9] = std::nan("");
+  expectError(m, "next_observations[9] (pair 2, component 1) is nan");
+  // Without successors at all (both empty) the set is valid: airl refuses it, the others use it.
+  m = good;
+  m.has_next.clear();
+  m.next_observations.clear();
+  EXPECT_EQ(demonstrationsFromMsg(m, "").numWithNext(), 0);
 }
 
 // The assembler the file reader and live mode share, fed directly: a refused message leaves its

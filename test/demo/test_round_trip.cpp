@@ -241,6 +241,23 @@ TEST(DemoRoundTrip, SelectTrajectories) {
   ASSERT_EQ(two.trajectories.size(), 2u);
   EXPECT_EQ(two.trajectories[0].length, 10);  // 40 pairs, every 4th
   EXPECT_EQ(two.trajectories[1].true_return, d.set.trajectories[1].true_return);
+  // Every pair of a read episode but its last has its successor, the next recorded observation;
+  // a subsampled pair keeps its own successor (not the next kept pair).
+  ASSERT_EQ(d.set.next_obs.cols(), d.set.size());
+  ASSERT_EQ(d.set.has_next.size(), size_t(d.set.size()));
+  EXPECT_EQ(d.set.numWithNext(), d.set.size() - 3);  // 3 episodes
+  EXPECT_EQ(d.set.has_next[39], 0);
+  EXPECT_TRUE(bitwiseEqual(d.set.next_obs.col(5), d.set.obs.col(6)));
+  ASSERT_EQ(two.has_next.size(), size_t(two.size()));
+  for (Eigen::Index j = 0; j < two.size(); ++j) {
+    const Eigen::Index k = d.set.size();  // the source column of pair j: the one with the same obs
+    Eigen::Index src = -1;
+    for (Eigen::Index c = 0; c < k && src < 0; ++c)
+      if (bitwiseEqual(d.set.obs.col(c), two.obs.col(j))) src = c;
+    ASSERT_GE(src, 0);
+    EXPECT_EQ(two.has_next[size_t(j)], d.set.has_next[size_t(src)]);
+    if (two.has_next[size_t(j)]) EXPECT_TRUE(bitwiseEqual(two.next_obs.col(j), d.set.obs.col(src + 1)));
+  }
 }
 
 TEST(DemoRoundTrip, DemonstrationSetMessageIsBitExact) {
@@ -255,9 +272,14 @@ TEST(DemoRoundTrip, DemonstrationSetMessageIsBitExact) {
   EXPECT_EQ(msg.observations[11], d.set.obs(0, 1));
   EXPECT_EQ(msg.actions[3 * 5 + 2], d.set.actions(2, 5));
   EXPECT_EQ(msg.trajectory_starts, (std::vector<uint32_t>{0, 40, uint32_t(40 + hopperEpisodes()[1].obs.cols())}));
+  EXPECT_EQ(msg.next_observations.size(), msg.observations.size());
+  EXPECT_EQ(msg.next_observations[0], d.set.obs(0, 1));
+  EXPECT_EQ(msg.has_next[39], 0);
   const Demonstrations back = demonstrationsFromMsg(msg, "/demo_node/dataset");
   EXPECT_TRUE(bitwiseEqual(back.obs, d.set.obs));
   EXPECT_TRUE(bitwiseEqual(back.actions, d.set.actions));
+  EXPECT_TRUE(bitwiseEqual(back.next_obs, d.set.next_obs));
+  EXPECT_EQ(back.has_next, d.set.has_next);
   ASSERT_EQ(back.trajectories.size(), 3u);
   for (size_t k = 0; k < 3; ++k) {
     EXPECT_EQ(back.trajectories[k].start, d.set.trajectories[k].start);

@@ -39,6 +39,9 @@ inline ::testing::AssertionResult sameBits(const Eigen::MatrixXd& a, const Eigen
 inline ::testing::AssertionResult sameSet(const Demonstrations& a, const Demonstrations& b) {
   if (auto r = sameBits(a.obs, b.obs); !r) return ::testing::AssertionFailure() << "observations: " << r.message();
   if (auto r = sameBits(a.actions, b.actions); !r) return ::testing::AssertionFailure() << "actions: " << r.message();
+  if (auto r = sameBits(a.next_obs, b.next_obs); !r)
+    return ::testing::AssertionFailure() << "next observations: " << r.message();
+  if (a.has_next != b.has_next) return ::testing::AssertionFailure() << "has_next flags differ";
   if (a.trajectories.size() != b.trajectories.size())
     return ::testing::AssertionFailure() << a.trajectories.size() << " trajectories vs " << b.trajectories.size();
   for (size_t k = 0; k < a.trajectories.size(); ++k) {
@@ -60,6 +63,9 @@ inline ::testing::AssertionResult sameDataset(const gail_vr::DemonstrationSet& a
   if (auto r = sameBits(a.observations, b.observations); !r)
     return ::testing::AssertionFailure() << "observations: " << r.message();
   if (auto r = sameBits(a.actions, b.actions); !r) return ::testing::AssertionFailure() << "actions: " << r.message();
+  if (auto r = sameBits(a.next_observations, b.next_observations); !r)
+    return ::testing::AssertionFailure() << "next_observations: " << r.message();
+  if (a.has_next != b.has_next) return ::testing::AssertionFailure() << "has_next differs";
   if (a.trajectory_starts != b.trajectory_starts) return ::testing::AssertionFailure() << "trajectory_starts differ";
   if (a.trajectory_lengths != b.trajectory_lengths) return ::testing::AssertionFailure() << "trajectory_lengths differ";
   if (auto r = sameBits(a.trajectory_returns, b.trajectory_returns); !r)

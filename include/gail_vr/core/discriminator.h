@@ -37,25 +37,17 @@ double sigmoid(double x);
 // Mean BCE-with-logits of logits against one label (1 or 0), and its gradient dL/dlogit.
 double bceWithLogits(const Eigen::VectorXd& logits, double label, Eigen::VectorXd& dlogits);
 
-class Discriminator {
+// The minibatch loop every discriminator shares (the GAIL family's below, AIRL's in airl.h): it
+// scores columns of its inputs and steps on minibatches of expert and policy columns.
+class MinibatchDiscriminator {
 public:
-  Discriminator() = default;
-  Discriminator(int input_dim, const DiscriminatorConfig& config, Rng& rng);
-
-  // Fake rewards of inputs (input x B); wgail's are shifted so that the batch's lowest is 0.
-  Eigen::VectorXd reward(const Eigen::MatrixXd& x);
-  // The rewards the variance regularizer acts on: reward(x) for BCE; for the Wasserstein loss
-  // the critic's output itself (reward(x) before the batch's shift, which the loss cannot
-  // differentiate through).
-  Eigen::VectorXd regularizedReward(const Eigen::MatrixXd& x);
-  // dr/dlogit at the given logits (of regularizedReward).
-  Eigen::VectorXd rewardSlope(const Eigen::VectorXd& logits) const;
-  Eigen::VectorXd logits(const Eigen::MatrixXd& x) { return net_.forward(x).row(0).transpose(); }
-
+  virtual ~MinibatchDiscriminator() = default;
+  // The rewards the variance regularizer acts on, one per input column.
+  virtual Eigen::VectorXd regularizedReward(const Eigen::MatrixXd& x) = 0;
   // One optimizer step on a minibatch. With vr_weights (B, one per policy column), the term
   // -(sum_b vr_weights_b * r(policy_b)) is added to the loss (the caller folds -lambda and n/|B| in).
-  DiscriminatorStepStats step(const Eigen::MatrixXd& expert, const Eigen::MatrixXd& policy,
-                              const Eigen::VectorXd* vr_weights, Rng& rng);
+  virtual DiscriminatorStepStats step(const Eigen::MatrixXd& expert, const Eigen::MatrixXd& policy,
+                                      const Eigen::VectorXd* vr_weights, Rng& rng) = 0;
 
   // One update on a rollout's columns: `epochs` passes over `policy` (input x n) in `minibatches`
   // shuffled minibatches of n / minibatches columns, each paired with as many `expert` columns
@@ -65,6 +57,25 @@ public:
   // minibatch would be empty.
   DiscriminatorStepStats update(const Eigen::MatrixXd& expert, const Eigen::MatrixXd& policy, int epochs,
                                 int minibatches, Rng& rng, VarianceRegularizer* regularizer = nullptr);
+};
+
+class Discriminator : public MinibatchDiscriminator {
+public:
+  Discriminator() = default;
+  Discriminator(int input_dim, const DiscriminatorConfig& config, Rng& rng);
+
+  // Fake rewards of inputs (input x B); wgail's are shifted so that the batch's lowest is 0.
+  Eigen::VectorXd reward(const Eigen::MatrixXd& x);
+  // The rewards the variance regularizer acts on: reward(x) for BCE; for the Wasserstein loss
+  // the critic's output itself (reward(x) before the batch's shift, which the loss cannot
+  // differentiate through).
+  Eigen::VectorXd regularizedReward(const Eigen::MatrixXd& x) override;
+  // dr/dlogit at the given logits (of regularizedReward).
+  Eigen::VectorXd rewardSlope(const Eigen::VectorXd& logits) const;
+  Eigen::VectorXd logits(const Eigen::MatrixXd& x) { return net_.forward(x).row(0).transpose(); }
+
+  DiscriminatorStepStats step(const Eigen::MatrixXd& expert, const Eigen::MatrixXd& policy,
+                              const Eigen::VectorXd* vr_weights, Rng& rng) override;
 
   // The full minibatch loss and its gradient in net().grad(), without stepping (used by step and
   // by the gradient tests). `interpolation` (B) fixes the GP's mixing weights.

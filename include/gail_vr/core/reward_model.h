@@ -5,13 +5,17 @@
 //   EnvironmentReward    the environment's own reward (ppo; bc, where it is only monitored)
 //   AdversarialReward    a discriminator of expert vs. policy pairs, updated on every rollout,
 //                        with the variance regularizer when vr_lambda > 0 (gail_vr)
+//   AirlReward           AIRL's discriminator of expert vs. policy transitions (airl.h), the
+//                        same way
 #include <Eigen/Dense>
 #include <memory>
 #include <string>
 
+#include "gail_vr/core/airl.h"
 #include "gail_vr/core/checkpoint.h"
 #include "gail_vr/core/demonstrations.h"
 #include "gail_vr/core/discriminator.h"
+#include "gail_vr/core/gaussian_policy.h"
 #include "gail_vr/core/normalizer.h"
 #include "gail_vr/core/rollout.h"
 #include "gail_vr/core/trainer_config.h"
@@ -22,17 +26,18 @@ class RewardModel {
 public:
   virtual ~RewardModel() = default;
   // Sets rollout.rewards for the rollout just collected (a learning model learns from it first)
-  // and fills its part of stats. raw_obs holds the rollout's raw observations (rollout.obs holds
-  // them normalized with the policy's statistics).
-  virtual void label(RolloutBuffer& rollout, const Eigen::MatrixXd& raw_obs, Rng& rng, IterationStats& stats) = 0;
+  // and fills its part of stats.
+  virtual void label(RolloutBuffer& rollout, Rng& rng, IterationStats& stats) = 0;
   // Its learned state in a checkpoint; load throws CheckpointError on any mismatch.
   virtual void save(Checkpoint&) const {}
   virtual void load(const Checkpoint&) {}
+  // The statistics a learned model's observations are normalized with, or null.
+  virtual const RunningNormalizer* inputNormalizer() const { return nullptr; }
 };
 
 class EnvironmentReward : public RewardModel {
 public:
-  void label(RolloutBuffer& rollout, const Eigen::MatrixXd&, Rng&, IterationStats&) override {
+  void label(RolloutBuffer& rollout, Rng&, IterationStats&) override {
     rollout.rewards = rollout.true_rewards;
   }
 };
@@ -44,14 +49,13 @@ public:
   // outlive this), with expert by the demonstrations' own, fixed. demos must outlive this too.
   AdversarialReward(const TrainerConfig& config, const Demonstrations& demos, const RunningNormalizer& policy_norm,
                     Rng& rng);
-  void label(RolloutBuffer& rollout, const Eigen::MatrixXd& raw_obs, Rng& rng, IterationStats& stats) override;
+  void label(RolloutBuffer& rollout, Rng& rng, IterationStats& stats) override;
   void save(Checkpoint& ck) const override;  // "disc", "disc_opt"
   void load(const Checkpoint& ck) override;
 
   Discriminator& discriminator() { return disc_; }
-  // The statistics the discriminator's inputs are normalized with.
-  const RunningNormalizer& inputNormalizer() const {
-    return config_.disc_obs_normalizer == DiscObsNormalizer::Expert ? expert_norm_ : policy_norm_;
+  const RunningNormalizer* inputNormalizer() const override {
+    return config_.disc_obs_normalizer == DiscObsNormalizer::Expert ? &expert_norm_ : &policy_norm_;
   }
 
 private:
@@ -60,6 +64,31 @@ private:
   const RunningNormalizer& policy_norm_;
   RunningNormalizer expert_norm_;  // disc_obs_normalizer expert: the demonstrations' statistics, frozen
   Discriminator disc_;
+  Eigen::MatrixXd expert_x_, policy_x_;
+};
+
+class AirlReward : public RewardModel {
+public:
+  // As AdversarialReward; policy (which must outlive this) gives log pi(a|s) of the expert's
+  // pairs, the rollout's own come with it. Only expert pairs with a successor (has_next) are
+  // used; throws std::invalid_argument when there is none.
+  AirlReward(const TrainerConfig& config, const Demonstrations& demos, const RunningNormalizer& policy_norm,
+             GaussianPolicy& policy, Rng& rng);
+  void label(RolloutBuffer& rollout, Rng& rng, IterationStats& stats) override;
+  void save(Checkpoint& ck) const override;  // "airl_g", "airl_h", "airl_g_opt", "airl_h_opt"
+  void load(const Checkpoint& ck) override;
+  const RunningNormalizer* inputNormalizer() const override {
+    return config_.disc_obs_normalizer == DiscObsNormalizer::Expert ? &expert_norm_ : &policy_norm_;
+  }
+  AirlDiscriminator& discriminator() { return disc_; }
+
+private:
+  TrainerConfig config_;
+  const RunningNormalizer& policy_norm_;
+  GaussianPolicy& policy_;
+  RunningNormalizer expert_norm_;
+  Eigen::MatrixXd expert_obs_, expert_actions_, expert_next_;  // raw, the pairs with a successor
+  AirlDiscriminator disc_;
   Eigen::MatrixXd expert_x_, policy_x_;
 };
 

@@ -20,6 +20,9 @@ struct RolloutBuffer {
   Eigen::Index index(int t, int e) const { return Eigen::Index(t) * num_envs + e; }
 
   Eigen::MatrixXd obs;            // (obs_dim x n) normalized observations seen by the networks
+  Eigen::MatrixXd raw_obs;        // (obs_dim x n) the same unnormalized (for the normalizer)
+  Eigen::MatrixXd raw_next_obs;   // (obs_dim x n) unnormalized observation after each step (the
+                                  // episode's final one where it ended): AIRL's s'
   Eigen::MatrixXd actions;        // (act_dim x n) sampled actions (before clipping to the bounds)
   Eigen::MatrixXd env_actions;    // (act_dim x n) actions sent to the env (clipped to the bounds)
   Eigen::VectorXd log_probs;      // (n) log pi_old(a|s)

@@ -4,6 +4,7 @@
 // them, policy_updater.h):
 //   ppo                              EnvironmentReward + PpoUpdater (the experts)
 //   gail, gail_vr, gail_gp, wgail    AdversarialReward + PpoUpdater
+//   airl                             AirlReward + PpoUpdater
 //   bc                               EnvironmentReward (monitored only) + BcUpdater
 // The Trainer owns what every algorithm shares: the policy and critic, the observation
 // normalizer, the rollout, episode bookkeeping, reward scaling and the checkpoint's frame. One
@@ -50,11 +51,13 @@ public:
 
   GaussianPolicy& policy() { return policy_; }
   Mlp& value() { return value_; }
+  // The GAIL family's discriminator, or null (ppo, bc, airl).
   Discriminator* discriminator() { return adversarial_ ? &adversarial_->discriminator() : nullptr; }
+  RewardModel& rewardModel() { return *reward_; }
   const RunningNormalizer& obsNormalizer() const { return obs_norm_; }
   // The statistics the discriminator's inputs are normalized with (disc_obs_normalizer).
   const RunningNormalizer& discObsNormalizer() const {
-    return adversarial_ ? adversarial_->inputNormalizer() : obs_norm_;
+    return reward_->inputNormalizer() ? *reward_->inputNormalizer() : obs_norm_;
   }
   const TrainerConfig& config() const { return config_; }
   int64_t envSteps() const { return env_steps_; }
@@ -84,7 +87,6 @@ private:
 
   RolloutBuffer buffer_;
   Eigen::MatrixXd obs_;          // (obs x N) current raw observations
-  Eigen::MatrixXd raw_obs_;      // (obs x n) raw observations of the rollout, for the normalizer
   Eigen::VectorXd episode_return_;  // (N) true return of the running episodes
   std::vector<double> finished_returns_;  // the last return_window finished episodes
   StepResult step_;

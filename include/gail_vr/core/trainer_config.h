@@ -14,8 +14,8 @@
 
 namespace gail_vr {
 
-enum class Algorithm { Ppo, GailVr, Gail, GailGp, Wgail, Bc };
-Algorithm parseAlgorithm(const std::string& name);  // ppo | gail_vr | gail | gail_gp | wgail | bc
+enum class Algorithm { Ppo, GailVr, Gail, GailGp, Wgail, Bc, Airl };
+Algorithm parseAlgorithm(const std::string& name);  // ppo | gail_vr | gail | gail_gp | wgail | bc | airl
 std::string algorithmName(Algorithm a);
 bool isAdversarial(Algorithm a);
 
@@ -53,7 +53,8 @@ struct TrainerConfig {
   RewardNormalization reward_normalization = RewardNormalization::None;
   double reward_clip = 10.0;  // after return_std scaling
 
-  DiscriminatorConfig discriminator;
+  DiscriminatorConfig discriminator;  // airl: its g and h networks (loss and gp_coef unused)
+  bool airl_state_only = false;        // airl: g(s) instead of g(s, a), the reward that transfers
   DiscObsNormalizer disc_obs_normalizer = DiscObsNormalizer::Shared;
   int disc_epochs = 1;
   int disc_minibatches = 4;
@@ -61,7 +62,7 @@ struct TrainerConfig {
   // loss becomes L - vr_lambda * vrTerm(vr_scale, gamma, f) (DESIGN 4.2; for wgail L is the
   // Wasserstein loss, for gail_gp it includes the penalty). gail_vr is gail with it, so needs > 0
   // (kGailVrLambda is its shipped value); 0 leaves gail, gail_gp and wgail as published.
-  double vr_lambda = 0.0;
+  double vr_lambda = 0.0;  // (airl: on its reward f - log pi)
   VrScale vr_scale = VrScale::PerStep;
   bool vr_center = false;  // f the variance of Rhat - V instead of its mean square (variance_regularizer.h)
 
