@@ -21,7 +21,7 @@ find_package(urdfdom REQUIRED)
 
 add_message_files(FILES ActionBatch.msg DemonstrationInfo.msg DemonstrationSet.msg RewardStats.msg StepBatch.msg TrainingStats.msg
   Transition.msg)
-add_service_files(FILES GetDemonstrations.srv GetTaskInfo.srv Reset.srv)
+add_service_files(FILES GetActions.srv GetDemonstrations.srv GetTaskInfo.srv Reset.srv)
 generate_messages(DEPENDENCIES std_msgs)
 
 catkin_package(
@@ -117,6 +117,7 @@ include(cmake/demo.cmake)
 add_library(gail_vr_ros
   src/ros/demo_ros.cpp
   src/ros/params.cpp
+  src/ros/ros_expert.cpp
   src/ros/ros_vec_env.cpp
   src/ros/sim_conversions.cpp
   src/ros/sim_visualizer.cpp

@@ -5,7 +5,7 @@
                   rostopic echo /trainer/d_loss, rostopic echo /trainer/stats.
        Afterwards: $(arg output_dir) holds checkpoint.ck, progress.csv, *.png and result.txt. -->
   <arg name="task" default="hopper"/>
-  <arg name="algo" default="gail_vr"/>         <!-- gail_vr | gail | gail_gp | wgail | airl | bc | ppo -->
+  <arg name="algo" default="gail_vr"/>         <!-- gail_vr | gail | gail_gp | wgail | airl | dagger | bc | ppo -->
   <arg name="seed" default="0"/>
   <arg name="demos" default="$(find gail_vr)/data/demos/$(arg task).bag"/>
   <!-- Where the demonstrations come from:
@@ -40,6 +40,10 @@
        parameters (default_effort, actuators, max_episode_steps, frame_skip) for the sim_node. -->
   <arg name="urdf" default=""/>
   <arg name="sim_params" default=""/>
+  <!-- dagger's expert: a policy_node serving $(arg expert) on /expert/get_actions, or with
+       expert_node:=false, that checkpoint run inside the trainer (no service calls). -->
+  <arg name="expert" default="$(find gail_vr)/data/experts/$(arg task).ck"/>
+  <arg name="expert_node" default="true"/>
 
   <node if="$(eval sim_mode == 'ros')" pkg="gail_vr" type="sim_node" name="sim" output="log" required="true">
     <param name="task" value="$(arg task)"/>
@@ -72,6 +76,11 @@
     <arg name="pair_tolerance" value="$(arg pair_tolerance)"/>
   </include>
 
+  <node if="$(eval algo == 'dagger' and expert_node)" pkg="gail_vr" type="policy_node" name="expert" output="screen" required="true">
+    <param name="policy" value="$(arg expert)"/>
+    <param name="serve" value="true"/>
+  </node>
+
   <node pkg="gail_vr" type="trainer_node" name="trainer" output="screen" required="true">
     <rosparam command="load" file="$(find gail_vr)/config/tasks/$(arg task).yaml"/>
     <rosparam command="load" file="$(find gail_vr)/config/algorithms/$(arg algo).yaml"/>
@@ -86,6 +95,7 @@
     <param name="output_dir" value="$(arg output_dir)"/>
     <param name="resume" value="$(arg resume)"/>
     <param name="demo_service" value="$(arg demo_service)"/>
+    <param if="$(eval algo == 'dagger' and not expert_node)" name="expert_policy" value="$(arg expert)"/>
   </node>
 
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find gail_vr)/config/rviz/sim.rviz"/>

@@ -28,5 +28,7 @@ float64 entropy
 float64 approx_kl
 float64 clip_fraction
 float64 explained_variance
-float64 bc_train_nll
-float64 bc_validation_nll
+float64 bc_train_nll        # bc: one epoch's; dagger: the iteration's minibatches'
+float64 bc_validation_nll   # bc: of the held-out pairs; dagger: of the demonstrations
+float64 expert_share        # dagger: beta, the probability that a rollout step took the expert's action
+int64 dataset_pairs         # dagger: labelled pairs in the aggregated dataset

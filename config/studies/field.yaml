@@ -4,10 +4,10 @@
 # shipped one (data/experts/<task>.ck).
 #   rosrun gail_vr study config/studies/field.yaml --jobs 1
 tasks: [inverted_pendulum, hopper]
-algorithms: [airl]
+algorithms: [airl, dagger]
 seeds: [1, 2, 3]
 demos: 4
 variants:
   main: {}
-  vr0.1: {params: {vr_lambda: 0.1, vr_scale: per_step}}
-  state_only: {params: {airl: {state_only: true}}}
+  vr0.1: {params: {vr_lambda: 0.1, vr_scale: per_step}, algorithms: [airl]}
+  state_only: {params: {airl: {state_only: true}}, algorithms: [airl]}

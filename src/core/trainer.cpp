@@ -19,8 +19,10 @@ std::vector<int> withEnds(int in, const std::vector<int>& hidden, int out) {
 }
 }  // namespace
 
-Trainer::Trainer(const TrainerConfig& config, VecEnv& env, const Demonstrations* demos, uint64_t seed)
-    : config_(config), env_(env), demos_(demos), rng_(seed) {
+Trainer::Trainer(const TrainerConfig& config, VecEnv& env, const Demonstrations* demos, uint64_t seed,
+                 ExpertPolicy* expert)
+    : config_(config), env_(env), demos_(demos), expert_(config.algorithm == Algorithm::Dagger ? expert : nullptr),
+      rng_(seed) {
   config_.validate();
   const int N = env.numEnvs(), od = env.obsDim(), ad = env.actDim();
   if (config_.algorithm != Algorithm::Ppo) {
@@ -31,6 +33,8 @@ Trainer::Trainer(const TrainerConfig& config, VecEnv& env, const Demonstrations*
                                   std::to_string(demos_->actDim()) + ", the environment " + std::to_string(od) +
                                   "/" + std::to_string(ad));
   }
+  if (config_.algorithm == Algorithm::Dagger && !expert_)
+    throw std::invalid_argument("dagger needs an expert policy to label the visited states");
   // The parts draw their initial weights from rng_ in this order: policy, critic, discriminator,
   // behaviour cloning's split.
   policy_ = GaussianPolicy(od, ad, config_.policy_hidden, config_.activation, config_.init_log_std);
@@ -54,7 +58,8 @@ Trainer::Trainer(const TrainerConfig& config, VecEnv& env, const Demonstrations*
   if (demos_ && config_.algorithm != Algorithm::Ppo) obs_norm_.update(demos_->obs);
   // bc learns from the demonstrations alone, normalized with these statistics: rollouts (for
   // monitoring) must not move them, or the saved policy would see other inputs than it learned on.
-  if (config_.algorithm == Algorithm::Bc) obs_norm_.setFrozen(true);
+  // dagger's dataset is stored normalized with them, so they stay fixed too.
+  if (config_.algorithm == Algorithm::Bc || config_.algorithm == Algorithm::Dagger) obs_norm_.setFrozen(true);
   return_norm_ = RunningNormalizer(1);
   running_return_ = Eigen::VectorXd::Zero(N);
 
@@ -64,10 +69,14 @@ Trainer::Trainer(const TrainerConfig& config, VecEnv& env, const Demonstrations*
                                            policy_.net().numParams(), rng_);
   if (config_.algorithm == Algorithm::Bc)
     updater_ = std::make_unique<BcUpdater>(config_, std::move(bc));
+  else if (config_.algorithm == Algorithm::Dagger)
+    updater_ = std::make_unique<DaggerUpdater>(config_, obs_norm_.normalize(demos_->obs), demos_->actions,
+                                               policy_.net().numParams());
   else
     updater_ = std::make_unique<PpoUpdater>(config_, policy_, value_, std::move(bc));
 
   buffer_ = RolloutBuffer(N, config_.num_steps, od, ad);
+  if (expert_) buffer_.expert_actions.setZero(ad, buffer_.size());
   const int64_t per_iteration = int64_t(N) * config_.num_steps;
   num_iterations_ = std::max<int64_t>(1, (config_.total_env_steps + per_iteration - 1) / per_iteration);
   episode_return_ = Eigen::VectorXd::Zero(N);
@@ -77,7 +86,8 @@ Trainer::Trainer(const TrainerConfig& config, VecEnv& env, const Demonstrations*
 void Trainer::rollout(IterationStats& stats) {
   const int N = buffer_.num_envs, T = buffer_.num_steps;
   const Eigen::VectorXd low = env_.actionLow(), high = env_.actionHigh();
-  Eigen::MatrixXd group_obs, norm_obs, actions, env_actions, cut_obs;
+  Eigen::MatrixXd group_obs, norm_obs, actions, env_actions, cut_obs, expert_actions;
+  const double expert_share = updater_->expertShare();
   Eigen::VectorXd log_probs;
   std::vector<int> cut_columns;
 
@@ -96,6 +106,17 @@ void Trainer::rollout(IterationStats& stats) {
     buffer_.actions.middleCols(c0, n) = actions;
     buffer_.log_probs.segment(c0, n) = log_probs;
     buffer_.values.segment(c0, n) = value_.forward(norm_obs).row(0).transpose();
+    if (expert_) {  // dagger: the expert labels every state and acts at a share of them
+      expert_->act(group_obs, expert_actions);
+      if (expert_actions.rows() != actions.rows() || expert_actions.cols() != n)
+        throw std::runtime_error("the expert answered " + std::to_string(expert_actions.rows()) + "x" +
+                                 std::to_string(expert_actions.cols()) + " actions for " + std::to_string(n) +
+                                 " states, expected " + std::to_string(actions.rows()) + "x" + std::to_string(n));
+      expert_actions = expert_actions.cwiseMax(low.replicate(1, n)).cwiseMin(high.replicate(1, n));
+      buffer_.expert_actions.middleCols(c0, n) = expert_actions;
+      for (int j = 0; j < n; ++j)
+        if (rng_.uniform() < expert_share) actions.col(j) = expert_actions.col(j);
+    }
     env_actions = actions.cwiseMax(low.replicate(1, n)).cwiseMin(high.replicate(1, n));
     buffer_.env_actions.middleCols(c0, n) = env_actions;
     env_.startStep(first, env_actions);

@@ -12,8 +12,9 @@ Algorithm parseAlgorithm(const std::string& name) {
   if (name == "wgail") return Algorithm::Wgail;
   if (name == "bc") return Algorithm::Bc;
   if (name == "airl") return Algorithm::Airl;
+  if (name == "dagger") return Algorithm::Dagger;
   throw std::invalid_argument("unknown algorithm '" + name +
-                              "' (expected ppo, gail_vr, gail, gail_gp, wgail, bc or airl)");
+                              "' (expected ppo, gail_vr, gail, gail_gp, wgail, bc, airl or dagger)");
 }
 
 std::string algorithmName(Algorithm a) {
@@ -25,11 +26,12 @@ std::string algorithmName(Algorithm a) {
     case Algorithm::Wgail: return "wgail";
     case Algorithm::Bc: return "bc";
     case Algorithm::Airl: return "airl";
+    case Algorithm::Dagger: return "dagger";
   }
   return "?";
 }
 
-bool isAdversarial(Algorithm a) { return a != Algorithm::Ppo && a != Algorithm::Bc; }
+bool isAdversarial(Algorithm a) { return a != Algorithm::Ppo && a != Algorithm::Bc && a != Algorithm::Dagger; }
 
 RewardNormalization parseRewardNormalization(const std::string& name) {
   if (name == "none") return RewardNormalization::None;
@@ -68,6 +70,11 @@ void TrainerConfig::validate() const {
   require(return_window > 0, "return_window must be > 0");
   require(obs_clip > 0, "obs_clip must be > 0");
   require(algorithm == Algorithm::Airl || !airl_state_only, "airl_state_only is airl's");
+  require(algorithm != Algorithm::Dagger || bc.epochs == 0,
+          "bc.epochs must be 0 for dagger (its behaviour-cloning steps are dagger.updates per iteration)");
+  require(dagger.beta_decay >= 0 && dagger.beta_decay <= 1, "dagger.beta_decay must be in [0, 1]");
+  require(dagger.updates > 0, "dagger.updates must be > 0");
+  require(dagger.keep_every > 0, "dagger.keep_every must be > 0");
   require(algorithm != Algorithm::Bc || bc.epochs > 0, "bc.epochs must be > 0 for algorithm bc");
   require(!(algorithm == Algorithm::Gail || algorithm == Algorithm::GailVr || algorithm == Algorithm::Airl) ||
               discriminator.gp_coef == 0,

@@ -1,5 +1,7 @@
 #include "gail_vr/ros/policy_ros.h"
 
+#include <ros/callback_queue.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -11,6 +13,7 @@ namespace gail_vr {
 PolicyNodeConfig loadPolicyNodeConfig(const ros::NodeHandle& pnh) {
   PolicyNodeConfig c;
   c.policy = readStringParam(pnh, "policy", "");
+  c.serve = readBoolParam(pnh, "serve", c.serve);
   c.sim_namespace = readNameParam(pnh, "sim_namespace", c.sim_namespace);
   c.task = readStringParam(pnh, "task", "");
   c.episodes = readIntParam(pnh, "episodes", c.episodes, 0, 1 << 30);
@@ -31,7 +34,7 @@ PolicyNodeConfig loadPolicyNodeConfig(const ros::NodeHandle& pnh) {
   if (c.transition_topic == c.info_topic)
     throw ConfigError(paramLabel("info_topic") + " and " + paramLabel("transition_topic") + " are both " + c.info_topic);
   for (const std::string& p :
-       unknownParams(pnh, {"policy", "sim_namespace", "task", "episodes", "stochastic", "seed", "transition_topic",
+       unknownParams(pnh, {"policy", "serve", "sim_namespace", "task", "episodes", "stochastic", "seed", "transition_topic",
                            "info_topic", "wait_for_subscribers", "start_delay", "max_rate", "connect_timeout", "step_timeout", "linger"}))
     ROS_WARN("%s: unknown parameter ~%s (a typo?) is ignored", ros::this_node::getName().c_str(), p.c_str());
   return c;
@@ -43,6 +46,11 @@ PolicyRos::PolicyRos(ros::NodeHandle nh, ros::NodeHandle pnh)
     snap_ = readPolicy(Checkpoint::read(config_.policy));
   } catch (const std::exception& e) {
     throw ConfigError(paramLabel("policy") + ": " + e.what());
+  }
+  if (config_.serve) {
+    serve_rng_ = Rng(config_.seed);
+    actions_srv_ = pnh_.advertiseService("get_actions", &PolicyRos::onGetActions, this);
+    return;
   }
   // Advertised before waiting for the simulator, so that a recorder can connect meanwhile.
   // Queue size 0 (unbounded): a slow subscriber delays delivery but never loses a step.
@@ -85,8 +93,48 @@ void PolicyRos::publishInfo() {
   info_published_ = true;
 }
 
+bool PolicyRos::onGetActions(gail_vr::GetActions::Request& req, gail_vr::GetActions::Response& res) {
+  const size_t od = size_t(snap_.policy.obsDim()), ad = size_t(snap_.policy.actDim());
+  auto refuse = [&](const std::string& why) {
+    ROS_WARN("%s: ~get_actions request refused: %s", ros::this_node::getName().c_str(), why.c_str());
+    return false;
+  };
+  if (req.obs_dim != od)
+    return refuse("obs_dim " + std::to_string(req.obs_dim) + ", expected " + std::to_string(od) + " (the policy's)");
+  if (req.observations.empty() || req.observations.size() % od != 0)
+    return refuse("observations has " + std::to_string(req.observations.size()) +
+                  " values, expected a positive multiple of obs_dim " + std::to_string(od));
+  for (size_t i = 0; i < req.observations.size(); ++i)
+    if (!std::isfinite(req.observations[i]))
+      return refuse("observations[" + std::to_string(i) + "] (row " + std::to_string(i / od) + ", component " +
+                    std::to_string(i % od) + ") is " + std::to_string(req.observations[i]) +
+                    ", expected a finite value");
+  const Eigen::Index B = Eigen::Index(req.observations.size() / od);
+  const Eigen::Map<const Eigen::MatrixXd> obs(req.observations.data(), Eigen::Index(od), B);
+  const Eigen::MatrixXd norm = snap_.obs_norm.normalize(obs);
+  Eigen::MatrixXd actions;
+  Eigen::VectorXd log_probs;
+  if (config_.stochastic)
+    snap_.policy.sample(norm, serve_rng_, actions, log_probs);
+  else
+    actions = snap_.policy.mean(norm);
+  res.act_dim = uint32_t(ad);
+  res.actions.assign(actions.data(), actions.data() + actions.size());
+  ++served_;
+  return true;
+}
+
 void PolicyRos::run(const std::function<bool()>& keep_going) {
   const std::string& name = ros::this_node::getName();
+  if (config_.serve) {
+    ROS_INFO("%s: serving the actions of %s on %s", name.c_str(), config_.policy.c_str(),
+             actions_srv_.getService().c_str());
+    while (ros::ok() && keep_going()) {
+      ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.05));
+    }
+    ROS_INFO("%s: answered %ld requests", name.c_str(), long(served_));
+    return;
+  }
   if (config_.wait_for_subscribers > 0) {
     const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(config_.connect_timeout);
     while (int(transition_pub_.getNumSubscribers()) < config_.wait_for_subscribers) {

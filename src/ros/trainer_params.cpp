@@ -92,6 +92,9 @@ TrainerRosConfig loadTrainerRosConfig(const ros::NodeHandle& pnh) {
   c.bc.batch_size = readIntParam(pnh, "bc/batch_size", c.bc.batch_size, 1, 1 << 20);
   c.bc.optimizer = readOptimizer(pnh, "bc/", c.bc.optimizer);
   c.bc.validation_fraction = readDoubleParam(pnh, "bc/validation_fraction", c.bc.validation_fraction, 0, 0.99);
+  c.dagger.beta_decay = readDoubleParam(pnh, "dagger/beta_decay", c.dagger.beta_decay, 0, 1);
+  c.dagger.updates = readIntParam(pnh, "dagger/updates", c.dagger.updates, 1, 1 << 24);
+  c.dagger.keep_every = readIntParam(pnh, "dagger/keep_every", c.dagger.keep_every, 1, 1 << 20);
   c.reward_histogram_bins = readIntParam(pnh, "reward_histogram_bins", c.reward_histogram_bins, 1, 10000);
   c.return_window = readIntParam(pnh, "return_window", c.return_window, 1, 100000);
 
@@ -112,6 +115,8 @@ TrainerRosConfig loadTrainerRosConfig(const ros::NodeHandle& pnh) {
   o.seed = readUint64Param(pnh, "seed", o.seed);
   o.sim.seed = o.seed;
   o.demo_service = readNameParam(pnh, "demo_service", o.demo_service);
+  o.expert_policy = readStringParam(pnh, "expert_policy", o.expert_policy);
+  o.expert_service = readNameParam(pnh, "expert_service", o.expert_service);
   o.output_dir = readStringParam(pnh, "output_dir", o.output_dir);
   if (o.output_dir.empty()) throw ConfigError(paramLabel("output_dir") + " must not be empty");
   o.checkpoint_every = readIntParam(pnh, "checkpoint_every", o.checkpoint_every, 0, 1 << 30);
@@ -133,9 +138,9 @@ TrainerRosConfig loadTrainerRosConfig(const ros::NodeHandle& pnh) {
                            "value_hidden", "activation", "init_log_std", "policy", "value", "anneal_learning_rate",
                            "ppo", "normalize_obs", "obs_clip", "reward_normalization", "reward_clip", "discriminator", "airl",
                            "disc_obs_normalizer", "disc_epochs", "disc_minibatches", "vr_lambda", "vr_scale",
-                           "vr_center", "bc", "reward_histogram_bins", "return_window", "sim_mode", "sim_namespaces",
+                           "vr_center", "bc", "dagger", "reward_histogram_bins", "return_window", "sim_mode", "sim_namespaces",
                            "task", "num_envs", "num_threads", "max_episode_steps", "model_dir", "seed", "demo_service",
-                           "output_dir", "checkpoint_every", "resume", "resume_force", "connect_timeout", "step_timeout", "demo_timeout",
+                           "expert_policy", "expert_service", "output_dir", "checkpoint_every", "resume", "resume_force", "connect_timeout", "step_timeout", "demo_timeout",
                            "eval_episodes", "plots"}))
     ROS_WARN("%s: unknown parameter ~%s (a typo?) is ignored", ros::this_node::getName().c_str(), p.c_str());
   return out;
@@ -145,7 +150,8 @@ std::string learningParams(const ros::NodeHandle& pnh) {
   static const std::set<std::string> plumbing{
       "output_dir",   "resume",        "resume_force", "total_env_steps", "checkpoint_every", "plots",
       "eval_episodes", "sim_mode",     "sim_namespaces", "num_envs",      "num_threads",      "connect_timeout",
-      "step_timeout", "demo_timeout",  "demo_service", "model_dir",    "task"};
+      "step_timeout", "demo_timeout",  "demo_service", "model_dir",    "task",
+      "expert_service"};
   std::vector<std::string> names;
   if (!pnh.getParamNames(names)) return {};
   const std::string prefix = pnh.getNamespace() + "/";

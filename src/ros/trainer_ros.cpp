@@ -16,6 +16,7 @@
 
 #include "gail_vr/core/stats_log.h"
 #include "gail_vr/demo/conversions.h"
+#include "gail_vr/ros/ros_expert.h"
 #include "gail_vr/ros/ros_vec_env.h"
 #include "gail_vr/sim/mujoco_vec_env.h"
 
@@ -65,6 +66,29 @@ bool TrainerRos::onSaveCheckpoint(std_srvs::Trigger::Request&, std_srvs::Trigger
   res.success = true;
   res.message = last_save_;
   return true;
+}
+
+std::unique_ptr<ExpertPolicy> TrainerRos::makeExpert(const VecEnv& env) {
+  const TrainerNodeOptions& o = config_.node;
+  if (o.expert_policy.empty()) {
+    ROS_INFO("dagger: the expert is the service %s", o.expert_service.c_str());
+    return std::make_unique<RosExpert>(nh_, o.expert_service, env.obsDim(), env.actDim(), o.connect_timeout);
+  }
+  PolicySnapshot snap;
+  try {
+    snap = readPolicy(Checkpoint::read(o.expert_policy));
+  } catch (const std::exception& e) {
+    throw ConfigError(paramLabel("expert_policy") + ": " + e.what());
+  }
+  if (!snap.task.empty() && snap.task != trainer_task_)
+    throw ConfigError(paramLabel("expert_policy") + ": " + o.expert_policy + " was trained on '" + snap.task +
+                      "', this session runs '" + trainer_task_ + "'");
+  if (snap.policy.obsDim() != env.obsDim() || snap.policy.actDim() != env.actDim())
+    throw ConfigError(paramLabel("expert_policy") + ": " + o.expert_policy + " has obs/act " +
+                      std::to_string(snap.policy.obsDim()) + "/" + std::to_string(snap.policy.actDim()) +
+                      ", the environment " + std::to_string(env.obsDim()) + "/" + std::to_string(env.actDim()));
+  ROS_INFO("dagger: the expert is %s, run in the trainer", o.expert_policy.c_str());
+  return std::make_unique<SnapshotExpert>(std::move(snap));
 }
 
 Demonstrations TrainerRos::fetchDemonstrations() {
@@ -197,7 +221,9 @@ int TrainerRos::run() {
   so.resume = o.resume;
   so.eval_episodes = o.eval_episodes;
   if (o.plots) so.plot_script = ros::package::getPath("gail_vr") + "/scripts/plot_run.sh";
-  so.keep_completed = o.sim_mode == SimMode::Ros;  // a simulator node can be lost mid-iteration
+  // A simulator node (or dagger's expert node) can be lost mid-iteration.
+  so.keep_completed = o.sim_mode == SimMode::Ros ||
+                      (config_.trainer.algorithm == Algorithm::Dagger && o.expert_policy.empty());
   so.name = ros::this_node::getName();
   SessionHooks hooks;
   hooks.running = [] { return ros::ok(); };
@@ -248,7 +274,10 @@ int TrainerRos::run() {
                long(demos.size()), demos.meanReturn());
       demonstrations_id_ = demonstrationsId(demos);
     }
-    Trainer trainer(config_.trainer, *env, config_.trainer.algorithm == Algorithm::Ppo ? nullptr : &demos, o.seed);
+    std::unique_ptr<ExpertPolicy> expert;
+    if (config_.trainer.algorithm == Algorithm::Dagger) expert = makeExpert(*env);
+    Trainer trainer(config_.trainer, *env, config_.trainer.algorithm == Algorithm::Ppo ? nullptr : &demos, o.seed,
+                    expert.get());
     return session.run(trainer, *env, demos, trainer_task_);
   } catch (const SessionError& e) {
     throw ConfigError(paramLabel(e.what()));

@@ -44,6 +44,16 @@ Demonstrations expertDemos(int episodes, uint64_t seed) {
   return demos;
 }
 
+// The scripted PD expert as DAgger's oracle.
+class PdExpert : public ExpertPolicy {
+public:
+  void act(const Eigen::MatrixXd& raw_obs, Eigen::MatrixXd& actions) override {
+    actions = PointMassEnv::expertAction(raw_obs);
+    ++calls;
+  }
+  int calls = 0;
+};
+
 double meanReturn(Trainer& t, uint64_t seed, int episodes = 40) {
   PointMassEnv env(8, seed);
   Rng rng(seed);
@@ -206,11 +216,14 @@ TEST(Trainer, EnvGroupsArePipelined) {
 // running straight through.
 TEST(Trainer, ResumeFromCheckpointContinuesBitwise) {
   const Demonstrations demos = expertDemos(5, 5);
-  for (Algorithm algo : {Algorithm::GailVr, Algorithm::Airl}) {
+  PdExpert expert;
+  for (Algorithm algo : {Algorithm::GailVr, Algorithm::Airl, Algorithm::Dagger}) {
     TrainerConfig c = smallConfig(algo, 4 * 128 * 10);
-    c.vr_lambda = kGailVrLambda;  // airl with the regularizer: its every part is in the checkpoint
+    // airl with the regularizer: its every part is in the checkpoint
+    c.vr_lambda = algo == Algorithm::Dagger ? 0.0 : kGailVrLambda;
+    c.dagger.beta_decay = 0.5;
     PointMassEnv env_a(4, 3);
-    Trainer straight(c, env_a, &demos, 9);
+    Trainer straight(c, env_a, &demos, 9, &expert);
     straight.iterate();
     straight.iterate();
     Checkpoint ck;
@@ -221,12 +234,14 @@ TEST(Trainer, ResumeFromCheckpointContinuesBitwise) {
 
     // A fresh environment and trainer with other seeds: everything comes from the checkpoint.
     PointMassEnv env_b(4, 777);
-    Trainer resumed(c, env_b, &demos, 1234);
+    Trainer resumed(c, env_b, &demos, 1234, &expert);
     EXPECT_THROW(resumed.load(Checkpoint::read(path + ".missing")), CheckpointError);
     resumed.load(Checkpoint::read(path));
     EXPECT_EQ(resumed.iteration(), 2);
     const IterationStats s_resumed = resumed.iterate();
     const std::string name = algorithmName(algo);
+    EXPECT_EQ(std::memcmp(&s_straight.bc.train_nll, &s_resumed.bc.train_nll, sizeof(double)), 0) << name;
+    EXPECT_EQ(s_straight.dataset_pairs, s_resumed.dataset_pairs) << name;
     EXPECT_EQ(std::memcmp(&s_straight.d_loss, &s_resumed.d_loss, sizeof(double)), 0) << name;
     EXPECT_EQ(std::memcmp(&s_straight.advantage_variance, &s_resumed.advantage_variance, sizeof(double)), 0) << name;
     EXPECT_EQ(std::memcmp(straight.policy().net().params().data(), resumed.policy().net().params().data(),
@@ -477,6 +492,78 @@ TEST(Trainer, BadConfigAndDemonstrationsAreRefusedWithTheirName) {
   TrainerConfig state_only = smallConfig(Algorithm::Gail, 1000);
   state_only.airl_state_only = true;
   EXPECT_THROW(state_only.validate(), std::invalid_argument);
+  // dagger without an expert has nothing to label the states with.
+  try {
+    Demonstrations demos = expertDemos(1, 1);
+    Trainer t(smallConfig(Algorithm::Dagger, 1000), env, &demos, 1);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("dagger needs an expert policy"), std::string::npos) << e.what();
+  }
+  TrainerConfig warm = smallConfig(Algorithm::Dagger, 1000);
+  warm.bc.epochs = 3;
+  EXPECT_THROW(warm.validate(), std::invalid_argument);
+  TrainerConfig decay = smallConfig(Algorithm::Dagger, 1000);
+  decay.dagger.beta_decay = 1.5;
+  EXPECT_THROW(decay.validate(), std::invalid_argument);
+}
+
+// DAgger's beta schedule and dataset, counted: iteration i takes the expert's action with
+// probability beta_decay^(i-1), the expert labels every visited state, and every keep_every-th
+// step of each env joins the dataset (T = 128, keep_every 16: 8 per env whatever the offset).
+TEST(Trainer, DaggerScheduleAndDatasetGrowth) {
+  const Demonstrations demos = expertDemos(3, 5);
+  PdExpert expert;
+  for (double decay : {0.5, 0.0, 1.0}) {
+    TrainerConfig c = smallConfig(Algorithm::Dagger, 4 * 128 * 4);
+    c.dagger.beta_decay = decay;
+    c.dagger.keep_every = 16;
+    c.dagger.updates = 10;
+    PointMassEnv env(4, 3);
+    Trainer t(c, env, &demos, 1, &expert);
+    for (int i = 1; i <= 4; ++i) {
+      const IterationStats s = t.iterate();
+      EXPECT_EQ(s.expert_share, std::pow(decay, i - 1)) << "decay " << decay << " iteration " << i;
+      EXPECT_EQ(s.dataset_pairs, demos.size() + i * 4 * 8);
+      EXPECT_TRUE(std::isfinite(s.bc.train_nll) && std::isfinite(s.bc.validation_nll));
+      const RolloutBuffer& b = t.buffer();
+      // The labels are the expert's actions at the rollout's states, within the bounds.
+      const Eigen::MatrixXd labels = PointMassEnv::expertAction(b.raw_obs).cwiseMax(-1.0).cwiseMin(1.0);
+      EXPECT_EQ(b.expert_actions, labels);
+      // Where the expert and the learner's own (clipped) sample differ, a share beta of the steps
+      // executed the expert's action, the rest the learner's.
+      const Eigen::MatrixXd own = b.actions.cwiseMax(-1.0).cwiseMin(1.0);
+      int differ = 0, took_expert = 0, took_own = 0;
+      for (Eigen::Index j = 0; j < b.size(); ++j) {
+        if (b.expert_actions.col(j) == own.col(j)) continue;
+        ++differ;
+        took_expert += b.env_actions.col(j) == b.expert_actions.col(j);
+        took_own += b.env_actions.col(j) == own.col(j);
+      }
+      EXPECT_EQ(took_expert + took_own, differ);
+      ASSERT_GT(differ, 100);
+      const bool pure = s.expert_share == 0.0 || s.expert_share == 1.0;
+      EXPECT_NEAR(double(took_expert) / differ, s.expert_share, pure ? 0.0 : 0.08);
+    }
+  }
+  EXPECT_EQ(expert.calls, 3 * 4 * 128);  // one call per step, for all envs at once
+}
+
+// DAgger from 3 episodes and the PD expert in the loop reaches the expert's return on a small
+// budget.
+TEST(Trainer, DaggerImitatesTheScriptedExpert) {
+  const Demonstrations demos = expertDemos(3, 5);
+  const double expert_return = expertDemos(20, 5).meanReturn(), random = randomReturn(6);
+  PdExpert expert;
+  PointMassEnv env(8, 2);
+  TrainerConfig c = smallConfig(Algorithm::Dagger, 8 * 128 * 10);
+  Trainer t(c, env, &demos, 2, &expert);
+  IterationStats last;
+  t.train([&](const IterationStats& s) { last = s; });
+  const double score = (meanReturn(t, 7) - random) / (expert_return - random);
+  std::printf("DAgger point mass: normalized score %.3f after %lld steps, %lld labelled pairs, beta %.3g\n", score,
+              (long long)t.envSteps(), (long long)last.dataset_pairs, last.expert_share);
+  EXPECT_GT(score, 0.9);
 }
 
 // AIRL from the same 20 episodes: its reward f - log pi, with f = g + gamma h' - h learned from

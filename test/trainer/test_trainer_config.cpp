@@ -317,7 +317,13 @@ TEST(TrainerConfig, BadParameterIsRefusedNamingIt) {
       {{"_step_timeout:=0"}, "~step_timeout must be a number in"},
       {{"_sim_mode:=in_process"}, "~task is required with ~sim_mode in_process"},
       {{"_demo_service:=bad name"}, "~demo_service: 'bad name' is not a valid ROS name"},
+      {{"_algorithm:=dagger", "_dagger/beta_decay:=2"}, "~dagger/beta_decay must be a number in [0, 1], got 2"},
+      {{"_algorithm:=dagger", "_bc/epochs:=3"}, "bc.epochs must be 0 for dagger"},
+      {{"_algorithm:=gail", "_airl/state_only:=true"}, "airl_state_only is airl's"},
       // Found only once the environment and the demonstrations are there.
+      {{"_algorithm:=dagger", "_sim_mode:=in_process", "_task:=hopper", "_num_envs:=1",
+        "_expert_policy:=/no/such/expert.ck", "_output_dir:=" + dir.path() + "/dagger"},
+       "~expert_policy: "},
       {{"_sim_mode:=in_process", "_task:=hopper", "_num_envs:=1", "_resume:=true", "_output_dir:=" + dir.path()},
        "~resume is true but " + dir.path() + "/checkpoint.ck does not exist"},
   };
@@ -350,6 +356,9 @@ TEST(TrainerConfig, MissingPeerFailsWithinTheConnectTimeout) {
        "simulator /no_such_sim: service /no_such_sim/reset did not appear within 1"},
       {{"_sim_mode:=in_process", "_task:=hopper", "_num_envs:=1", "_demo_service:=/no_such_demo/get"},
        "demonstration service /no_such_demo/get did not appear within 1"},
+      {{"_algorithm:=dagger", "_sim_mode:=in_process", "_task:=hopper", "_num_envs:=1",
+        "_expert_service:=/no_such_expert/get_actions"},
+       "the expert service /no_such_expert/get_actions did not appear within 1"},
   };
   int k = 0;
   for (const Case& c : cases) {

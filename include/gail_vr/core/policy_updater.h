@@ -5,6 +5,8 @@
 //                a behaviour-cloning warm start before the first rollout
 //   BcUpdater    behaviour cloning on the demonstrations, one epoch per iteration; the rollout is
 //                only monitored
+//   DaggerUpdater  DAgger: behaviour cloning on the demonstrations and the expert's labels of the
+//                states the rollouts visited (trainer_config.h, DaggerConfig)
 #include <cstdint>
 #include <memory>
 
@@ -28,6 +30,8 @@ public:
   virtual void beforeRollout(int64_t iteration, GaussianPolicy& policy, Rng& rng, IterationStats& stats) = 0;
   // Whether the rollout's rewards drive the update (and so are scaled by reward_normalization).
   virtual bool learnsFromRewards() const = 0;
+  // The probability that a step of the coming rollout takes the expert's action (dagger).
+  virtual double expertShare() const { return 0.0; }
   // After the rollout, its rewards set.
   virtual void update(GaussianPolicy& policy, Mlp& value, RolloutBuffer& rollout, Rng& rng, IterationStats& stats) = 0;
   virtual bool done(int64_t iteration, int64_t env_steps) const = 0;
@@ -72,6 +76,34 @@ public:
 private:
   TrainerConfig config_;
   std::unique_ptr<BehaviorCloning> bc_;
+};
+
+class DaggerUpdater : public PolicyUpdater {
+public:
+  // demo_obs: the demonstrations normalized with the run's fixed statistics (the policy's inputs);
+  // the dataset starts with them.
+  DaggerUpdater(const TrainerConfig& config, const Eigen::MatrixXd& demo_obs, const Eigen::MatrixXd& demo_actions,
+                Eigen::Index num_policy_params);
+  double schedule(double) override { return config_.bc.optimizer.learning_rate; }
+  void beforeRollout(int64_t iteration, GaussianPolicy& policy, Rng& rng, IterationStats& stats) override;
+  double expertShare() const override { return beta_; }
+  bool learnsFromRewards() const override { return false; }
+  // Adds every keep_every-th step of each env (from a random offset) with its expert label, then
+  // takes the behaviour-cloning steps. rollout.expert_actions must hold the labels.
+  void update(GaussianPolicy& policy, Mlp& value, RolloutBuffer& rollout, Rng& rng, IterationStats& stats) override;
+  bool done(int64_t, int64_t env_steps) const override { return env_steps >= config_.total_env_steps; }
+  void save(Checkpoint& ck) const override;  // "dagger.obs", "dagger.actions", "dagger.opt"
+  void load(const Checkpoint& ck) override;
+  Eigen::Index datasetPairs() const { return pairs_; }
+  const Eigen::MatrixXd& datasetObs() const { return obs_; }  // (obs x capacity), the first datasetPairs() used
+  const Eigen::MatrixXd& datasetActions() const { return actions_; }
+
+private:
+  TrainerConfig config_;
+  Optimizer optimizer_;
+  Eigen::MatrixXd obs_, actions_;  // the dataset, with spare capacity beyond pairs_
+  Eigen::Index pairs_ = 0, demo_pairs_ = 0;
+  double beta_ = 1.0;
 };
 
 }  // namespace gail_vr

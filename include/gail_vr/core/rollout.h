@@ -25,6 +25,8 @@ struct RolloutBuffer {
                                   // episode's final one where it ended): AIRL's s'
   Eigen::MatrixXd actions;        // (act_dim x n) sampled actions (before clipping to the bounds)
   Eigen::MatrixXd env_actions;    // (act_dim x n) actions sent to the env (clipped to the bounds)
+  Eigen::MatrixXd expert_actions; // (act_dim x n) dagger: the expert's action at every state (clipped);
+                                  // empty for the other algorithms
   Eigen::VectorXd log_probs;      // (n) log pi_old(a|s)
   Eigen::VectorXd values;         // (n) V_old(s)
   Eigen::VectorXd rewards;        // (n) training reward (true or discriminator's)

@@ -37,7 +37,9 @@
   X(clip_fraction, s.ppo.clip_fraction)         \
   X(explained_variance, s.ppo.explained_variance) \
   X(bc_train_nll, s.bc.train_nll)               \
-  X(bc_validation_nll, s.bc.validation_nll)
+  X(bc_validation_nll, s.bc.validation_nll)     \
+  X(expert_share, s.expert_share)               \
+  X(dataset_pairs, s.dataset_pairs)
 
 namespace gail_vr {
 

@@ -6,6 +6,8 @@
 //   gail, gail_vr, gail_gp, wgail    AdversarialReward + PpoUpdater
 //   airl                             AirlReward + PpoUpdater
 //   bc                               EnvironmentReward (monitored only) + BcUpdater
+//   dagger                           EnvironmentReward (monitored only) + DaggerUpdater, with an
+//                                    ExpertPolicy (expert.h) acting and labelling in the rollout
 // The Trainer owns what every algorithm shares: the policy and critic, the observation
 // normalizer, the rollout, episode bookkeeping, reward scaling and the checkpoint's frame. One
 // Rng drives everything, so the same seed gives the same numbers bit for bit.
@@ -18,6 +20,7 @@
 
 #include "gail_vr/core/checkpoint.h"
 #include "gail_vr/core/demonstrations.h"
+#include "gail_vr/core/expert.h"
 #include "gail_vr/core/gaussian_policy.h"
 #include "gail_vr/core/normalizer.h"
 #include "gail_vr/core/policy_updater.h"
@@ -37,8 +40,10 @@ public:
 
 class Trainer {
 public:
-  // demos is required for the adversarial algorithms and bc; it must outlive the trainer.
-  Trainer(const TrainerConfig& config, VecEnv& env, const Demonstrations* demos, uint64_t seed);
+  // demos is required for every algorithm but ppo, expert for dagger (and used by it alone); both
+  // must outlive the trainer.
+  Trainer(const TrainerConfig& config, VecEnv& env, const Demonstrations* demos, uint64_t seed,
+          ExpertPolicy* expert = nullptr);
 
   IterationStats iterate();
   // bc: after bc.epochs iterations (one epoch each); otherwise after total_env_steps.
@@ -73,6 +78,7 @@ private:
   TrainerConfig config_;
   VecEnv& env_;
   const Demonstrations* demos_;
+  ExpertPolicy* expert_;  // dagger's
   Rng rng_;
   int64_t iteration_ = 0, env_steps_ = 0, num_iterations_ = 1;
 

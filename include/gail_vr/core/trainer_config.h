@@ -14,8 +14,9 @@
 
 namespace gail_vr {
 
-enum class Algorithm { Ppo, GailVr, Gail, GailGp, Wgail, Bc, Airl };
-Algorithm parseAlgorithm(const std::string& name);  // ppo | gail_vr | gail | gail_gp | wgail | bc | airl
+enum class Algorithm { Ppo, GailVr, Gail, GailGp, Wgail, Bc, Airl, Dagger };
+// ppo | gail_vr | gail | gail_gp | wgail | bc | airl | dagger
+Algorithm parseAlgorithm(const std::string& name);
 std::string algorithmName(Algorithm a);
 bool isAdversarial(Algorithm a);
 
@@ -29,6 +30,17 @@ enum class DiscObsNormalizer { Shared, Expert };
 DiscObsNormalizer parseDiscObsNormalizer(const std::string& name);  // shared | expert
 
 constexpr double kGailVrLambda = 0.1;
+
+// DAgger (Ross et al. 2011): iteration i's rollout takes the expert's action at each step with
+// probability beta_i = beta_decay^(i-1) (iteration 1 is the expert's own), the learner's
+// otherwise; the expert labels every visited state, every keep_every-th step of each env joins
+// the dataset (which starts as the demonstrations), and the policy takes `updates` behaviour-
+// cloning steps (bc.batch_size, bc.optimizer) on minibatches drawn from the whole dataset.
+struct DaggerConfig {
+  double beta_decay = 0.9;
+  int updates = 200;
+  int keep_every = 20;  // as the demonstrations' subsample: consecutive states are near copies
+};
 
 struct TrainerConfig {
   Algorithm algorithm = Algorithm::GailVr;
@@ -66,7 +78,8 @@ struct TrainerConfig {
   VrScale vr_scale = VrScale::PerStep;
   bool vr_center = false;  // f the variance of Rhat - V instead of its mean square (variance_regularizer.h)
 
-  BcConfig bc;  // bc: the algorithm itself; adversarial: warm start when bc.epochs > 0
+  BcConfig bc;  // bc: the algorithm itself; adversarial: warm start when bc.epochs > 0; dagger: its steps
+  DaggerConfig dagger;
   int reward_histogram_bins = 20;
   int return_window = 10;  // episodes in the running mean of the true return
 
@@ -91,6 +104,9 @@ struct IterationStats {
   double advantage_variance = 0;          // before advantage normalization
   PpoStats ppo;
   BcStats bc;
+  // dagger
+  double expert_share = 0;    // beta: the probability that a step of this rollout took the expert's action
+  int64_t dataset_pairs = 0;  // labelled pairs in the aggregated dataset after this iteration
 };
 
 }  // namespace gail_vr

@@ -1,10 +1,15 @@
 #pragma once
-// PolicyRos: the policy node. Runs a policy checkpoint on a simulator node (sim_node) in
-// lock-step and publishes what it does as a demonstration stream, so that
+// PolicyRos: the policy node. With ~serve true it answers ~get_actions (gail_vr/GetActions): the
+// policy's actions for the observations asked, DAgger's expert for a trainer (a teleoperation
+// program could answer the same service); no simulator is used, and it runs until shutdown. A
+// refused request (wrong obs_dim, a non-finite value) is logged with its reason and answered
+// false; the node keeps serving. Otherwise it runs a policy checkpoint on a simulator node
+// (sim_node) in lock-step and publishes what it does as a demonstration stream, so that
 //   rosbag record -O expert.bag /expert/transition /expert/info
 // of it is a native demonstration bag (gail_vr/demo/bag_format.h) that the bag reader accepts.
 // Names relative to the private handle unless absolute:
 //   ~policy            param  policy or trainer checkpoint (required)
+//   ~serve             param  serve ~get_actions instead of driving a simulator (default false)
 //   ~sim_namespace     param  the simulator node to drive (default /sim); its ~reset,
 //                             ~get_task_info, ~action and ~step are used through RosVecEnv
 //   ~task              param  optional: must equal the simulator's task (and the checkpoint's, if it names one)
@@ -41,6 +46,7 @@
 // (a recording then ends with an unfinished episode, which the reader reports as a truncated bag).
 #include "gail_vr/ros/msgs.h"
 #include "gail_vr/demo/demo_msgs.h"
+#include <gail_vr/GetActions.h>
 
 #include <ros/ros.h>
 
@@ -57,6 +63,7 @@ namespace gail_vr {
 
 struct PolicyNodeConfig {
   std::string policy;
+  bool serve = false;
   std::string sim_namespace = "/sim";
   std::string task;  // empty: whatever the simulator runs
   int episodes = 1;  // 0: until shutdown
@@ -94,8 +101,11 @@ public:
   const PolicyNodeConfig& config() const { return config_; }
   const std::vector<double>& episodeReturns() const { return returns_; }
 
+  int64_t requestsServed() const { return served_; }
+
 private:
   void publishInfo();
+  bool onGetActions(gail_vr::GetActions::Request& req, gail_vr::GetActions::Response& res);
 
   ros::NodeHandle nh_, pnh_;
   PolicyNodeConfig config_;
@@ -105,6 +115,9 @@ private:
   std::vector<double> returns_;
   std::vector<uint32_t> lengths_;
   bool info_published_ = false;
+  ros::ServiceServer actions_srv_;  // ~serve
+  Rng serve_rng_{0};
+  int64_t served_ = 0;
 };
 
 }  // namespace gail_vr

@@ -39,6 +39,10 @@ struct TrainerNodeOptions {
   SimConfig sim;
   uint64_t seed = 0;                              // trainer and (in_process) simulator seed
   std::string demo_service = "/demo/get_demonstrations";
+  // dagger's expert: a policy checkpoint run in the trainer, or (when empty) the GetActions
+  // service of a policy_node with ~serve true (or of any program answering it).
+  std::string expert_policy;
+  std::string expert_service = "/expert/get_actions";
   std::string output_dir = "gail_vr_run";
   int checkpoint_every = 10;                      // iterations; 0: only at the end
   bool resume = false;                            // continue from <output_dir>/checkpoint.ck
@@ -74,6 +78,8 @@ public:
 private:
   bool onSaveCheckpoint(std_srvs::Trigger::Request& req, std_srvs::Trigger::Response& res);
   Demonstrations fetchDemonstrations();
+  // dagger's expert (throws ConfigError for a checkpoint that does not fit the environment).
+  std::unique_ptr<ExpertPolicy> makeExpert(const VecEnv& env);
   void publish(const IterationStats& s);
 
   ros::NodeHandle nh_, pnh_;
