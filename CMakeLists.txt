@@ -38,6 +38,7 @@ add_library(gail_vr_core
   src/core/demonstrations.cpp
   src/core/discriminator.cpp
   src/core/gaussian_policy.cpp
+  src/core/mgail.cpp
   src/core/mlp.cpp
   src/core/normalizer.cpp
   src/core/optimizer.cpp
@@ -83,6 +84,7 @@ if(CATKIN_ENABLE_TESTING)
     test/core/test_ppo.cpp
     test/core/test_discriminator.cpp
     test/core/test_airl.cpp
+    test/core/test_mgail.cpp
     test/core/test_checkpoint.cpp
     test/core/test_session.cpp
     test/core/test_stats_log.cpp

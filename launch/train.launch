@@ -5,7 +5,7 @@
                   rostopic echo /trainer/d_loss, rostopic echo /trainer/stats.
        Afterwards: $(arg output_dir) holds checkpoint.ck, progress.csv, *.png and result.txt. -->
   <arg name="task" default="hopper"/>
-  <arg name="algo" default="gail_vr"/>         <!-- gail_vr | gail | gail_gp | wgail | airl | dagger | bc | ppo -->
+  <arg name="algo" default="gail_vr"/>         <!-- gail_vr | gail | gail_gp | wgail | mgail | airl | dagger | bc | ppo -->
   <arg name="seed" default="0"/>
   <arg name="demos" default="$(find gail_vr)/data/demos/$(arg task).bag"/>
   <!-- Where the demonstrations come from:

@@ -32,3 +32,4 @@ float64 bc_train_nll        # bc: one epoch's; dagger: the iteration's minibatch
 float64 bc_validation_nll   # bc: of the held-out pairs; dagger: of the demonstrations
 float64 expert_share        # dagger: beta, the probability that a rollout step took the expert's action
 int64 dataset_pairs         # dagger: labelled pairs in the aggregated dataset
+float64 model_loss          # mgail: the forward model's mean squared error (normalized observations)

@@ -1,10 +1,10 @@
-# Issue 13: the rest of the field (AIRL, DAgger) on inverted_pendulum and hopper, with the main
+# Issue 13: the rest of the field (AIRL, DAgger, MGAIL) on inverted_pendulum and hopper, with the main
 # table's settings (4 demonstration episodes, every 20th pair, the task's budget, seeds 1-3), and
 # airl with GAIL-VR's regularizer (vr_lambda 0.1, per_step) beside it. dagger's expert is the
 # shipped one (data/experts/<task>.ck).
 #   rosrun gail_vr study config/studies/field.yaml --jobs 1
 tasks: [inverted_pendulum, hopper]
-algorithms: [airl, dagger]
+algorithms: [airl, dagger, mgail]
 seeds: [1, 2, 3]
 demos: 4
 variants:

@@ -15,7 +15,7 @@ import numpy as np  # noqa: E402
 from . import stats  # noqa: E402
 from .aggregate import group_by  # noqa: E402
 
-COLORS = {"gail_vr": "tab:red", "gail": "tab:blue", "gail_gp": "tab:green", "wgail": "tab:purple", "airl": "tab:orange", "dagger": "tab:brown", "bc": "tab:gray",
+COLORS = {"gail_vr": "tab:red", "gail": "tab:blue", "gail_gp": "tab:green", "wgail": "tab:purple", "airl": "tab:orange", "mgail": "tab:olive", "dagger": "tab:brown", "bc": "tab:gray",
           "ppo": "black"}
 PAIR = ("gail", "gail_vr")
 

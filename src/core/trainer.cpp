@@ -1,5 +1,6 @@
 #include "gail_vr/core/trainer.h"
 
+#include "gail_vr/core/mgail.h"
 #include "gail_vr/core/policy_io.h"
 
 #include <algorithm>
@@ -69,6 +70,9 @@ Trainer::Trainer(const TrainerConfig& config, VecEnv& env, const Demonstrations*
                                            policy_.net().numParams(), rng_);
   if (config_.algorithm == Algorithm::Bc)
     updater_ = std::make_unique<BcUpdater>(config_, std::move(bc));
+  else if (config_.algorithm == Algorithm::Mgail)
+    updater_ = std::make_unique<MgailUpdater>(config_, policy_, adversarial_->discriminator(), obs_norm_,
+                                              env.actionLow(), env.actionHigh(), rng_);
   else if (config_.algorithm == Algorithm::Dagger)
     updater_ = std::make_unique<DaggerUpdater>(config_, obs_norm_.normalize(demos_->obs), demos_->actions,
                                                policy_.net().numParams());

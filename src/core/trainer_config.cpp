@@ -13,8 +13,9 @@ Algorithm parseAlgorithm(const std::string& name) {
   if (name == "bc") return Algorithm::Bc;
   if (name == "airl") return Algorithm::Airl;
   if (name == "dagger") return Algorithm::Dagger;
+  if (name == "mgail") return Algorithm::Mgail;
   throw std::invalid_argument("unknown algorithm '" + name +
-                              "' (expected ppo, gail_vr, gail, gail_gp, wgail, bc, airl or dagger)");
+                              "' (expected ppo, gail_vr, gail, gail_gp, wgail, bc, airl, dagger or mgail)");
 }
 
 std::string algorithmName(Algorithm a) {
@@ -27,6 +28,7 @@ std::string algorithmName(Algorithm a) {
     case Algorithm::Bc: return "bc";
     case Algorithm::Airl: return "airl";
     case Algorithm::Dagger: return "dagger";
+    case Algorithm::Mgail: return "mgail";
   }
   return "?";
 }
@@ -72,11 +74,21 @@ void TrainerConfig::validate() const {
   require(algorithm == Algorithm::Airl || !airl_state_only, "airl_state_only is airl's");
   require(algorithm != Algorithm::Dagger || bc.epochs == 0,
           "bc.epochs must be 0 for dagger (its behaviour-cloning steps are dagger.updates per iteration)");
+  require(algorithm != Algorithm::Mgail || disc_obs_normalizer == DiscObsNormalizer::Shared,
+          "disc_obs_normalizer must be shared for mgail (policy, model and discriminator see the same inputs)");
+  require(algorithm != Algorithm::Mgail || bc.epochs == 0, "bc.epochs must be 0 for mgail");
+  require(algorithm != Algorithm::Mgail || vr_lambda == 0,
+          "vr_lambda must be 0 for mgail (the regularizer keeps a critic's advantages alive; mgail has no critic)");
+  require(mgail.horizon > 0 && mgail.epochs > 0 && mgail.minibatches > 0 && mgail.model_epochs > 0 &&
+              mgail.model_minibatches > 0,
+          "mgail.horizon, epochs, minibatches, model_epochs and model_minibatches must be > 0");
+  for (int h : mgail.model_hidden) require(h > 0, "mgail.model_hidden sizes must be > 0");
   require(dagger.beta_decay >= 0 && dagger.beta_decay <= 1, "dagger.beta_decay must be in [0, 1]");
   require(dagger.updates > 0, "dagger.updates must be > 0");
   require(dagger.keep_every > 0, "dagger.keep_every must be > 0");
   require(algorithm != Algorithm::Bc || bc.epochs > 0, "bc.epochs must be > 0 for algorithm bc");
-  require(!(algorithm == Algorithm::Gail || algorithm == Algorithm::GailVr || algorithm == Algorithm::Airl) ||
+  require(!(algorithm == Algorithm::Gail || algorithm == Algorithm::GailVr || algorithm == Algorithm::Airl ||
+            algorithm == Algorithm::Mgail) ||
               discriminator.gp_coef == 0,
           "discriminator.gp_coef must be 0 for " + algorithmName(algorithm) +
               " (the gradient penalty is gail_gp's and wgail's)");

@@ -92,6 +92,13 @@ TrainerRosConfig loadTrainerRosConfig(const ros::NodeHandle& pnh) {
   c.bc.batch_size = readIntParam(pnh, "bc/batch_size", c.bc.batch_size, 1, 1 << 20);
   c.bc.optimizer = readOptimizer(pnh, "bc/", c.bc.optimizer);
   c.bc.validation_fraction = readDoubleParam(pnh, "bc/validation_fraction", c.bc.validation_fraction, 0, 0.99);
+  c.mgail.model_hidden = readIntListParam(pnh, "mgail/model_hidden", c.mgail.model_hidden, 1, kMaxLayer);
+  c.mgail.model_optimizer = readOptimizer(pnh, "mgail/model_", c.mgail.model_optimizer);
+  c.mgail.model_epochs = readIntParam(pnh, "mgail/model_epochs", c.mgail.model_epochs, 1, 1000);
+  c.mgail.model_minibatches = readIntParam(pnh, "mgail/model_minibatches", c.mgail.model_minibatches, 1, 1 << 20);
+  c.mgail.horizon = readIntParam(pnh, "mgail/horizon", c.mgail.horizon, 1, 1 << 20);
+  c.mgail.epochs = readIntParam(pnh, "mgail/epochs", c.mgail.epochs, 1, 1000);
+  c.mgail.minibatches = readIntParam(pnh, "mgail/minibatches", c.mgail.minibatches, 1, 1 << 20);
   c.dagger.beta_decay = readDoubleParam(pnh, "dagger/beta_decay", c.dagger.beta_decay, 0, 1);
   c.dagger.updates = readIntParam(pnh, "dagger/updates", c.dagger.updates, 1, 1 << 24);
   c.dagger.keep_every = readIntParam(pnh, "dagger/keep_every", c.dagger.keep_every, 1, 1 << 20);
@@ -138,7 +145,7 @@ TrainerRosConfig loadTrainerRosConfig(const ros::NodeHandle& pnh) {
                            "value_hidden", "activation", "init_log_std", "policy", "value", "anneal_learning_rate",
                            "ppo", "normalize_obs", "obs_clip", "reward_normalization", "reward_clip", "discriminator", "airl",
                            "disc_obs_normalizer", "disc_epochs", "disc_minibatches", "vr_lambda", "vr_scale",
-                           "vr_center", "bc", "dagger", "reward_histogram_bins", "return_window", "sim_mode", "sim_namespaces",
+                           "vr_center", "bc", "dagger", "mgail", "reward_histogram_bins", "return_window", "sim_mode", "sim_namespaces",
                            "task", "num_envs", "num_threads", "max_episode_steps", "model_dir", "seed", "demo_service",
                            "expert_policy", "expert_service", "output_dir", "checkpoint_every", "resume", "resume_force", "connect_timeout", "step_timeout", "demo_timeout",
                            "eval_episodes", "plots"}))

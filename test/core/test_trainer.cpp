@@ -110,6 +110,9 @@ TrainerConfig smallConfig(Algorithm algo, int64_t steps) {
   c.disc_minibatches = 4;
   c.reward_normalization = algo == Algorithm::Ppo ? RewardNormalization::ReturnStd : RewardNormalization::None;
   c.vr_lambda = algo == Algorithm::GailVr ? kGailVrLambda : 0.0;
+  c.mgail.model_hidden = {32, 32};
+  c.mgail.model_minibatches = 8;
+  c.mgail.minibatches = 4;
   return c;
 }
 
@@ -217,10 +220,10 @@ TEST(Trainer, EnvGroupsArePipelined) {
 TEST(Trainer, ResumeFromCheckpointContinuesBitwise) {
   const Demonstrations demos = expertDemos(5, 5);
   PdExpert expert;
-  for (Algorithm algo : {Algorithm::GailVr, Algorithm::Airl, Algorithm::Dagger}) {
+  for (Algorithm algo : {Algorithm::GailVr, Algorithm::Airl, Algorithm::Dagger, Algorithm::Mgail}) {
     TrainerConfig c = smallConfig(algo, 4 * 128 * 10);
     // airl with the regularizer: its every part is in the checkpoint
-    c.vr_lambda = algo == Algorithm::Dagger ? 0.0 : kGailVrLambda;
+    c.vr_lambda = algo == Algorithm::Dagger || algo == Algorithm::Mgail ? 0.0 : kGailVrLambda;
     c.dagger.beta_decay = 0.5;
     PointMassEnv env_a(4, 3);
     Trainer straight(c, env_a, &demos, 9, &expert);
@@ -242,6 +245,7 @@ TEST(Trainer, ResumeFromCheckpointContinuesBitwise) {
     const std::string name = algorithmName(algo);
     EXPECT_EQ(std::memcmp(&s_straight.bc.train_nll, &s_resumed.bc.train_nll, sizeof(double)), 0) << name;
     EXPECT_EQ(s_straight.dataset_pairs, s_resumed.dataset_pairs) << name;
+    EXPECT_EQ(std::memcmp(&s_straight.model_loss, &s_resumed.model_loss, sizeof(double)), 0) << name;
     EXPECT_EQ(std::memcmp(&s_straight.d_loss, &s_resumed.d_loss, sizeof(double)), 0) << name;
     EXPECT_EQ(std::memcmp(&s_straight.advantage_variance, &s_resumed.advantage_variance, sizeof(double)), 0) << name;
     EXPECT_EQ(std::memcmp(straight.policy().net().params().data(), resumed.policy().net().params().data(),
@@ -479,6 +483,7 @@ TEST(Trainer, BadConfigAndDemonstrationsAreRefusedWithTheirName) {
   EXPECT_NE(refusal(Algorithm::GailVr, 0).find("vr_lambda must be > 0 for gail_vr"), std::string::npos);
   EXPECT_NE(refusal(Algorithm::Ppo, 0.1).find("vr_lambda must be 0 for ppo"), std::string::npos);
   EXPECT_NE(refusal(Algorithm::Bc, 0.1).find("vr_lambda must be 0 for bc"), std::string::npos);
+  EXPECT_NE(refusal(Algorithm::Mgail, 0.1).find("vr_lambda must be 0 for mgail"), std::string::npos);
   // airl learns from transitions: a set without successors is refused, not trained on nothing.
   Demonstrations no_successors = expertDemos(1, 1);
   no_successors.has_next.assign(size_t(no_successors.size()), 0);
@@ -506,6 +511,22 @@ TEST(Trainer, BadConfigAndDemonstrationsAreRefusedWithTheirName) {
   TrainerConfig decay = smallConfig(Algorithm::Dagger, 1000);
   decay.dagger.beta_decay = 1.5;
   EXPECT_THROW(decay.validate(), std::invalid_argument);
+}
+
+// MGAIL from the same 20 episodes: the policy follows the discriminator's reward backpropagated
+// through its learned model of the point mass, with no PPO.
+TEST(Trainer, MgailImitatesTheScriptedExpert) {
+  const Demonstrations demos = expertDemos(20, 5);
+  const double expert = demos.meanReturn(), random = randomReturn(6);
+  PointMassEnv env(8, 2);
+  Trainer t(smallConfig(Algorithm::Mgail, 150000), env, &demos, 2);
+  IterationStats last;
+  t.train([&](const IterationStats& s) { last = s; });
+  const double score = (meanReturn(t, 7) - random) / (expert - random);
+  std::printf("MGAIL point mass: normalized score %.3f, d_loss %.3f, model loss %.2e\n", score, last.d_loss,
+              last.model_loss);
+  EXPECT_GT(score, 0.8);
+  EXPECT_LT(last.model_loss, 1e-2);
 }
 
 // DAgger's beta schedule and dataset, counted: iteration i takes the expert's action with

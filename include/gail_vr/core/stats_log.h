@@ -39,7 +39,8 @@
   X(bc_train_nll, s.bc.train_nll)               \
   X(bc_validation_nll, s.bc.validation_nll)     \
   X(expert_share, s.expert_share)               \
-  X(dataset_pairs, s.dataset_pairs)
+  X(dataset_pairs, s.dataset_pairs)             \
+  X(model_loss, s.model_loss)
 
 namespace gail_vr {
 

@@ -5,6 +5,8 @@
 //   ppo                              EnvironmentReward + PpoUpdater (the experts)
 //   gail, gail_vr, gail_gp, wgail    AdversarialReward + PpoUpdater
 //   airl                             AirlReward + PpoUpdater
+//   mgail                            AdversarialReward + MgailUpdater (mgail.h: a forward model
+//                                    and backpropagation through it instead of PPO)
 //   bc                               EnvironmentReward (monitored only) + BcUpdater
 //   dagger                           EnvironmentReward (monitored only) + DaggerUpdater, with an
 //                                    ExpertPolicy (expert.h) acting and labelling in the rollout

@@ -14,8 +14,8 @@
 
 namespace gail_vr {
 
-enum class Algorithm { Ppo, GailVr, Gail, GailGp, Wgail, Bc, Airl, Dagger };
-// ppo | gail_vr | gail | gail_gp | wgail | bc | airl | dagger
+enum class Algorithm { Ppo, GailVr, Gail, GailGp, Wgail, Bc, Airl, Dagger, Mgail };
+// ppo | gail_vr | gail | gail_gp | wgail | bc | airl | dagger | mgail
 Algorithm parseAlgorithm(const std::string& name);
 std::string algorithmName(Algorithm a);
 bool isAdversarial(Algorithm a);
@@ -36,6 +36,18 @@ constexpr double kGailVrLambda = 0.1;
 // otherwise; the expert labels every visited state, every keep_every-th step of each env joins
 // the dataset (which starts as the demonstrations), and the policy takes `updates` behaviour-
 // cloning steps (bc.batch_size, bc.optimizer) on minibatches drawn from the whole dataset.
+// MGAIL (mgail.h): the forward model and the policy's backpropagation through it. Each iteration
+// the model takes model_epochs passes over the rollout's transitions in model_minibatches, then
+// the policy `epochs` passes over the rollout cut in chunks of `horizon` steps, in `minibatches`
+// (policy_optimizer, its learning rate annealed as PPO's; ppo.max_grad_norm clips).
+struct MgailConfig {
+  std::vector<int> model_hidden{200, 200};
+  OptimizerConfig model_optimizer{OptimizerType::Adam, 1e-3, 0.9, 0.999, 0.99, 1e-8};
+  int model_epochs = 5, model_minibatches = 32;
+  int horizon = 16;
+  int epochs = 5, minibatches = 8;
+};
+
 struct DaggerConfig {
   double beta_decay = 0.9;
   int updates = 200;
@@ -74,12 +86,13 @@ struct TrainerConfig {
   // loss becomes L - vr_lambda * vrTerm(vr_scale, gamma, f) (DESIGN 4.2; for wgail L is the
   // Wasserstein loss, for gail_gp it includes the penalty). gail_vr is gail with it, so needs > 0
   // (kGailVrLambda is its shipped value); 0 leaves gail, gail_gp and wgail as published.
-  double vr_lambda = 0.0;  // (airl: on its reward f - log pi)
+  double vr_lambda = 0.0;  // (airl: on its reward f - log pi; mgail has no critic, so 0)
   VrScale vr_scale = VrScale::PerStep;
   bool vr_center = false;  // f the variance of Rhat - V instead of its mean square (variance_regularizer.h)
 
   BcConfig bc;  // bc: the algorithm itself; adversarial: warm start when bc.epochs > 0; dagger: its steps
   DaggerConfig dagger;
+  MgailConfig mgail;
   int reward_histogram_bins = 20;
   int return_window = 10;  // episodes in the running mean of the true return
 
@@ -107,6 +120,7 @@ struct IterationStats {
   // dagger
   double expert_share = 0;    // beta: the probability that a step of this rollout took the expert's action
   int64_t dataset_pairs = 0;  // labelled pairs in the aggregated dataset after this iteration
+  double model_loss = 0;      // mgail: the forward model's mean squared error (normalized units)
 };
 
 }  // namespace gail_vr

@@ -1,0 +1,129 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "gail_vr/core/mgail.h"
+#include "gradient_check.h"
+
+using namespace gail_vr;
+using gail_vr::testing::numericalGradient;
+using gail_vr::testing::randomMatrix;
+using gail_vr::testing::relativeError;
+
+namespace {
+
+OptimizerConfig adam(double lr) { return OptimizerConfig{OptimizerType::Adam, lr, 0.9, 0.999, 0.99, 1e-8}; }
+
+TEST(ForwardModel, LossGradientMatchesFiniteDifferences) {
+  Rng rng(1);
+  ForwardModel m(3, 2, {9, 7}, Activation::Tanh, adam(1e-3), rng);
+  const Eigen::MatrixXd s = randomMatrix(3, 6, rng), a = randomMatrix(2, 6, rng), next = randomMatrix(3, 6, rng);
+  m.lossAndGradient(s, a, next);
+  const Eigen::VectorXd analytic = m.net().grad();
+  const Eigen::VectorXd numeric = numericalGradient(m.net().params(), [&] { return m.lossAndGradient(s, a, next); });
+  EXPECT_LT(relativeError(analytic, numeric), 1e-6);
+}
+
+// The vector-Jacobian products of s' = s + m([s; a]): d<v, s'>/ds and d<v, s'>/da.
+TEST(ForwardModel, VectorJacobianProductsMatchFiniteDifferences) {
+  Rng rng(2);
+  ForwardModel m(3, 2, {9}, Activation::Tanh, adam(1e-3), rng);
+  Eigen::MatrixXd s = randomMatrix(3, 4, rng), a = randomMatrix(2, 4, rng);
+  const Eigen::MatrixXd v = randomMatrix(3, 4, rng);
+  Eigen::MatrixXd ds, da;
+  m.vjp(s, a, v, ds, da);
+  auto inner = [&] { return (v.array() * m.predict(s, a).array()).sum(); };
+  Eigen::VectorXd sv = Eigen::Map<Eigen::VectorXd>(s.data(), s.size()), av = Eigen::Map<Eigen::VectorXd>(a.data(), a.size());
+  const Eigen::VectorXd ns = numericalGradient(sv, [&] {
+    s = Eigen::Map<Eigen::MatrixXd>(sv.data(), 3, 4);
+    return inner();
+  });
+  s = Eigen::Map<Eigen::MatrixXd>(sv.data(), 3, 4);
+  const Eigen::VectorXd na = numericalGradient(av, [&] {
+    a = Eigen::Map<Eigen::MatrixXd>(av.data(), 2, 4);
+    return inner();
+  });
+  EXPECT_LT(relativeError(Eigen::Map<const Eigen::VectorXd>(ds.data(), ds.size()), ns), 1e-7);
+  EXPECT_LT(relativeError(Eigen::Map<const Eigen::VectorXd>(da.data(), da.size()), na), 1e-7);
+}
+
+TEST(ForwardModel, LearnsALinearSystem) {
+  Rng rng(3);
+  ForwardModel m(2, 1, {32}, Activation::Tanh, adam(3e-3), rng);
+  const Eigen::MatrixXd s = randomMatrix(2, 512, rng), a = randomMatrix(1, 512, rng);
+  Eigen::MatrixXd next(2, 512);
+  next.row(0) = s.row(0) + 0.1 * s.row(1);
+  next.row(1) = 0.9 * s.row(1) + 0.2 * a.row(0);
+  const double before = m.lossAndGradient(s, a, next);
+  const double after = m.train(s, a, next, 60, 16, rng);
+  EXPECT_LT(after, 0.01 * before);
+  EXPECT_LT(after, 1e-3);
+}
+
+// The policy's loss as the model rolls it out from each chunk's first real state, with the
+// corrections d_k = s_{k+1} - f(s_k, a_k) of the base parameters held: at the base it passes
+// through the real states, and its derivative is mgailPolicyLoss's backpropagated one.
+double modelRolloutLoss(GaussianPolicy& policy, Discriminator& disc, ForwardModel& model, const MgailChunks& ch,
+                        double gamma, const std::vector<Eigen::MatrixXd>& corrections) {
+  const Eigen::Index C = ch.obs[0].cols();
+  const Eigen::ArrayXd sigma = policy.logStd().array().exp();
+  Eigen::MatrixXd s = ch.obs[0];
+  double loss = 0;
+  for (int k = 0; k < ch.horizon(); ++k) {
+    const Eigen::MatrixXd a = policy.mean(s) + (ch.noise[size_t(k)].array().colwise() * sigma).matrix();
+    Eigen::MatrixXd x(s.rows() + a.rows(), C);
+    x << s, a;
+    const Eigen::VectorXd z = disc.logits(x);
+    for (Eigen::Index c = 0; c < C; ++c) loss -= std::pow(gamma, k) / double(C) * ch.valid[size_t(k)][c] * softplus(z[c]);
+    if (k + 1 == ch.horizon()) break;
+    Eigen::MatrixXd next = model.predict(s, a) + corrections[size_t(k)];
+    for (Eigen::Index c = 0; c < C; ++c)
+      if (ch.cont[size_t(k)][c] == 0) next.col(c) = ch.obs[size_t(k + 1)].col(c);
+    s = next;
+  }
+  return loss;
+}
+
+TEST(Mgail, BackpropagationThroughTheModelMatchesFiniteDifferences) {
+  Rng rng(4);
+  const int od = 3, ad = 2, H = 4, C = 5;
+  GaussianPolicy policy(od, ad, {8}, Activation::Tanh, -0.5);
+  policy.init(rng);
+  policy.net().params() += 0.3 * randomMatrix(policy.net().numParams(), 1, rng);  // a mean layer off 0.01 gain
+  DiscriminatorConfig dc;
+  dc.hidden = {8};
+  Discriminator disc(od + ad, dc, rng);
+  ForwardModel model(od, ad, {8}, Activation::Tanh, adam(1e-3), rng);
+  MgailChunks ch;
+  for (int k = 0; k < H; ++k) {
+    ch.obs.push_back(randomMatrix(od, C, rng));
+    ch.noise.push_back(randomMatrix(ad, C, rng));
+    ch.valid.push_back(Eigen::VectorXd::Ones(C));
+    ch.cont.push_back(Eigen::VectorXd::Ones(C));
+  }
+  ch.cont[1][2] = 0;  // chunk 2's episode ends at step 1 ...
+  for (int k = 2; k < H; ++k) ch.valid[size_t(k)][2] = 0, ch.cont[size_t(k)][2] = 0;  // ... and so does the chunk
+  ch.cont[2][4] = 0;  // chunk 4: a new episode from step 3 (its states stay real)
+  const Eigen::VectorXd unbounded = Eigen::VectorXd::Constant(ad, std::numeric_limits<double>::infinity());
+  const double gamma = 0.9;
+  mgailPolicyLoss(policy, disc, model, ch, gamma, -unbounded, unbounded);
+  const Eigen::VectorXd analytic = policy.net().grad();
+  std::vector<Eigen::MatrixXd> corrections;
+  const Eigen::ArrayXd sigma = policy.logStd().array().exp();
+  for (int k = 0; k + 1 < H; ++k) {
+    const Eigen::MatrixXd a = policy.mean(ch.obs[size_t(k)]) + (ch.noise[size_t(k)].array().colwise() * sigma).matrix();
+    corrections.push_back(ch.obs[size_t(k + 1)] - model.predict(ch.obs[size_t(k)], a));
+  }
+  EXPECT_NEAR(modelRolloutLoss(policy, disc, model, ch, gamma, corrections),
+              mgailPolicyLoss(policy, disc, model, ch, gamma, -unbounded, unbounded), 1e-12);
+  const Eigen::VectorXd numeric = numericalGradient(
+      policy.net().params(), [&] { return modelRolloutLoss(policy, disc, model, ch, gamma, corrections); });
+  EXPECT_LT(relativeError(analytic, numeric), 1e-6);
+  EXPECT_GT(analytic.tail(ad).norm(), 0.0);  // the log-std gets its reparameterized gradient
+  // The discriminator's and the model's gradients are left clean for their own updates.
+  EXPECT_EQ(disc.net().grad().norm(), 0.0);
+  EXPECT_EQ(model.net().grad().norm(), 0.0);
+}
+
+}  // namespace
