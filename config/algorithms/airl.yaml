@@ -1,12 +1,14 @@
 # AIRL (Fu et al. 2018): D = exp(f) / (exp(f) + pi(a|s)) with f = g(s, a) + gamma h(s') - h(s),
 # reward log D - log(1 - D) = f - log pi (core/airl.h). The discriminator settings below are g's
 # and h's (two MLPs of these hidden sizes, each with its own Adam of this learning rate).
-# airl/state_only: true learns g(s) instead, the reward that transfers to changed dynamics.
+# airl/state_only: true learns g(s) instead, the reward that transfers to changed dynamics; the
+# learned g is in the checkpoint, and ppo with reward_checkpoint: <that checkpoint> trains on it.
 # vr_lambda > 0 (with vr_scale, as in gail_vr.yaml) adds GAIL-VR's variance regularizer on the
 # reward f - log pi; 0 (the default) leaves AIRL as published.
 algorithm: airl
 airl:
   state_only: false
+  reward_floor: false   # true: the rollout's lowest reward is its zero (docs/RESULTS.md, the field study)
 disc_epochs: 1
 disc_minibatches: 4
 reward_normalization: return_std   # f - log pi has no fixed scale or sign; keep PPO's rewards O(1)

@@ -11,3 +11,6 @@ variants:
   main: {}
   vr0.1: {params: {vr_lambda: 0.1, vr_scale: per_step}, algorithms: [airl]}
   state_only: {params: {airl: {state_only: true}}, algorithms: [airl]}
+  # The failure's cause tested: AIRL's reward turns negative once the discriminator catches up, and
+  # on these terminating tasks the policy then ends its episodes; with the floor it cannot.
+  floor: {params: {airl: {reward_floor: true}}, algorithms: [airl]}

@@ -49,8 +49,10 @@ void PpoUpdater::load(const Checkpoint& ck) {
 }
 
 DaggerUpdater::DaggerUpdater(const TrainerConfig& config, const Eigen::MatrixXd& demo_obs,
-                             const Eigen::MatrixXd& demo_actions, Eigen::Index num_policy_params)
-    : config_(config), optimizer_(config.bc.optimizer, num_policy_params), obs_(demo_obs), actions_(demo_actions),
+                             const Eigen::MatrixXd& demo_actions, const RunningNormalizer& obs_norm,
+                             Eigen::Index num_policy_params)
+    : config_(config), obs_norm_(obs_norm), optimizer_(config.bc.optimizer, num_policy_params), obs_(demo_obs),
+      actions_(demo_actions),
       pairs_(demo_obs.cols()), demo_pairs_(demo_obs.cols()) {
   if (demo_obs.cols() != demo_actions.cols() || demo_obs.cols() == 0)
     throw std::invalid_argument("dagger needs a non-empty demonstration set");
@@ -74,7 +76,7 @@ void DaggerUpdater::update(GaussianPolicy& policy, Mlp&, RolloutBuffer& rollout,
   }
   for (int t = offset; t < T; t += k)
     for (int e = 0; e < N; ++e) {
-      obs_.col(pairs_) = rollout.obs.col(rollout.index(t, e));
+      obs_.col(pairs_) = rollout.raw_obs.col(rollout.index(t, e));
       actions_.col(pairs_++) = rollout.expert_actions.col(rollout.index(t, e));
     }
   const int B = config_.bc.batch_size;
@@ -87,13 +89,14 @@ void DaggerUpdater::update(GaussianPolicy& policy, Mlp&, RolloutBuffer& rollout,
       o.col(b) = obs_.col(j);
       a.col(b) = actions_.col(j);
     }
-    policy.logProb(o, a, logp);
+    policy.logProb(obs_norm_.normalize(o), a, logp);
     nll -= logp.mean();
     policy.net().zeroGrad();
     policy.backward(a, Eigen::VectorXd::Constant(B, -1.0 / double(B)), 0.0);
     optimizer_.step(policy.net().params(), policy.net().grad());
   }
-  policy.logProb(obs_.leftCols(demo_pairs_), actions_.leftCols(demo_pairs_), logp);
+  policy.logProb(obs_norm_.normalize(obs_.leftCols(demo_pairs_)), actions_.leftCols(demo_pairs_), logp);
+  stats.ppo.entropy = policy.entropy();
   stats.bc.train_nll = nll / config_.dagger.updates;
   stats.bc.validation_nll = -logp.mean();
   stats.dataset_pairs = pairs_;

@@ -105,11 +105,17 @@ void AirlReward::label(RolloutBuffer& rollout, Rng& rng, IterationStats& stats) 
   stats.disc_expert_accuracy = s.expert_accuracy;
   stats.disc_policy_accuracy = s.policy_accuracy;
   rollout.rewards = disc_.reward(policy_x_);
-  regularizer.prepare(rollout.rewards);
+  regularizer.prepare(rollout.rewards);  // of the reward itself: the shift below has no gradient
   stats.vr_term = regularizer.scaledTerm();
+  if (config_.airl_reward_floor) rollout.rewards.array() -= rollout.rewards.minCoeff();
 }
 
 void AirlReward::save(Checkpoint& ck) const {
+  const std::vector<int>& sizes = disc_.g().sizes();
+  ck.put("airl_g.sizes", Eigen::Map<const Eigen::VectorXi>(sizes.data(), Eigen::Index(sizes.size())).cast<double>());
+  ck.putBytes("airl_g.activation", activationName(disc_.g().activation()));
+  ck.putInt("airl_state_only", disc_.stateOnly() ? 1 : 0);
+  putNormalizer(ck, "airl_norm", *inputNormalizer());
   ck.put("airl_g", disc_.g().params());
   ck.put("airl_h", disc_.h().params());
   putOptimizer(ck, "airl_g_opt", disc_.gOptimizer());
@@ -121,6 +127,38 @@ void AirlReward::load(const Checkpoint& ck) {
   disc_.h().params() = ck.get("airl_h", disc_.h().numParams());
   getOptimizer(ck, "airl_g_opt", disc_.gOptimizer());
   getOptimizer(ck, "airl_h_opt", disc_.hOptimizer());
+}
+
+LearnedReward::LearnedReward(const Checkpoint& ck, int obs_dim, int act_dim) {
+  if (!ck.has("airl_g")) throw CheckpointError("the checkpoint holds no learned reward (airl_g): is it an airl session's?");
+  state_only_ = ck.getInt("airl_state_only") != 0;
+  const Eigen::VectorXd s = ck.get("airl_g.sizes", -1);
+  const int in = obs_dim + (state_only_ ? 0 : act_dim);
+  if (s.size() < 2 || int(s[0]) != in || int(s[s.size() - 1]) != 1)
+    throw CheckpointError("its learned reward takes " + std::to_string(s.size() ? int(s[0]) : 0) + " inputs, this task's " +
+                          (state_only_ ? "observations" : "observations and actions") + " are " + std::to_string(in));
+  std::vector<int> sizes(size_t(s.size()));
+  for (Eigen::Index i = 0; i < s.size(); ++i) sizes[size_t(i)] = int(s[i]);
+  try {
+    g_ = Mlp(sizes, parseActivation(ck.getBytes("airl_g.activation")));
+  } catch (const std::invalid_argument& e) {
+    throw CheckpointError(std::string("bad learned reward description: ") + e.what());
+  }
+  g_.params() = ck.get("airl_g", g_.numParams());
+  norm_ = RunningNormalizer(obs_dim, ck.getDouble("airl_norm.clip"));
+  getNormalizer(ck, "airl_norm", norm_);
+  norm_.setFrozen(true);
+}
+
+void LearnedReward::label(RolloutBuffer& rollout, Rng&, IterationStats&) {
+  const Eigen::MatrixXd obs = norm_.normalize(rollout.raw_obs);
+  if (state_only_) {
+    x_ = obs;
+  } else {
+    x_.resize(obs.rows() + rollout.env_actions.rows(), obs.cols());
+    x_ << obs, rollout.env_actions;
+  }
+  rollout.rewards = g_.forward(x_).row(0).transpose();
 }
 
 void AdversarialReward::save(Checkpoint& ck) const {

@@ -48,6 +48,8 @@ Trainer::Trainer(const TrainerConfig& config, VecEnv& env, const Demonstrations*
     auto adversarial = std::make_unique<AdversarialReward>(config_, *demos_, obs_norm_, rng_);
     adversarial_ = adversarial.get();
     reward_ = std::move(adversarial);
+  } else if (!config_.reward_checkpoint.empty()) {
+    reward_ = std::make_unique<LearnedReward>(Checkpoint::read(config_.reward_checkpoint), od, ad);
   } else {
     reward_ = std::make_unique<EnvironmentReward>();
   }
@@ -59,8 +61,8 @@ Trainer::Trainer(const TrainerConfig& config, VecEnv& env, const Demonstrations*
   if (demos_ && config_.algorithm != Algorithm::Ppo) obs_norm_.update(demos_->obs);
   // bc learns from the demonstrations alone, normalized with these statistics: rollouts (for
   // monitoring) must not move them, or the saved policy would see other inputs than it learned on.
-  // dagger's dataset is stored normalized with them, so they stay fixed too.
-  if (config_.algorithm == Algorithm::Bc || config_.algorithm == Algorithm::Dagger) obs_norm_.setFrozen(true);
+  // (dagger's dataset grows with the rollouts' states: its statistics follow them, as PPO's.)
+  if (config_.algorithm == Algorithm::Bc) obs_norm_.setFrozen(true);
   return_norm_ = RunningNormalizer(1);
   running_return_ = Eigen::VectorXd::Zero(N);
 
@@ -74,7 +76,7 @@ Trainer::Trainer(const TrainerConfig& config, VecEnv& env, const Demonstrations*
     updater_ = std::make_unique<MgailUpdater>(config_, policy_, adversarial_->discriminator(), obs_norm_,
                                               env.actionLow(), env.actionHigh(), rng_);
   else if (config_.algorithm == Algorithm::Dagger)
-    updater_ = std::make_unique<DaggerUpdater>(config_, obs_norm_.normalize(demos_->obs), demos_->actions,
+    updater_ = std::make_unique<DaggerUpdater>(config_, demos_->obs, demos_->actions, obs_norm_,
                                                policy_.net().numParams());
   else
     updater_ = std::make_unique<PpoUpdater>(config_, policy_, value_, std::move(bc));

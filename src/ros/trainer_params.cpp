@@ -81,6 +81,8 @@ TrainerRosConfig loadTrainerRosConfig(const ros::NodeHandle& pnh) {
   c.discriminator.gp_coef = readDoubleParam(pnh, "discriminator/gp_coef", penalized ? 10.0 : 0.0, 0, 1e6);
   c.discriminator.max_grad_norm = readDoubleParam(pnh, "discriminator/max_grad_norm", 0.0, 0, 1e6);
   c.airl_state_only = readBoolParam(pnh, "airl/state_only", c.airl_state_only);
+  c.airl_reward_floor = readBoolParam(pnh, "airl/reward_floor", c.airl_reward_floor);
+  c.reward_checkpoint = readStringParam(pnh, "reward_checkpoint", c.reward_checkpoint);
   c.disc_obs_normalizer = readEnum(pnh, "disc_obs_normalizer", "shared", parseDiscObsNormalizer);
   c.disc_epochs = readIntParam(pnh, "disc_epochs", c.disc_epochs, 1, 1000);
   c.disc_minibatches = readIntParam(pnh, "disc_minibatches", c.disc_minibatches, 1, 1 << 20);
@@ -143,7 +145,7 @@ TrainerRosConfig loadTrainerRosConfig(const ros::NodeHandle& pnh) {
   for (const std::string& p :
        unknownParams(pnh, {"algorithm", "total_env_steps", "num_steps", "env_groups", "gamma", "gae_lambda", "policy_hidden",
                            "value_hidden", "activation", "init_log_std", "policy", "value", "anneal_learning_rate",
-                           "ppo", "normalize_obs", "obs_clip", "reward_normalization", "reward_clip", "discriminator", "airl",
+                           "ppo", "normalize_obs", "obs_clip", "reward_normalization", "reward_clip", "discriminator", "airl", "reward_checkpoint",
                            "disc_obs_normalizer", "disc_epochs", "disc_minibatches", "vr_lambda", "vr_scale",
                            "vr_center", "bc", "dagger", "mgail", "reward_histogram_bins", "return_window", "sim_mode", "sim_namespaces",
                            "task", "num_envs", "num_threads", "max_episode_steps", "model_dir", "seed", "demo_service",

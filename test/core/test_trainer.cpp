@@ -3,6 +3,7 @@
 
 #include <cstdio>
 #include <cstring>
+#include <numeric>
 
 #include "gail_vr/core/policy_io.h"
 #include "gail_vr/core/trainer.h"
@@ -511,6 +512,67 @@ TEST(Trainer, BadConfigAndDemonstrationsAreRefusedWithTheirName) {
   TrainerConfig decay = smallConfig(Algorithm::Dagger, 1000);
   decay.dagger.beta_decay = 1.5;
   EXPECT_THROW(decay.validate(), std::invalid_argument);
+}
+
+// airl's reward_floor: the rollout's lowest reward is 0, the others keep their differences.
+TEST(Trainer, AirlRewardFloorShiftsTheRolloutsRewards) {
+  const Demonstrations demos = expertDemos(5, 5);
+  auto rewards = [&](bool floor) {
+    PointMassEnv env(4, 3);
+    TrainerConfig c = smallConfig(Algorithm::Airl, 4 * 128);
+    c.airl_reward_floor = floor;
+    Trainer t(c, env, &demos, 3);
+    t.iterate();
+    return Eigen::VectorXd(t.buffer().rewards);
+  };
+  const Eigen::VectorXd plain = rewards(false), floored = rewards(true);
+  EXPECT_EQ(floored.minCoeff(), 0.0);
+  EXPECT_LT((floored - (plain.array() - plain.minCoeff()).matrix()).cwiseAbs().maxCoeff(), 1e-12);
+}
+
+// AIRL's state-only reward g, saved with its checkpoint, is served by LearnedReward (ppo's
+// reward_checkpoint) as the AIRL session's g, bit for bit. (Whether that g is the task's reward is
+// a measurement, not a property of the code: on this point mass it is not; docs/RESULTS.md.)
+TEST(Trainer, AirlLearnedRewardIsServedToPpo) {
+  const Demonstrations demos = expertDemos(20, 5);
+  PointMassEnv env(8, 2);
+  TrainerConfig c = smallConfig(Algorithm::Airl, 4 * 128 * 3);
+  c.airl_state_only = true;
+  Trainer airl(c, env, &demos, 2);
+  airl.train(nullptr);
+  Checkpoint ck;
+  airl.save(ck);
+  const std::string path = ::testing::TempDir() + "/gail_vr_airl_reward_" + std::to_string(::getpid()) + ".ck";
+  ck.write(path);
+
+  LearnedReward served(Checkpoint::read(path), 2, 1);
+  EXPECT_TRUE(served.stateOnly());
+  RolloutBuffer probe = airl.buffer();
+  Rng rng(1);
+  IterationStats unused;
+  served.label(probe, rng, unused);
+  auto& disc = dynamic_cast<AirlReward&>(airl.rewardModel()).discriminator();
+  const Eigen::VectorXd g = disc.learnedReward(airl.discObsNormalizer().normalize(probe.raw_obs));
+  EXPECT_EQ(probe.rewards, g);
+  // A ppo trainer serves it; not an airl checkpoint, or another task's: refused.
+  PointMassEnv env2(4, 3);
+  TrainerConfig p = smallConfig(Algorithm::Ppo, 4 * 128);
+  p.reward_checkpoint = path;
+  p.reward_normalization = RewardNormalization::None;
+  Trainer ppo(p, env2, nullptr, 3);
+  ppo.iterate();
+  RolloutBuffer trained_on = ppo.buffer();
+  served.label(trained_on, rng, unused);
+  EXPECT_EQ(ppo.buffer().rewards, trained_on.rewards);
+  EXPECT_NE(ppo.buffer().rewards, ppo.buffer().true_rewards);
+  Checkpoint ppo_ck;
+  ppo.save(ppo_ck);
+  EXPECT_THROW(LearnedReward(ppo_ck, 2, 1), CheckpointError);
+  EXPECT_THROW(LearnedReward(Checkpoint::read(path), 3, 1), CheckpointError);
+  TrainerConfig gail = smallConfig(Algorithm::Gail, 1000);
+  gail.reward_checkpoint = path;
+  EXPECT_THROW(gail.validate(), std::invalid_argument);
+  std::remove(path.c_str());
 }
 
 // MGAIL from the same 20 episodes: the policy follows the discriminator's reward backpropagated

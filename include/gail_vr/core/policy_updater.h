@@ -14,6 +14,7 @@
 #include "gail_vr/core/checkpoint.h"
 #include "gail_vr/core/gaussian_policy.h"
 #include "gail_vr/core/mlp.h"
+#include "gail_vr/core/normalizer.h"
 #include "gail_vr/core/optimizer.h"
 #include "gail_vr/core/ppo.h"
 #include "gail_vr/core/rollout.h"
@@ -80,10 +81,11 @@ private:
 
 class DaggerUpdater : public PolicyUpdater {
 public:
-  // demo_obs: the demonstrations normalized with the run's fixed statistics (the policy's inputs);
-  // the dataset starts with them.
+  // The dataset starts with the demonstrations (raw observations) and is stored raw: its
+  // minibatches are normalized with obs_norm (the policy's running statistics, which must outlive
+  // this) when they are used, so that states far from the demonstrations' are not clipped away.
   DaggerUpdater(const TrainerConfig& config, const Eigen::MatrixXd& demo_obs, const Eigen::MatrixXd& demo_actions,
-                Eigen::Index num_policy_params);
+                const RunningNormalizer& obs_norm, Eigen::Index num_policy_params);
   double schedule(double) override { return config_.bc.optimizer.learning_rate; }
   void beforeRollout(int64_t iteration, GaussianPolicy& policy, Rng& rng, IterationStats& stats) override;
   double expertShare() const override { return beta_; }
@@ -95,11 +97,12 @@ public:
   void save(Checkpoint& ck) const override;  // "dagger.obs", "dagger.actions", "dagger.opt"
   void load(const Checkpoint& ck) override;
   Eigen::Index datasetPairs() const { return pairs_; }
-  const Eigen::MatrixXd& datasetObs() const { return obs_; }  // (obs x capacity), the first datasetPairs() used
+  const Eigen::MatrixXd& datasetObs() const { return obs_; }  // raw (obs x capacity), the first datasetPairs() used
   const Eigen::MatrixXd& datasetActions() const { return actions_; }
 
 private:
   TrainerConfig config_;
+  const RunningNormalizer& obs_norm_;
   Optimizer optimizer_;
   Eigen::MatrixXd obs_, actions_;  // the dataset, with spare capacity beyond pairs_
   Eigen::Index pairs_ = 0, demo_pairs_ = 0;

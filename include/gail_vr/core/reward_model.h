@@ -7,6 +7,8 @@
 //                        with the variance regularizer when vr_lambda > 0 (gail_vr)
 //   AirlReward           AIRL's discriminator of expert vs. policy transitions (airl.h), the
 //                        same way
+//   LearnedReward        a reward AIRL learned (its g, from an airl checkpoint), fixed: ppo with
+//                        reward_checkpoint, e.g. on changed dynamics (the reward transfer)
 #include <Eigen/Dense>
 #include <memory>
 #include <string>
@@ -75,7 +77,9 @@ public:
   AirlReward(const TrainerConfig& config, const Demonstrations& demos, const RunningNormalizer& policy_norm,
              GaussianPolicy& policy, Rng& rng);
   void label(RolloutBuffer& rollout, Rng& rng, IterationStats& stats) override;
-  void save(Checkpoint& ck) const override;  // "airl_g", "airl_h", "airl_g_opt", "airl_h_opt"
+  // "airl_g", "airl_h", "airl_g_opt", "airl_h_opt", and what LearnedReward needs besides g:
+  // "airl_g.sizes", "airl_g.activation", "airl_state_only", "airl_norm"
+  void save(Checkpoint& ck) const override;
   void load(const Checkpoint& ck) override;
   const RunningNormalizer* inputNormalizer() const override {
     return config_.disc_obs_normalizer == DiscObsNormalizer::Expert ? &expert_norm_ : &policy_norm_;
@@ -90,6 +94,21 @@ private:
   Eigen::MatrixXd expert_obs_, expert_actions_, expert_next_;  // raw, the pairs with a successor
   AirlDiscriminator disc_;
   Eigen::MatrixXd expert_x_, policy_x_;
+};
+
+class LearnedReward : public RewardModel {
+public:
+  // AIRL's g from a checkpoint an airl session wrote; throws CheckpointError when it holds none
+  // or its dimensions are not obs_dim / act_dim.
+  LearnedReward(const Checkpoint& ck, int obs_dim, int act_dim);
+  void label(RolloutBuffer& rollout, Rng& rng, IterationStats& stats) override;
+  bool stateOnly() const { return state_only_; }
+
+private:
+  Mlp g_;
+  RunningNormalizer norm_;  // the statistics g's inputs were normalized with, frozen
+  bool state_only_ = false;
+  Eigen::MatrixXd x_;
 };
 
 }  // namespace gail_vr

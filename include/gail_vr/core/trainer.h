@@ -2,7 +2,8 @@
 // The learning loop over an abstract VecEnv. An algorithm is a RewardModel (where the rollout's
 // training rewards come from, reward_model.h) and a PolicyUpdater (how the policy learns from
 // them, policy_updater.h):
-//   ppo                              EnvironmentReward + PpoUpdater (the experts)
+//   ppo                              EnvironmentReward + PpoUpdater (the experts); with
+//                                    reward_checkpoint, LearnedReward (an airl run's g) + PpoUpdater
 //   gail, gail_vr, gail_gp, wgail    AdversarialReward + PpoUpdater
 //   airl                             AirlReward + PpoUpdater
 //   mgail                            AdversarialReward + MgailUpdater (mgail.h: a forward model

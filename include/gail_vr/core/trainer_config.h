@@ -35,7 +35,8 @@ constexpr double kGailVrLambda = 0.1;
 // probability beta_i = beta_decay^(i-1) (iteration 1 is the expert's own), the learner's
 // otherwise; the expert labels every visited state, every keep_every-th step of each env joins
 // the dataset (which starts as the demonstrations), and the policy takes `updates` behaviour-
-// cloning steps (bc.batch_size, bc.optimizer) on minibatches drawn from the whole dataset.
+// cloning steps (bc.batch_size, bc.optimizer) on minibatches drawn from the whole dataset, its
+// raw observations normalized with the policy's running statistics (which follow the rollouts).
 // MGAIL (mgail.h): the forward model and the policy's backpropagation through it. Each iteration
 // the model takes model_epochs passes over the rollout's transitions in model_minibatches, then
 // the policy `epochs` passes over the rollout cut in chunks of `horizon` steps, in `minibatches`
@@ -79,6 +80,13 @@ struct TrainerConfig {
 
   DiscriminatorConfig discriminator;  // airl: its g and h networks (loss and gp_coef unused)
   bool airl_state_only = false;        // airl: g(s) instead of g(s, a), the reward that transfers
+  // airl: the rollout's lowest reward is its zero (as wgail's, DESIGN 4.2). AIRL's f - log pi has
+  // either sign, and on a task that terminates a negative per-step reward pays the policy to end
+  // its episodes (docs/RESULTS.md); false is AIRL as published.
+  bool airl_reward_floor = false;
+  // ppo: train on the reward an airl session learned (the g of its checkpoint, LearnedReward)
+  // instead of the environment's, which is then only monitored (true_return).
+  std::string reward_checkpoint;
   DiscObsNormalizer disc_obs_normalizer = DiscObsNormalizer::Shared;
   int disc_epochs = 1;
   int disc_minibatches = 4;
