@@ -1,11 +1,11 @@
 #!/bin/bash
-# Fingerprints of the trainer's numbers, for refactors that must not change them: 10 short
+# Fingerprints of the trainer's numbers, for refactors that must not change them: 13 short
 # in-process sessions (hopper, seed 3, 6000 env steps) covering every algorithm and the options
 # that take other code paths. Prints, per session, the md5 of progress.csv without its
 # wall-clock column and of checkpoint.ck. Run it before and after a change and diff the two:
 #   scripts/bitwise_check.sh /tmp/before > before.txt; ...; scripts/bitwise_check.sh /tmp/after > after.txt
 #   diff before.txt after.txt
-# Needs the build of scripts/setup.sh; takes about a minute on 2 cores.
+# Needs the build of scripts/setup.sh; takes about a minute and a half on 2 cores.
 set -eo pipefail  # not -u: ROS's setup.bash reads unset variables
 root="$(cd "$(dirname "$0")/.." && pwd)"
 out=${1:?usage: bitwise_check.sh OUTPUT_DIR}
@@ -30,3 +30,5 @@ run gail_scaled algo:=gail params:="$out/scaled.yaml"
 run gail_vr_scaled algo:=gail_vr params:="$out/scaled.yaml"
 run gail_vr_centered_log algo:=gail_vr params:="$out/centered_log.yaml"
 run airl algo:=airl
+run dagger algo:=dagger
+run mgail algo:=mgail

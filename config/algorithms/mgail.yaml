@@ -1,5 +1,5 @@
 # MGAIL (Baram et al. 2017): gail's discriminator, and a policy trained by backpropagating its
-# reward -log(1 - D) through a learned forward model s' = s + m([s; a]) over chunks of `horizon`
+# score log D through a learned forward model s' = s + m([s; a]) over chunks of `horizon`
 # real steps (core/mgail.h), instead of PPO. The policy's learning rate is policy/learning_rate
 # (the task's), annealed; ppo/max_grad_norm clips its gradient.
 # vr_lambda must stay 0: GAIL-VR's regularizer acts on a critic's advantages, and mgail has none.

@@ -91,7 +91,7 @@ double mgailPolicyLoss(GaussianPolicy& policy, Discriminator& disc, ForwardModel
     const Eigen::MatrixXd& S = chunks.obs[size_t(k)];
     const Eigen::MatrixXd A = policy.mean(S) + (chunks.noise[size_t(k)].array().colwise() * sigma).matrix();
     const Eigen::MatrixXd clipped = A.cwiseMax(low.replicate(1, C)).cwiseMin(high.replicate(1, C));
-    // The reward and its input gradient: dr/dx = sigmoid(logit) dlogit/dx.
+    // The score log D = -softplus(-logit) and its input gradient (1 - D) dlogit/dx (mgail.h).
     stack(S, clipped, x);
     const Eigen::VectorXd z = disc.net().forward(x).row(0).transpose();
     const Eigen::MatrixXd& G = disc.net().inputGradient();
@@ -99,8 +99,8 @@ double mgailPolicyLoss(GaussianPolicy& policy, Discriminator& disc, ForwardModel
     Eigen::VectorXd coef(C);
     for (Eigen::Index c = 0; c < C; ++c) {
       const double w = discount * chunks.valid[size_t(k)][c];
-      loss -= w * softplus(z[c]);
-      coef[c] = -w * sigmoid(z[c]);
+      loss += w * softplus(-z[c]);
+      coef[c] = -w * sigmoid(-z[c]);
     }
     dobs = G.topRows(od) * coef.asDiagonal();
     dact = G.bottomRows(G.rows() - od) * coef.asDiagonal();

@@ -75,7 +75,7 @@ double modelRolloutLoss(GaussianPolicy& policy, Discriminator& disc, ForwardMode
     Eigen::MatrixXd x(s.rows() + a.rows(), C);
     x << s, a;
     const Eigen::VectorXd z = disc.logits(x);
-    for (Eigen::Index c = 0; c < C; ++c) loss -= std::pow(gamma, k) / double(C) * ch.valid[size_t(k)][c] * softplus(z[c]);
+    for (Eigen::Index c = 0; c < C; ++c) loss += std::pow(gamma, k) / double(C) * ch.valid[size_t(k)][c] * softplus(-z[c]);
     if (k + 1 == ch.horizon()) break;
     Eigen::MatrixXd next = model.predict(s, a) + corrections[size_t(k)];
     for (Eigen::Index c = 0; c < C; ++c)

@@ -3,14 +3,17 @@
 // through a learned, differentiable forward model of the environment instead of by PPO.
 //   ForwardModel        s' = s + m([s; a]) on normalized observations, an MLP trained by
 //                       regression on the rollouts' transitions
-//   mgailPolicyLoss     L = -(1/C) sum_chunks sum_k gamma^k r(s_k, a_k) over chunks of H real
+//   mgailPolicyLoss     L = -(1/C) sum_chunks sum_k gamma^k log D(s_k, a_k) over chunks of H real
 //                       steps, a_k = mu(s_k) + sigma eps_k with eps_k the rollout's own noise
 //                       (reparameterization), and the gradient dL/dtheta through the chain
 //                       s_{k+1} = f(s_k, a_k) + [s_{k+1} - f(s_k, a_k)]_held: the values are the
 //                       real states, the derivatives the model's (the paper's correction)
 //   MgailUpdater        both each iteration, on the GAIL discriminator of the AdversarialReward
-// r = softplus(logit) = -log(1 - D), gail's reward; actions are clipped to the bounds where they
-// enter the discriminator and the model, with the gradient passed straight through.
+// log D = -softplus(-logit), the non-saturating score: gail's reward -log(1 - D) has slope D, which
+// vanishes where the discriminator is sure a pair is the policy's, and a pathwise gradient needs
+// the slope (inverted_pendulum seed 1: 0.009 with -log(1 - D), 0.035 with log D; the point mass
+// 0.84 and 1.04). Actions are clipped to the bounds where they enter the discriminator and the
+// model, with the gradient passed straight through.
 #include <Eigen/Dense>
 #include <vector>
 
