@@ -115,6 +115,7 @@ void AirlReward::save(Checkpoint& ck) const {
   ck.put("airl_g.sizes", Eigen::Map<const Eigen::VectorXi>(sizes.data(), Eigen::Index(sizes.size())).cast<double>());
   ck.putBytes("airl_g.activation", activationName(disc_.g().activation()));
   ck.putInt("airl_state_only", disc_.stateOnly() ? 1 : 0);
+  ck.putInt("airl_reward_floor", config_.airl_reward_floor ? 1 : 0);
   putNormalizer(ck, "airl_norm", *inputNormalizer());
   ck.put("airl_g", disc_.g().params());
   ck.put("airl_h", disc_.h().params());
@@ -132,6 +133,7 @@ void AirlReward::load(const Checkpoint& ck) {
 LearnedReward::LearnedReward(const Checkpoint& ck, int obs_dim, int act_dim) {
   if (!ck.has("airl_g")) throw CheckpointError("the checkpoint holds no learned reward (airl_g): is it an airl session's?");
   state_only_ = ck.getInt("airl_state_only") != 0;
+  floor_ = ck.getInt("airl_reward_floor") != 0;
   const Eigen::VectorXd s = ck.get("airl_g.sizes", -1);
   const int in = obs_dim + (state_only_ ? 0 : act_dim);
   if (s.size() < 2 || int(s[0]) != in || int(s[s.size() - 1]) != 1)
@@ -159,6 +161,7 @@ void LearnedReward::label(RolloutBuffer& rollout, Rng&, IterationStats&) {
     x_ << obs, rollout.env_actions;
   }
   rollout.rewards = g_.forward(x_).row(0).transpose();
+  if (floor_) rollout.rewards.array() -= rollout.rewards.minCoeff();  // as the airl session used it
 }
 
 void AdversarialReward::save(Checkpoint& ck) const {

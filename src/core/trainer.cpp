@@ -36,8 +36,8 @@ Trainer::Trainer(const TrainerConfig& config, VecEnv& env, const Demonstrations*
   }
   if (config_.algorithm == Algorithm::Dagger && !expert_)
     throw std::invalid_argument("dagger needs an expert policy to label the visited states");
-  // The parts draw their initial weights from rng_ in this order: policy, critic, discriminator,
-  // behaviour cloning's split.
+  // The parts draw their initial weights from rng_ in this order: policy, critic, discriminator
+  // (airl's g, then h), behaviour cloning's split, mgail's forward model.
   policy_ = GaussianPolicy(od, ad, config_.policy_hidden, config_.activation, config_.init_log_std);
   policy_.init(rng_);
   value_ = Mlp(withEnds(od, config_.value_hidden, 1), config_.activation);

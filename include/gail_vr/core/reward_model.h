@@ -78,7 +78,7 @@ public:
              GaussianPolicy& policy, Rng& rng);
   void label(RolloutBuffer& rollout, Rng& rng, IterationStats& stats) override;
   // "airl_g", "airl_h", "airl_g_opt", "airl_h_opt", and what LearnedReward needs besides g:
-  // "airl_g.sizes", "airl_g.activation", "airl_state_only", "airl_norm"
+  // "airl_g.sizes", "airl_g.activation", "airl_state_only", "airl_reward_floor", "airl_norm"
   void save(Checkpoint& ck) const override;
   void load(const Checkpoint& ck) override;
   const RunningNormalizer* inputNormalizer() const override {
@@ -98,8 +98,8 @@ private:
 
 class LearnedReward : public RewardModel {
 public:
-  // AIRL's g from a checkpoint an airl session wrote; throws CheckpointError when it holds none
-  // or its dimensions are not obs_dim / act_dim.
+  // AIRL's g from a checkpoint an airl session wrote (with the session's reward_floor, if it had
+  // one); throws CheckpointError when it holds none or its dimensions are not obs_dim / act_dim.
   LearnedReward(const Checkpoint& ck, int obs_dim, int act_dim);
   void label(RolloutBuffer& rollout, Rng& rng, IterationStats& stats) override;
   bool stateOnly() const { return state_only_; }
@@ -107,7 +107,7 @@ public:
 private:
   Mlp g_;
   RunningNormalizer norm_;  // the statistics g's inputs were normalized with, frozen
-  bool state_only_ = false;
+  bool state_only_ = false, floor_ = false;
   Eigen::MatrixXd x_;
 };
 
