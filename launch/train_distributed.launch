@@ -84,6 +84,12 @@
     <param name="seed" value="$(arg seed)"/>
   </node>
 
+  <!-- dagger's expert, as in train.launch: the shipped policy served on /expert/get_actions. -->
+  <node if="$(eval algo == 'dagger')" pkg="gail_vr" type="policy_node" name="expert" output="screen" required="$(arg required)">
+    <param name="policy" value="$(find gail_vr)/data/experts/$(arg task).ck"/>
+    <param name="serve" value="true"/>
+  </node>
+
   <node pkg="gail_vr" type="trainer_node" name="trainer" output="screen" required="$(arg required)">
     <rosparam command="load" file="$(find gail_vr)/config/tasks/$(arg task).yaml"/>
     <rosparam command="load" file="$(find gail_vr)/config/algorithms/$(arg algo).yaml"/>

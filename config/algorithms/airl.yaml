@@ -8,7 +8,11 @@
 algorithm: airl
 airl:
   state_only: false
-  reward_floor: false   # true: the rollout's lowest reward is its zero (docs/RESULTS.md, the field study)
+  # The rollout's lowest reward is its zero. AIRL's f - log pi turns negative once the
+  # discriminator catches up, and on a task that terminates the policy then learns to end its
+  # episodes (docs/RESULTS.md, study field: hopper -0.004 as published, ~0.9 with the floor).
+  # false is AIRL as published.
+  reward_floor: true
 disc_epochs: 1
 disc_minibatches: 4
 reward_normalization: return_std   # f - log pi has no fixed scale or sign; keep PPO's rewards O(1)

@@ -7,10 +7,13 @@ tasks: [inverted_pendulum, hopper]
 algorithms: [airl, dagger, mgail]
 seeds: [1, 2, 3]
 demos: 4
+params: {airl: {reward_floor: false}}   # AIRL as published; the floor variant is the shipped airl.yaml
 variants:
   main: {}
   vr0.1: {params: {vr_lambda: 0.1, vr_scale: per_step}, algorithms: [airl]}
-  state_only: {params: {airl: {state_only: true}}, algorithms: [airl]}
+  state_only: {params: {airl: {state_only: true, reward_floor: false}}, algorithms: [airl]}
   # The failure's cause tested: AIRL's reward turns negative once the discriminator catches up, and
   # on these terminating tasks the policy then ends its episodes; with the floor it cannot.
   floor: {params: {airl: {reward_floor: true}}, algorithms: [airl]}
+  # airl with the floor, with and without the regularizer (against floor above).
+  floor_vr0.1: {params: {airl: {reward_floor: true}, vr_lambda: 0.1, vr_scale: per_step}, algorithms: [airl]}

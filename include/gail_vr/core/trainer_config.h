@@ -82,7 +82,8 @@ struct TrainerConfig {
   bool airl_state_only = false;        // airl: g(s) instead of g(s, a), the reward that transfers
   // airl: the rollout's lowest reward is its zero (as wgail's, DESIGN 4.2). AIRL's f - log pi has
   // either sign, and on a task that terminates a negative per-step reward pays the policy to end
-  // its episodes (docs/RESULTS.md); false is AIRL as published.
+  // its episodes (docs/RESULTS.md); false is AIRL as published (config/algorithms/airl.yaml
+  // ships true).
   bool airl_reward_floor = false;
   // ppo: train on the reward an airl session learned (the g of its checkpoint, LearnedReward)
   // instead of the environment's, which is then only monitored (true_return).
