@@ -132,7 +132,9 @@ def test_a_robot_bag_played_live_trains_on_the_file_modes_demonstrations(tmp_pat
         ["roslaunch", "-p", str(port), "gail_vr", "train.launch", "task:=urdf", f"urdf:={ARM}",
          f"sim_params:={SIM_PARAMS}", f"demos:={bag}", "demo_format:=joint_state", "demo_mode:=live",
          "play_rate:=0.25", "pair_tolerance:=0.012", "num_trajectories:=2", "subsample:=1", "seed:=1",
-         "total_env_steps:=4096", f"params:={os.path.join(package_dir, 'test', 'trainer', 'tiny.yaml')}",
+         # Long enough for the polls below to reach the live demo_node before the session, and its
+         # master, end (a rosservice call of the dataset takes about a second).
+         "total_env_steps:=16384", f"params:={os.path.join(package_dir, 'test', 'trainer', 'tiny.yaml')}",
          f"output_dir:={run_dir}"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
         env=env, text=True, start_new_session=True)
     try:
