@@ -34,8 +34,9 @@ PolicyNodeConfig loadPolicyNodeConfig(const ros::NodeHandle& pnh) {
   if (c.transition_topic == c.info_topic)
     throw ConfigError(paramLabel("info_topic") + " and " + paramLabel("transition_topic") + " are both " + c.info_topic);
   for (const std::string& p :
-       unknownParams(pnh, {"policy", "serve", "sim_namespace", "task", "episodes", "stochastic", "seed", "transition_topic",
-                           "info_topic", "wait_for_subscribers", "start_delay", "max_rate", "connect_timeout", "step_timeout", "linger"}))
+       unknownParams(pnh, {"policy", "serve", "sim_namespace", "task", "episodes", "stochastic", "seed",
+                           "transition_topic", "info_topic", "wait_for_subscribers", "start_delay", "max_rate",
+                           "connect_timeout", "step_timeout", "linger"}))
     ROS_WARN("%s: unknown parameter ~%s (a typo?) is ignored", ros::this_node::getName().c_str(), p.c_str());
   return c;
 }

@@ -143,14 +143,16 @@ TrainerRosConfig loadTrainerRosConfig(const ros::NodeHandle& pnh) {
     throw ConfigError(e.what());
   }
   for (const std::string& p :
-       unknownParams(pnh, {"algorithm", "total_env_steps", "num_steps", "env_groups", "gamma", "gae_lambda", "policy_hidden",
-                           "value_hidden", "activation", "init_log_std", "policy", "value", "anneal_learning_rate",
-                           "ppo", "normalize_obs", "obs_clip", "reward_normalization", "reward_clip", "discriminator", "airl", "reward_checkpoint",
-                           "disc_obs_normalizer", "disc_epochs", "disc_minibatches", "vr_lambda", "vr_scale",
-                           "vr_center", "bc", "dagger", "mgail", "reward_histogram_bins", "return_window", "sim_mode", "sim_namespaces",
-                           "task", "num_envs", "num_threads", "max_episode_steps", "model_dir", "seed", "demo_service",
-                           "expert_policy", "expert_service", "output_dir", "checkpoint_every", "resume", "resume_force", "connect_timeout", "step_timeout", "demo_timeout",
-                           "eval_episodes", "plots"}))
+       unknownParams(pnh, {"algorithm", "total_env_steps", "num_steps", "env_groups", "gamma", "gae_lambda",
+                           "policy_hidden", "value_hidden", "activation", "init_log_std", "policy", "value",
+                           "anneal_learning_rate", "ppo", "normalize_obs", "obs_clip", "reward_normalization",
+                           "reward_clip", "discriminator", "airl", "reward_checkpoint", "disc_obs_normalizer",
+                           "disc_epochs", "disc_minibatches", "vr_lambda", "vr_scale", "vr_center", "bc", "dagger",
+                           "mgail", "reward_histogram_bins", "return_window", "sim_mode", "sim_namespaces", "task",
+                           "num_envs", "num_threads", "max_episode_steps", "model_dir", "seed", "demo_service",
+                           "expert_policy", "expert_service", "output_dir", "checkpoint_every", "resume",
+                           "resume_force", "connect_timeout", "step_timeout", "demo_timeout", "eval_episodes",
+                           "plots"}))
     ROS_WARN("%s: unknown parameter ~%s (a typo?) is ignored", ros::this_node::getName().c_str(), p.c_str());
   return out;
 }
