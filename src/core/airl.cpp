@@ -5,17 +5,6 @@
 
 namespace gail_vr {
 
-namespace {
-Mlp scalarNet(int input_dim, const DiscriminatorConfig& config, Rng& rng) {
-  std::vector<int> sizes{input_dim};
-  sizes.insert(sizes.end(), config.hidden.begin(), config.hidden.end());
-  sizes.push_back(1);
-  Mlp net(sizes, config.activation);
-  net.initOrthogonal(rng, std::sqrt(2.0), 1.0);
-  return net;
-}
-}  // namespace
-
 AirlDiscriminator::AirlDiscriminator(int obs_dim, int act_dim, const DiscriminatorConfig& config, bool state_only,
                                      double gamma, Rng& rng)
     : obs_dim_(obs_dim), act_dim_(act_dim), state_only_(state_only), gamma_(gamma),
@@ -28,8 +17,8 @@ AirlDiscriminator::AirlDiscriminator(int obs_dim, int act_dim, const Discriminat
 
 Eigen::MatrixXd AirlDiscriminator::gInput(const Eigen::MatrixXd& obs, const Eigen::MatrixXd& actions) const {
   if (state_only_) return obs;
-  Eigen::MatrixXd x(obs_dim_ + act_dim_, obs.cols());
-  x << obs, actions;
+  Eigen::MatrixXd x;
+  stackRows(obs, actions, x);
   return x;
 }
 

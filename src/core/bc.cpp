@@ -8,13 +8,15 @@
 
 namespace gail_vr {
 
-namespace {
-void gather(const Eigen::MatrixXd& src, const std::vector<Eigen::Index>& cols, size_t begin, size_t end,
-            Eigen::MatrixXd& out) {
-  out.resize(src.rows(), Eigen::Index(end - begin));
-  for (size_t k = begin; k < end; ++k) out.col(Eigen::Index(k - begin)) = src.col(cols[k]);
+double behaviourCloningStep(GaussianPolicy& policy, Optimizer& optimizer, const Eigen::MatrixXd& obs,
+                            const Eigen::MatrixXd& actions) {
+  Eigen::VectorXd logp;
+  policy.logProb(obs, actions, logp);
+  policy.net().zeroGrad();
+  policy.backward(actions, Eigen::VectorXd::Constant(logp.size(), -1.0 / double(logp.size())), 0.0);
+  optimizer.step(policy.net().params(), policy.net().grad());
+  return -logp.mean();
 }
-}  // namespace
 
 BehaviorCloning::BehaviorCloning(const BcConfig& config, const Eigen::MatrixXd& obs, const Eigen::MatrixXd& actions,
                                  Eigen::Index num_policy_params, Rng& rng)
@@ -35,8 +37,8 @@ BehaviorCloning::BehaviorCloning(const BcConfig& config, const Eigen::MatrixXd& 
 double BehaviorCloning::nll(GaussianPolicy& policy, const std::vector<Eigen::Index>& columns) {
   if (columns.empty()) return 0.0;
   Eigen::MatrixXd o, a;
-  gather(obs_, columns, 0, columns.size(), o);
-  gather(actions_, columns, 0, columns.size(), a);
+  gatherColumns(obs_, columns.data(), columns.size(), o);
+  gatherColumns(actions_, columns.data(), columns.size(), a);
   Eigen::VectorXd logp;
   policy.logProb(o, a, logp);
   return -logp.mean();
@@ -45,15 +47,11 @@ double BehaviorCloning::nll(GaussianPolicy& policy, const std::vector<Eigen::Ind
 BcStats BehaviorCloning::epoch(GaussianPolicy& policy, Rng& rng) {
   rng.shuffle(train_);
   Eigen::MatrixXd o, a;
-  Eigen::VectorXd logp;
   for (size_t begin = 0; begin < train_.size(); begin += size_t(config_.batch_size)) {
     const size_t end = std::min(train_.size(), begin + size_t(config_.batch_size));
-    gather(obs_, train_, begin, end, o);
-    gather(actions_, train_, begin, end, a);
-    policy.logProb(o, a, logp);
-    policy.net().zeroGrad();
-    policy.backward(a, Eigen::VectorXd::Constant(logp.size(), -1.0 / double(logp.size())), 0.0);
-    optimizer_.step(policy.net().params(), policy.net().grad());
+    gatherColumns(obs_, train_.data() + begin, end - begin, o);
+    gatherColumns(actions_, train_.data() + begin, end - begin, a);
+    behaviourCloningStep(policy, optimizer_, o, a);
   }
   BcStats stats;
   stats.epoch = ++epochs_done_;

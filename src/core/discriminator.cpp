@@ -26,12 +26,16 @@ double bceWithLogits(const Eigen::VectorXd& logits, double label, Eigen::VectorX
   return loss / double(B);
 }
 
-Discriminator::Discriminator(int input_dim, const DiscriminatorConfig& config, Rng& rng) : config_(config) {
-  std::vector<int> sizes{input_dim};
-  sizes.insert(sizes.end(), config.hidden.begin(), config.hidden.end());
-  sizes.push_back(1);
-  net_ = Mlp(sizes, config.activation);
-  net_.initOrthogonal(rng, std::sqrt(2.0), 1.0);
+Eigen::VectorXd withLowestAtZero(const Eigen::VectorXd& r) { return (r.array() - r.minCoeff()).matrix(); }
+
+Mlp scalarNet(int input_dim, const DiscriminatorConfig& config, Rng& rng) {
+  Mlp net(layerSizes(input_dim, config.hidden, 1), config.activation);
+  net.initOrthogonal(rng, std::sqrt(2.0), 1.0);
+  return net;
+}
+
+Discriminator::Discriminator(int input_dim, const DiscriminatorConfig& config, Rng& rng)
+    : config_(config), net_(scalarNet(input_dim, config, rng)) {
   gp_net_ = net_;
   optimizer_ = Optimizer(config.optimizer, net_.numParams());
 }
@@ -47,7 +51,7 @@ Eigen::VectorXd Discriminator::reward(const Eigen::MatrixXd& x) {
   // that constant is a per-step bonus (or cost) of staying alive: once it drifts below zero a
   // policy on a terminating task learns to fall at once. The batch's lowest critic value is the
   // reward's zero, so every reward is >= 0 like GAIL's -log(1 - D).
-  if (config_.loss == DiscriminatorLoss::Wasserstein) return (z.array() - z.minCoeff()).matrix();
+  if (config_.loss == DiscriminatorLoss::Wasserstein) return withLowestAtZero(z);
   return z.unaryExpr([](double v) { return softplus(v); });
 }
 

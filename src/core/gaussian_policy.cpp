@@ -10,10 +10,7 @@ const double kHalfLog2Pi = 0.5 * std::log(2.0 * M_PI);
 
 GaussianPolicy::GaussianPolicy(int obs_dim, int act_dim, const std::vector<int>& hidden, Activation activation,
                                double init_log_std) {
-  std::vector<int> sizes{obs_dim};
-  sizes.insert(sizes.end(), hidden.begin(), hidden.end());
-  sizes.push_back(act_dim);
-  net_ = Mlp(sizes, activation, act_dim);
+  net_ = Mlp(layerSizes(obs_dim, hidden, act_dim), activation, act_dim);
   net_.extra().setConstant(init_log_std);
 }
 

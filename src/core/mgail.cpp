@@ -8,30 +8,16 @@
 
 namespace gail_vr {
 
-namespace {
-void stack(const Eigen::MatrixXd& top, const Eigen::MatrixXd& bottom, Eigen::MatrixXd& out) {
-  out.resize(top.rows() + bottom.rows(), top.cols());
-  out << top, bottom;
-}
-void gather(const Eigen::MatrixXd& src, const std::vector<Eigen::Index>& cols, Eigen::MatrixXd& out) {
-  out.resize(src.rows(), Eigen::Index(cols.size()));
-  for (size_t k = 0; k < cols.size(); ++k) out.col(Eigen::Index(k)) = src.col(cols[k]);
-}
-}  // namespace
-
 ForwardModel::ForwardModel(int obs_dim, int act_dim, const std::vector<int>& hidden, Activation activation,
                            const OptimizerConfig& optimizer, Rng& rng)
     : obs_dim_(obs_dim) {
-  std::vector<int> sizes{obs_dim + act_dim};
-  sizes.insert(sizes.end(), hidden.begin(), hidden.end());
-  sizes.push_back(obs_dim);
-  net_ = Mlp(sizes, activation);
+  net_ = Mlp(layerSizes(obs_dim + act_dim, hidden, obs_dim), activation);
   net_.initOrthogonal(rng, std::sqrt(2.0), 1.0);
   optimizer_ = Optimizer(optimizer, net_.numParams());
 }
 
 Eigen::MatrixXd ForwardModel::predict(const Eigen::MatrixXd& obs, const Eigen::MatrixXd& actions) {
-  stack(obs, actions, x_);
+  stackRows(obs, actions, x_);
   return obs + net_.forward(x_);  // the residual: a near-identity map is easy to learn
 }
 
@@ -49,17 +35,16 @@ double ForwardModel::train(const Eigen::MatrixXd& obs, const Eigen::MatrixXd& ac
   if (mb < 1) throw std::invalid_argument("mgail.model_minibatches exceeds the rollout size");
   std::vector<Eigen::Index> order(static_cast<size_t>(n));
   std::iota(order.begin(), order.end(), 0);
-  std::vector<Eigen::Index> cols(static_cast<size_t>(mb));
   Eigen::MatrixXd o, a, s;
   double mean = 0;
   for (int epoch = 0; epoch < epochs; ++epoch) {
     rng.shuffle(order);
     mean = 0;
     for (int m = 0; m < minibatches; ++m) {
-      std::copy(order.begin() + m * mb, order.begin() + (m + 1) * mb, cols.begin());
-      gather(obs, cols, o);
-      gather(actions, cols, a);
-      gather(next_obs, cols, s);
+      const Eigen::Index* cols = order.data() + m * mb;
+      gatherColumns(obs, cols, size_t(mb), o);
+      gatherColumns(actions, cols, size_t(mb), a);
+      gatherColumns(next_obs, cols, size_t(mb), s);
       mean += lossAndGradient(o, a, s) / minibatches;
       optimizer_.step(net_.params(), net_.grad());
     }
@@ -69,7 +54,7 @@ double ForwardModel::train(const Eigen::MatrixXd& obs, const Eigen::MatrixXd& ac
 
 void ForwardModel::vjp(const Eigen::MatrixXd& obs, const Eigen::MatrixXd& actions, const Eigen::MatrixXd& dnext,
                        Eigen::MatrixXd& dobs, Eigen::MatrixXd& dactions) {
-  stack(obs, actions, x_);
+  stackRows(obs, actions, x_);
   net_.forward(x_);
   Eigen::MatrixXd dx;
   net_.backward(dnext, &dx);
@@ -92,7 +77,7 @@ double mgailPolicyLoss(GaussianPolicy& policy, Discriminator& disc, ForwardModel
     const Eigen::MatrixXd A = policy.mean(S) + (chunks.noise[size_t(k)].array().colwise() * sigma).matrix();
     const Eigen::MatrixXd clipped = A.cwiseMax(low.replicate(1, C)).cwiseMin(high.replicate(1, C));
     // The score log D = -softplus(-logit) and its input gradient (1 - D) dlogit/dx (mgail.h).
-    stack(S, clipped, x);
+    stackRows(S, clipped, x);
     const Eigen::VectorXd z = disc.net().forward(x).row(0).transpose();
     const Eigen::MatrixXd& G = disc.net().inputGradient();
     const double discount = std::pow(gamma, k) / double(C);
@@ -134,8 +119,7 @@ MgailUpdater::MgailUpdater(const TrainerConfig& config, const GaussianPolicy& po
              config.mgail.model_optimizer, rng) {}
 
 double MgailUpdater::schedule(double progress) {
-  const double lr = config_.anneal_learning_rate ? linearDecay(config_.policy_optimizer.learning_rate, progress)
-                                                 : config_.policy_optimizer.learning_rate;
+  const double lr = scheduledRate(config_, config_.policy_optimizer, progress);
   policy_opt_.setLearningRate(lr);
   return lr;
 }

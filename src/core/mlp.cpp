@@ -14,6 +14,24 @@ Activation parseActivation(const std::string& name) {
 
 std::string activationName(Activation a) { return a == Activation::Tanh ? "tanh" : "relu"; }
 
+std::vector<int> layerSizes(int in, const std::vector<int>& hidden, int out) {
+  std::vector<int> sizes{in};
+  sizes.insert(sizes.end(), hidden.begin(), hidden.end());
+  sizes.push_back(out);
+  return sizes;
+}
+
+void stackRows(const Eigen::MatrixXd& top, const Eigen::MatrixXd& bottom, Eigen::MatrixXd& out) {
+  out.resize(top.rows() + bottom.rows(), top.cols());
+  out.topRows(top.rows()) = top;
+  out.bottomRows(bottom.rows()) = bottom;
+}
+
+void gatherColumns(const Eigen::MatrixXd& src, const Eigen::Index* cols, size_t count, Eigen::MatrixXd& out) {
+  out.resize(src.rows(), Eigen::Index(count));
+  for (size_t k = 0; k < count; ++k) out.col(Eigen::Index(k)) = src.col(cols[k]);
+}
+
 Mlp::Mlp(std::vector<int> sizes, Activation activation, int extra)
     : sizes_(std::move(sizes)), activation_(activation) {
   if (sizes_.size() < 2) throw std::invalid_argument("Mlp needs at least an input and an output size");

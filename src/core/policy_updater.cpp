@@ -16,13 +16,14 @@ PpoUpdater::PpoUpdater(const TrainerConfig& config, const GaussianPolicy& policy
       ppo_(config.ppo),
       warm_start_(std::move(warm_start)) {}
 
+double scheduledRate(const TrainerConfig& config, const OptimizerConfig& optimizer, double progress) {
+  return config.anneal_learning_rate ? linearDecay(optimizer.learning_rate, progress) : optimizer.learning_rate;
+}
+
 double PpoUpdater::schedule(double progress) {
-  auto rate = [&](const OptimizerConfig& c) {
-    return config_.anneal_learning_rate ? linearDecay(c.learning_rate, progress) : c.learning_rate;
-  };
-  policy_opt_.setLearningRate(rate(config_.policy_optimizer));
-  value_opt_.setLearningRate(rate(config_.value_optimizer));
-  return rate(config_.policy_optimizer);
+  policy_opt_.setLearningRate(scheduledRate(config_, config_.policy_optimizer, progress));
+  value_opt_.setLearningRate(scheduledRate(config_, config_.value_optimizer, progress));
+  return scheduledRate(config_, config_.policy_optimizer, progress);
 }
 
 void PpoUpdater::beforeRollout(int64_t iteration, GaussianPolicy& policy, Rng& rng, IterationStats& stats) {
@@ -89,11 +90,7 @@ void DaggerUpdater::update(GaussianPolicy& policy, Mlp&, RolloutBuffer& rollout,
       o.col(b) = obs_.col(j);
       a.col(b) = actions_.col(j);
     }
-    policy.logProb(obs_norm_.normalize(o), a, logp);
-    nll -= logp.mean();
-    policy.net().zeroGrad();
-    policy.backward(a, Eigen::VectorXd::Constant(B, -1.0 / double(B)), 0.0);
-    optimizer_.step(policy.net().params(), policy.net().grad());
+    nll += behaviourCloningStep(policy, optimizer_, obs_norm_.normalize(o), a);
   }
   policy.logProb(obs_norm_.normalize(obs_.leftCols(demo_pairs_)), actions_.leftCols(demo_pairs_), logp);
   stats.ppo.entropy = policy.entropy();

@@ -6,11 +6,12 @@ namespace gail_vr {
 
 namespace {
 
-// [normalized obs; action] columns for the discriminator.
-void stack(const Eigen::MatrixXd& obs, const Eigen::MatrixXd& actions, Eigen::MatrixXd& out) {
-  out.resize(obs.rows() + actions.rows(), obs.cols());
-  out.topRows(obs.rows()) = obs;
-  out.bottomRows(actions.rows()) = actions;
+// The demonstrations' observation statistics, frozen: disc_obs_normalizer expert.
+RunningNormalizer frozenStatistics(const Demonstrations& demos, double clip) {
+  RunningNormalizer n(demos.obsDim(), clip);
+  n.update(demos.obs);
+  n.setFrozen(true);
+  return n;
 }
 
 DiscriminatorConfig discriminatorFor(const TrainerConfig& c) {
@@ -28,19 +29,17 @@ AdversarialReward::AdversarialReward(const TrainerConfig& config, const Demonstr
       policy_norm_(policy_norm),
       disc_(demos.obsDim() + demos.actDim(), discriminatorFor(config), rng) {
   if (config_.disc_obs_normalizer == DiscObsNormalizer::Expert) {
-    expert_norm_ = RunningNormalizer(demos.obsDim(), config_.obs_clip);
-    expert_norm_.update(demos.obs);
-    expert_norm_.setFrozen(true);
-    stack(expert_norm_.normalize(demos.obs), demos.actions, expert_x_);  // fixed for the run
+    expert_norm_ = frozenStatistics(demos, config_.obs_clip);
+    stackRows(expert_norm_.normalize(demos.obs), demos.actions, expert_x_);  // fixed for the run
   }
 }
 
 void AdversarialReward::label(RolloutBuffer& rollout, Rng& rng, IterationStats& stats) {
   if (config_.disc_obs_normalizer == DiscObsNormalizer::Expert) {
-    stack(expert_norm_.normalize(rollout.raw_obs), rollout.env_actions, policy_x_);
+    stackRows(expert_norm_.normalize(rollout.raw_obs), rollout.env_actions, policy_x_);
   } else {
-    stack(policy_norm_.normalize(demos_.obs), demos_.actions, expert_x_);
-    stack(rollout.obs, rollout.env_actions, policy_x_);
+    stackRows(policy_norm_.normalize(demos_.obs), demos_.actions, expert_x_);
+    stackRows(rollout.obs, rollout.env_actions, policy_x_);
   }
   // f and g_t of the regularizer come from the critic's values of this rollout, held fixed.
   VarianceRegularizer regularizer(rollout, config_.vr_lambda, config_.vr_scale, config_.gamma, config_.vr_center);
@@ -78,11 +77,8 @@ AirlReward::AirlReward(const TrainerConfig& config, const Demonstrations& demos,
       expert_actions_.col(k) = demos.actions.col(j);
       expert_next_.col(k++) = demos.next_obs.col(j);
     }
-  if (config_.disc_obs_normalizer == DiscObsNormalizer::Expert) {
-    expert_norm_ = RunningNormalizer(demos.obsDim(), config_.obs_clip);
-    expert_norm_.update(demos.obs);
-    expert_norm_.setFrozen(true);
-  }
+  if (config_.disc_obs_normalizer == DiscObsNormalizer::Expert)
+    expert_norm_ = frozenStatistics(demos, config_.obs_clip);
 }
 
 void AirlReward::label(RolloutBuffer& rollout, Rng& rng, IterationStats& stats) {
@@ -107,7 +103,7 @@ void AirlReward::label(RolloutBuffer& rollout, Rng& rng, IterationStats& stats) 
   rollout.rewards = disc_.reward(policy_x_);
   regularizer.prepare(rollout.rewards);  // of the reward itself: the shift below has no gradient
   stats.vr_term = regularizer.scaledTerm();
-  if (config_.airl_reward_floor) rollout.rewards.array() -= rollout.rewards.minCoeff();
+  if (config_.airl_reward_floor) rollout.rewards = withLowestAtZero(rollout.rewards);
 }
 
 void AirlReward::save(Checkpoint& ck) const {
@@ -155,15 +151,12 @@ LearnedReward::LearnedReward(const Checkpoint& ck, int obs_dim, int act_dim) {
 }
 
 void LearnedReward::label(RolloutBuffer& rollout, Rng&, IterationStats&) {
-  const Eigen::MatrixXd obs = norm_.normalize(rollout.raw_obs);
-  if (state_only_) {
-    x_ = obs;
-  } else {
-    x_.resize(obs.rows() + rollout.env_actions.rows(), obs.cols());
-    x_ << obs, rollout.env_actions;
-  }
+  if (state_only_)
+    x_ = norm_.normalize(rollout.raw_obs);
+  else
+    stackRows(norm_.normalize(rollout.raw_obs), rollout.env_actions, x_);
   rollout.rewards = g_.forward(x_).row(0).transpose();
-  if (floor_) rollout.rewards.array() -= rollout.rewards.minCoeff();  // as the airl session used it
+  if (floor_) rollout.rewards = withLowestAtZero(rollout.rewards);  // as the airl session used it
 }
 
 void AdversarialReward::save(Checkpoint& ck) const {

@@ -11,15 +11,6 @@
 
 namespace gail_vr {
 
-namespace {
-std::vector<int> withEnds(int in, const std::vector<int>& hidden, int out) {
-  std::vector<int> sizes{in};
-  sizes.insert(sizes.end(), hidden.begin(), hidden.end());
-  sizes.push_back(out);
-  return sizes;
-}
-}  // namespace
-
 Trainer::Trainer(const TrainerConfig& config, VecEnv& env, const Demonstrations* demos, uint64_t seed,
                  ExpertPolicy* expert)
     : config_(config), env_(env), demos_(demos), expert_(config.algorithm == Algorithm::Dagger ? expert : nullptr),
@@ -40,7 +31,7 @@ Trainer::Trainer(const TrainerConfig& config, VecEnv& env, const Demonstrations*
   // (airl's g, then h), behaviour cloning's split, mgail's forward model.
   policy_ = GaussianPolicy(od, ad, config_.policy_hidden, config_.activation, config_.init_log_std);
   policy_.init(rng_);
-  value_ = Mlp(withEnds(od, config_.value_hidden, 1), config_.activation);
+  value_ = Mlp(layerSizes(od, config_.value_hidden, 1), config_.activation);
   value_.initOrthogonal(rng_, std::sqrt(2.0), 1.0);
   if (config_.algorithm == Algorithm::Airl) {
     reward_ = std::make_unique<AirlReward>(config_, *demos_, obs_norm_, policy_, rng_);

@@ -22,6 +22,11 @@ struct BcStats {
   int epoch = 0;
 };
 
+// One optimizer step on the mean negative log-likelihood of actions (act x B) at normalized obs;
+// returns that NLL before the step. The step of bc, its warm start, and dagger.
+double behaviourCloningStep(GaussianPolicy& policy, Optimizer& optimizer, const Eigen::MatrixXd& obs,
+                            const Eigen::MatrixXd& actions);
+
 class BehaviorCloning {
 public:
   // obs: normalized expert observations (obs x M), actions (act x M).

@@ -32,6 +32,14 @@ struct DiscriminatorStepStats {
   double expert_accuracy = 0, policy_accuracy = 0;  // logit > 0 on expert, < 0 on policy
 };
 
+// A scalar-output network of config's hidden layers and activation over input_dim inputs, with
+// the discriminators' initialization (orthogonal, gain sqrt(2), output gain 1).
+Mlp scalarNet(int input_dim, const DiscriminatorConfig& config, Rng& rng);
+
+// r less its lowest value: the reward floor of wgail and of airl's reward_floor, so that every
+// reward is >= 0 and staying alive is never a cost (DESIGN 4.2).
+Eigen::VectorXd withLowestAtZero(const Eigen::VectorXd& r);
+
 double softplus(double x);
 double sigmoid(double x);
 // Mean BCE-with-logits of logits against one label (1 or 0), and its gradient dL/dlogit.

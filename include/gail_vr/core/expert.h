@@ -23,7 +23,6 @@ public:
   void act(const Eigen::MatrixXd& raw_obs, Eigen::MatrixXd& actions) override {
     actions = snapshot_.policy.mean(snapshot_.obs_norm.normalize(raw_obs));
   }
-  const PolicySnapshot& snapshot() const { return snapshot_; }
 
 private:
   PolicySnapshot snapshot_;

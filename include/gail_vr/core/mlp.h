@@ -13,6 +13,13 @@ enum class Activation { Tanh, Relu };
 Activation parseActivation(const std::string& name);  // "tanh" | "relu", throws otherwise
 std::string activationName(Activation a);
 
+// The layer sizes {in, hidden..., out} of an MLP.
+std::vector<int> layerSizes(int in, const std::vector<int>& hidden, int out);
+// The network inputs [top; bottom] of two blocks with the same columns (obs and actions, say).
+void stackRows(const Eigen::MatrixXd& top, const Eigen::MatrixXd& bottom, Eigen::MatrixXd& out);
+// The columns cols[0 .. count) of src, in that order.
+void gatherColumns(const Eigen::MatrixXd& src, const Eigen::Index* cols, size_t count, Eigen::MatrixXd& out);
+
 class Mlp {
 public:
   Mlp() = default;

@@ -22,6 +22,10 @@
 
 namespace gail_vr {
 
+// An optimizer's learning rate at this fraction of the run: linearly to 0 with
+// anneal_learning_rate, constant without.
+double scheduledRate(const TrainerConfig& config, const OptimizerConfig& optimizer, double progress);
+
 class PolicyUpdater {
 public:
   virtual ~PolicyUpdater() = default;
@@ -96,9 +100,6 @@ public:
   bool done(int64_t, int64_t env_steps) const override { return env_steps >= config_.total_env_steps; }
   void save(Checkpoint& ck) const override;  // "dagger.obs", "dagger.actions", "dagger.opt"
   void load(const Checkpoint& ck) override;
-  Eigen::Index datasetPairs() const { return pairs_; }
-  const Eigen::MatrixXd& datasetObs() const { return obs_; }  // raw (obs x capacity), the first datasetPairs() used
-  const Eigen::MatrixXd& datasetActions() const { return actions_; }
 
 private:
   TrainerConfig config_;
