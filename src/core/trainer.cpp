@@ -265,6 +265,22 @@ void Trainer::save(Checkpoint& ck) const {
   ck.putBytes("env_state", env_.saveState());
 }
 
+void Trainer::warmStart(const GaussianPolicy& policy, const RunningNormalizer& obs_norm) {
+  const auto sizesText = [](const Mlp& net) {
+    std::string text;
+    for (int s : net.sizes()) text += (text.empty() ? "" : ",") + std::to_string(s);
+    return text + " " + activationName(net.activation());
+  };
+  if (policy.net().sizes() != policy_.net().sizes() || policy.net().activation() != policy_.net().activation())
+    throw std::invalid_argument("the initial policy has layers " + sizesText(policy.net()) + ", this run " +
+                                sizesText(policy_.net()));
+  if (obs_norm.dim() != obs_norm_.dim())
+    throw std::invalid_argument("the initial policy's observation statistics have " + std::to_string(obs_norm.dim()) +
+                                " dimensions, this run " + std::to_string(obs_norm_.dim()));
+  policy_.net().params() = policy.net().params();
+  obs_norm_.setState(obs_norm.count(), obs_norm.mean(), obs_norm.m2());
+}
+
 void Trainer::load(const Checkpoint& ck) {
   if (ck.getBytes("algorithm") != algorithmName(config_.algorithm))
     throw CheckpointError("checkpoint was written by algorithm '" + ck.getBytes("algorithm") + "', this run is '" +

@@ -1,5 +1,6 @@
 // train_expert: PPO on a task's true reward, in-process, writing a checkpoint of the policy.
 //   rosrun gail_vr train_expert --task hopper --steps 1000000 --seed 1 --output hopper.ck
+//   rosrun gail_vr train_expert --task hopper --init-from hopper.ck --lr 1e-4 --output tuned.ck
 // The defaults are the shipped experts' common settings; scripts/make_experts.sh gives the
 // per-task ones.
 #include <cstdio>
@@ -51,6 +52,9 @@ int main(int argc, char** argv) {
   const double& init_log_std = cli.real("init-log-std", 0.0, "initial log standard deviation of the policy");
   const std::string& hidden = cli.option("hidden", "64,64", "hidden layer sizes of policy and critic");
   const std::string& activation = cli.option("activation", "tanh", "tanh or relu");
+  const std::string& init_from = cli.option("init-from", "",
+                                            "policy checkpoint to continue from (its layers must match --hidden and "
+                                            "--activation; the critic starts fresh)");
   if (!cli.parse(argc, argv)) return cli.exitCode();
   const std::string output = output_opt.empty() ? task + "_expert.ck" : output_opt;
   try {
@@ -78,6 +82,10 @@ int main(int argc, char** argv) {
     cfg.policy_hidden = cfg.value_hidden = parseSizes(hidden);
     cfg.activation = parseActivation(activation);
     Trainer trainer(cfg, env, nullptr, uint64_t(seed));
+    if (!init_from.empty()) {
+      const PolicySnapshot start = readPolicy(Checkpoint::read(init_from));
+      trainer.warmStart(start.policy, start.obs_norm);
+    }
     trainer.train([&](const IterationStats& s) {
       std::printf("iter %4lld  steps %8lld/%lld  return %9.2f  %6.0f steps/s  kl %.4f  ev %.3f\n",
                   (long long)s.iteration, (long long)s.env_steps, (long long)steps, s.true_return,

@@ -99,4 +99,37 @@ TEST(Ppo, UpdateLowersTheSurrogateAndReportsStatistics) {
   EXPECT_NEAR(s.entropy, policy.entropy(), 1e-12);
 }
 
+// ppo.min_log_std: an entropy penalty drives the log-std down; with the floor every component
+// ends exactly on it, without it below it.
+TEST(Ppo, LogStdFloorHoldsAgainstAnEntropyPenalty) {
+  const auto finalLogStd = [](double floor) {
+    Rng rng(4);
+    GaussianPolicy policy(3, 2, {8}, Activation::Tanh);
+    policy.init(rng);
+    Mlp value({3, 8, 1}, Activation::Tanh);
+    value.initOrthogonal(rng, std::sqrt(2.0), 1.0);
+    RolloutBuffer buf(4, 16, 3, 2);
+    buf.obs = randomMatrix(3, 64, rng);
+    policy.sample(buf.obs, rng, buf.actions, buf.log_probs);
+    buf.values = value.forward(buf.obs).row(0).transpose();
+    buf.advantages = randomMatrix(64, 1, rng);
+    buf.returns = buf.advantages + buf.values;
+    PpoConfig cfg;
+    cfg.epochs = 4;
+    cfg.minibatches = 2;
+    cfg.entropy_coef = -1.0;  // minimizing surrogate + H lowers the entropy
+    cfg.min_log_std = floor;
+    OptimizerConfig oc;
+    oc.learning_rate = 0.05;
+    Optimizer popt(oc, policy.net().numParams()), vopt(oc, value.numParams());
+    Ppo(cfg).update(policy, value, popt, vopt, buf, rng);
+    return Eigen::VectorXd(policy.logStd());
+  };
+  const Eigen::VectorXd free = finalLogStd(-std::numeric_limits<double>::infinity());
+  EXPECT_LT(free.maxCoeff(), -0.2);
+  const Eigen::VectorXd floored = finalLogStd(-0.1);
+  EXPECT_EQ(floored[0], -0.1);
+  EXPECT_EQ(floored[1], -0.1);
+}
+
 }  // namespace

@@ -275,6 +275,34 @@ TEST(Trainer, PolicyCheckpointRestoresTheSameMeanActions) {
   EXPECT_THROW(readPolicy(broken), CheckpointError);
 }
 
+// train_expert --init-from: a warm-started run acts exactly as the policy it starts from, and a
+// policy of other layers is refused with both layouts named.
+TEST(Trainer, WarmStartTakesThePolicyAndItsStatistics) {
+  PointMassEnv env(4, 3);
+  Trainer trained(smallConfig(Algorithm::Ppo, 4 * 128), env, nullptr, 5);
+  trained.iterate();
+  PointMassEnv env_b(4, 3);
+  Trainer warm(smallConfig(Algorithm::Ppo, 4 * 128), env_b, nullptr, 6);
+  warm.warmStart(trained.policy(), trained.obsNormalizer());
+  EXPECT_EQ(warm.obsNormalizer().count(), trained.obsNormalizer().count());
+  const Eigen::MatrixXd raw = (Eigen::MatrixXd(2, 3) << 0.5, -1.0, 2.0, 0.1, 0.0, -0.3).finished();
+  const Eigen::MatrixXd expected = trained.policy().mean(trained.obsNormalizer().normalize(raw));
+  const Eigen::MatrixXd got = warm.policy().mean(warm.obsNormalizer().normalize(raw));
+  EXPECT_EQ(std::memcmp(expected.data(), got.data(), sizeof(double) * 3), 0);
+  EXPECT_EQ(warm.iteration(), 0);
+
+  TrainerConfig wide = smallConfig(Algorithm::Ppo, 4 * 128);
+  wide.policy_hidden = {16};
+  PointMassEnv env_c(4, 3);
+  Trainer other(wide, env_c, nullptr, 7);
+  try {
+    other.warmStart(trained.policy(), trained.obsNormalizer());
+    FAIL() << "a policy of other layers was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "the initial policy has layers 2,32,32,1 tanh, this run 2,16,1 tanh");
+  }
+}
+
 // Env e's episodes last e + 1 steps with reward 1 a step: a return is its episode's length.
 class FixedLengthEnv : public VecEnv {
 public:

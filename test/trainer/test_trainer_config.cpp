@@ -306,6 +306,7 @@ TEST(TrainerConfig, BadParameterIsRefusedNamingIt) {
   const std::vector<Case> cases = {
       {{"_algorithm:=gan"}, "~algorithm: unknown algorithm 'gan'"},
       {{"_ppo/epochs:=0"}, "~ppo/epochs must be in [1, 1000], got 0"},
+      {{"_ppo/min_log_std:=9"}, "~ppo/min_log_std must be a number in [-20, 5], got 9"},
       {{"_sim_mode:=bogus"}, "~sim_mode must be 'ros' or 'in_process', got 'bogus'"},
       {{"_vr_lambda:=-1"}, "~vr_lambda must be a number in [0, 1e+06], got -1"},
       {{"_num_steps:=0"}, "~num_steps must be in [1, "},

@@ -1,6 +1,7 @@
 #pragma once
 // Proximal policy optimization (clipped surrogate) on a filled RolloutBuffer.
 #include <Eigen/Dense>
+#include <limits>
 
 #include "gail_vr/core/gaussian_policy.h"
 #include "gail_vr/core/mlp.h"
@@ -19,6 +20,10 @@ struct PpoConfig {
   double max_grad_norm = 0.5;
   double target_kl = 0.0;  // > 0: stop the epochs once the approximate KL exceeds it
   bool normalize_advantages = true;
+  // Floor on the policy's log standard deviation, enforced after every step (-inf: none). The
+  // discriminator of the GAIL family can always tell exploration noise from deterministic
+  // demonstrations, which drives the noise towards 0 before the task is learned.
+  double min_log_std = -std::numeric_limits<double>::infinity();
 };
 
 struct PpoStats {

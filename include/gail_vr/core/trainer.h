@@ -56,6 +56,10 @@ public:
 
   void save(Checkpoint& ck) const;
   void load(const Checkpoint& ck);  // throws CheckpointError on any mismatch
+  // Continues from a trained policy and the observation statistics it was trained with
+  // (train_expert --init-from); the critic and the optimizers start fresh. Throws
+  // std::invalid_argument when its layers or activation differ from the configured ones.
+  void warmStart(const GaussianPolicy& policy, const RunningNormalizer& obs_norm);
 
   GaussianPolicy& policy() { return policy_; }
   Mlp& value() { return value_; }
