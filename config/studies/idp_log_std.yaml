@@ -4,9 +4,9 @@
 # does a floor on PPO's log-std (ppo.min_log_std) keep the exploration it needs to recover?
 #   rosrun gail_vr study config/studies/idp_log_std.yaml --jobs 1
 tasks: [inverted_double_pendulum]
-algorithms: [gail]
+algorithms: [gail, gail_gp, wgail, gail_vr]
 seeds: [1, 2, 3]
 demos: 4
 variants:
-  floor-1: {params: {ppo: {min_log_std: -1.0}}}
+  floor-1: {params: {ppo: {min_log_std: -1.0}}, algorithms: [gail]}
   floor-2: {params: {ppo: {min_log_std: -2.0}}}

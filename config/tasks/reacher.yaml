@@ -17,3 +17,4 @@ ppo:
   value_coef: 0.5
   entropy_coef: 0.0
   max_grad_norm: 0.5
+  min_log_std: -2.0      # floor on the policy's log-std: without it the noise collapses (docs/RESULTS.md, log_std_floor)

@@ -20,9 +20,9 @@ struct PpoConfig {
   double max_grad_norm = 0.5;
   double target_kl = 0.0;  // > 0: stop the epochs once the approximate KL exceeds it
   bool normalize_advantages = true;
-  // Floor on the policy's log standard deviation, enforced after every step (-inf: none). The
-  // discriminator of the GAIL family can always tell exploration noise from deterministic
-  // demonstrations, which drives the noise towards 0 before the task is learned.
+  // Floor on the policy's log standard deviation, enforced after every step (-inf: none). Against
+  // mean-action demonstrations the GAIL family drives the noise towards 0, and without noise
+  // inverted_double_pendulum's policy never recovers once it falls (docs/RESULTS.md, idp_log_std).
   double min_log_std = -std::numeric_limits<double>::infinity();
 };
 
