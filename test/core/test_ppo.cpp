@@ -65,29 +65,42 @@ TEST(ValueLoss, ClippedAndUnclippedGradientsMatchFiniteDifferences) {
   EXPECT_EQ(dv[0], 0.0);
 }
 
+// A policy and critic (3 observations, 2 actions) with a rollout of 4 envs x num_steps: the
+// policy's own actions at random observations, the critic's values and random advantages.
+struct RandomRollout {
+  Rng rng;
+  GaussianPolicy policy;
+  Mlp value;
+  RolloutBuffer buf;
+
+  RandomRollout(uint64_t seed, const std::vector<int>& hidden, int num_steps)
+      : rng(seed), policy(3, 2, hidden, Activation::Tanh), value(layerSizes(3, hidden, 1), Activation::Tanh),
+        buf(4, num_steps, 3, 2) {
+    policy.init(rng);
+    value.initOrthogonal(rng, std::sqrt(2.0), 1.0);
+    buf.obs = randomMatrix(3, 4 * num_steps, rng);
+    policy.sample(buf.obs, rng, buf.actions, buf.log_probs);
+    buf.values = value.forward(buf.obs).row(0).transpose();
+    buf.advantages = randomMatrix(4 * num_steps, 1, rng);
+    buf.returns = buf.advantages + buf.values;
+  }
+};
+
 // The PPO update with a tiny learning rate changes the surrogate by about -lr |grad| and
 // leaves the ratio near 1; its statistics are finite and within their ranges.
 TEST(Ppo, UpdateLowersTheSurrogateAndReportsStatistics) {
-  Rng rng(3);
-  GaussianPolicy policy(3, 2, {16, 16}, Activation::Tanh);
-  policy.init(rng);
-  Mlp value({3, 16, 16, 1}, Activation::Tanh);
-  value.initOrthogonal(rng, std::sqrt(2.0), 1.0);
-  RolloutBuffer buf(4, 64, 3, 2);
-  buf.obs = randomMatrix(3, 256, rng);
-  policy.sample(buf.obs, rng, buf.actions, buf.log_probs);
-  buf.values = value.forward(buf.obs).row(0).transpose();
-  buf.advantages = randomMatrix(256, 1, rng);
-  buf.returns = buf.advantages + buf.values;
+  RandomRollout r(3, {16, 16}, 64);
+  GaussianPolicy& policy = r.policy;
+  const RolloutBuffer& buf = r.buf;
   PpoConfig cfg;
   cfg.epochs = 4;
   cfg.minibatches = 4;
   OptimizerConfig oc;
   oc.learning_rate = 1e-3;
-  Optimizer popt(oc, policy.net().numParams()), vopt(oc, value.numParams());
+  Optimizer popt(oc, policy.net().numParams()), vopt(oc, r.value.numParams());
   Ppo ppo(cfg);
   const double value_loss_before = 0.5 * buf.advantages.squaredNorm() / 256;
-  const PpoStats s = ppo.update(policy, value, popt, vopt, buf, rng);
+  const PpoStats s = ppo.update(policy, r.value, popt, vopt, buf, r.rng);
   EXPECT_EQ(s.epochs_run, 4);
   EXPECT_EQ(popt.steps(), 16);
   EXPECT_LT(s.policy_loss, 0.0);  // the surrogate of normalized advantages starts at 0 and falls
@@ -103,17 +116,7 @@ TEST(Ppo, UpdateLowersTheSurrogateAndReportsStatistics) {
 // ends exactly on it, without it below it.
 TEST(Ppo, LogStdFloorHoldsAgainstAnEntropyPenalty) {
   const auto finalLogStd = [](double floor) {
-    Rng rng(4);
-    GaussianPolicy policy(3, 2, {8}, Activation::Tanh);
-    policy.init(rng);
-    Mlp value({3, 8, 1}, Activation::Tanh);
-    value.initOrthogonal(rng, std::sqrt(2.0), 1.0);
-    RolloutBuffer buf(4, 16, 3, 2);
-    buf.obs = randomMatrix(3, 64, rng);
-    policy.sample(buf.obs, rng, buf.actions, buf.log_probs);
-    buf.values = value.forward(buf.obs).row(0).transpose();
-    buf.advantages = randomMatrix(64, 1, rng);
-    buf.returns = buf.advantages + buf.values;
+    RandomRollout r(4, {8}, 16);
     PpoConfig cfg;
     cfg.epochs = 4;
     cfg.minibatches = 2;
@@ -121,9 +124,9 @@ TEST(Ppo, LogStdFloorHoldsAgainstAnEntropyPenalty) {
     cfg.min_log_std = floor;
     OptimizerConfig oc;
     oc.learning_rate = 0.05;
-    Optimizer popt(oc, policy.net().numParams()), vopt(oc, value.numParams());
-    Ppo(cfg).update(policy, value, popt, vopt, buf, rng);
-    return Eigen::VectorXd(policy.logStd());
+    Optimizer popt(oc, r.policy.net().numParams()), vopt(oc, r.value.numParams());
+    Ppo(cfg).update(r.policy, r.value, popt, vopt, r.buf, r.rng);
+    return Eigen::VectorXd(r.policy.logStd());
   };
   const Eigen::VectorXd free = finalLogStd(-std::numeric_limits<double>::infinity());
   EXPECT_LT(free.maxCoeff(), -0.2);
