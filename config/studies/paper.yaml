@@ -1,9 +1,10 @@
 # The paper's experiments (Zhang, Luo & Yu 2022) on our eight tasks; docs/RESULTS.md.
 #   rosrun gail_vr study config/studies/paper.yaml --jobs 2          (about 8 hours on 2 cores)
 # Every algorithm runs with the same shipped hyperparameters; demonstrations are the first
-# `demos` episodes of data/demos/<task>.bag, every 20th pair.
+# `demos` episodes of data/demos/<task>.bag, every 20th pair. The main table has every adversarial
+# algorithm that learns inverted_pendulum (mgail does not: docs/RESULTS.md, study `field`).
 tasks: [hopper, half_cheetah, walker2d, ant, swimmer, reacher, inverted_pendulum, inverted_double_pendulum]
-algorithms: [bc, gail, gail_gp, wgail, gail_vr]
+algorithms: [bc, gail, gail_gp, wgail, airl, gail_vr]
 seeds: {hopper: [1, 2, 3, 4, 5], half_cheetah: [1, 2, 3, 4, 5], walker2d: [1, 2, 3, 4, 5], default: [1, 2, 3]}
 demos: 4
 variants:

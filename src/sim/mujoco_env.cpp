@@ -36,13 +36,15 @@ ModelPtr loadModel(const std::string& path) {
   return ModelPtr(m, MjModelDeleter());
 }
 
-MujocoEnv::MujocoEnv(ModelPtr model, std::shared_ptr<const Task> task, uint64_t seed, int max_episode_steps)
+MujocoEnv::MujocoEnv(ModelPtr model, std::shared_ptr<const Task> task, uint64_t seed, int max_episode_steps,
+                     double reset_noise_scale)
     : model_(std::move(model)),
       task_(std::move(task)),
       data_(mj_makeData(model_.get())),
       rng_(seed),
       max_episode_steps_(max_episode_steps > 0 ? max_episode_steps : task_->defaultMaxEpisodeSteps()),
-      obs_dim_(task_->obsDim(model_.get())) {
+      obs_dim_(task_->obsDim(model_.get())),
+      reset_noise_scale_(reset_noise_scale) {
   if (!data_) throw std::runtime_error("mj_makeData failed");
 }
 
@@ -55,7 +57,7 @@ void MujocoEnv::reset(Eigen::Ref<Eigen::VectorXd> obs) {
   const mjModel* m = model_.get();
   mjData* d = data_.get();
   mj_resetData(m, d);  // also clears the warning counters
-  task_->resetNoise(m, d, rng_);
+  task_->resetNoise(m, d, rng_, reset_noise_scale_);
   mj_forward(m, d);
   episode_step_ = 0;
   task_->observe(m, d, obs.data());

@@ -23,6 +23,8 @@ void SimConfig::validate() const {
   require(max_episode_steps >= 0, "max_episode_steps must be >= 0 (0: the task's own), got " +
                                       std::to_string(max_episode_steps));
   require(frame_skip >= 1, "frame_skip must be >= 1");
+  require(reset_noise_scale >= 0 && reset_noise_scale <= 100,
+          "reset_noise_scale must be in [0, 100], got " + std::to_string(reset_noise_scale));
   require(task != "urdf" || !model.empty(), "task 'urdf' needs a model (the URDF file)");
   if (task != "urdf") {
     const auto names = taskNames();
@@ -51,7 +53,8 @@ MujocoVecEnv::MujocoVecEnv(const SimConfig& config) : config_(config) {
     task = makeTask(config_.task);
   }
   for (int e = 0; e < config_.num_envs; ++e)
-    envs_.push_back(std::make_unique<MujocoEnv>(model_, task, envSeed(config_.seed, e), config_.max_episode_steps));
+    envs_.push_back(std::make_unique<MujocoEnv>(model_, task, envSeed(config_.seed, e), config_.max_episode_steps,
+                                                 config_.reset_noise_scale));
   pool_ = std::make_unique<ThreadPool>(std::min(config_.num_threads, config_.num_envs));
 
   const mjModel* m = model_.get();

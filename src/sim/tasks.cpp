@@ -109,9 +109,9 @@ public:
     requireSizes(m, name(), 9, 9, 6);
     return 17;
   }
-  void resetNoise(const mjModel* m, mjData* d, Rng& rng) const override {
-    addUniformQpos(m, d, rng, 0.1);
-    addNormalQvel(m, d, rng, 0.1);
+  void resetNoise(const mjModel* m, mjData* d, Rng& rng, double scale) const override {
+    addUniformQpos(m, d, rng, scale * 0.1);
+    addNormalQvel(m, d, rng, scale * 0.1);
   }
   void observe(const mjModel* m, const mjData* d, double* obs) const override {
     obs = copyRange(d->qpos + 1, m->nq - 1, obs);
@@ -150,9 +150,9 @@ public:
     requireSizes(m, name(), 6, 6, 3);
     return 11;
   }
-  void resetNoise(const mjModel* m, mjData* d, Rng& rng) const override {
-    addUniformQpos(m, d, rng, 5e-3);
-    addUniformQvel(m, d, rng, 5e-3);
+  void resetNoise(const mjModel* m, mjData* d, Rng& rng, double scale) const override {
+    addUniformQpos(m, d, rng, scale * 5e-3);
+    addUniformQvel(m, d, rng, scale * 5e-3);
   }
   void observe(const mjModel* m, const mjData* d, double* obs) const override {
     obs = copyRange(d->qpos + 1, m->nq - 1, obs);
@@ -202,9 +202,9 @@ public:
     requireSizes(m, name(), 9, 9, 6);
     return 17;
   }
-  void resetNoise(const mjModel* m, mjData* d, Rng& rng) const override {
-    addUniformQpos(m, d, rng, 5e-3);
-    addUniformQvel(m, d, rng, 5e-3);
+  void resetNoise(const mjModel* m, mjData* d, Rng& rng, double scale) const override {
+    addUniformQpos(m, d, rng, scale * 5e-3);
+    addUniformQvel(m, d, rng, scale * 5e-3);
   }
   void observe(const mjModel* m, const mjData* d, double* obs) const override {
     obs = copyRange(d->qpos + 1, m->nq - 1, obs);
@@ -247,9 +247,9 @@ public:
     requireBody(m, name(), "torso");
     return 27;
   }
-  void resetNoise(const mjModel* m, mjData* d, Rng& rng) const override {
-    addUniformQpos(m, d, rng, 0.1);
-    addNormalQvel(m, d, rng, 0.1);
+  void resetNoise(const mjModel* m, mjData* d, Rng& rng, double scale) const override {
+    addUniformQpos(m, d, rng, scale * 0.1);
+    addNormalQvel(m, d, rng, scale * 0.1);
   }
   void observe(const mjModel* m, const mjData* d, double* obs) const override {
     obs = copyRange(d->qpos + 2, m->nq - 2, obs);
@@ -288,9 +288,9 @@ public:
     requireSizes(m, name(), 5, 5, 2);
     return 8;
   }
-  void resetNoise(const mjModel* m, mjData* d, Rng& rng) const override {
-    addUniformQpos(m, d, rng, 0.1);
-    addUniformQvel(m, d, rng, 0.1);
+  void resetNoise(const mjModel* m, mjData* d, Rng& rng, double scale) const override {
+    addUniformQpos(m, d, rng, scale * 0.1);
+    addUniformQvel(m, d, rng, scale * 0.1);
   }
   void observe(const mjModel* m, const mjData* d, double* obs) const override {
     obs = copyRange(d->qpos + 2, m->nq - 2, obs);
@@ -333,8 +333,8 @@ public:
     requireBody(m, name(), "target");
     return 11;
   }
-  void resetNoise(const mjModel* m, mjData* d, Rng& rng) const override {
-    addUniformQpos(m, d, rng, 0.1);
+  void resetNoise(const mjModel* m, mjData* d, Rng& rng, double scale) const override {
+    addUniformQpos(m, d, rng, scale * 0.1);
     double gx, gy;
     do {
       gx = rng.uniform(-0.2, 0.2);
@@ -342,7 +342,7 @@ public:
     } while (!(std::sqrt(gx * gx + gy * gy) < 0.2));
     d->qpos[m->nq - 2] = gx;
     d->qpos[m->nq - 1] = gy;
-    addUniformQvel(m, d, rng, 0.005);
+    addUniformQvel(m, d, rng, scale * 0.005);
     d->qvel[m->nv - 2] = 0;
     d->qvel[m->nv - 1] = 0;
   }
@@ -390,9 +390,9 @@ public:
     requireSizes(m, name(), 2, 2, 1);
     return 4;
   }
-  void resetNoise(const mjModel* m, mjData* d, Rng& rng) const override {
-    addUniformQpos(m, d, rng, 0.01);
-    addUniformQvel(m, d, rng, 0.01);
+  void resetNoise(const mjModel* m, mjData* d, Rng& rng, double scale) const override {
+    addUniformQpos(m, d, rng, scale * 0.01);
+    addUniformQvel(m, d, rng, scale * 0.01);
   }
   void observe(const mjModel* m, const mjData* d, double* obs) const override {
     obs = copyRange(d->qpos, m->nq, obs);
@@ -431,9 +431,9 @@ public:
     requireSite(m, name(), "tip");
     return 11;
   }
-  void resetNoise(const mjModel* m, mjData* d, Rng& rng) const override {
-    addUniformQpos(m, d, rng, 0.1);
-    addNormalQvel(m, d, rng, 0.1);
+  void resetNoise(const mjModel* m, mjData* d, Rng& rng, double scale) const override {
+    addUniformQpos(m, d, rng, scale * 0.1);
+    addNormalQvel(m, d, rng, scale * 0.1);
   }
   void observe(const mjModel* m, const mjData* d, double* obs) const override {
     obs[0] = d->qpos[0];

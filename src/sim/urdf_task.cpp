@@ -241,9 +241,9 @@ ModelPtr compileUrdf(const std::string& path, UrdfRobot& robot, const UrdfOption
   return loadModel(mjcf_file.path);
 }
 
-void UrdfTask::resetNoise(const mjModel* m, mjData* d, Rng& rng) const {
-  for (int i = 0; i < m->nq; ++i) d->qpos[i] = m->qpos0[i] + rng.uniform(-0.01, 0.01);
-  for (int i = 0; i < m->nv; ++i) d->qvel[i] = rng.uniform(-0.01, 0.01);
+void UrdfTask::resetNoise(const mjModel* m, mjData* d, Rng& rng, double scale) const {
+  for (int i = 0; i < m->nq; ++i) d->qpos[i] = m->qpos0[i] + scale * rng.uniform(-0.01, 0.01);
+  for (int i = 0; i < m->nv; ++i) d->qvel[i] = scale * rng.uniform(-0.01, 0.01);
 }
 
 void UrdfTask::observe(const mjModel* m, const mjData* d, double* obs) const {

@@ -3,8 +3,10 @@
 //   rosrun gail_vr train_expert --task hopper --init-from hopper.ck --lr 1e-4 --output tuned.ck
 // The defaults are the shipped experts' common settings; scripts/make_experts.sh gives the
 // per-task ones.
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <sstream>
 #include <string>
 
@@ -50,6 +52,10 @@ int main(int argc, char** argv) {
   const double& clip = cli.real("clip", 0.2, "PPO clip range");
   const double& entropy = cli.real("entropy-coef", 0.0, "entropy bonus coefficient");
   const double& init_log_std = cli.real("init-log-std", 0.0, "initial log standard deviation of the policy");
+  const double& min_log_std = cli.real("min-log-std", -std::numeric_limits<double>::infinity(),
+                                       "floor on the policy's log standard deviation (-inf: none)");
+  const double& reset_noise_scale = cli.real("reset-noise-scale", 1.0,
+                                             "multiplies the task's reset noise in training (1: the task's own)");
   const std::string& hidden = cli.option("hidden", "64,64", "hidden layer sizes of policy and critic");
   const std::string& activation = cli.option("activation", "tanh", "tanh or relu");
   const std::string& init_from = cli.option("init-from", "",
@@ -64,10 +70,13 @@ int main(int argc, char** argv) {
     sim.num_envs = int(num_envs);
     sim.num_threads = int(threads);
     sim.seed = uint64_t(seed);
+    sim.reset_noise_scale = reset_noise_scale;
     MujocoVecEnv env(sim);
     TrainerConfig cfg;
     cfg.algorithm = Algorithm::Ppo;
     cfg.total_env_steps = steps;
+    if (std::isnan(min_log_std) || min_log_std > 5)
+      throw std::invalid_argument("--min-log-std needs a number <= 5 (or -inf), got " + std::to_string(min_log_std));
     if (batch % num_envs != 0) throw std::invalid_argument("--batch must be a multiple of --num-envs");
     cfg.num_steps = int(batch / num_envs);
     cfg.reward_normalization = RewardNormalization::ReturnStd;
@@ -79,6 +88,7 @@ int main(int argc, char** argv) {
     cfg.ppo.entropy_coef = entropy;
     cfg.policy_optimizer.learning_rate = cfg.value_optimizer.learning_rate = lr;
     cfg.init_log_std = init_log_std;
+    cfg.ppo.min_log_std = min_log_std;
     cfg.policy_hidden = cfg.value_hidden = parseSizes(hidden);
     cfg.activation = parseActivation(activation);
     Trainer trainer(cfg, env, nullptr, uint64_t(seed));

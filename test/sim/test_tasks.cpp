@@ -93,7 +93,7 @@ struct Sim {
 
   void reset(Rng& rng) {
     mj_resetData(m.get(), d.get());
-    task->resetNoise(m.get(), d.get(), rng);
+    task->resetNoise(m.get(), d.get(), rng, 1.0);
     mj_forward(m.get(), d.get());
   }
 };
@@ -587,7 +587,7 @@ NoiseStats collectNoise(Sim& s, int resets, uint64_t seed) {
     // The noise as the task drew it: the env's mj_forward afterwards renormalizes a free joint's
     // quaternion (ant), which is MuJoCo's business, not the task's.
     mj_resetData(s.m.get(), s.d.get());
-    s.task->resetNoise(s.m.get(), s.d.get(), rng);
+    s.task->resetNoise(s.m.get(), s.d.get(), rng, 1.0);
     for (int i = 0; i < s.nq(); ++i) st.max_abs_qpos_dev = std::max(st.max_abs_qpos_dev, std::fabs(s.d->qpos[i] - s.m->qpos0[i]));
     for (int i = 0; i < s.nv(); ++i) {
       st.max_abs_qvel = std::max(st.max_abs_qvel, std::fabs(s.d->qvel[i]));
@@ -648,7 +648,7 @@ TEST(ResetNoise, DrawOrderIsAllQposThenAllQvel) {
     Sim s("ant");
     Rng rng(5), mirror(5);
     mj_resetData(s.m.get(), s.d.get());
-    s.task->resetNoise(s.m.get(), s.d.get(), rng);  // before mj_forward renormalizes the quaternion
+    s.task->resetNoise(s.m.get(), s.d.get(), rng, 1.0);  // before mj_forward renormalizes the quaternion
     for (int i = 0; i < s.nq(); ++i) EXPECT_EQ(s.d->qpos[i], s.m->qpos0[i] + mirror.uniform(-0.1, 0.1)) << i;
     for (int i = 0; i < s.nv(); ++i) EXPECT_EQ(s.d->qvel[i], 0.1 * mirror.normal()) << i;
   }

@@ -3,6 +3,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -221,6 +222,38 @@ TEST(MujocoVecEnv, SaveAndLoadStateContinueBitwise) {
     b.step(act, sb);
     ASSERT_TRUE(bitwiseEqual(sa.obs, sb.obs)) << t;
     ASSERT_TRUE(bitwiseEqual(sa.reward, sb.reward)) << t;
+  }
+}
+
+// reset_noise_scale multiplies the state's reset noise: hopper's observation (qpos[1:], qvel) is
+// linear in it, so scale 2 moves every start twice as far from the noiseless one as scale 1, and 0
+// starts every env there. Reacher's target is not the state's noise and stays where it was drawn.
+TEST(MujocoVecEnv, ResetNoiseScaleMultipliesTheStateNoiseOnly) {
+  auto starts = [](const std::string& task, double scale) {
+    SimConfig c = config(task, 3, 1);
+    c.reset_noise_scale = scale;
+    MujocoVecEnv env(c);
+    Eigen::MatrixXd obs;
+    env.reset(obs);
+    return obs;
+  };
+  const Eigen::MatrixXd none = starts("hopper", 0), one = starts("hopper", 1), two = starts("hopper", 2);
+  EXPECT_TRUE(bitwiseEqual(one, starts("hopper", 1.0)));
+  for (int e = 1; e < 3; ++e) EXPECT_TRUE(bitwiseEqual(none.col(e), none.col(0)));
+  EXPECT_GT((one - none).cwiseAbs().maxCoeff(), 1e-4);
+  EXPECT_LT((two - none - 2 * (one - none)).cwiseAbs().maxCoeff(), 1e-12);
+  const Eigen::MatrixXd reacher_none = starts("reacher", 0), reacher_one = starts("reacher", 1);
+  EXPECT_TRUE(bitwiseEqual(reacher_none.middleRows(4, 2), reacher_one.middleRows(4, 2)));
+  EXPECT_GT((reacher_none.col(0).segment(4, 2) - reacher_none.col(1).segment(4, 2)).norm(), 1e-3);
+  for (double bad : {-0.5, 101.0, std::nan("")}) {
+    SimConfig c = config("hopper", 1, 1);
+    c.reset_noise_scale = bad;
+    try {
+      MujocoVecEnv env(c);
+      ADD_FAILURE() << bad << " accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("reset_noise_scale must be in [0, 100]"), std::string::npos) << e.what();
+    }
   }
 }
 

@@ -29,7 +29,9 @@ ModelPtr loadModel(const std::string& path);
 
 class MujocoEnv {
 public:
-  MujocoEnv(ModelPtr model, std::shared_ptr<const Task> task, uint64_t seed, int max_episode_steps);
+  // reset_noise_scale multiplies the task's reset noise (Task::resetNoise).
+  MujocoEnv(ModelPtr model, std::shared_ptr<const Task> task, uint64_t seed, int max_episode_steps,
+            double reset_noise_scale = 1.0);
 
   // Resets with the task's noise; writes the observation.
   void reset(Eigen::Ref<Eigen::VectorXd> obs);
@@ -62,6 +64,7 @@ private:
   DataPtr data_;
   Rng rng_;
   int max_episode_steps_, obs_dim_;
+  double reset_noise_scale_;
   int episode_step_ = 0;
 };
 

@@ -25,8 +25,9 @@ public:
   // Observation size; also checks that the model fits the task (sizes, named bodies/sites) and
   // throws std::invalid_argument if not.
   virtual int obsDim(const mjModel* m) const = 0;
-  // After mj_resetData: perturb qpos/qvel (and anything else); the env then calls mj_forward.
-  virtual void resetNoise(const mjModel* m, mjData* d, Rng& rng) const = 0;
+  // After mj_resetData: perturb qpos/qvel (and anything else, e.g. reacher's target); the env then
+  // calls mj_forward. scale multiplies the state's noise (1: the task's own), not the target's.
+  virtual void resetNoise(const mjModel* m, mjData* d, Rng& rng, double scale) const = 0;
   virtual void observe(const mjModel* m, const mjData* d, double* obs) const = 0;
   // Applies the action, advances frameSkip() steps through simulate(), and scores the step.
   virtual TaskStep step(const mjModel* m, mjData* d, const double* action) const = 0;

@@ -72,7 +72,7 @@ public:
   std::string name() const override { return "urdf:" + robot_.name; }
   int frameSkip() const override { return frame_skip_; }
   int obsDim(const mjModel* m) const override { return m->nq + m->nv; }
-  void resetNoise(const mjModel* m, mjData* d, Rng& rng) const override;
+  void resetNoise(const mjModel* m, mjData* d, Rng& rng, double scale) const override;
   void observe(const mjModel* m, const mjData* d, double* obs) const override;
   TaskStep step(const mjModel* m, mjData* d, const double* action) const override;
   const UrdfRobot& robot() const { return robot_; }
