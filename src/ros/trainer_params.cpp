@@ -67,6 +67,7 @@ TrainerRosConfig loadTrainerRosConfig(const ros::NodeHandle& pnh) {
   c.ppo.max_grad_norm = readDoubleParam(pnh, "ppo/max_grad_norm", c.ppo.max_grad_norm, 0, 1e6);
   c.ppo.target_kl = readDoubleParam(pnh, "ppo/target_kl", c.ppo.target_kl, 0, 10);
   c.ppo.min_log_std = readDoubleParam(pnh, "ppo/min_log_std", c.ppo.min_log_std, -20, 5);
+  c.ppo.max_log_std = readDoubleParam(pnh, "ppo/max_log_std", c.ppo.max_log_std, -20, 5);
   c.ppo.normalize_advantages = readBoolParam(pnh, "ppo/normalize_advantages", c.ppo.normalize_advantages);
 
   c.normalize_obs = readBoolParam(pnh, "normalize_obs", c.normalize_obs);

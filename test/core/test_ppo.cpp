@@ -112,27 +112,32 @@ TEST(Ppo, UpdateLowersTheSurrogateAndReportsStatistics) {
   EXPECT_NEAR(s.entropy, policy.entropy(), 1e-12);
 }
 
-// ppo.min_log_std: an entropy penalty drives the log-std down; with the floor every component
-// ends exactly on it, without it below it.
-TEST(Ppo, LogStdFloorHoldsAgainstAnEntropyPenalty) {
-  const auto finalLogStd = [](double floor) {
+// ppo.min_log_std / max_log_std: an entropy penalty drives the log-std down, a bonus up; with the
+// floor (ceiling) every component ends exactly on it, without it beyond it.
+TEST(Ppo, LogStdFloorAndCeilingHoldAgainstTheEntropyTerm) {
+  const auto finalLogStd = [](double entropy_coef, double floor, double ceiling) {
     RandomRollout r(4, {8}, 16);
     PpoConfig cfg;
     cfg.epochs = 4;
     cfg.minibatches = 2;
-    cfg.entropy_coef = -1.0;  // minimizing surrogate + H lowers the entropy
+    cfg.entropy_coef = entropy_coef;  // < 0: minimizing surrogate - coef H lowers the entropy
     cfg.min_log_std = floor;
+    cfg.max_log_std = ceiling;
     OptimizerConfig oc;
     oc.learning_rate = 0.05;
     Optimizer popt(oc, r.policy.net().numParams()), vopt(oc, r.value.numParams());
     Ppo(cfg).update(r.policy, r.value, popt, vopt, r.buf, r.rng);
     return Eigen::VectorXd(r.policy.logStd());
   };
-  const Eigen::VectorXd free = finalLogStd(-std::numeric_limits<double>::infinity());
-  EXPECT_LT(free.maxCoeff(), -0.2);
-  const Eigen::VectorXd floored = finalLogStd(-0.1);
+  const double inf = std::numeric_limits<double>::infinity();
+  EXPECT_LT(finalLogStd(-1.0, -inf, inf).maxCoeff(), -0.2);
+  const Eigen::VectorXd floored = finalLogStd(-1.0, -0.1, inf);
   EXPECT_EQ(floored[0], -0.1);
   EXPECT_EQ(floored[1], -0.1);
+  EXPECT_GT(finalLogStd(1.0, -inf, inf).minCoeff(), 0.2);
+  const Eigen::VectorXd capped = finalLogStd(1.0, -inf, 0.1);
+  EXPECT_EQ(capped[0], 0.1);
+  EXPECT_EQ(capped[1], 0.1);
 }
 
 }  // namespace

@@ -24,6 +24,10 @@ struct PpoConfig {
   // mean-action demonstrations the GAIL family drives the noise towards 0, and without noise
   // inverted_double_pendulum's policy never recovers once it falls (docs/RESULTS.md, idp_log_std).
   double min_log_std = -std::numeric_limits<double>::infinity();
+  // Ceiling on it (+inf: none). AIRL's reward f - log pi pays for entropy, and on half_cheetah,
+  // swimmer and reacher its noise grows without bound; a ceiling of 0 did not fix that (its
+  // discriminator saturates instead: docs/RESULTS.md, airl_log_std), so none ships.
+  double max_log_std = std::numeric_limits<double>::infinity();
 };
 
 struct PpoStats {
