@@ -104,8 +104,8 @@ PpoStats Ppo::update(GaussianPolicy& policy, Mlp& value, Optimizer& policy_opt, 
       policy.backward(mb_act_, dlogp_, -config_.entropy_coef);
       sum_pgn += clipGradNorm(policy.net().grad(), config_.max_grad_norm);
       policy_opt.step(policy.net().params(), policy.net().grad());
-      if (std::isfinite(config_.min_log_std)) policy.net().extra() = policy.net().extra().cwiseMax(config_.min_log_std);
-      if (std::isfinite(config_.max_log_std)) policy.net().extra() = policy.net().extra().cwiseMin(config_.max_log_std);
+      // The log-std's floor and ceiling (+-inf when off: max(x, -inf) and min(x, inf) are x).
+      policy.net().extra() = policy.net().extra().cwiseMax(config_.min_log_std).cwiseMin(config_.max_log_std);
       // Critic: value_coef * value loss.
       const Eigen::VectorXd v = value.forward(mb_obs_).row(0).transpose();
       sum_vl += valueLoss(v, mb_v_old_, mb_ret_, config_.clip, config_.clip_value_loss, dv_);

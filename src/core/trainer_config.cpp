@@ -60,7 +60,8 @@ void TrainerConfig::validate() const {
   require(ppo.minibatches > 0, "ppo.minibatches must be > 0");
   require(ppo.clip > 0, "ppo.clip must be > 0");
   require(ppo.value_coef >= 0, "ppo.value_coef must be >= 0");
-  require(!(ppo.max_log_std < ppo.min_log_std), "ppo.max_log_std must be >= ppo.min_log_std");
+  require(ppo.min_log_std <= 5, "ppo.min_log_std must be a number <= 5 (-inf: no floor)");
+  require(ppo.min_log_std <= ppo.max_log_std, "ppo.max_log_std must be >= ppo.min_log_std");
   require(disc_epochs > 0, "disc_epochs must be > 0");
   require(disc_minibatches > 0, "disc_minibatches must be > 0");
   require(vr_lambda >= 0, "vr_lambda must be >= 0");

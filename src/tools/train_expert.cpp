@@ -3,7 +3,6 @@
 //   rosrun gail_vr train_expert --task hopper --init-from hopper.ck --lr 1e-4 --output tuned.ck
 // The defaults are the shipped experts' common settings; scripts/make_experts.sh gives the
 // per-task ones.
-#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
@@ -75,8 +74,6 @@ int main(int argc, char** argv) {
     TrainerConfig cfg;
     cfg.algorithm = Algorithm::Ppo;
     cfg.total_env_steps = steps;
-    if (std::isnan(min_log_std) || min_log_std > 5)
-      throw std::invalid_argument("--min-log-std needs a number <= 5 (or -inf), got " + std::to_string(min_log_std));
     if (batch % num_envs != 0) throw std::invalid_argument("--batch must be a multiple of --num-envs");
     cfg.num_steps = int(batch / num_envs);
     cfg.reward_normalization = RewardNormalization::ReturnStd;
