@@ -1,5 +1,5 @@
-"""Collects a study's finished runs (result.txt and progress.csv) into per-run records, the
-summary table (CSV and markdown) and the figures."""
+"""Collects a study's finished runs (result.txt and progress.csv, or their rows in an earlier
+aggregate's runs.csv) into per-run records, the summary table (CSV and markdown) and the figures."""
 
 import csv
 import math
@@ -34,11 +34,49 @@ class RunResult:
         self.columns = {name: body[:, i] for i, name in enumerate(header)}
         self.histograms = body[:, [i for i, n in enumerate(header) if n.startswith("hist_")]]
         self.steps = self.columns["env_steps"]
+        self.env_steps = int(self.steps[-1])
         self.curve = stats.normalize(self.columns["true_return"], self.random, self.expert)
         self.steps_to_threshold = stats.steps_to_threshold(self.steps, self.curve, THRESHOLD)
         self.late_drop = stats.late_drop(self.curve)
         self.final_training = float(self.curve[-1])
         self.final = {c: float(np.median(self.columns[c][-FINAL_WINDOW:])) for c in FINAL_COLUMNS}
+
+
+class RecordedRun:
+    """A run known by its row in an earlier aggregate's runs.csv alone (its directory was on
+    another machine or another day's): it counts in the tables and score figures, not in the
+    figures drawn from training curves."""
+
+    curve = None
+
+    def __init__(self, run, row):
+        self.run = run
+        self.policy, self.random, self.expert = (float(row[k]) for k in ("policy_return", "random_return",
+                                                                         "expert_return"))
+        self.score = float(stats.normalize(self.policy, self.random, self.expert))
+        self.env_steps = int(row["env_steps"])
+        self.steps_to_threshold = int(row["steps_to_0.9"]) if row["steps_to_0.9"] else None
+        self.late_drop = float(row["late_drop"])
+        self.final_training = float(row["final_training_score"])
+        self.final = {c: float(row["final_" + c]) for c in FINAL_COLUMNS}
+
+
+def recorded_rows(paths):
+    """The rows of earlier aggregates' runs.csv files by run key (TASK/VARIANT/ALGO/SEED); where
+    two files hold the same run, the first one named wins."""
+    rows = {}
+    for path in paths:
+        with open(path, newline="") as f:
+            reader = csv.DictReader(f)
+            missing = [c for c in ("task", "variant", "algorithm", "seed", "env_steps", "policy_return",
+                                   "random_return", "expert_return", "steps_to_0.9", "late_drop",
+                                   "final_training_score", *("final_" + c for c in FINAL_COLUMNS))
+                       if c not in (reader.fieldnames or [])]
+            if missing:
+                raise ValueError(f"{path}: not a study's runs.csv, it has no column {', '.join(missing)}")
+            for row in reader:
+                rows.setdefault(f"{row['task']}/{row['variant']}/{row['algorithm']}/{row['seed']}", (path, row))
+    return rows
 
 
 def _number(text, pattern, directory):
@@ -48,13 +86,20 @@ def _number(text, pattern, directory):
     return float(m.group(1))
 
 
-def collect(runs, root):
-    """RunResults of the finished runs, and the keys of those not finished."""
+def collect(runs, root, recorded=None):
+    """RunResults of the finished runs; for a run without a result in root, its RecordedRun if
+    `recorded` (recorded_rows) holds it; and the keys of the others."""
     done, missing = [], []
     for run in runs:
         d = run.directory(root)
         if os.path.exists(os.path.join(d, "result.txt")):
             done.append(RunResult(run, d))
+        elif recorded and run.key in recorded:
+            path, row = recorded[run.key]
+            try:
+                done.append(RecordedRun(run, row))
+            except (KeyError, ValueError) as e:
+                raise ValueError(f"{path}: the row of {run.key} is not a run's record ({e})") from None
         else:
             missing.append(run.key)
     return done, missing
@@ -124,7 +169,7 @@ def write_tables(results, rows, out):
                     "expert_return", "score", "steps_to_0.9", "late_drop", "final_training_score"] +
                    ["final_" + c for c in FINAL_COLUMNS])
         for r in results:
-            w.writerow([r.run.task, r.run.variant, r.run.algo, r.run.seed, int(r.steps[-1]), r.policy, r.random,
+            w.writerow([r.run.task, r.run.variant, r.run.algo, r.run.seed, r.env_steps, r.policy, r.random,
                         r.expert, f"{r.score:.6f}", "" if r.steps_to_threshold is None else int(r.steps_to_threshold),
                         f"{r.late_drop:.6f}", f"{r.final_training:.6f}"] +
                        [f"{r.final[c]:.6g}" for c in FINAL_COLUMNS])

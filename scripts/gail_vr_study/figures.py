@@ -222,7 +222,8 @@ def draw_all(results, variants, out):
     os.makedirs(out, exist_ok=True)
     written = []
     tasks = {r.run.task for r in results}
-    for (variant,), rs in group_by(results, "variant").items():
+    with_curves = [r for r in results if r.curve is not None]  # runs recorded in a runs.csv have none
+    for (variant,), rs in group_by(with_curves, "variant").items():
         learning_curves(rs, variant, os.path.join(out, f"curves_{variant}.png"), written)
         if len(tasks) > 1:
             iqm_curve(rs, variant, os.path.join(out, f"iqm_curve_{variant}.png"), written)

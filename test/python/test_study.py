@@ -1,9 +1,11 @@
 """The study runner: its statistics on fixed numbers, the study file's errors, and a tiny real study
-(inverted_pendulum, 2 algorithms x 2 seeds, train.launch in-process) run, resumed and aggregated."""
+(inverted_pendulum, 2 algorithms x 2 seeds, train.launch in-process) run, resumed and aggregated,
+also with a run known only from an earlier aggregate's runs.csv."""
 
 import csv
 import math
 import os
+import shutil
 import statistics
 import subprocess
 import sys
@@ -90,7 +92,7 @@ def run_study(root, *args):
                           timeout=600)
 
 
-def test_tiny_study_runs_resumes_prints_commands_and_aggregates(tmp_path):
+def test_tiny_study_runs_resumes_prints_commands_aggregates_and_merges(tmp_path):
     first = run_study(tmp_path, "--jobs", "2")
     assert first.returncode == 0, first.stdout + first.stderr
     assert "4 runs, 0 done, 4 to run" in first.stdout
@@ -136,3 +138,24 @@ def test_tiny_study_runs_resumes_prints_commands_and_aggregates(tmp_path):
     d_loss = [float(r["d_loss"]) for r in csv.DictReader(open(runs / "gail" / "1" / "progress.csv"))][-50:]
     assert float(row["final_d_loss"]) == pytest.approx(statistics.median(d_loss), rel=1e-5)
     assert 0 <= float(row["final_disc_expert_accuracy"]) <= 1
+
+    # A run whose directory is gone counts from an earlier aggregate's runs.csv (--merge): the
+    # same records and scores, with the curve figures drawn from the other three runs.
+    shutil.rmtree(redo)
+    merged = tmp_path / "merged"
+    m = run_study(tmp_path, "--aggregate", "--merge", str(out / "runs.csv"), "--out", str(merged))
+    assert m.returncode == 0, m.stdout + m.stderr
+    assert "1 run(s) from" in m.stdout and "4 runs aggregated" in m.stdout
+    assert (merged / "runs.csv").read_text() == (out / "runs.csv").read_text()
+    scores = ["score_mean", "score_iqm", "score_ci_low", "score_ci_high", "reached_0.9"]
+    assert ([{k: r[k] for k in scores} for r in csv.DictReader(open(merged / "summary.csv"))] ==
+            [{k: r[k] for k in scores} for r in csv.DictReader(open(out / "summary.csv"))])
+    assert (merged / "curves_default.png").stat().st_size > 10000
+    without = run_study(tmp_path, "--aggregate", "--out", str(tmp_path / "without"))
+    assert without.returncode == 0 and "3 runs aggregated" in without.stdout
+
+    bad = tmp_path / "bad.csv"
+    bad.write_text("task,seed\ninverted_pendulum,1\n")
+    refused = run_study(tmp_path, "--aggregate", "--merge", str(bad))
+    assert refused.returncode == 2
+    assert "bad.csv: not a study's runs.csv, it has no column variant" in refused.stderr
