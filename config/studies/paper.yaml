@@ -9,9 +9,9 @@ seeds: {hopper: [1, 2, 3, 4, 5], half_cheetah: [1, 2, 3, 4, 5], walker2d: [1, 2,
 demos: 4
 variants:
   main: {}
-  # Few data (paper Fig. 4; 4 episodes is the main table).
-  demos_1: {demos: 1, tasks: [hopper, half_cheetah, walker2d, reacher], algorithms: [gail, gail_vr]}
-  demos_10: {demos: 10, tasks: [hopper, half_cheetah, walker2d, reacher], algorithms: [gail, gail_vr]}
+  # Few data (paper Fig. 4; 4 episodes is the main table), 3 seeds per task.
+  demos_1: {demos: 1, tasks: [hopper, half_cheetah, walker2d, reacher], algorithms: [gail, gail_vr], seeds: [1, 2, 3]}
+  demos_10: {demos: 10, tasks: [hopper, half_cheetah, walker2d, reacher], algorithms: [gail, gail_vr], seeds: [1, 2, 3]}
   # Long training (paper Table 2): late drop over 3x the budget.
   long: {budget: 3, tasks: [hopper, reacher], algorithms: [gail, gail_vr]}
   # The lambda sweep, both forms of the regularizer (paper: BCE - lambda f; per_step: (1 - gamma)^2 f).

@@ -1,0 +1,13 @@
+# Issue 10: WGAIL fails on swimmer in the main table (0.233): its critic tells the expert apart
+# by a wide margin (Wasserstein estimate -1.8 to -8.2) while the rollout's reward std is <= 0.003
+# per step. `expert` normalizes the discriminator's inputs by the demonstrations' own statistics,
+# fixed for the run (is the running normalizer the cause?); `no_reward_norm` turns off wgail's
+# division of the rewards by the running return std, on swimmer and on hopper (where wgail works).
+#   rosrun gail_vr study config/studies/wgail_reward_norm.yaml --jobs 2
+tasks: [swimmer, hopper]
+algorithms: [wgail]
+seeds: {hopper: [1, 2, 3, 4], default: [1, 2, 3]}
+demos: 4
+variants:
+  expert: {params: {disc_obs_normalizer: expert}, tasks: [swimmer]}
+  no_reward_norm: {params: {reward_normalization: none}}
