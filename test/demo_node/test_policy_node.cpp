@@ -26,6 +26,7 @@
 #include <cstdio>
 #include <fstream>
 #include <mutex>
+#include <regex>
 #include <sstream>
 #include <thread>
 
@@ -154,6 +155,16 @@ std::string fixed2(double v) {
   return buf;
 }
 
+// The build tunes for the CPU (-march=native), and another CPU rounds differently: a 1000-step
+// episode's return then moves in its last digits (3296.09 on one machine, 3296.10 on another).
+// So a documented return agrees within 0.1%, which still catches a stale or wrong figure.
+bool documents(const std::string& line, double value) {
+  static const std::regex number(R"([0-9]+\.[0-9]{2})");
+  for (std::sregex_iterator it(line.begin(), line.end(), number), end; it != end; ++it)
+    if (std::abs(std::stod(it->str()) - value) <= 0.001 * std::abs(value)) return true;
+  return false;
+}
+
 }  // namespace
 
 // --- (d) the shipped expert --------------------------------------------------------------------------
@@ -192,7 +203,7 @@ TEST(ExpertReplay, HopperReachesItsDocumentedReturn) {
     std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
     if (lower.find("hopper") == std::string::npos) continue;
     hopper_lines += line + "\n";
-    documented |= line.find(fixed2(g_first_return)) != std::string::npos || line.find(fixed2(mean)) != std::string::npos;
+    documented |= documents(line, g_first_return) || documents(line, mean);
   }
   if (hopper_lines.empty()) {
     std::printf("note: %s does not mention hopper\n", doc_path.c_str());
