@@ -9,6 +9,7 @@ import re
 import numpy as np
 
 from . import stats
+from .spec import run_key
 
 THRESHOLD = 0.9
 # The state a run ends in, for finding why it failed (a saturated discriminator: D-loss near 0,
@@ -16,6 +17,10 @@ THRESHOLD = 0.9
 # iterations, in runs.csv as final_<name>.
 FINAL_WINDOW = 50
 FINAL_COLUMNS = ["d_loss", "disc_expert_accuracy", "disc_policy_accuracy", "advantage_variance", "vr_term", "entropy"]
+# runs.csv: one row per run, written by write_tables and read back by recorded_rows (--merge).
+RUNS_COLUMNS = (["task", "variant", "algorithm", "seed", "env_steps", "policy_return", "random_return",
+                 "expert_return", "score", "steps_to_0.9", "late_drop", "final_training_score"] +
+                ["final_" + c for c in FINAL_COLUMNS])
 
 
 class RunResult:
@@ -68,14 +73,11 @@ def recorded_rows(paths):
     for path in paths:
         with open(path, newline="") as f:
             reader = csv.DictReader(f)
-            missing = [c for c in ("task", "variant", "algorithm", "seed", "env_steps", "policy_return",
-                                   "random_return", "expert_return", "steps_to_0.9", "late_drop",
-                                   "final_training_score", *("final_" + c for c in FINAL_COLUMNS))
-                       if c not in (reader.fieldnames or [])]
+            missing = [c for c in RUNS_COLUMNS if c not in (reader.fieldnames or [])]
             if missing:
                 raise ValueError(f"{path}: not a study's runs.csv, it has no column {', '.join(missing)}")
             for row in reader:
-                rows.setdefault(f"{row['task']}/{row['variant']}/{row['algorithm']}/{row['seed']}", (path, row))
+                rows.setdefault(run_key(row["task"], row["variant"], row["algorithm"], row["seed"]), (path, row))
     return rows
 
 
@@ -98,7 +100,7 @@ def collect(runs, root, recorded=None):
             path, row = recorded[run.key]
             try:
                 done.append(RecordedRun(run, row))
-            except (KeyError, ValueError) as e:
+            except (TypeError, ValueError) as e:  # a number that does not parse, a row cut short
                 raise ValueError(f"{path}: the row of {run.key} is not a run's record ({e})") from None
         else:
             missing.append(run.key)
@@ -165,9 +167,7 @@ def write_tables(results, rows, out):
     os.makedirs(out, exist_ok=True)
     with open(os.path.join(out, "runs.csv"), "w", newline="") as f:
         w = csv.writer(f)
-        w.writerow(["task", "variant", "algorithm", "seed", "env_steps", "policy_return", "random_return",
-                    "expert_return", "score", "steps_to_0.9", "late_drop", "final_training_score"] +
-                   ["final_" + c for c in FINAL_COLUMNS])
+        w.writerow(RUNS_COLUMNS)
         for r in results:
             w.writerow([r.run.task, r.run.variant, r.run.algo, r.run.seed, r.env_steps, r.policy, r.random,
                         r.expert, f"{r.score:.6f}", "" if r.steps_to_threshold is None else int(r.steps_to_threshold),

@@ -24,6 +24,11 @@ class StudyError(Exception):
     pass
 
 
+def run_key(task, variant, algo, seed):
+    """A run's name, TASK/VARIANT/ALGO/SEED: what --only matches and runs.csv rows are merged by."""
+    return f"{task}/{variant}/{algo}/{seed}"
+
+
 class Run:
     def __init__(self, study, task, variant, algo, seed, demos, steps, params, subsample, num_envs):
         self.study, self.task, self.variant, self.algo, self.seed = study, task, variant, algo, seed
@@ -32,7 +37,7 @@ class Run:
 
     @property
     def key(self):
-        return f"{self.task}/{self.variant}/{self.algo}/{self.seed}"
+        return run_key(self.task, self.variant, self.algo, self.seed)
 
     def directory(self, root):
         return os.path.join(root, self.study, self.task, self.variant, self.algo, str(self.seed))
