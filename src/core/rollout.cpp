@@ -1,5 +1,7 @@
 #include "gail_vr/core/rollout.h"
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 
@@ -57,6 +59,29 @@ VarianceTerm varianceTerm(const RolloutBuffer& buffer, const Eigen::VectorXd& re
   }
   out.g *= 2.0 / double(n);
   return out;
+}
+
+void scaleRewardsByReturnStd(RolloutBuffer& buffer, double gamma, double clip, Eigen::VectorXd& running_return,
+                             RunningNormalizer* history) {
+  const int N = buffer.num_envs;
+  Eigen::VectorXd returns(buffer.size());
+  for (int t = 0; t < buffer.num_steps; ++t) {
+    const Eigen::Index c0 = buffer.index(t, 0);
+    running_return = running_return * gamma + buffer.rewards.segment(c0, N);
+    returns.segment(c0, N) = running_return;
+    for (int e = 0; e < N; ++e)
+      if (buffer.terminated[c0 + e] || buffer.truncated[c0 + e]) running_return[e] = 0.0;
+  }
+  const double rollout_scale = 1.0 / std::sqrt(variance(returns) + 1e-8);
+  for (int t = 0; t < buffer.num_steps; ++t) {
+    const Eigen::Index c0 = buffer.index(t, 0);
+    double scale = rollout_scale;
+    if (history) {
+      history->update(returns.segment(c0, N).transpose());
+      scale = 1.0 / std::sqrt(history->variance()[0] + 1e-8);
+    }
+    for (int e = 0; e < N; ++e) buffer.rewards[c0 + e] = std::clamp(buffer.rewards[c0 + e] * scale, -clip, clip);
+  }
 }
 
 double variance(const Eigen::VectorXd& x) {

@@ -168,24 +168,6 @@ void Trainer::rollout(IterationStats& stats) {
   env_steps_ += buffer_.size();
 }
 
-void Trainer::scaleRewards() {
-  // Divide by the running std of the discounted return (per env, in time order), then clip.
-  const int N = buffer_.num_envs;
-  Eigen::MatrixXd returns(1, N);
-  for (int t = 0; t < buffer_.num_steps; ++t) {
-    const Eigen::Index c0 = buffer_.index(t, 0);
-    running_return_ = running_return_ * config_.gamma + buffer_.rewards.segment(c0, N);
-    returns.row(0) = running_return_.transpose();
-    return_norm_.update(returns);
-    const double scale = 1.0 / std::sqrt(return_norm_.variance()[0] + 1e-8);
-    for (int e = 0; e < N; ++e) {
-      double& r = buffer_.rewards[c0 + e];
-      r = std::clamp(r * scale, -config_.reward_clip, config_.reward_clip);
-      if (buffer_.terminated[c0 + e] || buffer_.truncated[c0 + e]) running_return_[e] = 0.0;
-    }
-  }
-}
-
 void Trainer::fillRewardStats(IterationStats& stats) const {
   const Eigen::VectorXd& r = buffer_.rewards;
   std::vector<double> sorted(r.data(), r.data() + r.size());
@@ -212,7 +194,9 @@ IterationStats Trainer::iterate() {
   updater_->beforeRollout(iteration_, policy_, rng_, stats);
   rollout(stats);
   reward_->label(buffer_, rng_, stats);
-  if (updater_->learnsFromRewards() && config_.reward_normalization == RewardNormalization::ReturnStd) scaleRewards();
+  if (updater_->learnsFromRewards() && config_.reward_normalization != RewardNormalization::None)
+    scaleRewardsByReturnStd(buffer_, config_.gamma, config_.reward_clip, running_return_,
+                            config_.reward_normalization == RewardNormalization::ReturnStd ? &return_norm_ : nullptr);
   fillRewardStats(stats);
   updater_->update(policy_, value_, buffer_, rng_, stats);
   obs_norm_.update(buffer_.raw_obs);

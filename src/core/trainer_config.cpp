@@ -38,7 +38,8 @@ bool isAdversarial(Algorithm a) { return a != Algorithm::Ppo && a != Algorithm::
 RewardNormalization parseRewardNormalization(const std::string& name) {
   if (name == "none") return RewardNormalization::None;
   if (name == "return_std") return RewardNormalization::ReturnStd;
-  throw std::invalid_argument("unknown reward_normalization '" + name + "' (expected none or return_std)");
+  if (name == "batch_return_std") return RewardNormalization::BatchReturnStd;
+  throw std::invalid_argument("unknown reward_normalization '" + name + "' (expected none, return_std or batch_return_std)");
 }
 
 DiscObsNormalizer parseDiscObsNormalizer(const std::string& name) {

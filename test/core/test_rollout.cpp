@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "gail_vr/core/rollout.h"
 #include "gradient_check.h"
 
@@ -102,6 +105,45 @@ TEST(VarianceTerm, GradientMatchesFiniteDifferencesOnRandomRollout) {
   Eigen::VectorXd up = b.rewards.array() + 1.0;
   EXPECT_GT(varianceTerm(b, up, gamma).f, 2 * varianceTerm(b, b.rewards, gamma).f);
   EXPECT_LT(varianceTerm(b, up, gamma, true).f, 2 * varianceTerm(b, b.rewards, gamma, true).f);
+}
+
+// Two envs, 3 steps, gamma 0.5, env 0's return carried in from the rollout before (1) and env 1's
+// episode ending at t=0. The discounted returns, time-major:
+//   t0: 0.5*1 + 1 = 1.5, 2 (then restarts);  t1: 0.5*1.5 + 2 = 2.75, 4;  t2: 0.5*2.75 + 4 = 5.375, 0.5*4 + 0 = 2.
+RolloutBuffer handReturnsRollout(Eigen::VectorXd& running) {
+  RolloutBuffer b(2, 3, 1, 1);
+  b.rewards << 1, 2, 2, 4, 4, 0;
+  b.terminated = {0, 1, 0, 0, 0, 0};
+  b.truncated = {0, 0, 0, 0, 0, 0};
+  running = (Eigen::VectorXd(2) << 1, 0).finished();
+  return b;
+}
+
+TEST(RewardScaling, BatchReturnStdDividesByThisRolloutsReturnStdAndClips) {
+  Eigen::VectorXd running;
+  RolloutBuffer b = handReturnsRollout(running);
+  const Eigen::VectorXd raw = b.rewards;
+  const Eigen::VectorXd returns = (Eigen::VectorXd(6) << 1.5, 2, 2.75, 4, 5.375, 2).finished();
+  const double scale = 1.0 / std::sqrt(variance(returns) + 1e-8);  // variance 1.8216...: scale 0.741
+  scaleRewardsByReturnStd(b, 0.5, 2.0, running, nullptr);
+  for (int i = 0; i < 6; ++i) EXPECT_DOUBLE_EQ(b.rewards[i], std::min(raw[i] * scale, 2.0)) << i;
+  EXPECT_DOUBLE_EQ(b.rewards[3], 2.0);  // 4 * 0.741 = 2.96, clipped
+  EXPECT_DOUBLE_EQ(running[0], 5.375);  // carried into the next rollout
+  EXPECT_DOUBLE_EQ(running[1], 2.0);
+}
+
+TEST(RewardScaling, ReturnStdDividesByTheStdOfEveryReturnSoFar) {
+  Eigen::VectorXd running;
+  RolloutBuffer b = handReturnsRollout(running);
+  RunningNormalizer history(1);
+  scaleRewardsByReturnStd(b, 0.5, 100.0, running, &history);
+  // Step t is scaled by the std of the returns up to and including t's: population variances
+  // 0.0625 ({1.5, 2}), 0.88671875 (and {2.75, 4}), then all six's.
+  const Eigen::VectorXd all = (Eigen::VectorXd(6) << 1.5, 2, 2.75, 4, 5.375, 2).finished();
+  const double var[3] = {0.0625, 0.88671875, variance(all)};
+  const double raw[6] = {1, 2, 2, 4, 4, 0};
+  for (int i = 0; i < 6; ++i) EXPECT_NEAR(b.rewards[i], raw[i] / std::sqrt(var[i / 2] + 1e-8), 1e-12) << i;
+  EXPECT_DOUBLE_EQ(history.count(), 6.0);
 }
 
 TEST(Rollout, ExplainedVarianceAndVariance) {

@@ -5,6 +5,8 @@
 // Episode segments: a step ends its segment when the episode terminated (no bootstrap: the
 // value after it is 0), was truncated by the time limit, or is the last step of the rollout
 // (both bootstrap with bootstrap_values[i] = V(true next observation)).
+#include "gail_vr/core/normalizer.h"
+
 #include <Eigen/Dense>
 #include <cstdint>
 #include <vector>
@@ -62,6 +64,16 @@ struct VarianceTerm {
 };
 VarianceTerm varianceTerm(const RolloutBuffer& buffer, const Eigen::VectorXd& rewards, double gamma,
                           bool centered = false);
+
+// Divides buffer.rewards by a std of the discounted return, then clips them to [-clip, clip].
+// The return runs per env in time order, carried across rollouts in running_return (N) and
+// restarted after every episode's end. history non-null (reward_normalization return_std): the
+// std is history's, updated with each time step's N returns before that step is scaled, so it
+// holds every return of the run. history null (batch_return_std): the std of this rollout's
+// n returns alone, one scale for the rollout, which follows the rewards' current spread and
+// forgets the drift of earlier rollouts (wgail's critic offset: docs/RESULTS.md).
+void scaleRewardsByReturnStd(RolloutBuffer& buffer, double gamma, double clip, Eigen::VectorXd& running_return,
+                             RunningNormalizer* history);
 
 // 1 - Var(y - y_pred) / Var(y); NaN when Var(y) is 0.
 double explainedVariance(const Eigen::VectorXd& y_pred, const Eigen::VectorXd& y);

@@ -79,7 +79,6 @@ public:
 
 private:
   void rollout(IterationStats& stats);
-  void scaleRewards();
   void fillRewardStats(IterationStats& stats) const;
 
   TrainerConfig config_;

@@ -20,8 +20,10 @@ Algorithm parseAlgorithm(const std::string& name);
 std::string algorithmName(Algorithm a);
 bool isAdversarial(Algorithm a);
 
-enum class RewardNormalization { None, ReturnStd };
-RewardNormalization parseRewardNormalization(const std::string& name);  // none | return_std
+// How the rewards PPO learns from are scaled (scaleRewardsByReturnStd, core/rollout.h): not at
+// all, by the run's running std of the discounted return, or by that std over each rollout alone.
+enum class RewardNormalization { None, ReturnStd, BatchReturnStd };
+RewardNormalization parseRewardNormalization(const std::string& name);  // none | return_std | batch_return_std
 
 // The observation statistics the discriminator's inputs are normalized with. shared: the running
 // normalizer of policy and critic (it moves whenever the policy's states shift, under the
@@ -76,7 +78,7 @@ struct TrainerConfig {
   bool normalize_obs = true;
   double obs_clip = 10.0;
   RewardNormalization reward_normalization = RewardNormalization::None;
-  double reward_clip = 10.0;  // after return_std scaling
+  double reward_clip = 10.0;  // after return_std or batch_return_std scaling
 
   DiscriminatorConfig discriminator;  // airl: its g and h networks (loss and gp_coef unused)
   bool airl_state_only = false;        // airl: g(s) instead of g(s, a), the reward that transfers
