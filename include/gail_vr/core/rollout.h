@@ -70,8 +70,8 @@ VarianceTerm varianceTerm(const RolloutBuffer& buffer, const Eigen::VectorXd& re
 // restarted after every episode's end. history non-null (reward_normalization return_std): the
 // std is history's, updated with each time step's N returns before that step is scaled, so it
 // holds every return of the run. history null (batch_return_std): the std of this rollout's
-// n returns alone, one scale for the rollout, which follows the rewards' current spread and
-// forgets the drift of earlier rollouts (wgail's critic offset: docs/RESULTS.md).
+// n returns alone, one scale for the rollout, which forgets earlier rollouts' rewards (wgail's
+// critic drifts: docs/RESULTS.md, wgail_reward_norm).
 void scaleRewardsByReturnStd(RolloutBuffer& buffer, double gamma, double clip, Eigen::VectorXd& running_return,
                              RunningNormalizer* history);
 
