@@ -355,6 +355,19 @@ TEST(Trainer, ExpertDiscriminatorNormalizerStaysWithTheDemonstrations) {
   EXPECT_THROW(parseDiscObsNormalizer("policy"), std::invalid_argument);
 }
 
+TEST(Trainer, RewardNormalizationNames) {
+  EXPECT_EQ(parseRewardNormalization("none"), RewardNormalization::None);
+  EXPECT_EQ(parseRewardNormalization("return_std"), RewardNormalization::ReturnStd);
+  EXPECT_EQ(parseRewardNormalization("batch_return_std"), RewardNormalization::BatchReturnStd);
+  try {
+    parseRewardNormalization("batch_std");
+    FAIL() << "batch_std was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("'batch_std' (expected none, return_std or batch_return_std)"), std::string::npos)
+        << e.what();
+  }
+}
+
 // A simulator node cannot save its state: a resumed run starts fresh episodes, and the running
 // discounted return of return_std restarts with them instead of carrying the old episodes' sums.
 class StatelessPointMass : public PointMassEnv {
