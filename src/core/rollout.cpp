@@ -72,13 +72,13 @@ void scaleRewardsByReturnStd(RolloutBuffer& buffer, double gamma, double clip, E
     for (int e = 0; e < N; ++e)
       if (buffer.terminated[c0 + e] || buffer.truncated[c0 + e]) running_return[e] = 0.0;
   }
-  const double rollout_scale = 1.0 / std::sqrt(variance(returns) + 1e-8);
+  const auto inverse_std = [](double var) { return 1.0 / std::sqrt(var + 1e-8); };
+  double scale = history ? 0.0 : inverse_std(variance(returns));  // return_std: set step by step below
   for (int t = 0; t < buffer.num_steps; ++t) {
     const Eigen::Index c0 = buffer.index(t, 0);
-    double scale = rollout_scale;
     if (history) {
       history->update(returns.segment(c0, N).transpose());
-      scale = 1.0 / std::sqrt(history->variance()[0] + 1e-8);
+      scale = inverse_std(history->variance()[0]);
     }
     for (int e = 0; e < N; ++e) buffer.rewards[c0 + e] = std::clamp(buffer.rewards[c0 + e] * scale, -clip, clip);
   }
