@@ -6,7 +6,8 @@ algorithm: wgail
 disc_epochs: 1
 disc_minibatches: 4
 reward_normalization: return_std   # the critic's scale drifts; keep PPO's rewards O(1). batch_return_std
-# (each rollout's own return std) is measured in docs/RESULTS.md, wgail_reward_norm, not yet shipped.
+# (each rollout's own return std) helps swimmer and is level over the seven tasks (docs/RESULTS.md,
+# wgail_reward_norm): not shipped.
 discriminator:
   hidden: [100, 100]
   learning_rate: 1.0e-4
