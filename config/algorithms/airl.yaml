@@ -13,6 +13,10 @@ airl:
   # episodes (docs/RESULTS.md, study field: hopper -0.004 as published, ~0.9 with the floor).
   # false is AIRL as published.
   reward_floor: true
+  # true: the policy's reward is D's logit f - log pi, as published, which pays for the policy's
+  # entropy at weight 1 in f's units (its noise runs away on most tasks: docs/RESULTS.md, study
+  # airl_entropy); false: f alone, as the imitation library trains AIRL's generator.
+  entropy_bonus: true
 disc_epochs: 1
 disc_minibatches: 4
 reward_normalization: return_std   # f - log pi has no fixed scale or sign; keep PPO's rewards O(1)

@@ -100,8 +100,9 @@ void AirlReward::label(RolloutBuffer& rollout, Rng& rng, IterationStats& stats) 
   stats.d_loss = s.loss;
   stats.disc_expert_accuracy = s.expert_accuracy;
   stats.disc_policy_accuracy = s.policy_accuracy;
-  rollout.rewards = disc_.reward(policy_x_);
-  regularizer.prepare(rollout.rewards);  // of the reward itself: the shift below has no gradient
+  rollout.rewards = config_.airl_entropy_bonus ? disc_.reward(policy_x_) : disc_.f(policy_x_);
+  // Of the reward itself: log pi and the shift below have no gradient in g and h.
+  regularizer.prepare(rollout.rewards);
   stats.vr_term = regularizer.scaledTerm();
   if (config_.airl_reward_floor) rollout.rewards = withLowestAtZero(rollout.rewards);
 }

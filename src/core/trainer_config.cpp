@@ -74,8 +74,8 @@ void TrainerConfig::validate() const {
   require(reward_histogram_bins > 0, "reward_histogram_bins must be > 0");
   require(return_window > 0, "return_window must be > 0");
   require(obs_clip > 0, "obs_clip must be > 0");
-  require(algorithm == Algorithm::Airl || (!airl_state_only && !airl_reward_floor),
-          "airl_state_only and airl_reward_floor are airl's");
+  require(algorithm == Algorithm::Airl || (!airl_state_only && !airl_reward_floor && airl_entropy_bonus),
+          "airl_state_only, airl_reward_floor and airl_entropy_bonus are airl's");
   require(algorithm == Algorithm::Ppo || reward_checkpoint.empty(),
           "reward_checkpoint is ppo's (it trains on a learned reward instead of the environment's)");
   require(algorithm != Algorithm::Dagger || bc.epochs == 0,

@@ -84,6 +84,7 @@ TrainerRosConfig loadTrainerRosConfig(const ros::NodeHandle& pnh) {
   c.discriminator.max_grad_norm = readDoubleParam(pnh, "discriminator/max_grad_norm", 0.0, 0, 1e6);
   c.airl_state_only = readBoolParam(pnh, "airl/state_only", c.airl_state_only);
   c.airl_reward_floor = readBoolParam(pnh, "airl/reward_floor", c.airl_reward_floor);
+  c.airl_entropy_bonus = readBoolParam(pnh, "airl/entropy_bonus", c.airl_entropy_bonus);
   c.reward_checkpoint = readStringParam(pnh, "reward_checkpoint", c.reward_checkpoint);
   c.disc_obs_normalizer = readEnum(pnh, "disc_obs_normalizer", "shared", parseDiscObsNormalizer);
   c.disc_epochs = readIntParam(pnh, "disc_epochs", c.disc_epochs, 1, 1000);

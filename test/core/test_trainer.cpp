@@ -571,6 +571,25 @@ TEST(Trainer, AirlRewardFloorShiftsTheRolloutsRewards) {
   EXPECT_LT((floored - (plain.array() - plain.minCoeff()).matrix()).cwiseAbs().maxCoeff(), 1e-12);
 }
 
+// airl's entropy_bonus: false trains the policy on f alone, D's logit f - log pi plus log pi,
+// with the same discriminator (seeded alike, the same rollout): the two rewards differ by exactly
+// the rollout's log pi.
+TEST(Trainer, AirlWithoutEntropyBonusRewardsFAlone) {
+  const Demonstrations demos = expertDemos(5, 5);
+  auto run = [&](bool bonus) {
+    PointMassEnv env(4, 3);
+    TrainerConfig c = smallConfig(Algorithm::Airl, 4 * 128);
+    c.airl_entropy_bonus = bonus;
+    Trainer t(c, env, &demos, 3);
+    t.iterate();
+    return t.buffer();
+  };
+  const RolloutBuffer logit = run(true), f = run(false);
+  ASSERT_EQ(logit.raw_obs, f.raw_obs);
+  EXPECT_GT(logit.log_probs.cwiseAbs().minCoeff(), 1e-3);
+  EXPECT_LT((f.rewards - logit.rewards - logit.log_probs).cwiseAbs().maxCoeff(), 1e-12);
+}
+
 // AIRL's state-only reward g, saved with its checkpoint, is served by LearnedReward (ppo's
 // reward_checkpoint) as the AIRL session's g, bit for bit. (Whether that g is the task's reward is
 // a measurement, not a property of the code: on this point mass it is not; docs/RESULTS.md.)

@@ -320,7 +320,7 @@ TEST(TrainerConfig, BadParameterIsRefusedNamingIt) {
       {{"_demo_service:=bad name"}, "~demo_service: 'bad name' is not a valid ROS name"},
       {{"_algorithm:=dagger", "_dagger/beta_decay:=2"}, "~dagger/beta_decay must be a number in [0, 1], got 2"},
       {{"_algorithm:=dagger", "_bc/epochs:=3"}, "bc.epochs must be 0 for dagger"},
-      {{"_algorithm:=gail", "_airl/state_only:=true"}, "airl_state_only and airl_reward_floor are airl's"},
+      {{"_algorithm:=gail", "_airl/state_only:=true"}, "airl_state_only, airl_reward_floor and airl_entropy_bonus are airl's"},
       {{"_ppo/min_log_std:=-1", "_ppo/max_log_std:=-2"}, "ppo.max_log_std must be >= ppo.min_log_std"},
       // Found only once the environment and the demonstrations are there.
       {{"_algorithm:=dagger", "_sim_mode:=in_process", "_task:=hopper", "_num_envs:=1",

@@ -87,6 +87,10 @@ struct TrainerConfig {
   // its episodes (docs/RESULTS.md); false is AIRL as published (config/algorithms/airl.yaml
   // ships true).
   bool airl_reward_floor = false;
+  // airl: the policy's reward. true: D's logit f - log pi, as published, which pays the policy's
+  // entropy at weight 1 in f's units; false: f alone (as the imitation library trains AIRL's
+  // generator), which does not reward noise (docs/RESULTS.md, study airl_entropy).
+  bool airl_entropy_bonus = true;
   // ppo: train on the reward an airl session learned (the g of its checkpoint, LearnedReward)
   // instead of the environment's, which is then only monitored (true_return).
   std::string reward_checkpoint;
