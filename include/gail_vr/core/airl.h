@@ -3,7 +3,8 @@
 //   f(s, a, s') = g(s, a) + gamma * (1 - terminal) * h(s') - h(s),
 // g the reward approximator (g(s) with state_only: the form whose reward transfers to changed
 // dynamics) and h a shaping potential. D's logit is f - log pi(a|s), and the policy's reward
-// log D - log(1 - D) is that logit. Expert label 1, BCE with logits, like gail's.
+// log D - log(1 - D) is that logit (or f alone: TrainerConfig::airl_entropy_bonus). Expert label
+// 1, BCE with logits, like gail's.
 //
 // Its inputs are packed columns, so that the minibatch loop of discriminator.h can sample them:
 //   [g input (obs; action, or obs alone); obs; next obs; 1 - terminal; log pi(a|s)]
