@@ -14,8 +14,9 @@ airl:
   # false is AIRL as published.
   reward_floor: true
   # true: the policy's reward is D's logit f - log pi, as published, which pays for the policy's
-  # entropy at weight 1 in f's units (its noise runs away on most tasks: docs/RESULTS.md, study
-  # airl_entropy); false: f alone, as the imitation library trains AIRL's generator.
+  # entropy at weight 1 in f's units (its noise runs away on most tasks); false: f alone, as the
+  # imitation library trains AIRL's generator, which stops the runaway and lets the discriminator
+  # saturate instead (docs/RESULTS.md, study airl_entropy): not shipped.
   entropy_bonus: true
 disc_epochs: 1
 disc_minibatches: 4

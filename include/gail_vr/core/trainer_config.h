@@ -89,7 +89,7 @@ struct TrainerConfig {
   bool airl_reward_floor = false;
   // airl: the policy's reward. true: D's logit f - log pi, as published, which pays the policy's
   // entropy at weight 1 in f's units; false: f alone (as the imitation library trains AIRL's
-  // generator), which does not reward noise (docs/RESULTS.md, study airl_entropy).
+  // generator), which does not reward noise (docs/RESULTS.md, study airl_entropy; not shipped).
   bool airl_entropy_bonus = true;
   // ppo: train on the reward an airl session learned (the g of its checkpoint, LearnedReward)
   // instead of the environment's, which is then only monitored (true_return).
