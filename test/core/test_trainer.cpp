@@ -3,6 +3,7 @@
 
 #include <cstdio>
 #include <cstring>
+#include <functional>
 #include <numeric>
 
 #include "gail_vr/core/policy_io.h"
@@ -555,16 +556,22 @@ TEST(Trainer, BadConfigAndDemonstrationsAreRefusedWithTheirName) {
   EXPECT_THROW(decay.validate(), std::invalid_argument);
 }
 
+// The rollout of one airl iteration (seed 3, 4 point-mass envs) with the config's airl settings
+// changed by set: runs that differ in a reward setting alone, for comparing their rewards.
+RolloutBuffer firstAirlRollout(const std::function<void(TrainerConfig&)>& set) {
+  const Demonstrations demos = expertDemos(5, 5);
+  PointMassEnv env(4, 3);
+  TrainerConfig c = smallConfig(Algorithm::Airl, 4 * 128);
+  set(c);
+  Trainer t(c, env, &demos, 3);
+  t.iterate();
+  return t.buffer();
+}
+
 // airl's reward_floor: the rollout's lowest reward is 0, the others keep their differences.
 TEST(Trainer, AirlRewardFloorShiftsTheRolloutsRewards) {
-  const Demonstrations demos = expertDemos(5, 5);
-  auto rewards = [&](bool floor) {
-    PointMassEnv env(4, 3);
-    TrainerConfig c = smallConfig(Algorithm::Airl, 4 * 128);
-    c.airl_reward_floor = floor;
-    Trainer t(c, env, &demos, 3);
-    t.iterate();
-    return Eigen::VectorXd(t.buffer().rewards);
+  auto rewards = [](bool floor) {
+    return firstAirlRollout([floor](TrainerConfig& c) { c.airl_reward_floor = floor; }).rewards;
   };
   const Eigen::VectorXd plain = rewards(false), floored = rewards(true);
   EXPECT_EQ(floored.minCoeff(), 0.0);
@@ -575,14 +582,8 @@ TEST(Trainer, AirlRewardFloorShiftsTheRolloutsRewards) {
 // with the same discriminator (seeded alike, the same rollout): the two rewards differ by exactly
 // the rollout's log pi.
 TEST(Trainer, AirlWithoutEntropyBonusRewardsFAlone) {
-  const Demonstrations demos = expertDemos(5, 5);
-  auto run = [&](bool bonus) {
-    PointMassEnv env(4, 3);
-    TrainerConfig c = smallConfig(Algorithm::Airl, 4 * 128);
-    c.airl_entropy_bonus = bonus;
-    Trainer t(c, env, &demos, 3);
-    t.iterate();
-    return t.buffer();
+  auto run = [](bool bonus) {
+    return firstAirlRollout([bonus](TrainerConfig& c) { c.airl_entropy_bonus = bonus; });
   };
   const RolloutBuffer logit = run(true), f = run(false);
   ASSERT_EQ(logit.raw_obs, f.raw_obs);
