@@ -59,6 +59,7 @@ target_link_libraries(gail_vr_core PUBLIC Eigen3::Eigen)
 
 # --- gail_vr_sim: MuJoCo and urdfdom (no ROS header) -----------------------------------------
 add_library(gail_vr_sim
+  src/sim/lqr.cpp
   src/sim/mujoco_env.cpp
   src/sim/mujoco_vec_env.cpp
   src/sim/tasks.cpp
@@ -68,7 +69,7 @@ target_include_directories(gail_vr_sim PUBLIC include ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(gail_vr_sim PUBLIC gail_vr_core mujoco::mujoco ${urdfdom_LIBRARIES} pthread)
 
 # --- tools (ROS-free command-line programs) -----------------------------------------------------
-foreach(tool train_expert)
+foreach(tool train_expert lqr_expert)
   add_executable(${tool} src/tools/${tool}.cpp)
   target_link_libraries(${tool} gail_vr_sim)
   target_compile_definitions(${tool} PRIVATE GAIL_VR_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
@@ -94,7 +95,7 @@ if(CATKIN_ENABLE_TESTING)
   target_include_directories(test_core PRIVATE test)
   target_compile_definitions(test_core PRIVATE GAIL_VR_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
-  catkin_add_gtest(test_sim test/test_models.cpp test/sim/test_tasks.cpp test/sim/test_vec_env.cpp)
+  catkin_add_gtest(test_sim test/test_models.cpp test/sim/test_tasks.cpp test/sim/test_vec_env.cpp test/sim/test_lqr.cpp)
   target_link_libraries(test_sim gail_vr_sim gtest_main)
   target_compile_definitions(test_sim PRIVATE GAIL_VR_MODEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models"
                                               GAIL_VR_URDF_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models/urdf"

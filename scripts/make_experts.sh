@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Re-makes the shipped PPO experts data/experts/<task>.ck (policy + observation normalizer) and
+# Re-makes the shipped experts data/experts/<task>.ck (policy + observation normalizer) and
 # prints their evaluation (10 episodes, mean actions, reset seed 1000, never used in training:
 # training resets use the training seed). The figures are in docs/EXPERTS.md. About 90 minutes
 # on 2 cores for all eight; pass task names to make fewer.
@@ -20,12 +20,16 @@ settings_of() {
     walker2d) echo "--seed 4 --steps 2000000" ;;
     ant) echo "--seed 1 --steps 3000000" ;;
     swimmer) echo "--seed 1 --steps 1000000 --gamma 0.9999" ;;  # a long horizon (as the tuned SB3 zoo setting)
-    inverted_double_pendulum) echo "--seed 2 --steps 2000000 --num-envs 16 --batch 4096" ;;
     *) echo "--seed 1 --steps 1000000" ;;
   esac
 }
 for task in ${@:-half_cheetah hopper walker2d ant swimmer reacher inverted_pendulum inverted_double_pendulum}; do
-  # shellcheck disable=SC2046
-  "$bin/train_expert" --task "$task" --threads 1 $(settings_of "$task") --output "$root/data/experts/$task.ck" | tail -n 2
+  if [ "$task" = inverted_double_pendulum ]; then
+    # No PPO policy we trained balanced every start; the model's own regulator does (EXPERTS.md).
+    "$bin/lqr_expert" --task "$task" --output "$root/data/experts/$task.ck"
+  else
+    # shellcheck disable=SC2046
+    "$bin/train_expert" --task "$task" --threads 1 $(settings_of "$task") --output "$root/data/experts/$task.ck" | tail -n 2
+  fi
   "$bin/evaluate_policy" --policy "$root/data/experts/$task.ck" --episodes 10 --seed 1000 | tail -n 1
 done
