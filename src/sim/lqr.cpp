@@ -11,11 +11,11 @@ namespace {
 
 constexpr double kStep = 1e-6;  // central differences: error ~ kStep^2 against rounding ~ 1e-16 / kStep
 
+// Without mj_forward: a step computes what it needs itself, an observation calls it.
 void setState(const mjModel* m, mjData* d, const Eigen::VectorXd& s) {
   mj_resetData(m, d);
   for (int i = 0; i < m->nq; ++i) d->qpos[i] = m->qpos0[i] + s[i];
   for (int i = 0; i < m->nv; ++i) d->qvel[i] = s[m->nq + i];
-  mj_forward(m, d);
 }
 
 Eigen::VectorXd stepFrom(const mjModel* m, mjData* d, const Task& task, const Eigen::VectorXd& s,
@@ -28,9 +28,10 @@ Eigen::VectorXd stepFrom(const mjModel* m, mjData* d, const Task& task, const Ei
   return next;
 }
 
-Eigen::VectorXd observeAt(const mjModel* m, mjData* d, const Task& task, const Eigen::VectorXd& s) {
+Eigen::VectorXd observeAt(const mjModel* m, mjData* d, const Task& task, int obs_dim, const Eigen::VectorXd& s) {
   setState(m, d, s);
-  Eigen::VectorXd obs(task.obsDim(m));
+  mj_forward(m, d);
+  Eigen::VectorXd obs(obs_dim);
   task.observe(m, d, obs.data());
   return obs;
 }
@@ -42,18 +43,19 @@ Linearization linearizeAtRest(const mjModel* m, const Task& task) {
     throw std::runtime_error("lqr: " + task.name() + " has nq " + std::to_string(m->nq) + " != nv " +
                              std::to_string(m->nv) + " (free or ball joints); the regulator needs nq == nv");
   DataPtr d(mj_makeData(m));
-  const int n = 2 * m->nv, nu = m->nu;
+  const int n = 2 * m->nv, nu = m->nu, obs_dim = task.obsDim(m);
   const Eigen::VectorXd rest = Eigen::VectorXd::Zero(n), no_action = Eigen::VectorXd::Zero(nu);
   Linearization lin;
   lin.A.resize(n, n);
   lin.B.resize(n, nu);
-  lin.obs_at_rest = observeAt(m, d.get(), task, rest);
-  lin.C.resize(lin.obs_at_rest.size(), n);
+  lin.obs_at_rest = observeAt(m, d.get(), task, obs_dim, rest);
+  lin.C.resize(obs_dim, n);
   for (int j = 0; j < n; ++j) {
     const Eigen::VectorXd e = Eigen::VectorXd::Unit(n, j) * kStep;
     lin.A.col(j) = (stepFrom(m, d.get(), task, rest + e, no_action) - stepFrom(m, d.get(), task, rest - e, no_action)) /
                    (2 * kStep);
-    lin.C.col(j) = (observeAt(m, d.get(), task, rest + e) - observeAt(m, d.get(), task, rest - e)) / (2 * kStep);
+    lin.C.col(j) =
+        (observeAt(m, d.get(), task, obs_dim, rest + e) - observeAt(m, d.get(), task, obs_dim, rest - e)) / (2 * kStep);
   }
   for (int j = 0; j < nu; ++j) {
     const Eigen::VectorXd e = Eigen::VectorXd::Unit(nu, j) * kStep;
@@ -70,17 +72,19 @@ ObservationFeedback lqrFeedback(const mjModel* m, const Task& task, double actio
   const Eigen::MatrixXd Q = Eigen::MatrixXd::Identity(A.rows(), A.rows());
   const Eigen::MatrixXd R = Eigen::MatrixXd::Identity(B.cols(), B.cols()) * action_cost;
   // Riccati iteration P <- Q + A'P(A - BK), K = (R + B'PB)^-1 B'PA, from P = Q until it settles.
-  Eigen::MatrixXd P = Q, K;
+  const auto gain = [&](const Eigen::MatrixXd& P) -> Eigen::MatrixXd {
+    return (R + B.transpose() * P * B).ldlt().solve(B.transpose() * P * A);
+  };
+  Eigen::MatrixXd P = Q;
   bool settled = false;
   for (int it = 0; it < 100000 && !settled; ++it) {
-    K = (R + B.transpose() * P * B).ldlt().solve(B.transpose() * P * A);
-    const Eigen::MatrixXd next = Q + A.transpose() * P * (A - B * K);
+    const Eigen::MatrixXd next = Q + A.transpose() * P * (A - B * gain(P));
     if (!next.allFinite()) break;
     settled = (next - P).norm() <= 1e-12 * next.norm();
     P = next;
   }
   if (!settled) throw std::runtime_error("lqr: the Riccati iteration of " + task.name() + " does not converge");
-  K = (R + B.transpose() * P * B).ldlt().solve(B.transpose() * P * A);
+  const Eigen::MatrixXd K = gain(P);
   ObservationFeedback fb;
   fb.spectral_radius = (A - B * K).eigenvalues().cwiseAbs().maxCoeff();
   if (!(fb.spectral_radius < 1))
