@@ -32,13 +32,15 @@ def launch_command(run, out, threads, port):
             f"task:={run.task}", f"algo:={run.algo}", f"seed:={run.seed}", "sim_mode:=in_process",
             f"num_trajectories:={run.demos}", f"subsample:={run.subsample}", f"num_envs:={run.num_envs}",
             f"num_threads:={threads}", f"total_env_steps:={run.steps}", f"output_dir:={out}",
-            f"params:={os.path.join(out, 'params.yaml')}"]
+            f"params:={os.path.join(out, 'params.yaml')}"] + ([f"demos:={run.demos_bag}"] if run.demos_bag else [])
 
 
 def execute(run, root, threads):
     """Trains the run from scratch (a half-finished directory is cleared) and returns its wall
     seconds; raises RuntimeError naming the log when no result was written."""
     out = run.directory(root)
+    if run.demos_bag and not os.path.isfile(run.demos_bag):
+        raise RuntimeError(f"run {run.key}: its demonstrations {run.demos_bag} do not exist")
     if os.path.isdir(out):
         shutil.rmtree(out)
     os.makedirs(out)
@@ -60,6 +62,6 @@ def execute(run, root, threads):
         raise RuntimeError(f"run {run.key} ended without a result (see {log_path})")
     with open(os.path.join(out, "run.json"), "w") as f:
         json.dump({"task": run.task, "variant": run.variant, "algorithm": run.algo, "seed": run.seed,
-                   "demos": run.demos, "total_env_steps": run.steps, "params": run.params,
+                   "demos": run.demos, "demos_bag": run.demos_bag, "total_env_steps": run.steps, "params": run.params,
                    "threads": threads, "wall_seconds": seconds, "command": cmd}, f, indent=1)
     return seconds

@@ -4,9 +4,10 @@
     algorithms: [gail, gail_vr]
     seeds: [1, 2, 3]         # or per task: {hopper: [1, 2, 3, 4, 5], default: [1, 2, 3]}
     demos: 4                 # demonstration episodes per run (the bag's first ones); 0: all
+    demos_bag: build/demos_sampled/{task}.bag   # optional, relative to the package; default data/demos/{task}.bag
     budget: 1.0              # total_env_steps = budget x the task's own (config/tasks/<task>.yaml)
     params: {}               # trainer parameters for every run (any of the YAML configs' keys)
-    variants:                # optional; each overrides demos, budget, steps, params, tasks, algorithms
+    variants:                # optional; each overrides demos, demos_bag, budget, steps, params, tasks, algorithms
       few: {demos: 1}
       lam: {params: {vr_lambda: 0.01, vr_scale: paper}, algorithms: [gail_vr]}
 
@@ -16,8 +17,9 @@ A run is (task, variant, algorithm, seed); its directory is <root>/<study>/<task
 import os
 import yaml
 
-KEYS = {"tasks", "algorithms", "seeds", "demos", "budget", "steps", "params", "variants", "subsample", "num_envs"}
-VARIANT_KEYS = {"demos", "budget", "steps", "params", "tasks", "algorithms", "seeds"}
+KEYS = {"tasks", "algorithms", "seeds", "demos", "demos_bag", "budget", "steps", "params", "variants", "subsample",
+        "num_envs"}
+VARIANT_KEYS = {"demos", "demos_bag", "budget", "steps", "params", "tasks", "algorithms", "seeds"}
 
 
 class StudyError(Exception):
@@ -30,10 +32,11 @@ def run_key(task, variant, algo, seed):
 
 
 class Run:
-    def __init__(self, study, task, variant, algo, seed, demos, steps, params, subsample, num_envs):
+    def __init__(self, study, task, variant, algo, seed, demos, steps, params, subsample, num_envs, demos_bag=None):
         self.study, self.task, self.variant, self.algo, self.seed = study, task, variant, algo, seed
         self.demos, self.steps, self.params = demos, steps, params
         self.subsample, self.num_envs = subsample, num_envs
+        self.demos_bag = demos_bag  # an absolute path, or None: train.launch's default bag
 
     @property
     def key(self):
@@ -98,7 +101,11 @@ def load(path, package_dir):
         budget = float(v.get("budget", doc.get("budget", 1.0)))
         if demos < 0 or budget <= 0:
             raise StudyError(f"{source}: demos must be >= 0 and budget > 0")
+        bag_pattern = v.get("demos_bag", doc.get("demos_bag"))
+        if bag_pattern is not None and (not isinstance(bag_pattern, str) or not bag_pattern.endswith(".bag")):
+            raise StudyError(f"{source}: demos_bag must be a .bag path (with {{task}} for the task), got {bag_pattern!r}")
         for task in tasks:
+            bag = os.path.join(package_dir, bag_pattern.replace("{task}", task)) if bag_pattern else None
             steps = v.get("steps", doc.get("steps"))
             steps = int(steps) if steps is not None else int(round(budget * _task_budget(package_dir, task)))
             seeds = seeds_of
@@ -117,5 +124,5 @@ def load(path, package_dir):
                     if not isinstance(seed, int) or seed < 0:
                         raise StudyError(f"{source}: seeds must be non-negative integers, got {seed!r}")
                     runs.append(Run(name, task, str(vname), algo, seed, demos, steps, params,
-                                    int(doc.get("subsample", 20)), int(doc.get("num_envs", 8))))
+                                    int(doc.get("subsample", 20)), int(doc.get("num_envs", 8)), bag))
     return name, runs, variants

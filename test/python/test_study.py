@@ -15,7 +15,7 @@ import pytest
 
 package_dir = os.path.dirname(os.path.dirname(os.path.dirname(os.path.realpath(__file__))))
 sys.path.insert(0, os.path.join(package_dir, "scripts"))
-from gail_vr_study import spec, stats  # noqa: E402
+from gail_vr_study import runner, spec, stats  # noqa: E402
 
 STUDY = os.path.join(package_dir, "scripts", "study")
 TINY = os.path.join(package_dir, "test", "python", "tiny_study.yaml")
@@ -78,6 +78,25 @@ def test_variants_expand_with_their_overrides():
     assert few and all(r.demos == 1 for r in few)
     long = [r for r in runs if r.variant == "long"]
     assert long and all(r.steps == 3 * 1000000 for r in long if r.task == "hopper")
+
+
+def test_demos_bag_names_each_tasks_bag_and_a_missing_one_fails_its_run(tmp_path):
+    study = tmp_path / "bags.yaml"
+    study.write_text("tasks: [hopper, reacher]\nalgorithms: [gail]\nseeds: [1]\n"
+                     "variants:\n  shipped: {}\n  other: {demos_bag: \"build/none/{task}.bag\"}\n")
+    _, runs, _ = spec.load(str(study), package_dir)
+    bags = {r.key: r.demos_bag for r in runs}
+    assert bags["hopper/shipped/gail/1"] is None
+    assert bags["reacher/other/gail/1"] == os.path.join(package_dir, "build", "none", "reacher.bag")
+    commands = {r.key: runner.launch_command(r, "/out", 1, 11311) for r in runs}
+    assert not any(a.startswith("demos:=") for a in commands["hopper/shipped/gail/1"])
+    assert commands["reacher/other/gail/1"][-1] == "demos:=" + bags["reacher/other/gail/1"]
+    with pytest.raises(RuntimeError, match="reacher/other/gail/1: its demonstrations .*none/reacher.bag do not exist"):
+        runner.execute(next(r for r in runs if r.key == "reacher/other/gail/1"), str(tmp_path / "root"), 1)
+    assert not (tmp_path / "root").exists()  # refused before anything was written
+    study.write_text("tasks: [hopper]\nalgorithms: [gail]\nseeds: [1]\ndemos_bag: data/demos/hopper\n")
+    with pytest.raises(spec.StudyError, match="demos_bag must be a .bag path"):
+        spec.load(str(study), package_dir)
 
 
 def without_wall_clock(path):
