@@ -65,10 +65,12 @@ def test_expert_episodes_keeps_the_first_ones(bags):
 def test_bad_input_names_the_bag_and_exits_1(bags):
     write_bag(bags / "wide.bag", [(0, (0,) * 7, (0,), False)])
     write_bag(bags / "ragged.bag", [(0, (0,) * 6, (0,), False), (0, (0,) * 5, (0,), False)])
+    write_bag(bags / "nan.bag", [(0, (0,) * 6, (0,), False), (0, (0,) * 6, (float("nan"),), False)])
     cases = [
         ((bags / "expert.bag", bags / "wide.bag"), "wide.bag: observation/action sizes 7/1, the expert's 6/1"),
         ((bags / "ragged.bag", bags / "other.bag"), "ragged.bag: its observations have 2 different sizes [5, 6]"),
         ((bags / "missing.bag", bags / "other.bag"), "missing.bag: not a readable bag"),
+        ((bags / "expert.bag", bags / "nan.bag"), "nan.bag: episode 0 step 1 has a non-finite action"),
         ((bags / "expert.bag", bags / "other.bag", "--expert-episodes", "5"), None),
         ((bags / "expert.bag", bags / "other.bag", "--up-quaternion", "3"),
          "--up-quaternion 3: the observation has 6 entries, a quaternion needs 4 from there"),
