@@ -87,6 +87,7 @@ if(CATKIN_ENABLE_TESTING)
     test/core/test_airl.cpp
     test/core/test_mgail.cpp
     test/core/test_checkpoint.cpp
+    test/core/test_checkpoint_fuzz.cpp
     test/core/test_session.cpp
     test/core/test_stats_log.cpp
     test/core/test_trainer.cpp)

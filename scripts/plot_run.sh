@@ -16,6 +16,7 @@ steps=$(col env_steps)
 # Histograms of 4 iterations (25, 50, 75, 100 % of the run) as "bin_centre count" blocks.
 rows=$(($(wc -l < "$csv") - 1))
 hist="$dir/.reward_hist.dat"
+trap 'rm -f "$hist" "$dir"/.*.png.tmp' EXIT
 awk -F, -v rows="$rows" -v cmin="$(col reward_min)" -v cmax="$(col reward_max)" -v h0="$(col hist_0)" \
     -v it="$(col iteration)" '
   NR == 1 { next }
@@ -27,10 +28,18 @@ awk -F, -v rows="$rows" -v cmin="$(col reward_min)" -v cmax="$(col reward_max)" 
       printf "\n\n"
     } }' "$csv" > "$hist"
 
+written=()
 plot() {  # name column ylabel [logscale]
+  # A column without a finite value (the true return before any episode has ended) has nothing
+  # to draw: no figure, rather than gnuplot's error and an empty file.
+  if ! awk -F, -v c="$2" 'NR > 1 && $c + 0 == $c && $c !~ /inf|nan/ { found = 1; exit } END { exit !found }' "$csv"; then
+    echo "plot_run: no $1.png: $csv has no finite value in that column yet" >&2
+    rm -f "$dir/$1.png"
+    return 0
+  fi
   gnuplot <<GP
 set terminal pngcairo size 900,540
-set output "$dir/$1.png"
+set output "$dir/.$1.png.tmp"
 set datafile separator ","
 set title "$3 vs env steps"
 set xlabel "env steps"
@@ -39,6 +48,8 @@ set grid
 ${4:-}
 plot "$csv" every ::1 using $steps:$2 with lines lw 2 notitle
 GP
+  mv "$dir/.$1.png.tmp" "$dir/$1.png"  # written whole or not at all
+  written+=("$1")
 }
 plot return "$(col true_return)" "true return (mean of the last episodes)"
 plot d_loss "$(col d_loss)" "discriminator loss (BCE part)"
@@ -47,7 +58,7 @@ plot policy_grad_norm "$(col policy_grad_norm)" "policy gradient norm (before cl
 
 gnuplot <<GP
 set terminal pngcairo size 900,540
-set output "$dir/reward_distribution.png"
+set output "$dir/.reward_distribution.png.tmp"
 set title "training-reward distribution over the rollout"
 set xlabel "reward"
 set ylabel "samples"
@@ -55,5 +66,6 @@ set grid
 set style data linespoints
 plot for [i=0:3] "$hist" index i using 1:2 lw 2 title columnheader(1)
 GP
-rm -f "$hist"
-echo "plot_run: wrote $dir/{return,d_loss,advantage_variance,policy_grad_norm,reward_distribution}.png"
+mv "$dir/.reward_distribution.png.tmp" "$dir/reward_distribution.png"
+written+=(reward_distribution)
+echo "plot_run: wrote $(printf "$dir/%s.png " "${written[@]}")"

@@ -3,6 +3,7 @@
 #include "gail_vr/core/policy_io.h"
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 #include <stdexcept>
 
@@ -66,9 +67,16 @@ Eigen::VectorXd toVector(const std::vector<Eigen::Index>& v) {
   for (size_t k = 0; k < v.size(); ++k) out[Eigen::Index(k)] = double(v[k]);
   return out;
 }
-std::vector<Eigen::Index> toColumns(const Eigen::VectorXd& v) {
+// Column indices below n; anything else (a cast of 1e300 would be undefined) is refused.
+std::vector<Eigen::Index> toColumns(const Eigen::VectorXd& v, Eigen::Index n, const std::string& what) {
   std::vector<Eigen::Index> out(size_t(v.size()));
-  for (size_t k = 0; k < out.size(); ++k) out[k] = Eigen::Index(v[Eigen::Index(k)]);
+  for (size_t k = 0; k < out.size(); ++k) {
+    const double x = v[Eigen::Index(k)];
+    if (!(x >= 0 && x < double(n) && x == std::floor(x)))
+      throw CheckpointError(what + " holds " + std::to_string(x) + ", not a column of this run's " +
+                            std::to_string(n) + " demonstration pairs");
+    out[k] = Eigen::Index(x);
+  }
   return out;
 }
 }  // namespace
@@ -81,8 +89,11 @@ void BehaviorCloning::save(Checkpoint& ck, const std::string& prefix) const {
 }
 
 void BehaviorCloning::load(const Checkpoint& ck, const std::string& prefix) {
-  std::vector<Eigen::Index> train = toColumns(ck.get(prefix + ".train_order", Eigen::Index(train_.size())));
-  std::vector<Eigen::Index> validation = toColumns(ck.get(prefix + ".validation", Eigen::Index(validation_.size())));
+  const Eigen::Index n = obs_.cols();
+  std::vector<Eigen::Index> train =
+      toColumns(ck.get(prefix + ".train_order", Eigen::Index(train_.size())), n, ck.label(prefix + ".train_order"));
+  std::vector<Eigen::Index> validation =
+      toColumns(ck.get(prefix + ".validation", Eigen::Index(validation_.size())), n, ck.label(prefix + ".validation"));
   // Together the two splits must hold every pair once, or the checkpoint has other demonstrations.
   std::vector<Eigen::Index> all = train;
   all.insert(all.end(), validation.begin(), validation.end());
@@ -92,7 +103,7 @@ void BehaviorCloning::load(const Checkpoint& ck, const std::string& prefix) {
       throw CheckpointError(prefix + ".train_order and " + prefix + ".validation do not split this run's " +
                             std::to_string(obs_.cols()) + " demonstration pairs");
   getOptimizer(ck, prefix + ".opt", optimizer_);
-  epochs_done_ = int(ck.getInt(prefix + ".epochs"));
+  epochs_done_ = int(ck.getCount(prefix + ".epochs"));
   train_ = std::move(train);
   validation_ = std::move(validation);
 }

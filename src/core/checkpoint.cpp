@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -80,8 +81,46 @@ Eigen::VectorXd Checkpoint::get(const std::string& name, Eigen::Index expected_s
     throw CheckpointError(source_ + ": entry '" + name + "' has " + std::to_string(e.values.size()) +
                           " values, expected " + std::to_string(expected_size) +
                           " (was it written for another task or network size?)");
+  // Nothing the package writes is NaN or infinite: such a value would only fail later, far from here.
+  for (Eigen::Index i = 0; i < e.values.size(); ++i)
+    if (!std::isfinite(e.values[i]))
+      throw CheckpointError(source_ + ": entry '" + name + "' holds a non-finite value (" +
+                            std::to_string(e.values[i]) + " at index " + std::to_string(i) + ")");
   return e.values;
 }
+
+std::vector<int> Checkpoint::getLayerSizes(const std::string& name, const std::string& params_name,
+                                           int extra_per_output) const {
+  const Eigen::VectorXd s = get(name, -1);
+  if (s.size() < 2 || s.size() > kMaxLayers + 2)
+    throw CheckpointError(label(name) + " has " + std::to_string(s.size()) + " layer sizes, expected 2 to " +
+                          std::to_string(kMaxLayers + 2));
+  std::vector<int> sizes;
+  int64_t params = 0;
+  for (Eigen::Index i = 0; i < s.size(); ++i) {
+    if (!(s[i] >= 1 && s[i] <= kMaxLayerSize && s[i] == std::floor(s[i])))
+      throw CheckpointError(label(name) + " size " + std::to_string(i) + " is " + std::to_string(s[i]) +
+                            ", expected an integer in [1, " + std::to_string(kMaxLayerSize) + "]");
+    sizes.push_back(int(s[i]));
+    if (i > 0) params += (int64_t(sizes[size_t(i - 1)]) + 1) * sizes[size_t(i)];
+  }
+  params += int64_t(extra_per_output) * sizes.back();
+  // Compared before any network is built: a hostile size list cannot make the reader allocate more
+  // than the file holds.
+  const Eigen::Index stored = entry(params_name, false).values.size();
+  if (stored != params)
+    throw CheckpointError(label(params_name) + " has " + std::to_string(stored) + " values, its layer sizes (" +
+                          name + ") need " + std::to_string(params));
+  return sizes;
+}
+
+int64_t Checkpoint::getCount(const std::string& name) const {
+  const int64_t v = getInt(name);
+  if (v < 0) throw CheckpointError(label(name) + " is " + std::to_string(v) + ", expected a count >= 0");
+  return v;
+}
+
+std::string Checkpoint::label(const std::string& name) const { return source_ + ": entry '" + name + "'"; }
 
 std::string Checkpoint::getBytes(const std::string& name) const { return entry(name, true).bytes; }
 
@@ -174,10 +213,14 @@ Checkpoint Checkpoint::read(const std::string& path) {
     if (kind == 1) {
       ck.entries_[name] = Entry{true, {}, std::string(r.need(len, "entry bytes"), len)};
     } else if (kind == 0) {
-      if (len > data.size()) throw CheckpointError(path + ": entry '" + name + "' length is corrupted");
-      Eigen::VectorXd v(len);
-      std::memcpy(v.data(), r.need(len * sizeof(double), "entry values"), len * sizeof(double));
-      ck.entries_[name] = Entry{false, v, {}};
+      if (len > data.size() / sizeof(double))
+        throw CheckpointError(path + ": entry '" + name + "' claims " + std::to_string(len) +
+                              " values, more than the file holds");
+      const char* values = r.need(len * sizeof(double), "entry values");
+      Eigen::VectorXd v(static_cast<Eigen::Index>(len));
+      // An empty vector has no storage: memcpy into its null pointer is undefined (and crashed).
+      if (len > 0) std::memcpy(v.data(), values, len * sizeof(double));
+      ck.entries_[name] = Entry{false, std::move(v), {}};
     } else {
       throw CheckpointError(path + ": entry '" + name + "' has unknown kind " + std::to_string(kind));
     }

@@ -10,7 +10,20 @@ void putNormalizer(Checkpoint& ck, const std::string& name, const RunningNormali
 }
 
 void getNormalizer(const Checkpoint& ck, const std::string& name, RunningNormalizer& n) {
-  n.setState(ck.getDouble(name + ".count"), ck.get(name + ".mean", n.dim()), ck.get(name + ".m2", n.dim()));
+  const double count = ck.getDouble(name + ".count");
+  const Eigen::VectorXd mean = ck.get(name + ".mean", n.dim()), m2 = ck.get(name + ".m2", n.dim());
+  if (count < 0) throw CheckpointError(ck.label(name + ".count") + " is " + std::to_string(count) + ", expected >= 0");
+  if ((m2.array() < 0).any())
+    throw CheckpointError(ck.label(name + ".m2") + " holds a negative sum of squares");
+  n.setState(count, mean, m2);
+}
+
+RunningNormalizer readNormalizer(const Checkpoint& ck, const std::string& name, int dim) {
+  const double clip = ck.getDouble(name + ".clip");
+  if (!(clip > 0)) throw CheckpointError(ck.label(name + ".clip") + " is " + std::to_string(clip) + ", expected > 0");
+  RunningNormalizer n(dim, clip);
+  getNormalizer(ck, name, n);
+  return n;
 }
 
 void putOptimizer(Checkpoint& ck, const std::string& name, const Optimizer& opt) {
@@ -23,7 +36,7 @@ void putOptimizer(Checkpoint& ck, const std::string& name, const Optimizer& opt)
 void getOptimizer(const Checkpoint& ck, const std::string& name, Optimizer& opt) {
   opt.firstMoment() = ck.get(name + ".m", opt.firstMoment().size());
   opt.secondMoment() = ck.get(name + ".v", opt.secondMoment().size());
-  opt.setSteps(ck.getInt(name + ".steps"));
+  opt.setSteps(ck.getCount(name + ".steps"));
   opt.setLearningRate(ck.getDouble(name + ".lr"));
 }
 
@@ -38,11 +51,9 @@ void writePolicy(Checkpoint& ck, const GaussianPolicy& policy, const RunningNorm
 }
 
 PolicySnapshot readPolicy(const Checkpoint& ck) {
-  const Eigen::VectorXd s = ck.get("policy.sizes", -1);
-  if (s.size() < 2) throw CheckpointError("policy.sizes must list at least input and output sizes");
-  std::vector<int> hidden;
-  for (Eigen::Index i = 1; i + 1 < s.size(); ++i) hidden.push_back(int(s[i]));
-  const int obs_dim = int(s[0]), act_dim = int(s[s.size() - 1]);
+  const std::vector<int> s = ck.getLayerSizes("policy.sizes", "policy", 1);  // one log-std per action
+  const std::vector<int> hidden(s.begin() + 1, s.end() - 1);
+  const int obs_dim = s.front(), act_dim = s.back();
   PolicySnapshot snap;
   try {
     snap.policy = GaussianPolicy(obs_dim, act_dim, hidden, parseActivation(ck.getBytes("policy.activation")));
@@ -50,8 +61,7 @@ PolicySnapshot readPolicy(const Checkpoint& ck) {
     throw CheckpointError(std::string("bad policy description: ") + e.what());
   }
   snap.policy.net().params() = ck.get("policy", snap.policy.net().numParams());
-  snap.obs_norm = RunningNormalizer(obs_dim, ck.getDouble("obs_norm.clip"));
-  getNormalizer(ck, "obs_norm", snap.obs_norm);
+  snap.obs_norm = readNormalizer(ck, "obs_norm", obs_dim);
   snap.obs_norm.setFrozen(true);
   if (ck.has("task")) snap.task = ck.getBytes("task");
   return snap;

@@ -132,22 +132,18 @@ LearnedReward::LearnedReward(const Checkpoint& ck, int obs_dim, int act_dim) {
     throw CheckpointError("the checkpoint holds no learned reward (airl_g): is it an airl session's?");
   state_only_ = ck.getInt("airl_state_only") != 0;
   floor_ = ck.getInt("airl_reward_floor") != 0;
-  const Eigen::VectorXd s = ck.get("airl_g.sizes", -1);
+  const std::vector<int> sizes = ck.getLayerSizes("airl_g.sizes", "airl_g", 0);
   const int in = obs_dim + (state_only_ ? 0 : act_dim);
-  if (s.size() < 2 || int(s[0]) != in || int(s[s.size() - 1]) != 1)
-    throw CheckpointError("its learned reward takes " + std::to_string(s.size() ? int(s[0]) : 0) +
-                          " inputs, this task's " + (state_only_ ? "observations" : "observations and actions") +
-                          " are " + std::to_string(in));
-  std::vector<int> sizes(size_t(s.size()));
-  for (Eigen::Index i = 0; i < s.size(); ++i) sizes[size_t(i)] = int(s[i]);
+  if (sizes.front() != in || sizes.back() != 1)
+    throw CheckpointError("its learned reward takes " + std::to_string(sizes.front()) + " inputs, this task's " +
+                          (state_only_ ? "observations" : "observations and actions") + " are " + std::to_string(in));
   try {
     g_ = Mlp(sizes, parseActivation(ck.getBytes("airl_g.activation")));
   } catch (const std::invalid_argument& e) {
     throw CheckpointError(std::string("bad learned reward description: ") + e.what());
   }
   g_.params() = ck.get("airl_g", g_.numParams());
-  norm_ = RunningNormalizer(obs_dim, ck.getDouble("airl_norm.clip"));
-  getNormalizer(ck, "airl_norm", norm_);
+  norm_ = readNormalizer(ck, "airl_norm", obs_dim);
   norm_.setFrozen(true);
 }
 

@@ -272,9 +272,13 @@ void Trainer::load(const Checkpoint& ck) {
   if (ck.getInt("obs_dim") != env_.obsDim() || ck.getInt("act_dim") != env_.actDim() ||
       ck.getInt("num_envs") != env_.numEnvs())
     throw CheckpointError("checkpoint dimensions (obs, act, envs) differ from this environment's");
-  iteration_ = ck.getInt("iteration");
-  env_steps_ = ck.getInt("env_steps");
-  rng_.setState(ck.getBytes("rng"));
+  iteration_ = ck.getCount("iteration");
+  env_steps_ = ck.getCount("env_steps");
+  try {
+    rng_.setState(ck.getBytes("rng"));
+  } catch (const std::invalid_argument& e) {
+    throw CheckpointError(ck.label("rng") + ": " + e.what());
+  }
   policy_.net().params() = ck.get("policy", policy_.net().numParams());
   value_.params() = ck.get("value", value_.numParams());
   getNormalizer(ck, "obs_norm", obs_norm_);
@@ -296,7 +300,11 @@ void Trainer::load(const Checkpoint& ck) {
   const Eigen::VectorXd obs = ck.get("obs", obs_.size());
   obs_ = Eigen::Map<const Eigen::MatrixXd>(obs.data(), obs_.rows(), obs_.cols());
   episode_return_ = ck.get("episode_return", env_.numEnvs());
-  env_.loadState(env_state);
+  try {
+    env_.loadState(env_state);
+  } catch (const std::invalid_argument& e) {
+    throw CheckpointError(ck.label("env_state") + ": " + e.what());
+  }
 }
 
 namespace {

@@ -165,6 +165,8 @@ void MujocoVecEnv::loadState(const std::string& state) {
     size_t size = 0;
     s >> size;
     s.get();
+    if (!s || size > state.size())
+      throw std::invalid_argument("MujocoVecEnv::loadState: state does not match this simulator");
     std::string one(size, '\0');
     s.read(one.data(), std::streamsize(size));
     if (!s) throw std::invalid_argument("MujocoVecEnv::loadState: state does not match this simulator");

@@ -9,6 +9,7 @@
 #include <map>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace gail_vr {
 
@@ -28,9 +29,19 @@ public:
 
   bool has(const std::string& name) const { return entries_.count(name) > 0; }
   // Each getter throws CheckpointError naming the file, the entry and the expected vs. actual size.
+  // Numeric entries must be finite: a NaN or infinity is refused, naming the entry and index.
   Eigen::VectorXd get(const std::string& name, Eigen::Index expected_size) const;
+  // A network's layer sizes (input, hidden..., output): integers in [1, kMaxLayerSize], 2 to
+  // kMaxLayers + 2 of them, whose weights and biases (plus extra_per_output values per output, a
+  // policy's log-stds) are exactly the numeric entry params_name: a hostile file cannot make a
+  // reader allocate a huge network.
+  std::vector<int> getLayerSizes(const std::string& name, const std::string& params_name, int extra_per_output) const;
+  static constexpr int kMaxLayerSize = 1 << 16, kMaxLayers = 64;
+  // "file: entry 'name'", for the messages of checks made outside this class.
+  std::string label(const std::string& name) const;
   std::string getBytes(const std::string& name) const;
   int64_t getInt(const std::string& name) const;
+  int64_t getCount(const std::string& name) const;  // an integer >= 0 (steps, iterations)
   double getDouble(const std::string& name) const { return get(name, 1)[0]; }
 
   void write(const std::string& path) const;

@@ -24,7 +24,9 @@ void writePolicy(Checkpoint& ck, const GaussianPolicy& policy, const RunningNorm
 PolicySnapshot readPolicy(const Checkpoint& ck);  // throws CheckpointError
 
 void putNormalizer(Checkpoint& ck, const std::string& name, const RunningNormalizer& n);
+// Refuses a negative count or sum of squares (and readNormalizer a clip <= 0), naming the entry.
 void getNormalizer(const Checkpoint& ck, const std::string& name, RunningNormalizer& n);
+RunningNormalizer readNormalizer(const Checkpoint& ck, const std::string& name, int dim);
 void putOptimizer(Checkpoint& ck, const std::string& name, const Optimizer& opt);
 void getOptimizer(const Checkpoint& ck, const std::string& name, Optimizer& opt);
 
