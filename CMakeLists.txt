@@ -31,6 +31,8 @@ catkin_package(
   DEPENDS EIGEN3)
 
 # --- gail_vr_core: Eigen and std only (no ROS header) -----------------------------------------
+# One file per algorithm recipe, and their registry (include/gail_vr/core/algorithm.h).
+file(GLOB GAIL_VR_ALGORITHMS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/core/algorithms/*.cpp)
 add_library(gail_vr_core
   src/core/airl.cpp
   src/core/bc.cpp
@@ -53,7 +55,8 @@ add_library(gail_vr_core
   src/core/trainer.cpp
   src/core/trainer_config.cpp
   src/core/variance_regularizer.cpp
-  src/core/vec_env.cpp)
+  src/core/vec_env.cpp
+  ${GAIL_VR_ALGORITHMS})
 target_include_directories(gail_vr_core PUBLIC include)
 target_link_libraries(gail_vr_core PUBLIC Eigen3::Eigen)
 

@@ -59,11 +59,6 @@ DaggerUpdater::DaggerUpdater(const TrainerConfig& config, const Eigen::MatrixXd&
     throw std::invalid_argument("dagger needs a non-empty demonstration set");
 }
 
-void DaggerUpdater::beforeRollout(int64_t iteration, GaussianPolicy&, Rng&, IterationStats& stats) {
-  beta_ = std::pow(config_.dagger.beta_decay, double(iteration - 1));
-  stats.expert_share = beta_;
-}
-
 void DaggerUpdater::update(GaussianPolicy& policy, Mlp&, RolloutBuffer& rollout, Rng& rng, IterationStats& stats) {
   const int N = rollout.num_envs, T = rollout.num_steps, k = config_.dagger.keep_every;
   if (rollout.expert_actions.cols() != rollout.size())

@@ -14,20 +14,19 @@ RunningNormalizer frozenStatistics(const Demonstrations& demos, double clip) {
   return n;
 }
 
-DiscriminatorConfig discriminatorFor(const TrainerConfig& c) {
-  DiscriminatorConfig d = c.discriminator;
-  d.loss = c.algorithm == Algorithm::Wgail ? DiscriminatorLoss::Wasserstein : DiscriminatorLoss::Bce;
+DiscriminatorConfig withLoss(DiscriminatorConfig d, DiscriminatorLoss loss) {
+  d.loss = loss;
   return d;
 }
 
 }  // namespace
 
 AdversarialReward::AdversarialReward(const TrainerConfig& config, const Demonstrations& demos,
-                                     const RunningNormalizer& policy_norm, Rng& rng)
+                                     const RunningNormalizer& policy_norm, DiscriminatorLoss loss, Rng& rng)
     : config_(config),
       demos_(demos),
       policy_norm_(policy_norm),
-      disc_(demos.obsDim() + demos.actDim(), discriminatorFor(config), rng) {
+      disc_(demos.obsDim() + demos.actDim(), withLoss(config.discriminator, loss), rng) {
   if (config_.disc_obs_normalizer == DiscObsNormalizer::Expert) {
     expert_norm_ = frozenStatistics(demos, config_.obs_clip);
     stackRows(expert_norm_.normalize(demos.obs), demos.actions, expert_x_);  // fixed for the run

@@ -225,7 +225,7 @@ void TrainingSession::finish(Trainer& trainer, VecEnv& env, const Demonstrations
   std::string result;
   char line[512];
   std::snprintf(line, sizeof line, "task %s, algorithm %s, seed %llu, %lld env steps, %lld iterations\n", task.c_str(),
-                algorithmName(trainer.config().algorithm).c_str(), (unsigned long long)options_.seed,
+                trainer.config().algorithm.c_str(), (unsigned long long)options_.seed,
                 (long long)trainer.envSteps(), (long long)trainer.iteration());
   result += line;
   if (options_.eval_episodes > 0) {

@@ -1,6 +1,5 @@
 #include "gail_vr/core/trainer.h"
 
-#include "gail_vr/core/mgail.h"
 #include "gail_vr/core/policy_io.h"
 
 #include <algorithm>
@@ -13,67 +12,51 @@ namespace gail_vr {
 
 Trainer::Trainer(const TrainerConfig& config, VecEnv& env, const Demonstrations* demos, uint64_t seed,
                  ExpertPolicy* expert)
-    : config_(config), env_(env), demos_(demos), expert_(config.algorithm == Algorithm::Dagger ? expert : nullptr),
-      rng_(seed) {
+    : config_(config), recipe_(findAlgorithm(config.algorithm)), env_(env), demos_(demos), rng_(seed) {
   config_.validate();
   const int N = env.numEnvs(), od = env.obsDim(), ad = env.actDim();
-  if (config_.algorithm != Algorithm::Ppo) {
+  if (recipe_.needs_demonstrations) {
     if (!demos_ || demos_->size() == 0)
-      throw std::invalid_argument(algorithmName(config_.algorithm) + " needs a non-empty demonstration set");
+      throw std::invalid_argument(config_.algorithm + " needs a non-empty demonstration set");
     if (demos_->obsDim() != od || demos_->actDim() != ad)
       throw std::invalid_argument("demonstrations have obs/act dimensions " + std::to_string(demos_->obsDim()) + "/" +
                                   std::to_string(demos_->actDim()) + ", the environment " + std::to_string(od) +
                                   "/" + std::to_string(ad));
   }
-  if (config_.algorithm == Algorithm::Dagger && !expert_)
-    throw std::invalid_argument("dagger needs an expert policy to label the visited states");
-  // The parts draw their initial weights from rng_ in this order: policy, critic, discriminator
-  // (airl's g, then h), behaviour cloning's split, mgail's forward model.
+  if (recipe_.needs_expert && !expert)
+    throw std::invalid_argument(config_.algorithm + " needs an expert policy to label the visited states");
+  // The parts draw their initial weights from rng_ in this order: policy, critic, the recipe's
+  // reward model (a discriminator; airl's g, then h), behaviour cloning's split, its updater
+  // (mgail's forward model).
   policy_ = GaussianPolicy(od, ad, config_.policy_hidden, config_.activation, config_.init_log_std);
   policy_.init(rng_);
   value_ = Mlp(layerSizes(od, config_.value_hidden, 1), config_.activation);
   value_.initOrthogonal(rng_, std::sqrt(2.0), 1.0);
-  if (config_.algorithm == Algorithm::Airl) {
-    reward_ = std::make_unique<AirlReward>(config_, *demos_, obs_norm_, policy_, rng_);
-  } else if (isAdversarial(config_.algorithm)) {
-    auto adversarial = std::make_unique<AdversarialReward>(config_, *demos_, obs_norm_, rng_);
-    adversarial_ = adversarial.get();
-    reward_ = std::move(adversarial);
-  } else if (!config_.reward_checkpoint.empty()) {
-    reward_ = std::make_unique<LearnedReward>(Checkpoint::read(config_.reward_checkpoint), od, ad);
-  } else {
-    reward_ = std::make_unique<EnvironmentReward>();
-  }
+  TrainerParts parts{config_, env, recipe_.needs_demonstrations ? demos_ : nullptr, policy_, value_, obs_norm_, rng_,
+                     recipe_.needs_expert ? expert : nullptr};
+  reward_ = recipe_.reward(parts);
+  parts.reward = reward_.get();
+  adversarial_ = dynamic_cast<AdversarialReward*>(reward_.get());
 
   obs_norm_ = RunningNormalizer(od, config_.obs_clip);
   if (!config_.normalize_obs) obs_norm_.setFrozen(true);
   // With demonstrations, the observation statistics start from the expert's states, so the first
   // rollout, BC and the discriminator all see normalized inputs.
-  if (demos_ && config_.algorithm != Algorithm::Ppo) obs_norm_.update(demos_->obs);
-  // bc learns from the demonstrations alone, normalized with these statistics: rollouts (for
-  // monitoring) must not move them, or the saved policy would see other inputs than it learned on.
-  // (dagger's dataset grows with the rollouts' states: its statistics follow them, as PPO's.)
-  if (config_.algorithm == Algorithm::Bc) obs_norm_.setFrozen(true);
+  if (recipe_.needs_demonstrations) obs_norm_.update(demos_->obs);
+  // An algorithm that learns from the demonstrations alone, normalized with these statistics:
+  // rollouts (for monitoring) must not move them, or the saved policy would see other inputs than
+  // it learned on. (dagger's dataset grows with the rollouts' states: its statistics follow them.)
+  if (recipe_.freezes_obs_norm) obs_norm_.setFrozen(true);
   return_norm_ = RunningNormalizer(1);
   running_return_ = Eigen::VectorXd::Zero(N);
 
-  std::unique_ptr<BehaviorCloning> bc;
-  if (config_.bc.epochs > 0 && config_.algorithm != Algorithm::Ppo)
-    bc = std::make_unique<BehaviorCloning>(config_.bc, obs_norm_.normalize(demos_->obs), demos_->actions,
-                                           policy_.net().numParams(), rng_);
-  if (config_.algorithm == Algorithm::Bc)
-    updater_ = std::make_unique<BcUpdater>(config_, std::move(bc));
-  else if (config_.algorithm == Algorithm::Mgail)
-    updater_ = std::make_unique<MgailUpdater>(config_, policy_, adversarial_->discriminator(), obs_norm_,
-                                              env.actionLow(), env.actionHigh(), rng_);
-  else if (config_.algorithm == Algorithm::Dagger)
-    updater_ = std::make_unique<DaggerUpdater>(config_, demos_->obs, demos_->actions, obs_norm_,
-                                               policy_.net().numParams());
-  else
-    updater_ = std::make_unique<PpoUpdater>(config_, policy_, value_, std::move(bc));
+  if (config_.bc.epochs > 0 && recipe_.needs_demonstrations)
+    parts.bc = std::make_unique<BehaviorCloning>(config_.bc, obs_norm_.normalize(demos_->obs), demos_->actions,
+                                                 policy_.net().numParams(), rng_);
+  updater_ = recipe_.updater(parts);
+  actions_ = recipe_.actions ? recipe_.actions(parts) : std::make_unique<PolicyActions>(policy_);
 
   buffer_ = RolloutBuffer(N, config_.num_steps, od, ad);
-  if (expert_) buffer_.expert_actions.setZero(ad, buffer_.size());
   const int64_t per_iteration = int64_t(N) * config_.num_steps;
   num_iterations_ = std::max<int64_t>(1, (config_.total_env_steps + per_iteration - 1) / per_iteration);
   episode_return_ = Eigen::VectorXd::Zero(N);
@@ -83,9 +66,7 @@ Trainer::Trainer(const TrainerConfig& config, VecEnv& env, const Demonstrations*
 void Trainer::rollout(IterationStats& stats) {
   const int N = buffer_.num_envs, T = buffer_.num_steps;
   const Eigen::VectorXd low = env_.actionLow(), high = env_.actionHigh();
-  Eigen::MatrixXd group_obs, norm_obs, actions, env_actions, cut_obs, expert_actions;
-  const double expert_share = updater_->expertShare();
-  Eigen::VectorXd log_probs;
+  Eigen::MatrixXd group_obs, norm_obs, actions, env_actions, cut_obs;
   std::vector<int> cut_columns;
 
   // The envs are stepped in groups, in turn: a simulator node steps one group while the next
@@ -98,22 +79,9 @@ void Trainer::rollout(IterationStats& stats) {
     group_obs = obs_.middleCols(first, n);
     buffer_.raw_obs.middleCols(c0, n) = group_obs;
     obs_norm_.normalize(group_obs, norm_obs);
-    policy_.sample(norm_obs, rng_, actions, log_probs);
+    actions_->act(group_obs, norm_obs, rng_, buffer_, c0, actions);
     buffer_.obs.middleCols(c0, n) = norm_obs;
-    buffer_.actions.middleCols(c0, n) = actions;
-    buffer_.log_probs.segment(c0, n) = log_probs;
     buffer_.values.segment(c0, n) = value_.forward(norm_obs).row(0).transpose();
-    if (expert_) {  // dagger: the expert labels every state and acts at a share of them
-      expert_->act(group_obs, expert_actions);
-      if (expert_actions.rows() != actions.rows() || expert_actions.cols() != n)
-        throw std::runtime_error("the expert answered " + std::to_string(expert_actions.rows()) + "x" +
-                                 std::to_string(expert_actions.cols()) + " actions for " + std::to_string(n) +
-                                 " states, expected " + std::to_string(actions.rows()) + "x" + std::to_string(n));
-      expert_actions = expert_actions.cwiseMax(low.replicate(1, n)).cwiseMin(high.replicate(1, n));
-      buffer_.expert_actions.middleCols(c0, n) = expert_actions;
-      for (int j = 0; j < n; ++j)
-        if (rng_.uniform() < expert_share) actions.col(j) = expert_actions.col(j);
-    }
     env_actions = actions.cwiseMax(low.replicate(1, n)).cwiseMin(high.replicate(1, n));
     buffer_.env_actions.middleCols(c0, n) = env_actions;
     env_.startStep(first, env_actions);
@@ -192,9 +160,10 @@ IterationStats Trainer::iterate() {
   stats.iteration = ++iteration_;
   stats.learning_rate = updater_->schedule(double(iteration_ - 1) / double(num_iterations_));
   updater_->beforeRollout(iteration_, policy_, rng_, stats);
+  actions_->beginRollout(iteration_, buffer_, stats);
   rollout(stats);
   reward_->label(buffer_, rng_, stats);
-  if (updater_->learnsFromRewards() && config_.reward_normalization != RewardNormalization::None)
+  if (recipe_.learns_from_rewards && config_.reward_normalization != RewardNormalization::None)
     scaleRewardsByReturnStd(buffer_, config_.gamma, config_.reward_clip, running_return_,
                             config_.reward_normalization == RewardNormalization::ReturnStd ? &return_norm_ : nullptr);
   fillRewardStats(stats);
@@ -230,7 +199,7 @@ Eigen::VectorXd toVector(const std::vector<double>& v) {
 }  // namespace
 
 void Trainer::save(Checkpoint& ck) const {
-  ck.putBytes("algorithm", algorithmName(config_.algorithm));
+  ck.putBytes("algorithm", config_.algorithm);
   ck.putInt("obs_dim", env_.obsDim());
   ck.putInt("act_dim", env_.actDim());
   ck.putInt("num_envs", env_.numEnvs());
@@ -266,9 +235,9 @@ void Trainer::warmStart(const GaussianPolicy& policy, const RunningNormalizer& o
 }
 
 void Trainer::load(const Checkpoint& ck) {
-  if (ck.getBytes("algorithm") != algorithmName(config_.algorithm))
+  if (ck.getBytes("algorithm") != config_.algorithm)
     throw CheckpointError("checkpoint was written by algorithm '" + ck.getBytes("algorithm") + "', this run is '" +
-                          algorithmName(config_.algorithm) + "'");
+                          config_.algorithm + "'");
   if (ck.getInt("obs_dim") != env_.obsDim() || ck.getInt("act_dim") != env_.actDim() ||
       ck.getInt("num_envs") != env_.numEnvs())
     throw CheckpointError("checkpoint dimensions (obs, act, envs) differ from this environment's");

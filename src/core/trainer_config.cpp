@@ -1,39 +1,10 @@
 #include "gail_vr/core/trainer_config.h"
 
+#include "gail_vr/core/algorithm.h"
+
 #include <stdexcept>
 
 namespace gail_vr {
-
-Algorithm parseAlgorithm(const std::string& name) {
-  if (name == "ppo") return Algorithm::Ppo;
-  if (name == "gail_vr") return Algorithm::GailVr;
-  if (name == "gail") return Algorithm::Gail;
-  if (name == "gail_gp") return Algorithm::GailGp;
-  if (name == "wgail") return Algorithm::Wgail;
-  if (name == "bc") return Algorithm::Bc;
-  if (name == "airl") return Algorithm::Airl;
-  if (name == "dagger") return Algorithm::Dagger;
-  if (name == "mgail") return Algorithm::Mgail;
-  throw std::invalid_argument("unknown algorithm '" + name +
-                              "' (expected ppo, gail_vr, gail, gail_gp, wgail, bc, airl, dagger or mgail)");
-}
-
-std::string algorithmName(Algorithm a) {
-  switch (a) {
-    case Algorithm::Ppo: return "ppo";
-    case Algorithm::GailVr: return "gail_vr";
-    case Algorithm::Gail: return "gail";
-    case Algorithm::GailGp: return "gail_gp";
-    case Algorithm::Wgail: return "wgail";
-    case Algorithm::Bc: return "bc";
-    case Algorithm::Airl: return "airl";
-    case Algorithm::Dagger: return "dagger";
-    case Algorithm::Mgail: return "mgail";
-  }
-  return "?";
-}
-
-bool isAdversarial(Algorithm a) { return a != Algorithm::Ppo && a != Algorithm::Bc && a != Algorithm::Dagger; }
 
 RewardNormalization parseRewardNormalization(const std::string& name) {
   if (name == "none") return RewardNormalization::None;
@@ -41,6 +12,12 @@ RewardNormalization parseRewardNormalization(const std::string& name) {
   if (name == "batch_return_std") return RewardNormalization::BatchReturnStd;
   throw std::invalid_argument("unknown reward_normalization '" + name + "' (expected none, return_std or batch_return_std)");
 }
+
+std::string rewardNormalizationName(RewardNormalization n) {
+  return n == RewardNormalization::None ? "none" : n == RewardNormalization::ReturnStd ? "return_std" : "batch_return_std";
+}
+
+std::string discObsNormalizerName(DiscObsNormalizer n) { return n == DiscObsNormalizer::Shared ? "shared" : "expert"; }
 
 DiscObsNormalizer parseDiscObsNormalizer(const std::string& name) {
   if (name == "shared") return DiscObsNormalizer::Shared;
@@ -66,25 +43,17 @@ void TrainerConfig::validate() const {
   require(disc_epochs > 0, "disc_epochs must be > 0");
   require(disc_minibatches > 0, "disc_minibatches must be > 0");
   require(vr_lambda >= 0, "vr_lambda must be >= 0");
-  require(algorithm != Algorithm::GailVr || vr_lambda > 0,
-          "vr_lambda must be > 0 for gail_vr (gail_vr is gail with the variance regularizer; algorithm gail is "
-          "the one without)");
-  require(isAdversarial(algorithm) || vr_lambda == 0,
-          "vr_lambda must be 0 for " + algorithmName(algorithm) + " (the regularizer acts on a discriminator's reward)");
+  const AlgorithmRecipe& recipe = findAlgorithm(algorithm);
+  require(recipe.adversarial || vr_lambda == 0,
+          "vr_lambda must be 0 for " + algorithm + " (the regularizer acts on a discriminator's reward)");
   require(reward_histogram_bins > 0, "reward_histogram_bins must be > 0");
   require(return_window > 0, "return_window must be > 0");
   require(obs_clip > 0, "obs_clip must be > 0");
-  require(algorithm == Algorithm::Airl || (!airl_state_only && !airl_reward_floor && airl_entropy_bonus),
+  // Fields that belong to one algorithm (the ROS reader refuses their keys for any other).
+  require(algorithm == "airl" || (!airl_state_only && !airl_reward_floor && airl_entropy_bonus),
           "airl_state_only, airl_reward_floor and airl_entropy_bonus are airl's");
-  require(algorithm == Algorithm::Ppo || reward_checkpoint.empty(),
+  require(algorithm == "ppo" || reward_checkpoint.empty(),
           "reward_checkpoint is ppo's (it trains on a learned reward instead of the environment's)");
-  require(algorithm != Algorithm::Dagger || bc.epochs == 0,
-          "bc.epochs must be 0 for dagger (its behaviour-cloning steps are dagger.updates per iteration)");
-  require(algorithm != Algorithm::Mgail || disc_obs_normalizer == DiscObsNormalizer::Shared,
-          "disc_obs_normalizer must be shared for mgail (policy, model and discriminator see the same inputs)");
-  require(algorithm != Algorithm::Mgail || bc.epochs == 0, "bc.epochs must be 0 for mgail");
-  require(algorithm != Algorithm::Mgail || vr_lambda == 0,
-          "vr_lambda must be 0 for mgail (the regularizer keeps a critic's advantages alive; mgail has no critic)");
   require(mgail.horizon > 0 && mgail.epochs > 0 && mgail.minibatches > 0 && mgail.model_epochs > 0 &&
               mgail.model_minibatches > 0,
           "mgail.horizon, epochs, minibatches, model_epochs and model_minibatches must be > 0");
@@ -92,15 +61,10 @@ void TrainerConfig::validate() const {
   require(dagger.beta_decay >= 0 && dagger.beta_decay <= 1, "dagger.beta_decay must be in [0, 1]");
   require(dagger.updates > 0, "dagger.updates must be > 0");
   require(dagger.keep_every > 0, "dagger.keep_every must be > 0");
-  require(algorithm != Algorithm::Bc || bc.epochs > 0, "bc.epochs must be > 0 for algorithm bc");
-  require(!(algorithm == Algorithm::Gail || algorithm == Algorithm::GailVr || algorithm == Algorithm::Airl ||
-            algorithm == Algorithm::Mgail) ||
-              discriminator.gp_coef == 0,
-          "discriminator.gp_coef must be 0 for " + algorithmName(algorithm) +
-              " (the gradient penalty is gail_gp's and wgail's)");
   for (int h : policy_hidden) require(h > 0, "policy_hidden sizes must be > 0");
   for (int h : value_hidden) require(h > 0, "value_hidden sizes must be > 0");
   for (int h : discriminator.hidden) require(h > 0, "discriminator.hidden sizes must be > 0");
+  recipe.validate(*this);
 }
 
 }  // namespace gail_vr

@@ -43,7 +43,12 @@ TrainerRosConfig loadTrainerRosConfig(const ros::NodeHandle& pnh) {
   TrainerConfig& c = out.trainer;
   TrainerNodeOptions& o = out.node;
 
-  c.algorithm = readEnum(pnh, "algorithm", "gail_vr", parseAlgorithm);
+  c.algorithm = readStringParam(pnh, "algorithm", c.algorithm);
+  try {
+    findAlgorithm(c.algorithm).defaults(c);
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(paramLabel("algorithm") + ": " + e.what());
+  }
   const int64_t max_steps = int64_t(1) << 40;
   c.total_env_steps = int64_t(readDoubleParam(pnh, "total_env_steps", double(c.total_env_steps), 1, double(max_steps)));
   c.num_steps = readIntParam(pnh, "num_steps", c.num_steps, 1, 1 << 20);
@@ -72,15 +77,14 @@ TrainerRosConfig loadTrainerRosConfig(const ros::NodeHandle& pnh) {
 
   c.normalize_obs = readBoolParam(pnh, "normalize_obs", c.normalize_obs);
   c.obs_clip = readDoubleParam(pnh, "obs_clip", c.obs_clip, 1e-3, 1e6);
-  c.reward_normalization = readEnum(pnh, "reward_normalization", c.algorithm == Algorithm::Ppo ? "return_std" : "none",
+  c.reward_normalization = readEnum(pnh, "reward_normalization", rewardNormalizationName(c.reward_normalization),
                                     parseRewardNormalization);
   c.reward_clip = readDoubleParam(pnh, "reward_clip", c.reward_clip, 1e-3, 1e9);
 
   c.discriminator.hidden = readIntListParam(pnh, "discriminator/hidden", c.discriminator.hidden, 1, kMaxLayer);
   c.discriminator.activation = readEnum(pnh, "discriminator/activation", "tanh", parseActivation);
   c.discriminator.optimizer = readOptimizer(pnh, "discriminator/", c.discriminator.optimizer);
-  const bool penalized = c.algorithm == Algorithm::GailGp || c.algorithm == Algorithm::Wgail;
-  c.discriminator.gp_coef = readDoubleParam(pnh, "discriminator/gp_coef", penalized ? 10.0 : 0.0, 0, 1e6);
+  c.discriminator.gp_coef = readDoubleParam(pnh, "discriminator/gp_coef", c.discriminator.gp_coef, 0, 1e6);
   c.discriminator.max_grad_norm = readDoubleParam(pnh, "discriminator/max_grad_norm", 0.0, 0, 1e6);
   c.airl_state_only = readBoolParam(pnh, "airl/state_only", c.airl_state_only);
   c.airl_reward_floor = readBoolParam(pnh, "airl/reward_floor", c.airl_reward_floor);
@@ -89,11 +93,11 @@ TrainerRosConfig loadTrainerRosConfig(const ros::NodeHandle& pnh) {
   c.disc_obs_normalizer = readEnum(pnh, "disc_obs_normalizer", "shared", parseDiscObsNormalizer);
   c.disc_epochs = readIntParam(pnh, "disc_epochs", c.disc_epochs, 1, 1000);
   c.disc_minibatches = readIntParam(pnh, "disc_minibatches", c.disc_minibatches, 1, 1 << 20);
-  c.vr_lambda = readDoubleParam(pnh, "vr_lambda", c.algorithm == Algorithm::GailVr ? kGailVrLambda : 0.0, 0, 1e6);
+  c.vr_lambda = readDoubleParam(pnh, "vr_lambda", c.vr_lambda, 0, 1e6);
   c.vr_scale = readEnum(pnh, "vr_scale", vrScaleName(c.vr_scale), parseVrScale);
   c.vr_center = readBoolParam(pnh, "vr_center", c.vr_center);
 
-  c.bc.epochs = readIntParam(pnh, "bc/epochs", c.algorithm == Algorithm::Bc ? 100 : 0, 0, 1 << 20);
+  c.bc.epochs = readIntParam(pnh, "bc/epochs", c.bc.epochs, 0, 1 << 20);
   c.bc.batch_size = readIntParam(pnh, "bc/batch_size", c.bc.batch_size, 1, 1 << 20);
   c.bc.optimizer = readOptimizer(pnh, "bc/", c.bc.optimizer);
   c.bc.validation_fraction = readDoubleParam(pnh, "bc/validation_fraction", c.bc.validation_fraction, 0, 0.99);

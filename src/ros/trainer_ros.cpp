@@ -118,7 +118,7 @@ void TrainerRos::publish(const IterationStats& s) {
   const ros::Time now = ros::Time::now();
   gail_vr::TrainingStats m;
   m.header.stamp = now;
-  m.algorithm = algorithmName(config_.trainer.algorithm);
+  m.algorithm = config_.trainer.algorithm;
 #define GAIL_VR_FILL(name, value) m.name = value;
   GAIL_VR_ITERATION_SCALARS(GAIL_VR_FILL)
 #undef GAIL_VR_FILL
@@ -149,7 +149,7 @@ void TrainerRos::publish(const IterationStats& s) {
   st.name = ros::this_node::getName() + ": training";
   st.hardware_id = "gail_vr";
   const bool finite = std::isfinite(s.d_loss) && std::isfinite(s.advantage_variance) && std::isfinite(s.ppo.value_loss);
-  const bool saturated = isAdversarial(config_.trainer.algorithm) && s.disc_expert_accuracy > 0.99 &&
+  const bool saturated = findAlgorithm(config_.trainer.algorithm).adversarial && s.disc_expert_accuracy > 0.99 &&
                          s.disc_policy_accuracy > 0.99;
   st.level = !finite ? diagnostic_msgs::DiagnosticStatus::ERROR
                      : saturated ? diagnostic_msgs::DiagnosticStatus::WARN : diagnostic_msgs::DiagnosticStatus::OK;
@@ -222,8 +222,8 @@ int TrainerRos::run() {
   so.eval_episodes = o.eval_episodes;
   if (o.plots) so.plot_script = ros::package::getPath("gail_vr") + "/scripts/plot_run.sh";
   // A simulator node (or dagger's expert node) can be lost mid-iteration.
-  so.keep_completed = o.sim_mode == SimMode::Ros ||
-                      (config_.trainer.algorithm == Algorithm::Dagger && o.expert_policy.empty());
+  const AlgorithmRecipe& recipe = findAlgorithm(config_.trainer.algorithm);
+  so.keep_completed = o.sim_mode == SimMode::Ros || (recipe.needs_expert && o.expert_policy.empty());
   so.name = ros::this_node::getName();
   SessionHooks hooks;
   hooks.running = [] { return ros::ok(); };
@@ -268,16 +268,15 @@ int TrainerRos::run() {
              o.sim_mode == SimMode::Ros ? "ros" : "in_process", env->obsDim(), env->actDim());
 
     Demonstrations demos;
-    if (config_.trainer.algorithm != Algorithm::Ppo) {
+    if (recipe.needs_demonstrations) {
       demos = fetchDemonstrations();
       ROS_INFO("demonstrations: %zu trajectories, %ld pairs, mean return %.2f", demos.trajectories.size(),
                long(demos.size()), demos.meanReturn());
       demonstrations_id_ = demonstrationsId(demos);
     }
     std::unique_ptr<ExpertPolicy> expert;
-    if (config_.trainer.algorithm == Algorithm::Dagger) expert = makeExpert(*env);
-    Trainer trainer(config_.trainer, *env, config_.trainer.algorithm == Algorithm::Ppo ? nullptr : &demos, o.seed,
-                    expert.get());
+    if (recipe.needs_expert) expert = makeExpert(*env);
+    Trainer trainer(config_.trainer, *env, recipe.needs_demonstrations ? &demos : nullptr, o.seed, expert.get());
     return session.run(trainer, *env, demos, trainer_task_);
   } catch (const SessionError& e) {
     throw ConfigError(paramLabel(e.what()));

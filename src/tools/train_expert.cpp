@@ -71,12 +71,10 @@ int main(int argc, char** argv) {
     sim.seed = uint64_t(seed);
     sim.reset_noise_scale = reset_noise_scale;
     MujocoVecEnv env(sim);
-    TrainerConfig cfg;
-    cfg.algorithm = Algorithm::Ppo;
+    TrainerConfig cfg = defaultConfig("ppo");
     cfg.total_env_steps = steps;
     if (batch % num_envs != 0) throw std::invalid_argument("--batch must be a multiple of --num-envs");
     cfg.num_steps = int(batch / num_envs);
-    cfg.reward_normalization = RewardNormalization::ReturnStd;
     cfg.gamma = gamma;
     cfg.gae_lambda = gae_lambda;
     cfg.ppo.epochs = int(epochs);

@@ -81,7 +81,7 @@ Demonstrations pointMassDemos() {
 
 TrainerConfig smallGail() {
   TrainerConfig c;
-  c.algorithm = Algorithm::Gail;
+  c.algorithm = "gail";
   c.num_steps = 16;
   c.total_env_steps = 1000;
   c.policy_hidden = c.value_hidden = {8};

@@ -31,7 +31,7 @@ int lines(const std::string& text) { return int(std::count(text.begin(), text.en
 
 TrainerConfig ppoConfig() {
   TrainerConfig c;
-  c.algorithm = Algorithm::Ppo;
+  c.algorithm = "ppo";
   c.total_env_steps = 4 * 64 * 6;  // 6 iterations
   c.num_steps = 64;
   c.policy_hidden = c.value_hidden = {16, 16};

@@ -96,9 +96,8 @@ RunningNormalizer statisticsOf(const Demonstrations& demos, double clip) {
   return n;
 }
 
-TrainerConfig smallConfig(Algorithm algo, int64_t steps) {
-  TrainerConfig c;
-  c.algorithm = algo;
+TrainerConfig smallConfig(const std::string& algo, int64_t steps) {
+  TrainerConfig c = defaultConfig(algo);
   c.total_env_steps = steps;
   c.num_steps = 128;
   c.policy_hidden = {32, 32};
@@ -110,8 +109,6 @@ TrainerConfig smallConfig(Algorithm algo, int64_t steps) {
   c.discriminator.hidden = {32, 32};
   c.discriminator.optimizer.learning_rate = 1e-3;
   c.disc_minibatches = 4;
-  c.reward_normalization = algo == Algorithm::Ppo ? RewardNormalization::ReturnStd : RewardNormalization::None;
-  c.vr_lambda = algo == Algorithm::GailVr ? kGailVrLambda : 0.0;
   c.mgail.model_hidden = {32, 32};
   c.mgail.model_minibatches = 8;
   c.mgail.minibatches = 4;
@@ -120,7 +117,7 @@ TrainerConfig smallConfig(Algorithm algo, int64_t steps) {
 
 TEST(Trainer, PpoLearnsThePointMassTask) {
   PointMassEnv env(8, 1);
-  Trainer t(smallConfig(Algorithm::Ppo, 150000), env, nullptr, 1);
+  Trainer t(smallConfig("ppo", 150000), env, nullptr, 1);
   t.train(nullptr);
   const double expert = expertDemos(40, 99).meanReturn();
   const double random = randomReturn(98);
@@ -136,7 +133,7 @@ TEST(Trainer, GailVrImitatesTheScriptedExpert) {
   const Demonstrations demos = expertDemos(20, 5);
   const double expert = demos.meanReturn(), random = randomReturn(6);
   PointMassEnv env(8, 2);
-  TrainerConfig c = smallConfig(Algorithm::GailVr, 150000);
+  TrainerConfig c = smallConfig("gail_vr", 150000);
   Trainer t(c, env, &demos, 2);
   IterationStats last;
   t.train([&](const IterationStats& s) { last = s; });
@@ -151,7 +148,7 @@ TEST(Trainer, GailVrImitatesTheScriptedExpert) {
 
 TEST(Trainer, SameSeedGivesBitwiseEqualParametersAndStatistics) {
   const Demonstrations demos = expertDemos(5, 5);
-  for (Algorithm algo : {Algorithm::GailVr, Algorithm::GailGp, Algorithm::Wgail, Algorithm::Ppo, Algorithm::Airl}) {
+  for (const std::string algo : {"gail_vr", "gail_gp", "wgail", "ppo", "airl"}) {
     std::vector<Eigen::VectorXd> params;
     std::vector<double> losses;
     for (int run = 0; run < 2; ++run) {
@@ -165,8 +162,8 @@ TEST(Trainer, SameSeedGivesBitwiseEqualParametersAndStatistics) {
       losses.push_back(loss_sum);
     }
     EXPECT_EQ(std::memcmp(params[0].data(), params[1].data(), sizeof(double) * params[0].size()), 0)
-        << algorithmName(algo);
-    EXPECT_EQ(std::memcmp(&losses[0], &losses[1], sizeof(double)), 0) << algorithmName(algo);
+        << algo;
+    EXPECT_EQ(std::memcmp(&losses[0], &losses[1], sizeof(double)), 0) << algo;
   }
 }
 
@@ -190,7 +187,7 @@ public:
 // iterations. Up to num_envs groups (sizes N g / G).
 TEST(Trainer, EnvGroupsArePipelined) {
   const Demonstrations demos = expertDemos(5, 5);
-  TrainerConfig c = smallConfig(Algorithm::GailVr, 7 * 4 * 2);
+  TrainerConfig c = smallConfig("gail_vr", 7 * 4 * 2);
   c.num_steps = 4;
   c.ppo.minibatches = 2;
   c.disc_minibatches = 2;
@@ -222,10 +219,10 @@ TEST(Trainer, EnvGroupsArePipelined) {
 TEST(Trainer, ResumeFromCheckpointContinuesBitwise) {
   const Demonstrations demos = expertDemos(5, 5);
   PdExpert expert;
-  for (Algorithm algo : {Algorithm::GailVr, Algorithm::Airl, Algorithm::Dagger, Algorithm::Mgail}) {
+  for (const std::string algo : {"gail_vr", "airl", "dagger", "mgail"}) {
     TrainerConfig c = smallConfig(algo, 4 * 128 * 10);
     // airl with the regularizer: its every part is in the checkpoint
-    c.vr_lambda = algo == Algorithm::Dagger || algo == Algorithm::Mgail ? 0.0 : kGailVrLambda;
+    c.vr_lambda = algo == "dagger" || algo == "mgail" ? 0.0 : kGailVrLambda;
     c.dagger.beta_decay = 0.5;
     PointMassEnv env_a(4, 3);
     Trainer straight(c, env_a, &demos, 9, &expert);
@@ -244,7 +241,7 @@ TEST(Trainer, ResumeFromCheckpointContinuesBitwise) {
     resumed.load(Checkpoint::read(path));
     EXPECT_EQ(resumed.iteration(), 2);
     const IterationStats s_resumed = resumed.iterate();
-    const std::string name = algorithmName(algo);
+    const std::string name = algo;
     EXPECT_EQ(std::memcmp(&s_straight.bc.train_nll, &s_resumed.bc.train_nll, sizeof(double)), 0) << name;
     EXPECT_EQ(s_straight.dataset_pairs, s_resumed.dataset_pairs) << name;
     EXPECT_EQ(std::memcmp(&s_straight.model_loss, &s_resumed.model_loss, sizeof(double)), 0) << name;
@@ -261,7 +258,7 @@ TEST(Trainer, ResumeFromCheckpointContinuesBitwise) {
 // A trainer checkpoint is also a policy checkpoint: the restored policy acts bitwise alike.
 TEST(Trainer, PolicyCheckpointRestoresTheSameMeanActions) {
   PointMassEnv env(4, 3);
-  Trainer t(smallConfig(Algorithm::Ppo, 4 * 128), env, nullptr, 5);
+  Trainer t(smallConfig("ppo", 4 * 128), env, nullptr, 5);
   t.iterate();
   Checkpoint ck;
   t.save(ck);
@@ -280,10 +277,10 @@ TEST(Trainer, PolicyCheckpointRestoresTheSameMeanActions) {
 // policy of other layers is refused with both layouts named.
 TEST(Trainer, WarmStartTakesThePolicyAndItsStatistics) {
   PointMassEnv env(4, 3);
-  Trainer trained(smallConfig(Algorithm::Ppo, 4 * 128), env, nullptr, 5);
+  Trainer trained(smallConfig("ppo", 4 * 128), env, nullptr, 5);
   trained.iterate();
   PointMassEnv env_b(4, 3);
-  Trainer warm(smallConfig(Algorithm::Ppo, 4 * 128), env_b, nullptr, 6);
+  Trainer warm(smallConfig("ppo", 4 * 128), env_b, nullptr, 6);
   warm.warmStart(trained.policy(), trained.obsNormalizer());
   EXPECT_EQ(warm.obsNormalizer().count(), trained.obsNormalizer().count());
   const Eigen::MatrixXd raw = (Eigen::MatrixXd(2, 3) << 0.5, -1.0, 2.0, 0.1, 0.0, -0.3).finished();
@@ -292,7 +289,7 @@ TEST(Trainer, WarmStartTakesThePolicyAndItsStatistics) {
   EXPECT_EQ(std::memcmp(expected.data(), got.data(), sizeof(double) * 3), 0);
   EXPECT_EQ(warm.iteration(), 0);
 
-  TrainerConfig wide = smallConfig(Algorithm::Ppo, 4 * 128);
+  TrainerConfig wide = smallConfig("ppo", 4 * 128);
   wide.policy_hidden = {16};
   PointMassEnv env_c(4, 3);
   Trainer other(wide, env_c, nullptr, 7);
@@ -340,7 +337,7 @@ private:
 // the policy's normalizer follows the rollouts.
 TEST(Trainer, ExpertDiscriminatorNormalizerStaysWithTheDemonstrations) {
   const Demonstrations demos = expertDemos(4, 5);
-  TrainerConfig c = smallConfig(Algorithm::Gail, 4 * 128 * 3);
+  TrainerConfig c = smallConfig("gail", 4 * 128 * 3);
   c.disc_obs_normalizer = DiscObsNormalizer::Expert;
   PointMassEnv env(4, 3);
   Trainer t(c, env, &demos, 7);
@@ -378,7 +375,7 @@ public:
 };
 
 TEST(Trainer, ResumeWithoutEnvStateRestartsTheRunningReturn) {
-  const TrainerConfig c = smallConfig(Algorithm::Ppo, 4 * 128 * 4);
+  const TrainerConfig c = smallConfig("ppo", 4 * 128 * 4);
   ASSERT_EQ(c.reward_normalization, RewardNormalization::ReturnStd);
   StatelessPointMass env_a(4, 3);
   Trainer a(c, env_a, nullptr, 9);
@@ -417,7 +414,7 @@ private:
 // Diverged env steps are counted per iteration; weights made non-finite stop the training
 // before they are used or saved, naming the iteration.
 TEST(Trainer, DivergedEnvsAreCountedAndNonFiniteWeightsStopTheTraining) {
-  const TrainerConfig c = smallConfig(Algorithm::Ppo, 4 * 128 * 4);
+  const TrainerConfig c = smallConfig("ppo", 4 * 128 * 4);
   FaultyPointMass env(4, 3, 4 * 128);  // NaN rewards from the second iteration on
   Trainer t(c, env, nullptr, 9);
   const IterationStats first = t.iterate();
@@ -450,7 +447,7 @@ TEST(Evaluation, ReturnsTheFirstEpisodesStartedWhateverOrderTheyEndIn) {
 // the observation statistics it is saved with (they did, and the saved policy saw other inputs).
 TEST(Trainer, BcKeepsTheDemonstrationsNormalizer) {
   const Demonstrations demos = expertDemos(4, 5);
-  TrainerConfig c = smallConfig(Algorithm::Bc, 4 * 128);
+  TrainerConfig c = smallConfig("bc", 4 * 128);
   c.bc.epochs = 3;
   PointMassEnv env(4, 3);
   Trainer t(c, env, &demos, 7);
@@ -466,7 +463,7 @@ TEST(Trainer, BcKeepsTheDemonstrationsNormalizer) {
 // checkpoint (they were not, and a resumed run took other steps).
 TEST(Trainer, BcResumesBitwise) {
   const Demonstrations demos = expertDemos(4, 5);
-  TrainerConfig c = smallConfig(Algorithm::Bc, 4 * 128);
+  TrainerConfig c = smallConfig("bc", 4 * 128);
   c.bc.epochs = 4;
   PointMassEnv env_a(4, 3);
   Trainer straight(c, env_a, &demos, 7);
@@ -488,7 +485,7 @@ TEST(Trainer, BcResumesBitwise) {
 
 TEST(Trainer, BadConfigAndDemonstrationsAreRefusedWithTheirName) {
   PointMassEnv env(2, 1);
-  TrainerConfig c = smallConfig(Algorithm::GailVr, 1000);
+  TrainerConfig c = smallConfig("gail_vr", 1000);
   EXPECT_THROW(Trainer(c, env, nullptr, 1), std::invalid_argument);
   c.gamma = 1.5;
   try {
@@ -500,10 +497,10 @@ TEST(Trainer, BadConfigAndDemonstrationsAreRefusedWithTheirName) {
   }
   Demonstrations wrong;
   wrong.add(Eigen::MatrixXd::Zero(3, 4), Eigen::MatrixXd::Zero(1, 4), 0.0);
-  EXPECT_THROW(Trainer(smallConfig(Algorithm::Gail, 1000), env, &wrong, 1), std::invalid_argument);
-  EXPECT_THROW(parseAlgorithm("gan"), std::invalid_argument);
+  EXPECT_THROW(Trainer(smallConfig("gail", 1000), env, &wrong, 1), std::invalid_argument);
+  EXPECT_THROW(findAlgorithm("gan"), std::invalid_argument);
   // A gradient penalty asked of gail is refused by name, not silently dropped.
-  TrainerConfig penalized = smallConfig(Algorithm::Gail, 1000);
+  TrainerConfig penalized = smallConfig("gail", 1000);
   penalized.discriminator.gp_coef = 10;
   try {
     Trainer t(penalized, env, &wrong, 1);
@@ -513,7 +510,7 @@ TEST(Trainer, BadConfigAndDemonstrationsAreRefusedWithTheirName) {
   }
   // gail_vr without its regularizer would be gail under another name; ppo and bc have no
   // discriminator for it to act on.
-  auto refusal = [&](Algorithm algo, double lambda) {
+  auto refusal = [&](const std::string& algo, double lambda) {
     TrainerConfig cfg = smallConfig(algo, 1000);
     cfg.vr_lambda = lambda;
     try {
@@ -523,35 +520,35 @@ TEST(Trainer, BadConfigAndDemonstrationsAreRefusedWithTheirName) {
     }
     return std::string();
   };
-  EXPECT_NE(refusal(Algorithm::GailVr, 0).find("vr_lambda must be > 0 for gail_vr"), std::string::npos);
-  EXPECT_NE(refusal(Algorithm::Ppo, 0.1).find("vr_lambda must be 0 for ppo"), std::string::npos);
-  EXPECT_NE(refusal(Algorithm::Bc, 0.1).find("vr_lambda must be 0 for bc"), std::string::npos);
-  EXPECT_NE(refusal(Algorithm::Mgail, 0.1).find("vr_lambda must be 0 for mgail"), std::string::npos);
+  EXPECT_NE(refusal("gail_vr", 0).find("vr_lambda must be > 0 for gail_vr"), std::string::npos);
+  EXPECT_NE(refusal("ppo", 0.1).find("vr_lambda must be 0 for ppo"), std::string::npos);
+  EXPECT_NE(refusal("bc", 0.1).find("vr_lambda must be 0 for bc"), std::string::npos);
+  EXPECT_NE(refusal("mgail", 0.1).find("vr_lambda must be 0 for mgail"), std::string::npos);
   // airl learns from transitions: a set without successors is refused, not trained on nothing.
   Demonstrations no_successors = expertDemos(1, 1);
   no_successors.has_next.assign(size_t(no_successors.size()), 0);
   try {
-    Trainer t(smallConfig(Algorithm::Airl, 1000), env, &no_successors, 1);
+    Trainer t(smallConfig("airl", 1000), env, &no_successors, 1);
     FAIL();
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("airl needs demonstrations with next observations"), std::string::npos)
         << e.what();
   }
-  TrainerConfig state_only = smallConfig(Algorithm::Gail, 1000);
+  TrainerConfig state_only = smallConfig("gail", 1000);
   state_only.airl_state_only = true;
   EXPECT_THROW(state_only.validate(), std::invalid_argument);
   // dagger without an expert has nothing to label the states with.
   try {
     Demonstrations demos = expertDemos(1, 1);
-    Trainer t(smallConfig(Algorithm::Dagger, 1000), env, &demos, 1);
+    Trainer t(smallConfig("dagger", 1000), env, &demos, 1);
     FAIL();
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("dagger needs an expert policy"), std::string::npos) << e.what();
   }
-  TrainerConfig warm = smallConfig(Algorithm::Dagger, 1000);
+  TrainerConfig warm = smallConfig("dagger", 1000);
   warm.bc.epochs = 3;
   EXPECT_THROW(warm.validate(), std::invalid_argument);
-  TrainerConfig decay = smallConfig(Algorithm::Dagger, 1000);
+  TrainerConfig decay = smallConfig("dagger", 1000);
   decay.dagger.beta_decay = 1.5;
   EXPECT_THROW(decay.validate(), std::invalid_argument);
 }
@@ -561,7 +558,7 @@ TEST(Trainer, BadConfigAndDemonstrationsAreRefusedWithTheirName) {
 RolloutBuffer firstAirlRollout(const std::function<void(TrainerConfig&)>& set) {
   const Demonstrations demos = expertDemos(5, 5);
   PointMassEnv env(4, 3);
-  TrainerConfig c = smallConfig(Algorithm::Airl, 4 * 128);
+  TrainerConfig c = smallConfig("airl", 4 * 128);
   set(c);
   Trainer t(c, env, &demos, 3);
   t.iterate();
@@ -597,7 +594,7 @@ TEST(Trainer, AirlWithoutEntropyBonusRewardsFAlone) {
 TEST(Trainer, AirlLearnedRewardIsServedToPpo) {
   const Demonstrations demos = expertDemos(20, 5);
   PointMassEnv env(8, 2);
-  TrainerConfig c = smallConfig(Algorithm::Airl, 4 * 128 * 3);
+  TrainerConfig c = smallConfig("airl", 4 * 128 * 3);
   c.airl_state_only = true;
   Trainer airl(c, env, &demos, 2);
   airl.train(nullptr);
@@ -617,7 +614,7 @@ TEST(Trainer, AirlLearnedRewardIsServedToPpo) {
   EXPECT_EQ(probe.rewards, g);
   // A ppo trainer serves it; not an airl checkpoint, or another task's: refused.
   PointMassEnv env2(4, 3);
-  TrainerConfig p = smallConfig(Algorithm::Ppo, 4 * 128);
+  TrainerConfig p = smallConfig("ppo", 4 * 128);
   p.reward_checkpoint = path;
   p.reward_normalization = RewardNormalization::None;
   Trainer ppo(p, env2, nullptr, 3);
@@ -630,7 +627,7 @@ TEST(Trainer, AirlLearnedRewardIsServedToPpo) {
   ppo.save(ppo_ck);
   EXPECT_THROW(LearnedReward(ppo_ck, 2, 1), CheckpointError);
   EXPECT_THROW(LearnedReward(Checkpoint::read(path), 3, 1), CheckpointError);
-  TrainerConfig gail = smallConfig(Algorithm::Gail, 1000);
+  TrainerConfig gail = smallConfig("gail", 1000);
   gail.reward_checkpoint = path;
   EXPECT_THROW(gail.validate(), std::invalid_argument);
   std::remove(path.c_str());
@@ -642,7 +639,7 @@ TEST(Trainer, MgailImitatesTheScriptedExpert) {
   const Demonstrations demos = expertDemos(20, 5);
   const double expert = demos.meanReturn(), random = randomReturn(6);
   PointMassEnv env(8, 2);
-  Trainer t(smallConfig(Algorithm::Mgail, 150000), env, &demos, 2);
+  Trainer t(smallConfig("mgail", 150000), env, &demos, 2);
   IterationStats last;
   t.train([&](const IterationStats& s) { last = s; });
   const double score = (meanReturn(t, 7) - random) / (expert - random);
@@ -659,7 +656,7 @@ TEST(Trainer, DaggerScheduleAndDatasetGrowth) {
   const Demonstrations demos = expertDemos(3, 5);
   PdExpert expert;
   for (double decay : {0.5, 0.0, 1.0}) {
-    TrainerConfig c = smallConfig(Algorithm::Dagger, 4 * 128 * 4);
+    TrainerConfig c = smallConfig("dagger", 4 * 128 * 4);
     c.dagger.beta_decay = decay;
     c.dagger.keep_every = 16;
     c.dagger.updates = 10;
@@ -700,7 +697,7 @@ TEST(Trainer, DaggerImitatesTheScriptedExpert) {
   const double expert_return = expertDemos(20, 5).meanReturn(), random = randomReturn(6);
   PdExpert expert;
   PointMassEnv env(8, 2);
-  TrainerConfig c = smallConfig(Algorithm::Dagger, 8 * 128 * 10);
+  TrainerConfig c = smallConfig("dagger", 8 * 128 * 10);
   Trainer t(c, env, &demos, 2, &expert);
   IterationStats last;
   t.train([&](const IterationStats& s) { last = s; });
@@ -717,7 +714,7 @@ TEST(Trainer, AirlImitatesTheScriptedExpert) {
   const double expert = demos.meanReturn(), random = randomReturn(6);
   for (bool state_only : {false, true}) {
     PointMassEnv env(8, 2);
-    TrainerConfig c = smallConfig(Algorithm::Airl, 150000);
+    TrainerConfig c = smallConfig("airl", 150000);
     c.airl_state_only = state_only;
     Trainer t(c, env, &demos, 2);
     IterationStats last;
@@ -734,22 +731,22 @@ TEST(Trainer, AirlImitatesTheScriptedExpert) {
 // the same term in both cases.
 TEST(Trainer, TheRegularizerActsOnEveryAdversarialAlgorithm) {
   const Demonstrations demos = expertDemos(5, 5);
-  auto run = [&](Algorithm algo, double lambda) {
+  auto run = [&](const std::string& algo, double lambda) {
     PointMassEnv env(4, 3);
     TrainerConfig c = smallConfig(algo, 4 * 128 * 2);
-    if (algo == Algorithm::GailGp || algo == Algorithm::Wgail) c.discriminator.gp_coef = 10;
+    if (algo == "gail_gp" || algo == "wgail") c.discriminator.gp_coef = 10;
     c.vr_lambda = lambda;
     Trainer t(c, env, &demos, 3);
     IterationStats s;
     while (!t.done()) s = t.iterate();
     return std::make_pair(Eigen::VectorXd(t.discriminator()->net().params()), s.vr_term);
   };
-  for (Algorithm algo : {Algorithm::GailGp, Algorithm::Wgail}) {
+  for (const std::string algo : {"gail_gp", "wgail"}) {
     const auto plain = run(algo, 0), regularized = run(algo, 0.1);
-    EXPECT_NE(plain.first, regularized.first) << algorithmName(algo);
-    EXPECT_TRUE(std::isfinite(plain.second) && std::isfinite(regularized.second)) << algorithmName(algo);
+    EXPECT_NE(plain.first, regularized.first) << algo;
+    EXPECT_TRUE(std::isfinite(plain.second) && std::isfinite(regularized.second)) << algo;
   }
-  const auto gail = run(Algorithm::Gail, kGailVrLambda), gail_vr = run(Algorithm::GailVr, kGailVrLambda);
+  const auto gail = run("gail", kGailVrLambda), gail_vr = run("gail_vr", kGailVrLambda);
   EXPECT_EQ(gail.first, gail_vr.first);
   EXPECT_EQ(gail.second, gail_vr.second);
 }

@@ -76,7 +76,6 @@ public:
                const RunningNormalizer& obs_norm, const Eigen::VectorXd& low, const Eigen::VectorXd& high, Rng& rng);
   double schedule(double progress) override;
   void beforeRollout(int64_t, GaussianPolicy&, Rng&, IterationStats&) override {}
-  bool learnsFromRewards() const override { return false; }
   void update(GaussianPolicy& policy, Mlp& value, RolloutBuffer& rollout, Rng& rng, IterationStats& stats) override;
   bool done(int64_t, int64_t env_steps) const override { return env_steps >= config_.total_env_steps; }
   void save(Checkpoint& ck) const override;  // "policy_opt", "mgail_model", "mgail_model_opt"

@@ -6,7 +6,8 @@
 //   BcUpdater    behaviour cloning on the demonstrations, one epoch per iteration; the rollout is
 //                only monitored
 //   DaggerUpdater  DAgger: behaviour cloning on the demonstrations and the expert's labels of the
-//                states the rollouts visited (trainer_config.h, DaggerConfig)
+//                states the rollouts visited (trainer_config.h, DaggerConfig; the rollout's
+//                expert mixing is dagger's action source, src/core/algorithms/dagger.cpp)
 #include <cstdint>
 #include <memory>
 
@@ -33,10 +34,6 @@ public:
   virtual double schedule(double progress) = 0;
   // Before the rollout of iteration `iteration` (from 1).
   virtual void beforeRollout(int64_t iteration, GaussianPolicy& policy, Rng& rng, IterationStats& stats) = 0;
-  // Whether the rollout's rewards drive the update (and so are scaled by reward_normalization).
-  virtual bool learnsFromRewards() const = 0;
-  // The probability that a step of the coming rollout takes the expert's action (dagger).
-  virtual double expertShare() const { return 0.0; }
   // After the rollout, its rewards set.
   virtual void update(GaussianPolicy& policy, Mlp& value, RolloutBuffer& rollout, Rng& rng, IterationStats& stats) = 0;
   virtual bool done(int64_t iteration, int64_t env_steps) const = 0;
@@ -51,7 +48,6 @@ public:
              std::unique_ptr<BehaviorCloning> warm_start);
   double schedule(double progress) override;
   void beforeRollout(int64_t iteration, GaussianPolicy& policy, Rng& rng, IterationStats& stats) override;
-  bool learnsFromRewards() const override { return true; }
   void update(GaussianPolicy& policy, Mlp& value, RolloutBuffer& rollout, Rng& rng, IterationStats& stats) override;
   bool done(int64_t, int64_t env_steps) const override { return env_steps >= config_.total_env_steps; }
   void save(Checkpoint& ck) const override;  // "policy_opt", "value_opt", and the warm start's "bc/"
@@ -72,7 +68,6 @@ public:
   void beforeRollout(int64_t, GaussianPolicy& policy, Rng& rng, IterationStats& stats) override {
     stats.bc = bc_->epoch(policy, rng);
   }
-  bool learnsFromRewards() const override { return false; }
   void update(GaussianPolicy&, Mlp&, RolloutBuffer&, Rng&, IterationStats&) override {}
   bool done(int64_t iteration, int64_t) const override { return iteration >= config_.bc.epochs; }
   void save(Checkpoint& ck) const override { bc_->save(ck, "bc"); }
@@ -91,9 +86,7 @@ public:
   DaggerUpdater(const TrainerConfig& config, const Eigen::MatrixXd& demo_obs, const Eigen::MatrixXd& demo_actions,
                 const RunningNormalizer& obs_norm, Eigen::Index num_policy_params);
   double schedule(double) override { return config_.bc.optimizer.learning_rate; }
-  void beforeRollout(int64_t iteration, GaussianPolicy& policy, Rng& rng, IterationStats& stats) override;
-  double expertShare() const override { return beta_; }
-  bool learnsFromRewards() const override { return false; }
+  void beforeRollout(int64_t, GaussianPolicy&, Rng&, IterationStats&) override {}
   // Adds every keep_every-th step of each env (from a random offset) with its expert label, then
   // takes the behaviour-cloning steps. rollout.expert_actions must hold the labels.
   void update(GaussianPolicy& policy, Mlp& value, RolloutBuffer& rollout, Rng& rng, IterationStats& stats) override;
@@ -107,7 +100,6 @@ private:
   Optimizer optimizer_;
   Eigen::MatrixXd obs_, actions_;  // the dataset, with spare capacity beyond pairs_
   Eigen::Index pairs_ = 0, demo_pairs_ = 0;
-  double beta_ = 1.0;
 };
 
 }  // namespace gail_vr

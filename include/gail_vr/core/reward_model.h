@@ -49,8 +49,9 @@ public:
   // The discriminator's inputs are [normalized obs; action]; with disc_obs_normalizer shared they
   // are normalized with policy_norm (the running statistics of policy and critic, which must
   // outlive this), with expert by the demonstrations' own, fixed. demos must outlive this too.
+  // loss: BCE (gail and its kin) or Wasserstein (wgail).
   AdversarialReward(const TrainerConfig& config, const Demonstrations& demos, const RunningNormalizer& policy_norm,
-                    Rng& rng);
+                    DiscriminatorLoss loss, Rng& rng);
   void label(RolloutBuffer& rollout, Rng& rng, IterationStats& stats) override;
   void save(Checkpoint& ck) const override;  // "disc", "disc_opt"
   void load(const Checkpoint& ck) override;

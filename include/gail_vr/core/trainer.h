@@ -1,16 +1,9 @@
 #pragma once
-// The learning loop over an abstract VecEnv. An algorithm is a RewardModel (where the rollout's
-// training rewards come from, reward_model.h) and a PolicyUpdater (how the policy learns from
-// them, policy_updater.h):
-//   ppo                              EnvironmentReward + PpoUpdater (the experts); with
-//                                    reward_checkpoint, LearnedReward (an airl run's g) + PpoUpdater
-//   gail, gail_vr, gail_gp, wgail    AdversarialReward + PpoUpdater
-//   airl                             AirlReward + PpoUpdater
-//   mgail                            AdversarialReward + MgailUpdater (mgail.h: a forward model
-//                                    and backpropagation through it instead of PPO)
-//   bc                               EnvironmentReward (monitored only) + BcUpdater
-//   dagger                           EnvironmentReward (monitored only) + DaggerUpdater, with an
-//                                    ExpertPolicy (expert.h) acting and labelling in the rollout
+// The learning loop over an abstract VecEnv. An algorithm is a recipe of the registry
+// (algorithm.h): a RewardModel (where the rollout's training rewards come from, reward_model.h),
+// a PolicyUpdater (how the policy learns from them, policy_updater.h) and, where the rollout does
+// not simply act with the policy, an ActionSource (action_source.h; dagger's expert mixing). The
+// recipes live in src/core/algorithms/, one file each.
 // The Trainer owns what every algorithm shares: the policy and critic, the observation
 // normalizer, the rollout, episode bookkeeping, reward scaling and the checkpoint's frame. One
 // Rng drives everything, so the same seed gives the same numbers bit for bit.
@@ -21,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "gail_vr/core/algorithm.h"
 #include "gail_vr/core/checkpoint.h"
 #include "gail_vr/core/demonstrations.h"
 #include "gail_vr/core/expert.h"
@@ -43,8 +37,8 @@ public:
 
 class Trainer {
 public:
-  // demos is required for every algorithm but ppo, expert for dagger (and used by it alone); both
-  // must outlive the trainer.
+  // demos is required where the recipe needs demonstrations (every algorithm but ppo), expert
+  // where it needs an expert (dagger); both must outlive the trainer.
   Trainer(const TrainerConfig& config, VecEnv& env, const Demonstrations* demos, uint64_t seed,
           ExpertPolicy* expert = nullptr);
 
@@ -63,7 +57,7 @@ public:
 
   GaussianPolicy& policy() { return policy_; }
   Mlp& value() { return value_; }
-  // The GAIL family's discriminator, or null (ppo, bc, airl).
+  // The GAIL family's discriminator (AdversarialReward's), or null (ppo, bc, airl, dagger).
   Discriminator* discriminator() { return adversarial_ ? &adversarial_->discriminator() : nullptr; }
   RewardModel& rewardModel() { return *reward_; }
   const RunningNormalizer& obsNormalizer() const { return obs_norm_; }
@@ -82,9 +76,9 @@ private:
   void fillRewardStats(IterationStats& stats) const;
 
   TrainerConfig config_;
+  const AlgorithmRecipe& recipe_;
   VecEnv& env_;
   const Demonstrations* demos_;
-  ExpertPolicy* expert_;  // dagger's
   Rng rng_;
   int64_t iteration_ = 0, env_steps_ = 0, num_iterations_ = 1;
 
@@ -94,6 +88,7 @@ private:
   std::unique_ptr<RewardModel> reward_;
   AdversarialReward* adversarial_ = nullptr;  // reward_, when it is adversarial
   std::unique_ptr<PolicyUpdater> updater_;
+  std::unique_ptr<ActionSource> actions_;
   RunningNormalizer return_norm_;   // running std of the discounted return, for return_std
   Eigen::VectorXd running_return_;  // (N)
 

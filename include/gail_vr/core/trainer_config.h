@@ -14,22 +14,18 @@
 
 namespace gail_vr {
 
-enum class Algorithm { Ppo, GailVr, Gail, GailGp, Wgail, Bc, Airl, Dagger, Mgail };
-// ppo | gail_vr | gail | gail_gp | wgail | bc | airl | dagger | mgail
-Algorithm parseAlgorithm(const std::string& name);
-std::string algorithmName(Algorithm a);
-bool isAdversarial(Algorithm a);
-
 // How the rewards PPO learns from are scaled (scaleRewardsByReturnStd, core/rollout.h): not at
 // all, by the run's running std of the discounted return, or by that std over each rollout alone.
 enum class RewardNormalization { None, ReturnStd, BatchReturnStd };
 RewardNormalization parseRewardNormalization(const std::string& name);  // none | return_std | batch_return_std
+std::string rewardNormalizationName(RewardNormalization n);
 
 // The observation statistics the discriminator's inputs are normalized with. shared: the running
 // normalizer of policy and critic (it moves whenever the policy's states shift, under the
 // discriminator's weights). expert: the demonstrations' statistics, fixed for the whole run.
 enum class DiscObsNormalizer { Shared, Expert };
 DiscObsNormalizer parseDiscObsNormalizer(const std::string& name);  // shared | expert
+std::string discObsNormalizerName(DiscObsNormalizer n);
 
 constexpr double kGailVrLambda = 0.1;
 
@@ -58,7 +54,7 @@ struct DaggerConfig {
 };
 
 struct TrainerConfig {
-  Algorithm algorithm = Algorithm::GailVr;
+  std::string algorithm = "gail_vr";  // a registered recipe's name (algorithm.h); its defaults: defaultConfig()
   int64_t total_env_steps = 1000000;
   int num_steps = 2048;  // T: steps per env per iteration
   // The envs are stepped in up to this many groups (one per env at most), in turn: pipelining,
@@ -111,7 +107,9 @@ struct TrainerConfig {
   int reward_histogram_bins = 20;
   int return_window = 10;  // episodes in the running mean of the true return
 
-  void validate() const;  // throws std::invalid_argument naming the bad field
+  // The shared rules, then the algorithm's own (its recipe's); throws std::invalid_argument naming
+  // the bad field, or the unknown algorithm.
+  void validate() const;
 };
 
 struct IterationStats {
