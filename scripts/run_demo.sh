@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The main job: set up, then a GAIL-VR training session on the shipped hopper demonstrations
-# (roslaunch gail_vr train.launch: sim_node + demo_node + trainer_node), with a progress line
-# per iteration and, at the end, the normalized score and the paths of the plots.
-# Extra arguments go to roslaunch (e.g. seed:=3 total_env_steps:=2000000 rviz:=true).
+# (scripts/train: roslaunch gail_vr train.launch, sim_node + demo_node + trainer_node), with a
+# progress line per iteration and, at the end, the normalized score and the paths of the plots.
+# Extra arguments go to train.launch (e.g. seed:=3 total_env_steps:=2000000 rviz:=true).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 "$root/scripts/setup.sh" > /tmp/gail_vr_setup.log 2>&1 || { tail -50 /tmp/gail_vr_setup.log; exit 1; }
@@ -14,8 +14,10 @@ source "$root/scripts/loopback.sh"
 out=${GAIL_VR_OUTPUT:-$root/build/runs/hopper_gail_vr}
 rm -rf "$out"
 start=$(date +%s)
-# The session ends when the trainer does (required node): roslaunch then reports it as "died".
-roslaunch gail_vr train.launch task:=hopper algo:=gail_vr seed:=1 output_dir:="$out" "$@" || true
+# scripts/train is train.launch exiting with the trainer's status (roslaunch's own is 0 either way).
+status=0
+"$root/scripts/train" task:=hopper algo:=gail_vr seed:=1 output_dir:="$out" "$@" || status=$?
+[ $status = 0 ] || { echo "run_demo: the session failed (exit status $status)" >&2; exit $status; }
 [ -f "$out/result.txt" ] || { echo "run_demo: the session ended without a result" >&2; exit 1; }
 echo
 echo "=== run_demo: GAIL-VR on hopper finished in $(( $(date +%s) - start )) s ==="

@@ -9,7 +9,10 @@ packages=(
   build-essential cmake git
   catkin ros-core-dev rosbash ros-message-generation ros-message-runtime
   libroscpp-dev librosbag-dev librostest-dev python3-rostest python3-roslaunch python3-rostopic python3-rosbag
-  python3-rosmaster python3-rosnode python3-rosservice python3-sensor-msgs
+  python3-rosmaster python3-rosnode python3-rosservice
+  # Python message classes of every type the nodes publish or serve, for rostopic echo / rosservice call
+  python3-std-msgs python3-std-srvs python3-sensor-msgs python3-geometry-msgs python3-visualization-msgs
+  python3-diagnostic-msgs python3-tf2-msgs python3-rosgraph-msgs python3-roscpp-msg
   libstd-msgs-dev libstd-srvs-dev libsensor-msgs-dev libgeometry-msgs-dev libvisualization-msgs-dev
   libdiagnostic-msgs-dev libtf2-dev libtf2-ros-dev libtf2-msgs-dev libroslib-dev libros-rosgraph-msgs-dev
   libmujoco-dev libmujoco-samples libqhull-dev

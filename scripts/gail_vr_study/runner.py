@@ -10,6 +10,8 @@ import time
 
 import yaml
 
+TRAIN = os.path.join(os.path.dirname(os.path.dirname(os.path.realpath(__file__))), "train")  # scripts/train
+
 
 def free_port():
     with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as s:
@@ -28,7 +30,8 @@ def is_done(run, root):
 
 
 def launch_command(run, out, threads, port):
-    return ["roslaunch", "-p", str(port), "gail_vr", "train.launch",
+    # scripts/train: train.launch, exiting with the trainer's status (roslaunch's own is 0 either way).
+    return [TRAIN, "-p", str(port),
             f"task:={run.task}", f"algo:={run.algo}", f"seed:={run.seed}", "sim_mode:=in_process",
             f"num_trajectories:={run.demos}", f"subsample:={run.subsample}", f"num_envs:={run.num_envs}",
             f"num_threads:={threads}", f"total_env_steps:={run.steps}", f"output_dir:={out}",
@@ -54,10 +57,10 @@ def execute(run, root, threads):
     start = time.monotonic()
     log_path = os.path.join(out, "train.log")
     with open(log_path, "w") as log:
-        # The session ends when the trainer (a required node) does; roslaunch then reports it as
-        # "died", so its exit code says nothing: result.txt does.
-        subprocess.run(cmd, stdout=log, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL, env=env)
+        code = subprocess.run(cmd, stdout=log, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL, env=env).returncode
     seconds = time.monotonic() - start
+    if code != 0:
+        raise RuntimeError(f"run {run.key} failed: the session exited with status {code} (see {log_path})")
     if not os.path.exists(os.path.join(out, "result.txt")):
         raise RuntimeError(f"run {run.key} ended without a result (see {log_path})")
     with open(os.path.join(out, "run.json"), "w") as f:

@@ -12,14 +12,19 @@
       lam: {params: {vr_lambda: 0.01, vr_scale: paper}, algorithms: [gail_vr]}
 
 A run is (task, variant, algorithm, seed); its directory is <root>/<study>/<task>/<variant>/<algo>/<seed>.
+Every option is checked (read_option) before any run is made, so a bad value is refused naming the
+option, the file and the variant, not met later as a failed run.
 """
 
+import glob
+import math
 import os
 import yaml
 
 KEYS = {"tasks", "algorithms", "seeds", "demos", "demos_bag", "budget", "steps", "params", "variants", "subsample",
         "num_envs"}
 VARIANT_KEYS = {"demos", "demos_bag", "budget", "steps", "params", "tasks", "algorithms", "seeds"}
+DEFAULTS = {"demos": 4, "budget": 1.0, "demos_bag": None, "steps": None, "params": {}, "subsample": 20, "num_envs": 8}
 
 
 class StudyError(Exception):
@@ -46,18 +51,83 @@ class Run:
         return os.path.join(root, self.study, self.task, self.variant, self.algo, str(self.seed))
 
 
-def _list(value, what, source):
-    if isinstance(value, (str, int)):
-        value = [value]
-    if not isinstance(value, list) or not value:
-        raise StudyError(f"{source}: '{what}' must be a non-empty list")
-    return value
+def known(package_dir, kind):
+    """The names train.launch finds a file for: config/tasks/*.yaml or config/algorithms/*.yaml."""
+    return sorted(os.path.splitext(os.path.basename(p))[0]
+                  for p in glob.glob(os.path.join(package_dir, "config", kind, "*.yaml")))
+
+
+def _is_int(value, minimum):
+    # YAML's true/false are Python ints: a boolean is never a count or a seed.
+    return isinstance(value, int) and not isinstance(value, bool) and value >= minimum
+
+
+def read_option(key, value, source, package_dir):
+    """The value of study option `key` as the runs use it, or a StudyError naming the option, where
+    it was set (`source`: the file, and the variant) and what it must be."""
+    def bad(expected):
+        raise StudyError(f"{source}: {key} must be {expected}, got {value!r}")
+
+    if key in ("tasks", "algorithms"):
+        kind = key[:-1]
+        names = [value] if isinstance(value, str) else value
+        if not isinstance(names, list) or not names or not all(isinstance(n, str) for n in names):
+            bad(f"one {kind} name or a non-empty list of them")
+        names_known = known(package_dir, key)
+        for n in names:
+            if n not in names_known:
+                raise StudyError(f"{source}: {key}: unknown {kind} '{n}' (known: {', '.join(names_known)})")
+        if key == "algorithms" and "ppo" in names:
+            raise StudyError(f"{source}: algorithms: a study compares imitation algorithms; ppo has no "
+                             "demonstrations to score against (train experts with train_expert)")
+        return names
+    if key == "seeds":
+        if isinstance(value, dict):  # per task, with 'default' for the others
+            tasks = known(package_dir, "tasks")
+            for task, seeds in value.items():
+                if task != "default" and task not in tasks:
+                    raise StudyError(f"{source}: seeds: '{task}' is neither a task nor 'default'")
+                if isinstance(seeds, dict):
+                    bad("a list of seeds per task, not a nested mapping")
+            return {task: read_option(key, seeds, f"{source}: seeds of '{task}'", package_dir)
+                    for task, seeds in value.items()}
+        seeds = value if isinstance(value, list) else [value]
+        if not seeds or not all(_is_int(s, 0) for s in seeds):
+            bad("a non-negative integer, a non-empty list of them or a mapping of tasks to such lists")
+        return seeds
+    if key in ("demos", "subsample", "num_envs", "steps"):
+        minimum = 0 if key == "demos" else 1
+        if key == "steps" and value is None:
+            return None  # the budget decides
+        if not _is_int(value, minimum):
+            bad(f"an integer >= {minimum}")
+        return value
+    if key == "budget":
+        if isinstance(value, bool) or not isinstance(value, (int, float)) or not 0 < value < math.inf:
+            bad("a positive number (the share of each task's total_env_steps)")
+        return float(value)
+    if key == "demos_bag":
+        if value is not None and (not isinstance(value, str) or not value.endswith(".bag")):
+            bad("a .bag path (with {task} for the task)")
+        return value
+    if key == "params":
+        if value is None:
+            return {}
+        if not isinstance(value, dict) or not all(isinstance(k, str) for k in value):
+            bad("a mapping of trainer parameter names to values")
+        return value
+    raise StudyError(f"{source}: unknown key '{key}'")
+
+
+def _read_options(doc, allowed, source, package_dir):
+    unknown = set(doc) - allowed
+    if unknown:
+        raise StudyError(f"{source}: unknown key(s) {sorted(map(str, unknown))} (expected some of {sorted(allowed)})")
+    return {k: read_option(k, v, source, package_dir) for k, v in doc.items() if k != "variants"}
 
 
 def _task_budget(package_dir, task):
     path = os.path.join(package_dir, "config", "tasks", f"{task}.yaml")
-    if not os.path.exists(path):
-        raise StudyError(f"unknown task '{task}': no {path}")
     with open(path) as f:
         steps = (yaml.safe_load(f) or {}).get("total_env_steps")
     if not isinstance(steps, (int, float)) or steps <= 0:
@@ -70,59 +140,43 @@ def load(path, package_dir):
     try:
         with open(path) as f:
             doc = yaml.safe_load(f)
-    except (OSError, yaml.YAMLError) as e:
+    except (OSError, ValueError, yaml.YAMLError) as e:  # ValueError: not UTF-8
         raise StudyError(f"cannot read study file {path}: {e}")
     if not isinstance(doc, dict):
         raise StudyError(f"{path}: a study file is a mapping (tasks, algorithms, seeds, ...)")
-    unknown = set(doc) - KEYS
-    if unknown:
-        raise StudyError(f"{path}: unknown key(s) {sorted(unknown)} (expected some of {sorted(KEYS)})")
+    top = dict(DEFAULTS, **_read_options(doc, KEYS, path, package_dir))
     name = os.path.splitext(os.path.basename(path))[0]
     for required in ("tasks", "algorithms", "seeds"):
         if required not in doc:
             raise StudyError(f"{path}: '{required}' is required")
     variants = doc.get("variants") or {"default": {}}
     if not isinstance(variants, dict):
-        raise StudyError(f"{path}: 'variants' must map names to overrides")
+        raise StudyError(f"{path}: variants must map variant names to overrides, got {variants!r}")
     runs = []
     for vname, v in variants.items():
         v = v or {}
-        source = f"{path}: variant '{vname}'"
-        if not isinstance(v, dict) or set(v) - VARIANT_KEYS:
-            raise StudyError(f"{source}: overrides must be a mapping of {sorted(VARIANT_KEYS)}")
-        if "/" in str(vname) or str(vname) in ("", ".", ".."):
+        source = f"{path}: variant '{vname}'" if "variants" in doc else path
+        if not isinstance(v, dict):
+            raise StudyError(f"{source}: overrides must be a mapping of {sorted(VARIANT_KEYS)}, got {v!r}")
+        if not isinstance(vname, (str, int)) or isinstance(vname, bool) or "/" in str(vname) or \
+                str(vname) in ("", ".", ".."):
             raise StudyError(f"{source}: a variant name must be a plain directory name")
-        tasks = _list(v.get("tasks", doc["tasks"]), "tasks", source)
-        algos = _list(v.get("algorithms", doc["algorithms"]), "algorithms", source)
-        seeds_of = v.get("seeds", doc["seeds"])
-        params = dict(doc.get("params") or {})
-        params.update(v.get("params") or {})
-        demos = int(v.get("demos", doc.get("demos", 4)))
-        budget = float(v.get("budget", doc.get("budget", 1.0)))
-        if demos < 0 or budget <= 0:
-            raise StudyError(f"{source}: demos must be >= 0 and budget > 0")
-        bag_pattern = v.get("demos_bag", doc.get("demos_bag"))
-        if bag_pattern is not None and (not isinstance(bag_pattern, str) or not bag_pattern.endswith(".bag")):
-            raise StudyError(f"{source}: demos_bag must be a .bag path (with {{task}} for the task), got {bag_pattern!r}")
-        for task in tasks:
-            bag = os.path.join(package_dir, bag_pattern.replace("{task}", task)) if bag_pattern else None
-            steps = v.get("steps", doc.get("steps"))
-            steps = int(steps) if steps is not None else int(round(budget * _task_budget(package_dir, task)))
-            seeds = seeds_of
-            if isinstance(seeds_of, dict):
-                if task not in seeds_of and "default" not in seeds_of:
+        opt = dict(top, **_read_options(v, VARIANT_KEYS, source, package_dir))
+        opt["params"] = dict(top["params"], **opt["params"])
+        for task in opt["tasks"]:
+            bag = os.path.join(package_dir, opt["demos_bag"].replace("{task}", task)) if opt["demos_bag"] else None
+            steps = opt["steps"]
+            if steps is None:
+                steps = int(round(opt["budget"] * _task_budget(package_dir, task)))
+                if steps < 1:
+                    raise StudyError(f"{source}: budget {opt['budget']!r} leaves {task} no env step")
+            seeds = opt["seeds"]
+            if isinstance(seeds, dict):
+                if task not in seeds and "default" not in seeds:
                     raise StudyError(f"{source}: seeds names neither '{task}' nor 'default'")
-                seeds = seeds_of.get(task, seeds_of.get("default"))
-            seeds = _list(seeds, "seeds", source)
-            for algo in algos:
-                if not os.path.exists(os.path.join(package_dir, "config", "algorithms", f"{algo}.yaml")):
-                    raise StudyError(f"{source}: unknown algorithm '{algo}'")
-                if algo == "ppo":
-                    raise StudyError(f"{source}: a study compares imitation algorithms; ppo has no demonstrations "
-                                     "to score against (train experts with train_expert)")
+                seeds = seeds.get(task, seeds.get("default"))
+            for algo in opt["algorithms"]:
                 for seed in seeds:
-                    if not isinstance(seed, int) or seed < 0:
-                        raise StudyError(f"{source}: seeds must be non-negative integers, got {seed!r}")
-                    runs.append(Run(name, task, str(vname), algo, seed, demos, steps, params,
-                                    int(doc.get("subsample", 20)), int(doc.get("num_envs", 8)), bag))
+                    runs.append(Run(name, task, str(vname), algo, seed, opt["demos"], steps, opt["params"],
+                                    opt["subsample"], opt["num_envs"], bag))
     return name, runs, variants

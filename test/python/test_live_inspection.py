@@ -1,0 +1,134 @@
+"""The README's live inspection of a session works on this machine: `rostopic echo` of every topic the
+session's nodes publish and `rosservice info` of every service they offer load their Python message
+classes (the python3-*-msgs / -srvs packages scripts/setup.sh installs), and the safe services answer
+a real `rosservice call`. A ros-mode session (sim_node with its rviz topics, demo_node, trainer)
+runs until the checks are done and is then interrupted."""
+
+import os
+import re
+import signal
+import subprocess
+import sys
+import time
+
+import rosgraph
+
+package_dir = os.path.dirname(os.path.dirname(os.path.dirname(os.path.realpath(__file__))))
+sys.path.insert(0, os.path.join(package_dir, "scripts"))
+from gail_vr_study.runner import free_port, ros_env  # noqa: E402
+
+TINY = os.path.join(package_dir, "test", "trainer", "tiny.yaml")
+# train.launch as with rviz:=true (the simulator publishes tf, /joint_states, markers) without rviz.
+LAUNCH = """<launch>
+  <include file="$(find gail_vr)/launch/train.launch">
+    <arg name="task" value="inverted_pendulum"/> <arg name="algo" value="gail"/> <arg name="seed" value="1"/>
+    <arg name="sim_mode" value="ros"/> <arg name="num_trajectories" value="2"/> <arg name="num_envs" value="2"/>
+    <arg name="num_threads" value="1"/> <arg name="total_env_steps" value="100000000"/>
+    <arg name="output_dir" value="{out}"/> <arg name="params" value="{params}"/>
+  </include>
+  <param name="/sim/visualize" value="true"/>
+</launch>
+"""
+CORE_TOPICS = {"/trainer/stats", "/trainer/d_loss", "/trainer/advantage_variance", "/trainer/rewards", "/diagnostics",
+               "/tf", "/joint_states", "/sim/step", "/sim/action", "/sim/markers", "/demo/demonstrations",
+               "/demo/summary", "/rosout", "/rosout_agg"}
+# What a message of each topic must show (beyond arriving at all).
+SHOWS = {"/trainer/stats": 'algorithm: "gail"', "/tf": "child_frame_id:", "/joint_states": "position:",
+         "/trainer/d_loss": "data: ", "/sim/step": "num_envs: 2\n", "/diagnostics": "/trainer: training"}
+SERVICE_TYPES = {"/trainer/save_checkpoint": "std_srvs/Trigger", "/sim/get_task_info": "gail_vr/GetTaskInfo",
+                 "/sim/reset": "gail_vr/Reset", "/demo/get_demonstrations": "gail_vr/GetDemonstrations"}
+NODE_SERVICE_TYPES = {"get_loggers": "roscpp/GetLoggers", "set_logger_level": "roscpp/SetLoggerLevel"}  # every node's
+ROS_TOOLS = ("/rostopic_", "/rosservice_", "/test_live_inspection")
+
+
+def start(cmd, env):
+    return subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL, env=env,
+                            text=True, start_new_session=True)
+
+
+def finish(procs, timeout=30):
+    """Each process's (exit code, output), all run at once."""
+    deadline = time.monotonic() + timeout
+    results = {}
+    for key, p in procs.items():
+        try:
+            out = p.communicate(timeout=max(0.1, deadline - time.monotonic()))[0]
+        except subprocess.TimeoutExpired:
+            os.killpg(p.pid, signal.SIGKILL)
+            out = p.communicate()[0] + "\n(timed out)"
+        results[key] = (p.returncode, out)
+    return results
+
+
+def wait_for(condition, what, seconds, session=None):
+    deadline = time.monotonic() + seconds
+    while not condition():
+        assert session is None or session.poll() is None, session.communicate()[0][-3000:]
+        assert time.monotonic() < deadline, f"no {what} after {seconds} s"
+        time.sleep(0.2)
+
+
+def test_every_topic_and_service_of_a_session_answers(tmp_path):
+    port = free_port()
+    env = ros_env(port, tmp_path / "ros_log")
+    out = tmp_path / "run"
+    params = tmp_path / "params.yaml"  # interrupted mid-step, the trainer gives up on the reply after 2 s
+    params.write_text(open(TINY).read() + "step_timeout: 2\n")
+    launch = tmp_path / "session.launch"
+    launch.write_text(LAUNCH.format(out=out, params=params))
+    api = rosgraph.Master("/test_live_inspection", master_uri=env["ROS_MASTER_URI"])
+    core = start(["roscore", "-p", str(port)], env)  # the master and the rosout node (/rosout_agg)
+    early, session = {}, None
+
+    def subscribed(topic):
+        return api.is_online() and dict(api.getSystemState()[1]).get(topic)
+
+    try:
+        # The nodes log at start only, so /rosout and /rosout_agg are subscribed before they start;
+        # rostopic echo waits for a topic's type, which /rosout has once the first echo (a node) runs.
+        wait_for(lambda: subscribed("/rosout"), "rosout node", 30)
+        early["/rosout_agg"] = start(["rostopic", "echo", "-n", "1", "/rosout_agg"], env)
+        wait_for(lambda: len(subscribed("/rosout_agg") or []) == 1, "/rosout_agg subscriber", 30)
+        early["/rosout"] = start(["rostopic", "echo", "-n", "1", "/rosout"], env)
+        wait_for(lambda: len(subscribed("/rosout") or []) == 2, "/rosout subscriber", 30)
+        session = start(["roslaunch", "-p", str(port), str(launch)], env)
+        progress = out / "progress.csv"
+        wait_for(lambda: progress.exists() and len(progress.read_text().splitlines()) >= 2, "iteration", 60, session)
+
+        publishers, _, services = api.getSystemState()
+        nodes = {n for _, ns in publishers + services for n in ns if not n.startswith(ROS_TOOLS)}
+        assert {"/sim", "/demo", "/trainer", "/rosout"} <= nodes
+        topics = {t for t, ns in publishers if set(ns) & nodes}
+        assert CORE_TOPICS <= topics, sorted(topics)
+        served = {s for s, ns in services if set(ns) & nodes}
+        assert set(SERVICE_TYPES) <= served, sorted(served)
+
+        echo = {t: start(["rostopic", "echo", "-n", "1", t], env) for t in sorted(topics - set(early))}
+        info = {s: start(["rosservice", "info", s], env) for s in sorted(served)}
+        echoed = finish({**early, **echo})
+        informed = finish(info)
+        for topic, (code, text) in echoed.items():
+            assert code == 0 and text.rstrip().endswith("---"), f"rostopic echo {topic}: exit {code}\n{text[-2000:]}"
+            assert SHOWS.get(topic, "") in text, f"rostopic echo {topic}:\n{text[-2000:]}"
+        for topic in early:  # a start-up line of a session's node, relayed by rosout to /rosout_agg
+            assert re.search(r'^name: "/(sim|demo|trainer)"$', echoed[topic][1], re.M), echoed[topic][1]
+        for service, (code, text) in informed.items():
+            kind = SERVICE_TYPES.get(service) or NODE_SERVICE_TYPES.get(service.rsplit("/", 1)[1], "")
+            assert code == 0 and f"Type: {kind}" in text and "Args:" in text, \
+                f"rosservice info {service}: exit {code}\n{text}"
+
+        # Real calls on the services that change nothing a session depends on.
+        calls = {"/trainer/save_checkpoint": "success: True\nmessage: \"wrote " + str(out / "checkpoint.ck"),
+                 "/sim/get_task_info": 'task: "inverted_pendulum"', "/demo/get_demonstrations": "ok: True"}
+        calls.update({f"{n}/get_loggers": "loggers:" for n in sorted(nodes)})
+        answered = finish({s: start(["rosservice", "call", s], env) for s in calls})
+        for service, (code, text) in answered.items():
+            assert code == 0 and calls[service] in text, f"rosservice call {service}: exit {code}\n{text[-2000:]}"
+        assert (out / "checkpoint.ck").exists()
+    finally:
+        if session is not None and session.poll() is None:
+            session.send_signal(signal.SIGINT)  # roslaunch stops the session's nodes
+            finish({"session": session}, timeout=30)
+        finish(early, timeout=1)
+        core.send_signal(signal.SIGINT)
+        finish({"roscore": core}, timeout=20)

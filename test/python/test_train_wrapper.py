@@ -1,0 +1,98 @@
+"""scripts/train (rosrun gail_vr train): train.launch exiting with the trainer's exit status, where
+roslaunch exits 0 whatever the required trainer's code: 0 for a finished session, the trainer's
+code for a bad parameter, non-zero for a session whose simulator node was lost; the study runner
+reports a failed session's status."""
+
+import os
+import signal
+import subprocess
+import sys
+import time
+import xmlrpc.client
+
+import pytest
+import rosgraph
+
+package_dir = os.path.dirname(os.path.dirname(os.path.dirname(os.path.realpath(__file__))))
+sys.path.insert(0, os.path.join(package_dir, "scripts"))
+from gail_vr_study import runner, spec  # noqa: E402
+from gail_vr_study.runner import free_port, ros_env  # noqa: E402
+
+TRAIN = os.path.join(package_dir, "scripts", "train")
+TINY = os.path.join(package_dir, "test", "trainer", "tiny.yaml")
+
+
+def session(tmp_path, *args, params=TINY):
+    """The wrapper's command for a tiny inverted_pendulum session on a master of its own, and its environment."""
+    port = free_port()
+    cmd = [TRAIN, "-p", str(port), "task:=inverted_pendulum", "algo:=gail", "seed:=1", "num_trajectories:=2",
+           "num_envs:=2", "num_threads:=1", f"output_dir:={tmp_path / 'run'}", f"params:={params}", *args]
+    return cmd, ros_env(port, tmp_path / "ros_log")
+
+
+def run(cmd, env, timeout=120):
+    p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, stdin=subprocess.DEVNULL, env=env,
+                         text=True, start_new_session=True)
+    try:
+        out, err = p.communicate(timeout=timeout)
+    except subprocess.TimeoutExpired:
+        os.killpg(p.pid, signal.SIGKILL)  # roslaunch and its nodes too
+        p.communicate()
+        raise
+    return p.returncode, out, err
+
+
+def test_a_finished_session_exits_0(tmp_path):
+    cmd, env = session(tmp_path, "sim_mode:=in_process", "total_env_steps:=256")
+    code, out, err = run(cmd, env)
+    assert code == 0, (out + err)[-3000:]
+    assert "task inverted_pendulum, algorithm gail, seed 1" in (tmp_path / "run" / "result.txt").read_text()
+    assert "train:" not in err
+
+
+def test_a_bad_parameter_exits_with_the_trainers_code(tmp_path):
+    cmd, env = session(tmp_path, "sim_mode:=in_process", "total_env_steps:=256", "env_groups:=0")
+    code, out, err = run(cmd, env)
+    assert "/trainer: ~env_groups must be in [1, 4096], got 0 (int)" in err, (out + err)[-3000:]
+    assert "process has died [pid" in err and "exit code 2," in err  # roslaunch's report, which it exits 0 after
+    assert code == 2
+    assert err.rstrip().endswith("train: the trainer node exited with code 2")
+    assert not (tmp_path / "run" / "result.txt").exists()
+
+
+def test_a_lost_simulator_exits_non_zero(tmp_path):
+    params = tmp_path / "params.yaml"  # a lost step reply is given up after 2 s, not the default 10
+    params.write_text(open(TINY).read() + "step_timeout: 2\n")
+    cmd, env = session(tmp_path, "sim_mode:=ros", "total_env_steps:=10000000", params=params)
+    p = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, stdin=subprocess.DEVNULL, env=env,
+                         text=True, start_new_session=True)
+    try:
+        progress = tmp_path / "run" / "progress.csv"
+        deadline = time.monotonic() + 60
+        while not (progress.exists() and len(progress.read_text().splitlines()) >= 2):  # a first iteration done
+            assert p.poll() is None and time.monotonic() < deadline, "the session did not start iterating"
+            time.sleep(0.2)
+        master = rosgraph.Master("/test_train_wrapper", master_uri=env["ROS_MASTER_URI"])
+        _, _, pid = xmlrpc.client.ServerProxy(master.lookupNode("/sim")).getPid("/test_train_wrapper")
+        os.kill(pid, signal.SIGKILL)
+        err = p.communicate(timeout=60)[1]
+    finally:
+        if p.poll() is None:
+            os.killpg(p.pid, signal.SIGKILL)
+            p.communicate()
+    assert p.returncode == 1, err[-3000:]
+    # roslaunch sees the required sim_node die and stops the session, or the trainer sees the
+    # simulator gone first and fails: either way a failure, not the 0 roslaunch exits with.
+    assert ("train: the session ended without the trainer node's exit status (the required node sim died first)"
+            in err or "train: the trainer node exited with code 1" in err), err[-3000:]
+    assert not (tmp_path / "run" / "result.txt").exists()
+
+
+def test_the_study_runner_reports_a_failed_sessions_status(tmp_path):
+    run = spec.Run("s", "inverted_pendulum", "default", "gail", 1, 2, 256,
+                   {"eval_episodes": 2, "num_steps": 64, "vr_lambda": -1}, 20, 2)
+    with pytest.raises(RuntimeError) as e:
+        runner.execute(run, str(tmp_path), 1)
+    log = tmp_path / "s" / "inverted_pendulum" / "default" / "gail" / "1" / "train.log"
+    assert str(e.value) == f"run inverted_pendulum/default/gail/1 failed: the session exited with status 2 (see {log})"
+    assert "/trainer: ~vr_lambda must be a number in [0, 1e+06], got -1 (int)" in log.read_text()
