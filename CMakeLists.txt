@@ -123,6 +123,7 @@ include(cmake/demo.cmake)
 # gail_vr_ros: the ROS wrappers (DESIGN §2); only these targets see the catkin include dirs.
 add_library(gail_vr_ros
   src/ros/demo_ros.cpp
+  src/ros/param_table.cpp
   src/ros/params.cpp
   src/ros/ros_expert.cpp
   src/ros/ros_vec_env.cpp

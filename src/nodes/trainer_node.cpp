@@ -3,6 +3,8 @@
 #include <ros/ros.h>
 
 #include <csignal>
+#include <cstdio>
+#include <cstring>
 
 #include "gail_vr/ros/trainer_ros.h"
 
@@ -10,6 +12,13 @@ int main(int argc, char** argv) {
   // A file-size limit (ulimit -f) then fails a write with EFBIG, which the session reports like
   // a full disk, instead of killing the process.
   std::signal(SIGXFSZ, SIG_IGN);
+  for (int i = 1; i < argc; ++i)
+    if (!std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "-h")) {
+      std::printf("usage: rosrun gail_vr trainer_node [_param:=value ...]   (_describe:=true lists them for an "
+                  "algorithm's defaults)\nparameters (algorithm gail_vr's defaults):\n%s",
+                  gail_vr::describeTrainerParams().c_str());
+      return 0;
+    }
   ros::init(argc, argv, "trainer");
   ros::NodeHandle nh, pnh("~");
   try {

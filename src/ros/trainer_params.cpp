@@ -5,188 +5,174 @@
 #include <set>
 #include <sstream>
 
+#include "gail_vr/ros/param_table.h"
 #include "gail_vr/ros/trainer_ros.h"
 
 namespace gail_vr {
 
 namespace {
 const int kMaxLayer = 4096;
+constexpr ParamRole L = ParamRole::Learning, P = ParamRole::Plumbing;
 
-OptimizerConfig readOptimizer(const ros::NodeHandle& pnh, const std::string& prefix, OptimizerConfig c) {
-  const std::string type = readStringParam(pnh, prefix + "optimizer", c.type == OptimizerType::Adam ? "adam" : "rmsprop");
-  try {
-    c.type = parseOptimizerType(type);
-  } catch (const std::invalid_argument& e) {
-    throw ConfigError(paramLabel(prefix + "optimizer") + ": " + e.what());
-  }
-  c.learning_rate = readDoubleParam(pnh, prefix + "learning_rate", c.learning_rate, 1e-12, 10);
-  c.eps = readDoubleParam(pnh, prefix + "eps", c.eps, 1e-16, 1);
-  c.alpha = readDoubleParam(pnh, prefix + "alpha", c.alpha, 0, 1);
-  c.beta1 = readDoubleParam(pnh, prefix + "beta1", c.beta1, 0, 1);
-  c.beta2 = readDoubleParam(pnh, prefix + "beta2", c.beta2, 0, 1);
-  return c;
+std::string optimizerTypeName(OptimizerType t) { return t == OptimizerType::Adam ? "adam" : "rmsprop"; }
+
+// An optimizer's settings under `prefix` ("policy/": ~policy/learning_rate, ...).
+void addOptimizer(ParamTable& t, const std::string& prefix, OptimizerConfig& c, const std::string& whose) {
+  t.addChoice(prefix + "optimizer", c.type, parseOptimizerType, optimizerTypeName, "adam | rmsprop", L,
+              whose + ": optimizer");
+  t.add(prefix + "learning_rate", c.learning_rate, 1e-12, 10, L, whose + ": learning rate");
+  t.add(prefix + "eps", c.eps, 1e-16, 1, L, whose + ": the optimizer's epsilon");
+  t.add(prefix + "alpha", c.alpha, 0, 1, L, whose + ": RMSprop's smoothing");
+  t.add(prefix + "beta1", c.beta1, 0, 1, L, whose + ": Adam's first-moment decay");
+  t.add(prefix + "beta2", c.beta2, 0, 1, L, whose + ": Adam's second-moment decay");
 }
 
-template <typename Parse>
-auto readEnum(const ros::NodeHandle& pnh, const std::string& name, const std::string& def, Parse parse) {
-  const std::string value = readStringParam(pnh, name, def);
-  try {
-    return parse(value);
-  } catch (const std::invalid_argument& e) {
-    throw ConfigError(paramLabel(name) + ": " + e.what());
-  }
-}
-}  // namespace
-
-TrainerRosConfig loadTrainerRosConfig(const ros::NodeHandle& pnh) {
+// The trainer node's table; with pnh null it only declares (the --help listing, algorithm's defaults).
+TrainerRosConfig readTrainerTable(ParamTable& t, const ros::NodeHandle* pnh) {
   TrainerRosConfig out;
   TrainerConfig& c = out.trainer;
   TrainerNodeOptions& o = out.node;
 
-  c.algorithm = readStringParam(pnh, "algorithm", c.algorithm);
+  t.add("algorithm", c.algorithm, L, "the algorithm: " + algorithmList());
   try {
-    findAlgorithm(c.algorithm).defaults(c);
+    findAlgorithm(c.algorithm).defaults(c);  // what the later defaults below are
   } catch (const std::invalid_argument& e) {
     throw ConfigError(paramLabel("algorithm") + ": " + e.what());
   }
-  const int64_t max_steps = int64_t(1) << 40;
-  c.total_env_steps = int64_t(readDoubleParam(pnh, "total_env_steps", double(c.total_env_steps), 1, double(max_steps)));
-  c.num_steps = readIntParam(pnh, "num_steps", c.num_steps, 1, 1 << 20);
-  c.env_groups = readIntParam(pnh, "env_groups", c.env_groups, 1, 4096);
-  c.gamma = readDoubleParam(pnh, "gamma", c.gamma, 1e-6, 1);
-  c.gae_lambda = readDoubleParam(pnh, "gae_lambda", c.gae_lambda, 0, 1);
-  c.policy_hidden = readIntListParam(pnh, "policy_hidden", c.policy_hidden, 1, kMaxLayer);
-  c.value_hidden = readIntListParam(pnh, "value_hidden", c.value_hidden, 1, kMaxLayer);
-  c.activation = readEnum(pnh, "activation", "tanh", parseActivation);
-  c.init_log_std = readDoubleParam(pnh, "init_log_std", c.init_log_std, -10, 5);
-  c.policy_optimizer = readOptimizer(pnh, "policy/", c.policy_optimizer);
-  c.value_optimizer = readOptimizer(pnh, "value/", c.value_optimizer);
-  c.anneal_learning_rate = readBoolParam(pnh, "anneal_learning_rate", c.anneal_learning_rate);
+  // Sections of the other algorithms are not this session's.
+  for (const AlgorithmRecipe& r : algorithms())
+    if (!r.section.empty() && r.name != c.algorithm)
+      t.reserveSection(r.section, "is " + r.name + "'s, and this session runs " + c.algorithm);
 
-  c.ppo.epochs = readIntParam(pnh, "ppo/epochs", c.ppo.epochs, 1, 1000);
-  c.ppo.minibatches = readIntParam(pnh, "ppo/minibatches", c.ppo.minibatches, 1, 1 << 20);
-  c.ppo.clip = readDoubleParam(pnh, "ppo/clip", c.ppo.clip, 1e-6, 10);
-  c.ppo.clip_value_loss = readBoolParam(pnh, "ppo/clip_value_loss", c.ppo.clip_value_loss);
-  c.ppo.value_coef = readDoubleParam(pnh, "ppo/value_coef", c.ppo.value_coef, 0, 1e3);
-  c.ppo.entropy_coef = readDoubleParam(pnh, "ppo/entropy_coef", c.ppo.entropy_coef, -1, 1);
-  c.ppo.max_grad_norm = readDoubleParam(pnh, "ppo/max_grad_norm", c.ppo.max_grad_norm, 0, 1e6);
-  c.ppo.target_kl = readDoubleParam(pnh, "ppo/target_kl", c.ppo.target_kl, 0, 10);
-  c.ppo.min_log_std = readDoubleParam(pnh, "ppo/min_log_std", c.ppo.min_log_std, -20, 5);
-  c.ppo.max_log_std = readDoubleParam(pnh, "ppo/max_log_std", c.ppo.max_log_std, -20, 5);
-  c.ppo.normalize_advantages = readBoolParam(pnh, "ppo/normalize_advantages", c.ppo.normalize_advantages);
+  t.add("total_env_steps", c.total_env_steps, 1, int64_t(1) << 40, P, "env steps of the whole run");
+  t.add("num_steps", c.num_steps, 1, 1 << 20, L, "steps per env per iteration (the rollout's length)");
+  t.add("env_groups", c.env_groups, 1, 4096, L, "envs stepped in this many groups in turn (pipelining)");
+  t.add("gamma", c.gamma, 1e-6, 1, L, "discount");
+  t.add("gae_lambda", c.gae_lambda, 0, 1, L, "GAE's lambda");
+  t.add("policy_hidden", c.policy_hidden, 1, kMaxLayer, L, "the policy's hidden layer sizes");
+  t.add("value_hidden", c.value_hidden, 1, kMaxLayer, L, "the critic's hidden layer sizes");
+  t.addChoice("activation", c.activation, parseActivation, activationName, "tanh | relu", L,
+              "policy and critic activation");
+  t.add("init_log_std", c.init_log_std, -10, 5, L, "the policy's initial log standard deviation");
+  addOptimizer(t, "policy/", c.policy_optimizer, "policy");
+  addOptimizer(t, "value/", c.value_optimizer, "critic");
+  t.add("anneal_learning_rate", c.anneal_learning_rate, L, "learning rates decay linearly to 0 over the run");
 
-  c.normalize_obs = readBoolParam(pnh, "normalize_obs", c.normalize_obs);
-  c.obs_clip = readDoubleParam(pnh, "obs_clip", c.obs_clip, 1e-3, 1e6);
-  c.reward_normalization = readEnum(pnh, "reward_normalization", rewardNormalizationName(c.reward_normalization),
-                                    parseRewardNormalization);
-  c.reward_clip = readDoubleParam(pnh, "reward_clip", c.reward_clip, 1e-3, 1e9);
+  t.add("ppo/epochs", c.ppo.epochs, 1, 1000, L, "PPO epochs per iteration");
+  t.add("ppo/minibatches", c.ppo.minibatches, 1, 1 << 20, L, "PPO minibatches per epoch");
+  t.add("ppo/clip", c.ppo.clip, 1e-6, 10, L, "PPO's ratio clip");
+  t.add("ppo/clip_value_loss", c.ppo.clip_value_loss, L, "clip the critic's loss as the ratio");
+  t.add("ppo/value_coef", c.ppo.value_coef, 0, 1e3, L, "weight of the critic's loss");
+  t.add("ppo/entropy_coef", c.ppo.entropy_coef, -1, 1, L, "weight of the entropy bonus");
+  t.add("ppo/max_grad_norm", c.ppo.max_grad_norm, 0, 1e6, L, "gradient-norm clip (0: none)");
+  t.add("ppo/target_kl", c.ppo.target_kl, 0, 10, L, "> 0: stop an iteration's epochs beyond this approximate KL");
+  t.add("ppo/min_log_std", c.ppo.min_log_std, -20, 5, L, "floor on the policy's log-std");
+  t.add("ppo/max_log_std", c.ppo.max_log_std, -20, 5, L, "ceiling on the policy's log-std");
+  t.add("ppo/normalize_advantages", c.ppo.normalize_advantages, L, "normalize each minibatch's advantages");
 
-  c.discriminator.hidden = readIntListParam(pnh, "discriminator/hidden", c.discriminator.hidden, 1, kMaxLayer);
-  c.discriminator.activation = readEnum(pnh, "discriminator/activation", "tanh", parseActivation);
-  c.discriminator.optimizer = readOptimizer(pnh, "discriminator/", c.discriminator.optimizer);
-  c.discriminator.gp_coef = readDoubleParam(pnh, "discriminator/gp_coef", c.discriminator.gp_coef, 0, 1e6);
-  c.discriminator.max_grad_norm = readDoubleParam(pnh, "discriminator/max_grad_norm", 0.0, 0, 1e6);
-  c.airl_state_only = readBoolParam(pnh, "airl/state_only", c.airl_state_only);
-  c.airl_reward_floor = readBoolParam(pnh, "airl/reward_floor", c.airl_reward_floor);
-  c.airl_entropy_bonus = readBoolParam(pnh, "airl/entropy_bonus", c.airl_entropy_bonus);
-  c.reward_checkpoint = readStringParam(pnh, "reward_checkpoint", c.reward_checkpoint);
-  c.disc_obs_normalizer = readEnum(pnh, "disc_obs_normalizer", "shared", parseDiscObsNormalizer);
-  c.disc_epochs = readIntParam(pnh, "disc_epochs", c.disc_epochs, 1, 1000);
-  c.disc_minibatches = readIntParam(pnh, "disc_minibatches", c.disc_minibatches, 1, 1 << 20);
-  c.vr_lambda = readDoubleParam(pnh, "vr_lambda", c.vr_lambda, 0, 1e6);
-  c.vr_scale = readEnum(pnh, "vr_scale", vrScaleName(c.vr_scale), parseVrScale);
-  c.vr_center = readBoolParam(pnh, "vr_center", c.vr_center);
+  t.add("normalize_obs", c.normalize_obs, L, "running observation normalization");
+  t.add("obs_clip", c.obs_clip, 1e-3, 1e6, L, "normalized observations are clipped to +-this");
+  t.addChoice("reward_normalization", c.reward_normalization, parseRewardNormalization, rewardNormalizationName,
+              "none | return_std | batch_return_std", L, "how the training rewards are scaled");
+  t.add("reward_clip", c.reward_clip, 1e-3, 1e9, L, "scaled rewards are clipped to +-this");
 
-  c.bc.epochs = readIntParam(pnh, "bc/epochs", c.bc.epochs, 0, 1 << 20);
-  c.bc.batch_size = readIntParam(pnh, "bc/batch_size", c.bc.batch_size, 1, 1 << 20);
-  c.bc.optimizer = readOptimizer(pnh, "bc/", c.bc.optimizer);
-  c.bc.validation_fraction = readDoubleParam(pnh, "bc/validation_fraction", c.bc.validation_fraction, 0, 0.99);
-  c.mgail.model_hidden = readIntListParam(pnh, "mgail/model_hidden", c.mgail.model_hidden, 1, kMaxLayer);
-  c.mgail.model_optimizer = readOptimizer(pnh, "mgail/model_", c.mgail.model_optimizer);
-  c.mgail.model_epochs = readIntParam(pnh, "mgail/model_epochs", c.mgail.model_epochs, 1, 1000);
-  c.mgail.model_minibatches = readIntParam(pnh, "mgail/model_minibatches", c.mgail.model_minibatches, 1, 1 << 20);
-  c.mgail.horizon = readIntParam(pnh, "mgail/horizon", c.mgail.horizon, 1, 1 << 20);
-  c.mgail.epochs = readIntParam(pnh, "mgail/epochs", c.mgail.epochs, 1, 1000);
-  c.mgail.minibatches = readIntParam(pnh, "mgail/minibatches", c.mgail.minibatches, 1, 1 << 20);
-  c.dagger.beta_decay = readDoubleParam(pnh, "dagger/beta_decay", c.dagger.beta_decay, 0, 1);
-  c.dagger.updates = readIntParam(pnh, "dagger/updates", c.dagger.updates, 1, 1 << 24);
-  c.dagger.keep_every = readIntParam(pnh, "dagger/keep_every", c.dagger.keep_every, 1, 1 << 20);
-  c.reward_histogram_bins = readIntParam(pnh, "reward_histogram_bins", c.reward_histogram_bins, 1, 10000);
-  c.return_window = readIntParam(pnh, "return_window", c.return_window, 1, 100000);
+  t.add("discriminator/hidden", c.discriminator.hidden, 1, kMaxLayer, L, "the discriminator's hidden layer sizes");
+  t.addChoice("discriminator/activation", c.discriminator.activation, parseActivation, activationName, "tanh | relu",
+              L, "the discriminator's activation");
+  addOptimizer(t, "discriminator/", c.discriminator.optimizer, "discriminator");
+  t.add("discriminator/gp_coef", c.discriminator.gp_coef, 0, 1e6, L, "gradient penalty weight (gail_gp, wgail)");
+  t.add("discriminator/max_grad_norm", c.discriminator.max_grad_norm, 0, 1e6, L, "gradient-norm clip (0: none)");
+  t.add("airl/state_only", c.airl_state_only, L, "airl: g(s) instead of g(s, a), the reward that transfers");
+  t.add("airl/reward_floor", c.airl_reward_floor, L, "airl: the rollout's lowest reward is its zero");
+  t.add("airl/entropy_bonus", c.airl_entropy_bonus, L, "airl: the policy's reward is f - log pi (false: f)");
+  t.add("reward_checkpoint", c.reward_checkpoint, L, "ppo: train on the reward of this airl checkpoint");
+  t.addChoice("disc_obs_normalizer", c.disc_obs_normalizer, parseDiscObsNormalizer, discObsNormalizerName,
+              "shared | expert", L, "the statistics the discriminator's inputs are normalized with");
+  t.add("disc_epochs", c.disc_epochs, 1, 1000, L, "discriminator epochs per iteration");
+  t.add("disc_minibatches", c.disc_minibatches, 1, 1 << 20, L, "discriminator minibatches per epoch");
+  t.add("vr_lambda", c.vr_lambda, 0, 1e6, L, "weight of GAIL-VR's variance regularizer (> 0 for gail_vr)");
+  t.addChoice("vr_scale", c.vr_scale, parseVrScale, vrScaleName, "paper | per_step | log", L,
+              "the regularizer's form");
+  t.add("vr_center", c.vr_center, L, "regularize the variance of Rhat - V instead of its mean square");
 
-  const std::string sim_mode = readStringParam(pnh, "sim_mode", "ros");
+  t.add("bc/epochs", c.bc.epochs, 0, 1 << 20, L, "behaviour-cloning epochs (bc; a warm start for the others)");
+  t.add("bc/batch_size", c.bc.batch_size, 1, 1 << 20, L, "behaviour-cloning minibatch size");
+  addOptimizer(t, "bc/", c.bc.optimizer, "behaviour cloning");
+  t.add("bc/validation_fraction", c.bc.validation_fraction, 0, 0.99, L, "demonstration pairs held out");
+  t.add("mgail/model_hidden", c.mgail.model_hidden, 1, kMaxLayer, L, "mgail: the forward model's hidden sizes");
+  addOptimizer(t, "mgail/model_", c.mgail.model_optimizer, "mgail's forward model");
+  t.add("mgail/model_epochs", c.mgail.model_epochs, 1, 1000, L, "mgail: model epochs per iteration");
+  t.add("mgail/model_minibatches", c.mgail.model_minibatches, 1, 1 << 20, L, "mgail: model minibatches per epoch");
+  t.add("mgail/horizon", c.mgail.horizon, 1, 1 << 20, L, "mgail: steps backpropagated through the model");
+  t.add("mgail/epochs", c.mgail.epochs, 1, 1000, L, "mgail: policy epochs per iteration");
+  t.add("mgail/minibatches", c.mgail.minibatches, 1, 1 << 20, L, "mgail: policy minibatches per epoch");
+  t.add("dagger/beta_decay", c.dagger.beta_decay, 0, 1, L, "dagger: the expert acts at beta_decay^(i-1) of the steps");
+  t.add("dagger/updates", c.dagger.updates, 1, 1 << 24, L, "dagger: behaviour-cloning steps per iteration");
+  t.add("dagger/keep_every", c.dagger.keep_every, 1, 1 << 20, L, "dagger: every k-th visited step joins the data");
+  t.add("reward_histogram_bins", c.reward_histogram_bins, 1, 10000, L, "bins of the published reward histogram");
+  t.add("return_window", c.return_window, 1, 100000, L, "episodes in the running mean of the true return");
+
+  std::string sim_mode = "ros";
+  t.add("sim_mode", sim_mode, P, "ros: simulator nodes; in_process: MuJoCo inside the trainer");
   if (sim_mode != "ros" && sim_mode != "in_process")
     throw ConfigError(paramLabel("sim_mode") + " must be 'ros' or 'in_process', got '" + sim_mode + "'");
   o.sim_mode = sim_mode == "ros" ? SimMode::Ros : SimMode::InProcess;
-  o.sim_namespaces = readStringListParam(pnh, "sim_namespaces", o.sim_namespaces);
+  t.add("sim_namespaces", o.sim_namespaces, P, "ros: the simulator nodes' namespaces");
   if (o.sim_namespaces.empty()) throw ConfigError(paramLabel("sim_namespaces") + " must name at least one simulator");
   for (const std::string& ns : o.sim_namespaces) checkNameParam("sim_namespaces", ns);
-  o.sim.task = readStringParam(pnh, "task", "");
-  if (o.sim_mode == SimMode::InProcess && o.sim.task.empty())
+  o.sim.task = "";
+  t.add("task", o.sim.task, P, "the task (required in_process; checked against the simulators in ros mode)");
+  if (pnh && o.sim_mode == SimMode::InProcess && o.sim.task.empty())
     throw ConfigError(paramLabel("task") + " is required with ~sim_mode in_process");
-  o.sim.num_envs = readIntParam(pnh, "num_envs", 8, 1, 4096);
-  o.sim.num_threads = readIntParam(pnh, "num_threads", 2, 1, 256);
-  o.sim.max_episode_steps = readIntParam(pnh, "max_episode_steps", o.sim.max_episode_steps, 0, 1 << 30);
-  o.sim.model_dir = readStringParam(pnh, "model_dir", o.sim.model_dir);
-  o.seed = readUint64Param(pnh, "seed", o.seed);
+  o.sim.num_envs = 8;
+  t.add("num_envs", o.sim.num_envs, 1, 4096, P, "in_process: envs");
+  o.sim.num_threads = 2;
+  t.add("num_threads", o.sim.num_threads, 1, 256, P, "in_process: stepping threads");
+  t.add("max_episode_steps", o.sim.max_episode_steps, 0, 1 << 30, L, "in_process: episode limit (0: the task's)");
+  t.add("model_dir", o.sim.model_dir, P, "in_process: where the models are (empty: the package's)");
+  t.add("seed", o.seed, L, "seed of the trainer and (in_process) the simulator");
   o.sim.seed = o.seed;
-  o.demo_service = readNameParam(pnh, "demo_service", o.demo_service);
-  o.expert_policy = readStringParam(pnh, "expert_policy", o.expert_policy);
-  o.expert_service = readNameParam(pnh, "expert_service", o.expert_service);
-  o.output_dir = readStringParam(pnh, "output_dir", o.output_dir);
+  t.addName("demo_service", o.demo_service, P, "the demonstration service");
+  t.add("expert_policy", o.expert_policy, L, "dagger: an expert checkpoint run in the trainer (empty: a service)");
+  t.addName("expert_service", o.expert_service, P, "dagger: the expert's get_actions service");
+  t.add("output_dir", o.output_dir, P, "where checkpoint.ck, progress.csv, plots and result.txt go");
   if (o.output_dir.empty()) throw ConfigError(paramLabel("output_dir") + " must not be empty");
-  o.checkpoint_every = readIntParam(pnh, "checkpoint_every", o.checkpoint_every, 0, 1 << 30);
-  o.resume = readBoolParam(pnh, "resume", o.resume);
-  o.resume_force = readBoolParam(pnh, "resume_force", o.resume_force);
-  o.connect_timeout = readDoubleParam(pnh, "connect_timeout", o.connect_timeout, 0.1, 86400);
-  o.step_timeout = readDoubleParam(pnh, "step_timeout", o.step_timeout, 0.01, 86400);
-  o.demo_timeout = readDoubleParam(pnh, "demo_timeout", o.demo_timeout, 0.1, 1e7);
-  o.eval_episodes = readIntParam(pnh, "eval_episodes", o.eval_episodes, 0, 100000);
-  o.plots = readBoolParam(pnh, "plots", o.plots);
+  t.add("checkpoint_every", o.checkpoint_every, 0, 1 << 30, P, "iterations between checkpoints (0: at the end)");
+  t.add("resume", o.resume, P, "continue from <output_dir>/checkpoint.ck");
+  t.add("resume_force", o.resume_force, P, "resume despite other learning parameters or demonstrations");
+  t.add("connect_timeout", o.connect_timeout, 0.1, 86400, P, "[s] to find the simulators and services");
+  t.add("step_timeout", o.step_timeout, 0.01, 86400, P, "[s] for a simulator's step reply");
+  t.add("demo_timeout", o.demo_timeout, 0.1, 1e7, P, "[s] the demonstrations may be pending (live)");
+  t.add("eval_episodes", o.eval_episodes, 0, 100000, P, "episodes of the final evaluation");
+  t.add("plots", o.plots, P, "PNG plots at the end (gnuplot)");
+  bool allow_unknown = false, describe = false;
+  t.add("allow_unknown", allow_unknown, P, "warn of unknown parameters instead of refusing to start");
+  t.add("describe", describe, P, "print this listing and exit");
+  out.describe_only = describe;
+  out.allow_unknown = allow_unknown;
+  return out;
+}
+}  // namespace
 
+TrainerRosConfig loadTrainerRosConfig(const ros::NodeHandle& pnh) {
+  ParamTable table(&pnh);
+  TrainerRosConfig out = readTrainerTable(table, &pnh);
+  out.listing = table.describe();
+  if (out.describe_only) return out;
+  table.checkUnknown(out.allow_unknown);
   try {
-    c.validate();
+    out.trainer.validate();
   } catch (const std::invalid_argument& e) {
     throw ConfigError(e.what());
   }
-  for (const std::string& p :
-       unknownParams(pnh, {"algorithm", "total_env_steps", "num_steps", "env_groups", "gamma", "gae_lambda",
-                           "policy_hidden", "value_hidden", "activation", "init_log_std", "policy", "value",
-                           "anneal_learning_rate", "ppo", "normalize_obs", "obs_clip", "reward_normalization",
-                           "reward_clip", "discriminator", "airl", "reward_checkpoint", "disc_obs_normalizer",
-                           "disc_epochs", "disc_minibatches", "vr_lambda", "vr_scale", "vr_center", "bc", "dagger",
-                           "mgail", "reward_histogram_bins", "return_window", "sim_mode", "sim_namespaces", "task",
-                           "num_envs", "num_threads", "max_episode_steps", "model_dir", "seed", "demo_service",
-                           "expert_policy", "expert_service", "output_dir", "checkpoint_every", "resume",
-                           "resume_force", "connect_timeout", "step_timeout", "demo_timeout", "eval_episodes",
-                           "plots"}))
-    ROS_WARN("%s: unknown parameter ~%s (a typo?) is ignored", ros::this_node::getName().c_str(), p.c_str());
+  out.learning_params = table.learningRecord();
   return out;
 }
 
-std::string learningParams(const ros::NodeHandle& pnh) {
-  static const std::set<std::string> plumbing{
-      "output_dir",   "resume",        "resume_force", "total_env_steps", "checkpoint_every", "plots",
-      "eval_episodes", "sim_mode",     "sim_namespaces", "num_envs",      "num_threads",      "connect_timeout",
-      "step_timeout", "demo_timeout",  "demo_service", "model_dir",    "task",
-      "expert_service"};
-  std::vector<std::string> names;
-  if (!pnh.getParamNames(names)) return {};
-  const std::string prefix = pnh.getNamespace() + "/";
-  std::map<std::string, std::string> lines;
-  for (const std::string& key : names) {
-    if (key.compare(0, prefix.size(), prefix) != 0) continue;
-    const std::string name = key.substr(prefix.size());
-    if (plumbing.count(name.substr(0, name.find('/')))) continue;
-    XmlRpc::XmlRpcValue v;
-    if (!pnh.getParam(name, v)) continue;
-    std::ostringstream text;
-    v.write(text);
-    lines[name] = text.str();
-  }
-  std::string out;
-  for (const auto& [name, value] : lines) out += name + ": " + value + "\n";
-  return out;
+std::string describeTrainerParams() {
+  ParamTable table(nullptr);
+  readTrainerTable(table, nullptr);
+  return table.describe();
 }
 
 std::string learningParamChanges(const std::string& before, const std::string& now) {

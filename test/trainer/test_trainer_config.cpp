@@ -320,7 +320,15 @@ TEST(TrainerConfig, BadParameterIsRefusedNamingIt) {
       {{"_demo_service:=bad name"}, "~demo_service: 'bad name' is not a valid ROS name"},
       {{"_algorithm:=dagger", "_dagger/beta_decay:=2"}, "~dagger/beta_decay must be a number in [0, 1], got 2"},
       {{"_algorithm:=dagger", "_bc/epochs:=3"}, "bc.epochs must be 0 for dagger"},
-      {{"_algorithm:=gail", "_airl/state_only:=true"}, "airl_state_only, airl_reward_floor and airl_entropy_bonus are airl's"},
+      {{"_algorithm:=gail", "_airl/state_only:=true"}, "~airl/state_only is airl's, and this session runs gail"},
+      {{"_algorithm:=bc", "_dagger/updates:=5"}, "~dagger/updates is dagger's, and this session runs bc"},
+      // Unknown keys at any depth, before anything is trained or written.
+      {{"_ppo/epochz:=3"}, "unknown parameter ~ppo/epochz (a typo?"},
+      {{"_discriminator/hiden:=[8]"}, "unknown parameter ~discriminator/hiden"},
+      {{"_total_env_steps:=1000.5"}, "~total_env_steps must be an integer, got 1000.5"},
+      // ~allow_unknown makes it a warning: the session goes on to its next check.
+      {{"_allow_unknown:=true", "_ppo/epochz:=3", "_ppo/min_log_std:=-1", "_ppo/max_log_std:=-2"},
+       "unknown parameter ~ppo/epochz (a typo? `_describe:=true` lists every parameter); ignored (~allow_unknown)"},
       {{"_ppo/min_log_std:=-1", "_ppo/max_log_std:=-2"}, "ppo.max_log_std must be >= ppo.min_log_std"},
       // Found only once the environment and the demonstrations are there.
       {{"_algorithm:=dagger", "_sim_mode:=in_process", "_task:=hopper", "_num_envs:=1",
@@ -344,6 +352,40 @@ TEST(TrainerConfig, BadParameterIsRefusedNamingIt) {
     EXPECT_EQ(log.find("iter 1 "), std::string::npos) << c.args[0] << ": it trained";
   }
   if (HasFailure()) dir.keep();
+}
+
+// The table lists every parameter with its type, default (the algorithm's), range and help, with
+// ~describe (under a master) and --help (without one), and the node exits 0 having trained nothing.
+TEST(TrainerConfig, DescribeListsEveryParameterWithTheAlgorithmsDefaults) {
+  TempDir dir("gail_vr_test_describe");
+  ChildProcess described({GAIL_VR_TRAINER_NODE, "__name:=described", "_describe:=true", "_algorithm:=wgail",
+                          "_output_dir:=" + dir.path() + "/run"},
+                         dir / "describe.log");
+  ASSERT_TRUE(described.wait(30));
+  EXPECT_EQ(described.status(), 0) << described.log();
+  // The line that declares `name`, its help on the next one.
+  auto entry = [](const std::string& listing, const std::string& name) {
+    const size_t at = listing.find("~" + name + " ");
+    if (at == std::string::npos) return std::string("(not listed)");
+    const size_t end = listing.find('\n', listing.find('\n', at) + 1);
+    return listing.substr(at, end - at);
+  };
+  const std::string listing = described.log();
+  EXPECT_NE(entry(listing, "discriminator/gp_coef").find("double, default 10, [0, 1e+06], learning"), std::string::npos)
+      << listing;
+  EXPECT_NE(entry(listing, "ppo/epochs").find("int, default 10, [1, 1000], learning\n      PPO epochs per iteration"),
+            std::string::npos);
+  EXPECT_NE(entry(listing, "output_dir").find("string, default 'gail_vr_run', plumbing"), std::string::npos);
+  for (const char* name : {"allow_unknown", "dagger/updates", "mgail/horizon", "airl/state_only", "bc/learning_rate"})
+    EXPECT_NE(entry(listing, name), "(not listed)") << name;
+  EXPECT_FALSE(std::ifstream(dir.path() + "/run/progress.csv").good()) << "it trained";
+  ChildProcess help({GAIL_VR_TRAINER_NODE, "--help"}, dir / "help.log");
+  ASSERT_TRUE(help.wait(30));
+  EXPECT_EQ(help.status(), 0);
+  EXPECT_NE(entry(help.log(), "vr_lambda").find("double, default 0.1, [0, 1e+06], learning"), std::string::npos)
+      << help.log();
+  EXPECT_NE(help.log().find("the algorithm: ppo, gail_vr, gail, gail_gp, wgail, bc, airl, dagger or mgail"),
+            std::string::npos);
 }
 
 TEST(TrainerConfig, MissingPeerFailsWithinTheConnectTimeout) {

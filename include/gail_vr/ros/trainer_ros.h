@@ -56,16 +56,22 @@ struct TrainerNodeOptions {
 struct TrainerRosConfig {
   TrainerConfig trainer;
   TrainerNodeOptions node;
+  // The private parameters that shape what is learned, one "name: value" line each in name order,
+  // as given (the parameter table's learning role): a checkpoint keeps it, and a resume compares it
+  // (learningParamChanges). The session's plumbing (where it writes, how long it runs, where its
+  // simulators and demonstrations come from, threads and timeouts) is left out.
+  std::string learning_params;
+  std::string listing;         // every parameter: type, default, range, role, help
+  bool describe_only = false;  // ~describe: print the listing and exit
+  bool allow_unknown = false;
 };
 
-// Reads and validates every private parameter; throws ConfigError naming the bad one.
+// Reads and validates every private parameter through the node's table (param_table.h); throws
+// ConfigError naming the bad one, an unknown key or a key of another algorithm's section.
 TrainerRosConfig loadTrainerRosConfig(const ros::NodeHandle& pnh);
+// The table's listing with the default algorithm's defaults, without a master (--help).
+std::string describeTrainerParams();
 
-// The private parameters that shape what is learned, one "name: value" line each in name order
-// (dictionaries flattened to a/b), as given: the session's plumbing (where it writes, how long it
-// runs, where its simulators and demonstrations come from, threads and timeouts) is left out.
-// A checkpoint keeps it, and a resume compares it (learningParamChanges).
-std::string learningParams(const ros::NodeHandle& pnh);
 // "name: old -> new" for every line that differs ("(unset)" for a missing one), "; "-separated.
 std::string learningParamChanges(const std::string& before, const std::string& now);
 
