@@ -45,6 +45,9 @@ if(CATKIN_ENABLE_TESTING)
     GAIL_VR_MODEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models"
     GAIL_VR_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
     GAIL_VR_INSPECT_TOOL="$<TARGET_FILE:inspect_demonstrations>"
-    GAIL_VR_RECORD_TOOL="$<TARGET_FILE:record_demonstrations>")
-  add_dependencies(test_demo inspect_demonstrations record_demonstrations)
+    GAIL_VR_RECORD_TOOL="$<TARGET_FILE:record_demonstrations>"
+    GAIL_VR_EVALUATE_TOOL="$<TARGET_FILE:evaluate_policy>"
+    GAIL_VR_TRAIN_EXPERT_TOOL="$<TARGET_FILE:train_expert>"
+    GAIL_VR_LQR_TOOL="$<TARGET_FILE:lqr_expert>")
+  add_dependencies(test_demo inspect_demonstrations record_demonstrations evaluate_policy train_expert lqr_expert)
 endif()

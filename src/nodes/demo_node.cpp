@@ -3,13 +3,18 @@
 #include <ros/ros.h>
 
 #include "gail_vr/ros/demo_ros.h"
+#include "gail_vr/ros/param_table.h"
 
 int main(int argc, char** argv) {
+  if (gail_vr::printNodeHelp(argc, argv, "rosrun gail_vr demo_node [_name:=value ...]", gail_vr::describeDemoParams))
+    return 0;
   ros::init(argc, argv, "demo_node");
   ros::NodeHandle nh, pnh("~");
   try {
     gail_vr::DemoRos demo(nh, pnh);
     demo.run();
+  } catch (const gail_vr::ParamListing& listing) {
+    return gail_vr::printListing(listing);
   } catch (const gail_vr::ConfigError& e) {
     ROS_FATAL("%s: %s", ros::this_node::getName().c_str(), e.what());
     return 2;

@@ -6,6 +6,8 @@
 // Exit status: 0 when the episodes are done (or on SIGINT, after the info message of
 // the completed episodes), 1 when the simulator is lost or diverges, 2 for a bad parameter.
 #include <ros/ros.h>
+
+#include "gail_vr/ros/param_table.h"
 #include <signal.h>
 #include <unistd.h>
 
@@ -24,6 +26,9 @@ void onSignal(int) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (gail_vr::printNodeHelp(argc, argv, "rosrun gail_vr policy_node _policy:=CHECKPOINT [_name:=value ...]",
+                             gail_vr::describePolicyParams))
+    return 0;
   // Our own SIGINT handler: roscpp's would shut the node down before the info message is out.
   ros::init(argc, argv, "policy_node", ros::init_options::NoSigintHandler);
   struct sigaction sa {};
@@ -36,6 +41,8 @@ int main(int argc, char** argv) {
     gail_vr::PolicyRos node(nh, pnh);
     g_running = true;
     node.run([] { return !g_stop.load(); });
+  } catch (const gail_vr::ParamListing& listing) {
+    return gail_vr::printListing(listing);
   } catch (const gail_vr::ConfigError& e) {
     ROS_FATAL("%s: %s", ros::this_node::getName().c_str(), e.what());
     status = 2;

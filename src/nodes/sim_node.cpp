@@ -2,14 +2,19 @@
 // (gail_vr::SimulatorRos; parameters and topics in include/gail_vr/ros/simulator_ros.h).
 #include <ros/ros.h>
 
+#include "gail_vr/ros/param_table.h"
 #include "gail_vr/ros/simulator_ros.h"
 
 int main(int argc, char** argv) {
+  if (gail_vr::printNodeHelp(argc, argv, "rosrun gail_vr sim_node [_name:=value ...]", gail_vr::describeSimulatorParams))
+    return 0;
   ros::init(argc, argv, "sim_node");
   ros::NodeHandle nh, pnh("~");
   try {
     gail_vr::SimulatorRos sim(nh, pnh);
     sim.run();
+  } catch (const gail_vr::ParamListing& listing) {
+    return gail_vr::printListing(listing);
   } catch (const gail_vr::ConfigError& e) {
     ROS_FATAL("%s: %s", ros::this_node::getName().c_str(), e.what());
     return 1;

@@ -9,43 +9,54 @@
 #include <cstring>
 
 #include "gail_vr/ros/msgs.h"
+#include "gail_vr/ros/param_table.h"
 #include "gail_vr/demo/conversions.h"
 #include "gail_vr/demo/demonstration_error.h"
 #include "gail_vr/demo/summary.h"
 
 namespace gail_vr {
 
-DemoNodeConfig loadDemoNodeConfig(const ros::NodeHandle& pnh) {
+namespace {
+constexpr ParamRole L = ParamRole::Learning, P = ParamRole::Plumbing;
+
+// The demo node's table; with pnh null it only declares (--help).
+DemoNodeConfig readDemoTable(ParamTable& t) {
   DemoNodeConfig c;
-  c.read.bags = readStringListParam(pnh, "bags", {});
-  try {
-    c.read.format = parseBagFormat(readStringParam(pnh, "format", "native"));
-  } catch (const std::invalid_argument& e) {
-    throw ConfigError(paramLabel("format") + ": " + e.what());
-  }
-  c.read.topics.transition = readNameParam(pnh, "transition_topic", c.read.topics.transition);
-  c.read.topics.info = readNameParam(pnh, "info_topic", c.read.topics.info);
-  c.read.topics.joint_states = readNameParam(pnh, "joint_state_topic", c.read.topics.joint_states);
-  c.read.topics.action = readNameParam(pnh, "action_topic", c.read.topics.action);
-  c.read.pair_tolerance = readDoubleParam(pnh, "pair_tolerance", c.read.pair_tolerance, 0, 3600);
-  c.read.episode_gap = readDoubleParam(pnh, "episode_gap", c.read.episode_gap, 1e-9, 86400);
-  c.read.obs_dim = readIntParam(pnh, "obs_dim", 0, 0, 1 << 20);
-  c.read.act_dim = readIntParam(pnh, "act_dim", 0, 0, 1 << 20);
-  c.task = readStringParam(pnh, "task", "");
-  c.task_info_service = readNameParam(pnh, "task_info_service", "");
-  c.num_trajectories = readIntParam(pnh, "num_trajectories", 0, 0, 1 << 24);
-  c.subsample = readIntParam(pnh, "subsample", 1, 1, 1 << 20);
-  c.seed = readUint64Param(pnh, "seed", 0);
-  c.live = readBoolParam(pnh, "live", false);
-  c.connect_timeout = readDoubleParam(pnh, "connect_timeout", c.connect_timeout, 0.1, 86400);
+  t.add("bags", c.read.bags, L, "the demonstration bags");
+  t.addChoice("format", c.read.format, parseBagFormat, bagFormatName, "native | joint_state", L,
+              "native: gail_vr/Transition; joint_state: sensor_msgs/JointState states and Float64MultiArray actions");
+  t.addName("transition_topic", c.read.topics.transition, P, "native: the transitions' topic");
+  t.addName("info_topic", c.read.topics.info, P, "the episodes' info topic");
+  t.addName("joint_state_topic", c.read.topics.joint_states, P, "joint_state: the states' topic");
+  t.addName("action_topic", c.read.topics.action, P, "joint_state: the actions' topic");
+  t.add("pair_tolerance", c.read.pair_tolerance, 0, 3600, L, "joint_state: [s] between a state and its action");
+  t.add("episode_gap", c.read.episode_gap, 1e-9, 86400, L, "joint_state: [s] of silence that ends an episode");
+  t.add("obs_dim", c.read.obs_dim, 0, 1 << 20, L, "expected observation size (0: the bag's)");
+  t.add("act_dim", c.read.act_dim, 0, 1 << 20, L, "expected action size (0: the bag's)");
+  t.add("task", c.task, L, "expected task (empty: the bag's)");
+  t.addName("task_info_service", c.task_info_service, P, "a sim node's get_task_info to check the shapes against");
+  t.add("num_trajectories", c.num_trajectories, 0, 1 << 24, L, "episodes served (0: every one; live: awaited)");
+  t.add("subsample", c.subsample, 1, 1 << 20, L, "every k-th pair of an episode, from a random offset");
+  t.add("seed", c.seed, L, "seed of the episode choice and subsampling offsets");
+  t.add("live", c.live, P, "take the demonstrations from the topics (rosbag play) instead of bags");
+  t.add("connect_timeout", c.connect_timeout, 0.1, 86400, P, "[s] for the task info service");
+  t.finish();
+  return c;
+}
+}  // namespace
+
+std::string describeDemoParams() {
+  ParamTable table(nullptr);
+  readDemoTable(table);
+  return table.describe();
+}
+
+DemoNodeConfig loadDemoNodeConfig(const ros::NodeHandle& pnh) {
+  ParamTable table(&pnh);
+  DemoNodeConfig c = readDemoTable(table);
   if (!c.live && c.read.bags.empty()) throw ConfigError(paramLabel("bags") + " must name at least one bag (or set ~live)");
   if (c.live && c.num_trajectories == 0)
     throw ConfigError(paramLabel("num_trajectories") + " must be > 0 with ~live (how many episodes to wait for)");
-  for (const std::string& p :
-       unknownParams(pnh, {"bags", "format", "transition_topic", "info_topic", "joint_state_topic", "action_topic",
-                           "pair_tolerance", "episode_gap", "obs_dim", "act_dim", "task", "task_info_service",
-                           "num_trajectories", "subsample", "seed", "live", "connect_timeout"}))
-    ROS_WARN("%s: unknown parameter ~%s (a typo?) is ignored", ros::this_node::getName().c_str(), p.c_str());
   return c;
 }
 

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <map>
 #include <sstream>
 
@@ -91,7 +92,32 @@ void ParamTable::reserveSection(const std::string& section, const std::string& r
   reserved_.emplace_back(section, reason);
 }
 
-void ParamTable::checkUnknown(bool allow_unknown) const {
+void ParamTable::addDictionary(const std::string& name, ParamRole role, const std::string& help,
+                               const std::function<void()>& read) {
+  declare(name, "dictionary", "{}", "", role, help);
+  if (pnh_) read();
+}
+
+bool printNodeHelp(int argc, char** argv, const std::string& usage, const std::function<std::string()>& listing) {
+  for (int i = 1; i < argc; ++i)
+    if (!std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "-h")) {
+      std::printf("usage: %s\nparameters (_name:=value; _describe:=true lists them as a running node reads them):\n%s",
+                  usage.c_str(), listing().c_str());
+      return true;
+    }
+  return false;
+}
+
+int printListing(const ParamListing& listing) {
+  std::printf("%s parameters:\n%s", ros::this_node::getName().c_str(), listing.text.c_str());
+  return 0;
+}
+
+void ParamTable::finish() {
+  bool allow_unknown = false, list = false;
+  add("allow_unknown", allow_unknown, ParamRole::Plumbing, "warn of unknown parameters instead of refusing to start");
+  add("describe", list, ParamRole::Plumbing, "print this listing and exit");
+  if (list) throw ParamListing{describe()};
   std::vector<std::string> keys;
   if (!pnh_ || !pnh_->getParamNames(keys)) return;
   const std::string prefix = pnh_->getNamespace() + "/";
@@ -102,8 +128,9 @@ void ParamTable::checkUnknown(bool allow_unknown) const {
     std::string problem;
     for (const auto& [section, reason] : reserved_)
       if (name.compare(0, section.size() + 1, section + "/") == 0) problem = paramLabel(name) + " " + reason;
-    const bool declared =
-        std::any_of(entries_.begin(), entries_.end(), [&](const Entry& e) { return e.name == name; });
+    const bool declared = std::any_of(entries_.begin(), entries_.end(), [&](const Entry& e) {
+      return e.name == name || (e.type == "dictionary" && name.compare(0, e.name.size() + 1, e.name + "/") == 0);
+    });
     if (problem.empty() && !declared)
       problem = "unknown parameter " + paramLabel(name) + " (a typo? `_describe:=true` lists every parameter)";
     if (problem.empty()) continue;

@@ -166,19 +166,4 @@ std::vector<std::string> readStringListParam(const ros::NodeHandle& pnh, const s
   return out;
 }
 
-std::vector<std::string> unknownParams(const ros::NodeHandle& pnh, const std::vector<std::string>& known) {
-  std::vector<std::string> all, unknown;
-  if (!pnh.getParamNames(all)) return unknown;
-  const std::string prefix = pnh.getNamespace() + "/";
-  for (const std::string& key : all) {
-    if (key.compare(0, prefix.size(), prefix) != 0) continue;
-    std::string rest = key.substr(prefix.size());
-    rest = rest.substr(0, rest.find('/'));  // a dictionary parameter counts once
-    if (std::find(known.begin(), known.end(), rest) == known.end() &&
-        std::find(unknown.begin(), unknown.end(), rest) == unknown.end())
-      unknown.push_back(rest);
-  }
-  return unknown;
-}
-
 }  // namespace gail_vr

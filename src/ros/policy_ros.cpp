@@ -1,5 +1,7 @@
 #include "gail_vr/ros/policy_ros.h"
 
+#include "gail_vr/ros/param_table.h"
+
 #include <ros/callback_queue.h>
 
 #include <algorithm>
@@ -10,34 +12,47 @@
 
 namespace gail_vr {
 
-PolicyNodeConfig loadPolicyNodeConfig(const ros::NodeHandle& pnh) {
+namespace {
+constexpr ParamRole P = ParamRole::Plumbing;
+
+// The policy node's table; with pnh null it only declares (--help).
+PolicyNodeConfig readPolicyTable(ParamTable& t) {
   PolicyNodeConfig c;
-  c.policy = readStringParam(pnh, "policy", "");
-  c.serve = readBoolParam(pnh, "serve", c.serve);
-  c.sim_namespace = readNameParam(pnh, "sim_namespace", c.sim_namespace);
-  c.task = readStringParam(pnh, "task", "");
-  c.episodes = readIntParam(pnh, "episodes", c.episodes, 0, 1 << 30);
-  c.stochastic = readBoolParam(pnh, "stochastic", c.stochastic);
-  c.seed = readUint64Param(pnh, "seed", c.seed);
-  c.transition_topic = readNameParam(pnh, "transition_topic", c.transition_topic);
-  c.info_topic = readNameParam(pnh, "info_topic", c.info_topic);
-  c.wait_for_subscribers = readIntParam(pnh, "wait_for_subscribers", c.wait_for_subscribers, 0, 1000);
-  c.start_delay = readDoubleParam(pnh, "start_delay", c.start_delay, 0, 3600);
-  c.max_rate = readDoubleParam(pnh, "max_rate", c.max_rate, 0, 1e9);
-  c.connect_timeout = readDoubleParam(pnh, "connect_timeout", c.connect_timeout, 0.1, 86400);
-  c.step_timeout = readDoubleParam(pnh, "step_timeout", c.step_timeout, 0.01, 86400);
-  c.linger = readDoubleParam(pnh, "linger", c.linger, 0, 3600);
+  t.add("policy", c.policy, P, "the policy or trainer checkpoint (required)");
+  t.add("serve", c.serve, P, "answer ~get_actions (an expert for dagger) instead of stepping a simulator");
+  t.addName("sim_namespace", c.sim_namespace, P, "the simulator node to step");
+  t.add("task", c.task, P, "expected task (checked against the policy's and the simulator's)");
+  t.add("episodes", c.episodes, 0, 1 << 30, P, "episodes to run (0: until stopped)");
+  t.add("stochastic", c.stochastic, P, "sample actions instead of the mean");
+  t.add("seed", c.seed, P, "seed of the sampled actions");
+  t.addName("transition_topic", c.transition_topic, P, "where env 0's transitions are published");
+  t.addName("info_topic", c.info_topic, P, "where the episodes' info is published (latched)");
+  t.add("wait_for_subscribers", c.wait_for_subscribers, 0, 1000, P, "subscribers to wait for before stepping");
+  t.add("start_delay", c.start_delay, 0, 3600, P, "[s] before the first step");
+  t.add("max_rate", c.max_rate, 0, 1e9, P, "[Hz] steps per second at most (0: no cap)");
+  t.add("connect_timeout", c.connect_timeout, 0.1, 86400, P, "[s] to find the simulator");
+  t.add("step_timeout", c.step_timeout, 0.01, 86400, P, "[s] for a simulator's step reply");
+  t.add("linger", c.linger, 0, 3600, P, "[s] to stay up after the last episode (for late subscribers)");
+  t.finish();
+  return c;
+}
+}  // namespace
+
+std::string describePolicyParams() {
+  ParamTable table(nullptr);
+  readPolicyTable(table);
+  return table.describe();
+}
+
+PolicyNodeConfig loadPolicyNodeConfig(const ros::NodeHandle& pnh) {
+  ParamTable table(&pnh);
+  PolicyNodeConfig c = readPolicyTable(table);
   if (c.policy.empty()) throw ConfigError(paramLabel("policy") + " is required (a policy or trainer checkpoint)");
   if (c.sim_namespace.empty()) throw ConfigError(paramLabel("sim_namespace") + " is empty");
   if (c.transition_topic.empty()) throw ConfigError(paramLabel("transition_topic") + " is empty");
   if (c.info_topic.empty()) throw ConfigError(paramLabel("info_topic") + " is empty");
   if (c.transition_topic == c.info_topic)
     throw ConfigError(paramLabel("info_topic") + " and " + paramLabel("transition_topic") + " are both " + c.info_topic);
-  for (const std::string& p :
-       unknownParams(pnh, {"policy", "serve", "sim_namespace", "task", "episodes", "stochastic", "seed",
-                           "transition_topic", "info_topic", "wait_for_subscribers", "start_delay", "max_rate",
-                           "connect_timeout", "step_timeout", "linger"}))
-    ROS_WARN("%s: unknown parameter ~%s (a typo?) is ignored", ros::this_node::getName().c_str(), p.c_str());
   return c;
 }
 

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "gail_vr/ros/param_table.h"
 #include "gail_vr/ros/sim_conversions.h"
 
 namespace gail_vr {
@@ -69,27 +70,48 @@ std::map<std::string, UrdfActuator> readActuators(const ros::NodeHandle& pnh) {
 
 }  // namespace
 
-SimulatorRosConfig loadSimulatorRosConfig(const ros::NodeHandle& pnh, const std::string& model_dir) {
+namespace {
+constexpr ParamRole L = ParamRole::Learning, P = ParamRole::Plumbing;
+
+// The sim node's table; with pnh null it only declares (--help).
+SimulatorRosConfig readSimulatorTable(ParamTable& t, const ros::NodeHandle* pnh, const std::string& model_dir) {
   SimulatorRosConfig c;
   SimConfig& s = c.sim;
-  s.task = readStringParam(pnh, "task", s.task);
-  s.model = readStringParam(pnh, "model", "");
-  s.model_dir = readStringParam(pnh, "model_dir", model_dir);
-  s.num_envs = readIntParam(pnh, "num_envs", s.num_envs, 1, 4096);
-  s.seed = readUint64Param(pnh, "seed", s.seed);
-  s.max_episode_steps = readIntParam(pnh, "max_episode_steps", s.max_episode_steps, 0, INT_MAX);
-  s.num_threads = readIntParam(pnh, "num_threads", s.num_threads, 1, 256);
-  s.frame_skip = readIntParam(pnh, "frame_skip", s.frame_skip, 1, 1000);
-  s.urdf.default_effort = readDoubleParam(pnh, "default_effort", s.urdf.default_effort, 0, 1e9);
-  s.urdf.actuators = readActuators(pnh);
+  s.model_dir = model_dir;
+  t.add("task", s.task, L, "the task: one of the shipped models, or urdf (then ~model is the URDF)");
+  t.add("model", s.model, L, "an MJCF or URDF file overriding the task's own model");
+  t.add("model_dir", s.model_dir, P, "where the shipped models are");
+  t.add("num_envs", s.num_envs, 1, 4096, P, "environments stepped in lock-step");
+  t.add("seed", s.seed, L, "seed of the reset noise");
+  t.add("max_episode_steps", s.max_episode_steps, 0, INT_MAX, L, "episode limit (0: the task's own)");
+  t.add("num_threads", s.num_threads, 1, 256, P, "stepping threads");
+  t.add("frame_skip", s.frame_skip, 1, 1000, L, "urdf: physics steps per env step");
+  t.add("default_effort", s.urdf.default_effort, 0, 1e9, L, "urdf: effort limit of joints without one");
+  t.addDictionary("actuators", L, "urdf: {joint: {gear: G, ctrl_range: [low, high]}}",
+                  [&] { s.urdf.actuators = readActuators(*pnh); });
   s.urdf.package_path = [](const std::string& package) { return ros::package::getPath(package); };
   SimNodeOptions& n = c.node;
-  n.visualize = readBoolParam(pnh, "visualize", n.visualize);
-  n.visualize_every = readIntParam(pnh, "visualize_every", n.visualize_every, 1, INT_MAX);
-  n.publish_clock = readBoolParam(pnh, "publish_clock", n.publish_clock);
-  n.max_rate = readDoubleParam(pnh, "max_rate", n.max_rate, 0, 1e6);
-  n.idle_rate = readDoubleParam(pnh, "idle_rate", n.idle_rate, 0, 10);
-  n.frame_prefix = readStringParam(pnh, "frame_prefix", n.frame_prefix);
+  t.add("visualize", n.visualize, P, "publish joint_states, tf and markers of env 0");
+  t.add("visualize_every", n.visualize_every, 1, INT_MAX, P, "visualize every k env steps");
+  t.add("publish_clock", n.publish_clock, P, "publish /clock (simulated time of env 0)");
+  t.add("max_rate", n.max_rate, 0, 1e6, P, "[Hz] visualizations per second at most while stepping (0: no cap)");
+  t.add("idle_rate", n.idle_rate, 0, 10, P, "[Hz] visualizations while idle");
+  t.add("frame_prefix", n.frame_prefix, P, "prefix of the tf frames");
+  t.finish();
+  return c;
+}
+}  // namespace
+
+std::string describeSimulatorParams() {
+  ParamTable table(nullptr);
+  readSimulatorTable(table, nullptr, "");
+  return table.describe();
+}
+
+SimulatorRosConfig loadSimulatorRosConfig(const ros::NodeHandle& pnh, const std::string& model_dir) {
+  ParamTable table(&pnh);
+  SimulatorRosConfig c = readSimulatorTable(table, &pnh, model_dir);
+  SimConfig& s = c.sim;
 
   const std::vector<std::string> names = taskNames();
   if (s.task != "urdf" && std::find(names.begin(), names.end(), s.task) == names.end()) {
@@ -127,10 +149,6 @@ std::string SimulatorRos::defaultModelDir() {
 
 SimulatorRos::SimulatorRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string& model_dir)
     : nh_(nh), pnh_(pnh), config_(loadSimulatorRosConfig(pnh, model_dir)) {
-  for (const std::string& p : unknownParams(pnh_, {"task", "model", "model_dir", "num_envs", "seed", "max_episode_steps",
-                                                    "num_threads", "frame_skip", "default_effort", "actuators", "visualize", "visualize_every",
-                                                    "max_rate", "idle_rate", "publish_clock", "frame_prefix"}))
-    ROS_WARN("%s: ignoring unknown parameter ~%s", pnh_.getNamespace().c_str(), p.c_str());
   try {
     env_ = std::make_unique<MujocoVecEnv>(config_.sim);
   } catch (const std::exception& e) {

@@ -145,11 +145,7 @@ TrainerRosConfig readTrainerTable(ParamTable& t, const ros::NodeHandle* pnh) {
   t.add("demo_timeout", o.demo_timeout, 0.1, 1e7, P, "[s] the demonstrations may be pending (live)");
   t.add("eval_episodes", o.eval_episodes, 0, 100000, P, "episodes of the final evaluation");
   t.add("plots", o.plots, P, "PNG plots at the end (gnuplot)");
-  bool allow_unknown = false, describe = false;
-  t.add("allow_unknown", allow_unknown, P, "warn of unknown parameters instead of refusing to start");
-  t.add("describe", describe, P, "print this listing and exit");
-  out.describe_only = describe;
-  out.allow_unknown = allow_unknown;
+  t.finish();
   return out;
 }
 }  // namespace
@@ -157,9 +153,6 @@ TrainerRosConfig readTrainerTable(ParamTable& t, const ros::NodeHandle* pnh) {
 TrainerRosConfig loadTrainerRosConfig(const ros::NodeHandle& pnh) {
   ParamTable table(&pnh);
   TrainerRosConfig out = readTrainerTable(table, &pnh);
-  out.listing = table.describe();
-  if (out.describe_only) return out;
-  table.checkUnknown(out.allow_unknown);
   try {
     out.trainer.validate();
   } catch (const std::invalid_argument& e) {

@@ -38,7 +38,6 @@ std::string demonstrationsId(const Demonstrations& demos) {
 
 TrainerRos::TrainerRos(ros::NodeHandle nh, ros::NodeHandle pnh)
     : nh_(nh), pnh_(pnh), config_(loadTrainerRosConfig(pnh)), learning_params_(config_.learning_params) {
-  if (config_.describe_only) return;  // run() prints the listing
   stats_pub_ = pnh_.advertise<gail_vr::TrainingStats>("stats", 10);
   rewards_pub_ = pnh_.advertise<gail_vr::RewardStats>("rewards", 10);
   adv_var_pub_ = pnh_.advertise<std_msgs::Float64>("advantage_variance", 10);
@@ -201,11 +200,6 @@ void TrainerRos::checkResumable(const Checkpoint& ck, const std::string& path) c
 }
 
 int TrainerRos::run() {
-  if (config_.describe_only) {
-    std::printf("%s parameters (algorithm %s):\n%s", ros::this_node::getName().c_str(),
-                config_.trainer.algorithm.c_str(), config_.listing.c_str());
-    return 0;
-  }
   const TrainerNodeOptions& o = config_.node;
   // ~save_checkpoint, two threads so that calls do not queue behind each other; the lock-step
   // replies have their own queue.

@@ -47,22 +47,21 @@ double trackingError(PolicySnapshot* policy, MujocoVecEnv& env, const Demonstrat
 
 int main(int argc, char** argv) {
   Cli cli("evaluate_policy", "Evaluates a policy checkpoint on its MuJoCo task.");
-  const std::string& path = cli.option("policy", "", "policy or trainer checkpoint (required)");
+  const std::string& path = cli.required("policy", "policy or trainer checkpoint");
   const std::string& task_opt = cli.option("task", "", "task (default: the checkpoint's)");
-  const int64_t& episodes = cli.integer("episodes", 10, "episodes");
-  const int64_t& seed = cli.integer("seed", 1000, "seed of the reset noise");
-  const int64_t& stochastic = cli.integer("stochastic", 0, "1: sample actions instead of the mean");
+  const int64_t& episodes = cli.integer("episodes", 10, 1, 100000, "episodes");
+  const int64_t& seed = cli.integer("seed", 1000, 0, INT64_MAX, "seed of the reset noise");
+  const int64_t& stochastic = cli.integer("stochastic", 0, 0, 1, "1: sample actions instead of the mean");
   const std::string& model_dir = cli.option("model-dir", defaultModelDir(), "directory of the task models");
   const std::string& expert_opt =
       cli.option("expert", "", "expert checkpoint for the normalized score (default: the shipped data/experts/<task>.ck)");
-  const int64_t& baselines = cli.integer("baselines", 1, "1: also evaluate the expert and a random policy");
+  const int64_t& baselines = cli.integer("baselines", 1, 0, 1, "1: also evaluate the expert and a random policy");
   const std::string& model = cli.option("model", "", "urdf task: the URDF file (package:// meshes need ROS_PACKAGE_PATH)");
-  const double& default_effort = cli.real("default-effort", 0, "urdf task: effort of joints without a limit");
+  const double& default_effort = cli.real("default-effort", 0, 0, 1e9, "urdf task: effort of joints without a limit");
   const std::string& reference = cli.option("reference", "", "urdf task: demonstration bag to measure tracking against");
   const std::string& reference_format = cli.option("reference-format", "native", "native | joint_state");
   if (!cli.parse(argc, argv)) return cli.exitCode();
   try {
-    if (path.empty()) throw std::invalid_argument("--policy is required");
     PolicySnapshot snap = readPolicy(Checkpoint::read(path));
     SimConfig config = toolSimConfig(task_opt, model, model_dir, uint64_t(seed), default_effort);
     // Tracking runs the episodes one after another in one env; returns are evaluated in parallel.

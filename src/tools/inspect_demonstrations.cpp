@@ -59,8 +59,8 @@ int main(int argc, char** argv) {
   const std::string& action = cli.option("action-topic", defaults.topics.action, "joint_state: actions");
   const std::string& tolerance = cli.option("pair-tolerance", "0.001", "joint_state: pairing tolerance [s]");
   const std::string& gap = cli.option("episode-gap", "0.5", "joint_state: a longer time gap splits episodes [s]");
-  const int64_t& obs_dim = cli.integer("obs-dim", 0, "expected observation size (0: from the data)");
-  const int64_t& act_dim = cli.integer("act-dim", 0, "expected action size (0: from the data)");
+  const int64_t& obs_dim = cli.integer("obs-dim", 0, 0, 1 << 20, "expected observation size (0: from the data)");
+  const int64_t& act_dim = cli.integer("act-dim", 0, 0, 1 << 20, "expected action size (0: from the data)");
   std::vector<std::string> bags;
   std::vector<char*> rest = takePositionals(argc, argv, bags);
   if (!cli.parse(int(rest.size()), rest.data())) return cli.exitCode();

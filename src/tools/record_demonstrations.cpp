@@ -68,26 +68,24 @@ int main(int argc, char** argv) {
   Cli cli("record_demonstrations", "Records a policy checkpoint's episodes to a demonstration bag.");
   const std::string& path = cli.option("policy", "", "policy or trainer checkpoint (or --pd-target)");
   const std::string& pd_target = cli.option("pd-target", "", "urdf task: a PD controller's joint targets, one per actuator");
-  const double& kp = cli.real("kp", 20, "--pd-target: position gain [N m / rad]");
-  const double& kd = cli.real("kd", 2, "--pd-target: velocity gain [N m s / rad]");
+  const double& kp = cli.real("kp", 20, 0, 1e9, "--pd-target: position gain [N m / rad]");
+  const double& kd = cli.real("kd", 2, 0, 1e9, "--pd-target: velocity gain [N m s / rad]");
   const std::string& model = cli.option("model", "", "urdf task: the URDF file (package:// meshes need ROS_PACKAGE_PATH)");
-  const double& default_effort = cli.real("default-effort", 0, "urdf task: effort of joints without a limit");
-  const int64_t& episodes = cli.integer("episodes", 10, "whole episodes to record");
-  const std::string& output = cli.option("output", "", "bag file to write (required)");
+  const double& default_effort = cli.real("default-effort", 0, 0, 1e9, "urdf task: effort of joints without a limit");
+  const int64_t& episodes = cli.integer("episodes", 10, 1, 1 << 20, "whole episodes to record");
+  const std::string& output = cli.required("output", "bag file to write");
   const std::string& task_opt = cli.option("task", "", "task (default: the checkpoint's)");
-  const int64_t& stochastic = cli.integer("stochastic", 0, "1: sample actions instead of the mean");
-  const int64_t& seed = cli.integer("seed", 1000, "seed of the reset noise and of the action sampling");
+  const int64_t& stochastic = cli.integer("stochastic", 0, 0, 1, "1: sample actions instead of the mean");
+  const int64_t& seed = cli.integer("seed", 1000, 0, INT64_MAX, "seed of the reset noise and of the action sampling");
   const std::string& format = cli.option("format", "native", "native | joint_state");
   const std::string& compression = cli.option("compression", "lz4", "lz4 | bz2 | none");
-  const int64_t& max_steps = cli.integer("max-episode-steps", 0, "episode time limit (0: the task's)");
+  const int64_t& max_steps = cli.integer("max-episode-steps", 0, 0, INT32_MAX, "episode time limit (0: the task's)");
   const std::string& model_dir = cli.option("model-dir", defaultModelDir(), "directory of the task models");
   if (!cli.parse(argc, argv)) return cli.exitCode();
   try {
     if (path.empty() == pd_target.empty()) throw std::invalid_argument("give one of --policy and --pd-target");
     if (!pd_target.empty() && task_opt != "urdf")
       throw std::invalid_argument("--pd-target drives a URDF robot: give --task urdf --model FILE");
-    if (output.empty()) throw std::invalid_argument("--output is required");
-    if (episodes < 1) throw std::invalid_argument("--episodes must be >= 1, got " + std::to_string(episodes));
     if (stochastic != 0 && stochastic != 1)
       throw std::invalid_argument("--stochastic must be 0 or 1, got " + std::to_string(stochastic));
     DemonstrationWriterOptions wopt;

@@ -35,25 +35,25 @@ std::vector<int> parseSizes(const std::string& text) {
 
 int main(int argc, char** argv) {
   Cli cli("train_expert", "Trains a PPO expert on a MuJoCo task's true reward and writes its checkpoint.");
-  const std::string& task = cli.option("task", "hopper", "task name");
-  const int64_t& steps = cli.integer("steps", 1000000, "total env steps");
-  const int64_t& seed = cli.integer("seed", 1, "random seed");
-  const int64_t& num_envs = cli.integer("num-envs", 4, "environments");
-  const int64_t& threads = cli.integer("threads", 2, "simulation threads");
+  const std::string& task = cli.required("task", "task name");
+  const int64_t& steps = cli.integer("steps", 1000000, 1, int64_t(1) << 40, "total env steps");
+  const int64_t& seed = cli.integer("seed", 1, 0, INT64_MAX, "random seed");
+  const int64_t& num_envs = cli.integer("num-envs", 4, 1, 4096, "environments");
+  const int64_t& threads = cli.integer("threads", 2, 1, 256, "simulation threads");
   const std::string& output_opt = cli.option("output", "", "checkpoint path (empty: <task>_expert.ck)");
   const std::string& model_dir = cli.option("model-dir", defaultModelDir(), "directory of the task models");
-  const double& gamma = cli.real("gamma", 0.99, "discount factor");
-  const double& gae_lambda = cli.real("gae-lambda", 0.95, "GAE lambda");
-  const int64_t& batch = cli.integer("batch", 2048, "samples per iteration (all envs)");
-  const int64_t& epochs = cli.integer("epochs", 10, "PPO epochs per iteration");
-  const int64_t& minibatches = cli.integer("minibatches", 32, "PPO minibatches per epoch");
-  const double& lr = cli.real("lr", 3e-4, "Adam learning rate of policy and critic (annealed linearly to 0)");
-  const double& clip = cli.real("clip", 0.2, "PPO clip range");
-  const double& entropy = cli.real("entropy-coef", 0.0, "entropy bonus coefficient");
-  const double& init_log_std = cli.real("init-log-std", 0.0, "initial log standard deviation of the policy");
-  const double& min_log_std = cli.real("min-log-std", -std::numeric_limits<double>::infinity(),
+  const double& gamma = cli.real("gamma", 0.99, 1e-6, 1, "discount factor");
+  const double& gae_lambda = cli.real("gae-lambda", 0.95, 0, 1, "GAE lambda");
+  const int64_t& batch = cli.integer("batch", 2048, 1, 1 << 26, "samples per iteration (all envs)");
+  const int64_t& epochs = cli.integer("epochs", 10, 1, 1000, "PPO epochs per iteration");
+  const int64_t& minibatches = cli.integer("minibatches", 32, 1, 1 << 20, "PPO minibatches per epoch");
+  const double& lr = cli.real("lr", 3e-4, 1e-12, 10, "Adam learning rate of policy and critic (annealed linearly to 0)");
+  const double& clip = cli.real("clip", 0.2, 1e-6, 10, "PPO clip range");
+  const double& entropy = cli.real("entropy-coef", 0.0, -1, 1, "entropy bonus coefficient");
+  const double& init_log_std = cli.real("init-log-std", 0.0, -10, 5, "initial log standard deviation of the policy");
+  const double& min_log_std = cli.real("min-log-std", -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(), 5,
                                        "floor on the policy's log standard deviation (-inf: none)");
-  const double& reset_noise_scale = cli.real("reset-noise-scale", 1.0,
+  const double& reset_noise_scale = cli.real("reset-noise-scale", 1.0, 0, 100,
                                              "multiplies the task's reset noise in training (1: the task's own)");
   const std::string& hidden = cli.option("hidden", "64,64", "hidden layer sizes of policy and critic");
   const std::string& activation = cli.option("activation", "tanh", "tanh or relu");

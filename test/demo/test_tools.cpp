@@ -1,4 +1,5 @@
-// The built inspect_demonstrations and record_demonstrations binaries: exit codes and output.
+// The built tools (inspect_demonstrations, record_demonstrations, evaluate_policy, train_expert,
+// lqr_expert): exit codes and output.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -32,6 +33,9 @@ ToolRun run(const std::string& command) {
 
 const std::string kInspect = GAIL_VR_INSPECT_TOOL;
 const std::string kRecord = GAIL_VR_RECORD_TOOL;
+const std::string kEvaluate = GAIL_VR_EVALUATE_TOOL;
+const std::string kTrainExpert = GAIL_VR_TRAIN_EXPERT_TOOL;
+const std::string kLqr = GAIL_VR_LQR_TOOL;
 
 bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
 
@@ -103,6 +107,49 @@ TEST(DemoTools, InspectUsageErrors) {
   EXPECT_EQ(run(kInspect + " x.bag --pair-tolerance abc").exit_code, 2);  // not a number
   EXPECT_EQ(run(kInspect + " x.bag --no-such-option 1").exit_code, 2);    // unknown option
   EXPECT_EQ(run(kInspect + " --help").exit_code, 0);
+}
+
+// Every tool's options go through one reader that names the option and its range on a bad value
+// (type, range, finiteness, overflow) and exits 2 before doing anything; a tool with a required
+// option, run without arguments, prints its usage instead of starting with guesses.
+TEST(DemoTools, OptionsAreCheckedNamingTheOption) {
+  const std::string policy = hopperPolicy();
+  struct Case {
+    std::string command, expect;
+  };
+  const std::vector<Case> cases = {
+      {kEvaluate + " --policy " + policy + " --episodes 2147483648", "option --episodes needs an integer in [1, 100000], got '2147483648'"},
+      {kEvaluate + " --policy " + policy + " --episodes 4294967297", "option --episodes needs an integer in [1, 100000]"},
+      {kEvaluate + " --policy " + policy + " --episodes 0", "option --episodes needs an integer in [1, 100000], got '0'"},
+      {kEvaluate + " --policy " + policy + " --episodes 99999999999999999999", "option --episodes needs an integer"},
+      {kEvaluate + " --policy " + policy + " --stochastic 2", "option --stochastic needs an integer in [0, 1]"},
+      {kEvaluate + " --episodes 3", "option --policy is required"},
+      {kTrainExpert + " --task hopper --batch 0", "option --batch needs an integer in [1, 67108864], got '0'"},
+      {kTrainExpert + " --task hopper --init-log-std nan", "option --init-log-std needs a number in [-10, 5], got 'nan'"},
+      {kTrainExpert + " --task hopper --entropy-coef nan", "option --entropy-coef needs a number in [-1, 1]"},
+      {kTrainExpert + " --task hopper --gamma inf", "option --gamma needs a number in [1e-06, 1], got 'inf'"},
+      {kTrainExpert + " --task hopper --epochs 2.5", "option --epochs needs an integer in [1, 1000], got '2.5'"},
+      {kLqr + " --log-std nan", "option --log-std needs a number in [-20, 5], got 'nan'"},
+      {kRecord + " --policy " + policy + " --output " + tempPath("x.bag") + " --kp nan",
+       "option --kp needs a number in [0, 1e+09], got 'nan'"},
+      {kRecord + " --policy " + policy + " --output " + tempPath("x.bag") + " --episodes 0",
+       "option --episodes needs an integer in [1, 1048576], got '0'"},
+      {kRecord + " --policy " + policy, "option --output is required"},
+  };
+  for (const Case& c : cases) {
+    const ToolRun r = run(c.command);
+    EXPECT_EQ(r.exit_code, 2) << c.command << "\n" << r.output;
+    EXPECT_TRUE(contains(r.output, c.expect)) << c.command << ": lacks '" << c.expect << "':\n" << r.output;
+  }
+  // Without arguments: the usage, exit 2, nothing trained or written.
+  for (const std::string& tool : {kTrainExpert, kEvaluate, kRecord}) {
+    const ToolRun r = run(tool);
+    EXPECT_EQ(r.exit_code, 2) << tool << "\n" << r.output;
+    EXPECT_TRUE(contains(r.output, "usage: ")) << r.output;
+    EXPECT_FALSE(contains(r.output, "iter ")) << r.output;
+  }
+  // An infinite bound admits its infinity: train_expert's floor defaults to -inf (none).
+  EXPECT_TRUE(contains(run(kTrainExpert + " --help").output, "--min-log-std")) << "listed";
 }
 
 TEST(DemoTools, RecordThenRead) {

@@ -376,6 +376,14 @@ TEST(DemoNodeBadInput, MalformedTopicNameExitsNamingIt) {
       << node.describe();
 }
 
+// The node's table refuses a key it does not declare, at any depth, before reading any bag.
+TEST(DemoNodeBadInput, UnknownParameterExitsNamingIt) {
+  DemoNode node(uniqueName("typo"), {"_live:=true", "_num_trajectories:=1", "_subsampel:=5"});
+  ASSERT_TRUE(node.process().wait(20)) << node.describe();
+  EXPECT_EQ(node.process().status(), 2) << node.describe();
+  EXPECT_NE(node.describe().find("unknown parameter ~subsampel (a typo?"), std::string::npos) << node.describe();
+}
+
 TEST(DemoNodeBadInput, MissingFile) {
   const std::string path = g_dir->file("no_such.bag");
   expectRejected("missing", {"_bags:=" + path}, {path, "cannot open the bag"});

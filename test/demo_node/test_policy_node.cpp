@@ -322,6 +322,8 @@ TEST(PolicyNode, BadParametersExitAtStart) {
       {"policy_wrong_task", {"_policy:=" + kHopper, "_sim_namespace:=" + g_sim_ns, "_task:=walker2d"}, 2, "walker2d"},
       {"policy_no_sim", {"_policy:=" + kHopper, "_sim_namespace:=/no_such_sim", "_connect_timeout:=0.5"}, 1,
        "/no_such_sim"},
+      {"policy_typo", {"_policy:=" + kHopper, "_sim_namespace:=" + g_sim_ns, "_episode:=3"}, 2,
+       "unknown parameter ~episode (a typo?"},
   };
   std::vector<std::unique_ptr<ChildProcess>> nodes;
   for (const Case& c : cases) nodes.push_back(startPolicyNode(c.name, c.params));

@@ -570,6 +570,21 @@ TEST(SimNode, DivergingEnvsAreReportedAndResetLikeInProcess) {
   std::remove(path.c_str());
 }
 
+// --help lists the table without a master; ~describe lists it as the node read it; both exit 0.
+TEST(SimNode, HelpAndDescribeListEveryParameter) {
+  std::string out;
+  ASSERT_EQ(runCommand("timeout 20 " GAIL_VR_SIM_NODE " --help 2>&1 </dev/null", out), 0) << out;
+  for (const char* name : {"~task ", "~num_envs ", "~actuators ", "~frame_prefix ", "~allow_unknown ", "~describe "})
+    EXPECT_NE(out.find(name), std::string::npos) << name << " missing:\n" << out;
+  EXPECT_NE(out.find("int, default 1, [1, 4096], plumbing"), std::string::npos) << out;
+  ASSERT_EQ(runCommand("timeout 20 " GAIL_VR_SIM_NODE " __name:=described_sim _describe:=true _num_envs:=3 2>&1 </dev/null",
+                       out),
+            0)
+      << out;
+  EXPECT_NE(out.find("/described_sim parameters:"), std::string::npos) << out;
+  EXPECT_NE(out.find("~num_envs"), std::string::npos) << out;
+}
+
 TEST(SimNode, BadParameterExitsAtStartNamingIt) {
   struct Case {
     std::string args, expect;
@@ -583,6 +598,9 @@ TEST(SimNode, BadParameterExitsAtStartNamingIt) {
       {"_model:=/nonexistent/robot.xml", "~model: cannot read '/nonexistent/robot.xml'"},
       {"_task:=urdf", "~model (the URDF file) is required"},
       {"_task:=hopper _default_effort:=3", "~default_effort and ~actuators apply to ~task 'urdf' only"},
+      // The node's table: an unknown key at any depth is refused, naming it.
+      {"_num_env:=4", "unknown parameter ~num_env (a typo?"},
+      {"_actuators/elbow/gear:=2 _task:=hopper _nested/key:=1", "unknown parameter ~nested/key"},
       // The URDF loader's message, its package:// meshes resolved through the ROS package path.
       {"_task:=urdf _model:=" GAIL_VR_MODEL_DIR "/../test/urdf/gripper_arm.urdf",
        "joint 'elbow' has no positive effort limit: give it one in the URDF, or a default effort (sim_node ~default_effort"},

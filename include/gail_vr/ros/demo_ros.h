@@ -42,8 +42,10 @@ struct DemoNodeConfig {
   double connect_timeout = 30;  // [s] for task_info_service
 };
 
-// Throws ConfigError naming the parameter.
+// Reads every private parameter through the node's table (param_table.h); throws ConfigError
+// naming a bad or unknown one, and ParamListing for ~describe.
 DemoNodeConfig loadDemoNodeConfig(const ros::NodeHandle& pnh);
+std::string describeDemoParams();  // the table's listing, without a master (--help)
 
 class DemoRos {
 public:

@@ -21,6 +21,17 @@ namespace gail_vr {
 
 enum class ParamRole { Learning, Plumbing };
 
+// ~describe: true asks a node for its listing instead of its work.
+struct ParamListing {
+  std::string text;
+};
+
+// When argv holds --help or -h: prints the usage line and the listing (a table made without a
+// master) and returns true; the node then exits 0.
+bool printNodeHelp(int argc, char** argv, const std::string& usage, const std::function<std::string()>& listing);
+// Prints a ~describe listing under the node's name; returns the node's exit code, 0.
+int printListing(const ParamListing& listing);
+
 class ParamTable {
 public:
   explicit ParamTable(const ros::NodeHandle* pnh) : pnh_(pnh) {}
@@ -53,13 +64,19 @@ public:
     }
   }
 
+  // A dictionary parameter whose reader checks it, its own keys included: the table covers every
+  // key under name/. `read` runs when the table reads.
+  void addDictionary(const std::string& name, ParamRole role, const std::string& help, const std::function<void()>& read);
+
   // Keys under `section`/ are refused as unknown keys are, for `reason` ("is dagger's, and this
   // session runs gail"): a section of another algorithm than the session's.
   void reserveSection(const std::string& section, const std::string& reason);
 
-  // Refuses (ConfigError naming the first full key) or, with allow_unknown, warns of every key set
-  // on the server that no declaration covers, and of every key of a reserved section.
-  void checkUnknown(bool allow_unknown) const;
+  // Ends the reading: declares and reads ~allow_unknown and ~describe; with ~describe true throws
+  // ParamListing (the node prints it and exits 0); otherwise refuses (ConfigError naming the first
+  // full key) or, with ~allow_unknown, warns of every key set on the server that no declaration
+  // covers, and of every key of a reserved section.
+  void finish();
   // "name  type  default  range  role  help", a line per parameter in declaration order.
   std::string describe() const;
   // "name: value" lines (sorted) of the learning parameters set on the server, as XML-RPC writes them.

@@ -42,7 +42,4 @@ std::vector<int> readIntListParam(const ros::NodeHandle& pnh, const std::string&
 std::vector<std::string> readStringListParam(const ros::NodeHandle& pnh, const std::string& name,
                                              const std::vector<std::string>& def);
 
-// Private parameters set on the server that are not in `known` (typos, stale launch files).
-std::vector<std::string> unknownParams(const ros::NodeHandle& pnh, const std::vector<std::string>& known);
-
 }  // namespace gail_vr

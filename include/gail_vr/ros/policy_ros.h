@@ -81,8 +81,10 @@ struct PolicyNodeConfig {
   double episode_gap = 1.0;     // [s] between the last step of an episode and the first of the next
 };
 
-// Throws ConfigError naming the parameter.
+// Reads every private parameter through the node's table (param_table.h); throws ConfigError
+// naming a bad or unknown one, and ParamListing for ~describe.
 PolicyNodeConfig loadPolicyNodeConfig(const ros::NodeHandle& pnh);
+std::string describePolicyParams();  // the table's listing, without a master (--help)
 
 class PolicyRos {
 public:

@@ -58,7 +58,10 @@ struct SimulatorRosConfig {
 // Reads the private parameters (see DESIGN §5; defaults in SimConfig and SimNodeOptions) and
 // validates them. model_dir is where the task models live unless ~model_dir says otherwise.
 // Throws ConfigError naming the parameter and the bad value.
+// Reads every private parameter through the node's table (param_table.h); throws ConfigError
+// naming a bad or unknown one, and ParamListing for ~describe.
 SimulatorRosConfig loadSimulatorRosConfig(const ros::NodeHandle& pnh, const std::string& model_dir);
+std::string describeSimulatorParams();  // the table's listing, without a master (--help)
 
 class SimulatorRos {
 public:

@@ -61,13 +61,11 @@ struct TrainerRosConfig {
   // (learningParamChanges). The session's plumbing (where it writes, how long it runs, where its
   // simulators and demonstrations come from, threads and timeouts) is left out.
   std::string learning_params;
-  std::string listing;         // every parameter: type, default, range, role, help
-  bool describe_only = false;  // ~describe: print the listing and exit
-  bool allow_unknown = false;
 };
 
 // Reads and validates every private parameter through the node's table (param_table.h); throws
-// ConfigError naming the bad one, an unknown key or a key of another algorithm's section.
+// ConfigError naming the bad one, an unknown key or a key of another algorithm's section, and
+// ParamListing for ~describe.
 TrainerRosConfig loadTrainerRosConfig(const ros::NodeHandle& pnh);
 // The table's listing with the default algorithm's defaults, without a master (--help).
 std::string describeTrainerParams();

@@ -1,6 +1,8 @@
 #pragma once
-// A small command-line parser for the tools: --name value options with defaults and --help.
-// Unknown options, missing values and malformed numbers are errors that name the option.
+// The tools' one command-line reader: --name value options with defaults, ranges and --help.
+// Unknown options, missing values, malformed, non-finite or out-of-range numbers and missing
+// required options are errors that name the option (exit code 2).
+#include <cerrno>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -20,20 +22,30 @@ public:
   // Declare options before parse(); the returned references are filled by parse(), so bind them
   // as references (`const std::string& task = cli.option(...)`): a copy keeps the default.
   const std::string& option(const std::string& name, const std::string& def, const std::string& help) {
-    specs_.push_back({name, def, help, false});
+    specs_.push_back({name, def, help});
     return values_[name] = def;
   }
-  const int64_t& integer(const std::string& name, int64_t def, const std::string& help) {
-    specs_.push_back({name, std::to_string(def), help, true});
+  // A required option: with it missing the tool prints its usage and exits 2 (so a tool run
+  // without arguments explains itself instead of starting with guesses).
+  const std::string& required(const std::string& name, const std::string& help) {
+    specs_.push_back({name, "required", help});
+    required_.push_back(name);
+    return values_[name] = "";
+  }
+  // An integer in [lo, hi]; anything else (4.5, 1e3, out of range, overflowing) is refused naming the option.
+  const int64_t& integer(const std::string& name, int64_t def, int64_t lo, int64_t hi, const std::string& help) {
+    range_text_[name] = "[" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+    specs_.push_back({name, std::to_string(def), help + " " + range_text_[name]});
     values_[name] = std::to_string(def);
+    ranges_[name] = {double(lo), double(hi)};
     return integers_[name] = def;
   }
-
-  const double& real(const std::string& name, double def, const std::string& help) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%g", def);
-    specs_.push_back({name, buf, help, false});
-    values_[name] = buf;
+  // A number in [lo, hi]: NaN is always refused, an infinity only where the bound is one.
+  const double& real(const std::string& name, double def, double lo, double hi, const std::string& help) {
+    range_text_[name] = "[" + text(lo) + ", " + text(hi) + "]";
+    specs_.push_back({name, text(def), help + " " + range_text_[name]});
+    values_[name] = text(def);
+    ranges_[name] = {lo, hi};
     return reals_[name] = def;
   }
 
@@ -50,19 +62,26 @@ public:
       if (i + 1 >= argc) return fail("option " + arg + " needs a value");
       const std::string name = arg.substr(2), value = argv[++i];
       values_[name] = value;
+      const auto range = ranges_.find(name);
+      const std::string expected = range == ranges_.end() ? "" : " in " + range_text_[name];
       if (integers_.count(name)) {
         char* end = nullptr;
+        errno = 0;
         const long long v = std::strtoll(value.c_str(), &end, 10);
-        if (value.empty() || *end) return fail("option " + arg + " needs an integer, got '" + value + "'");
+        if (value.empty() || *end || errno == ERANGE || double(v) < range->second.first || double(v) > range->second.second)
+          return fail("option " + arg + " needs an integer" + expected + ", got '" + value + "'");
         integers_[name] = v;
       }
       if (reals_.count(name)) {
         char* end = nullptr;
         const double v = std::strtod(value.c_str(), &end);
-        if (value.empty() || *end) return fail("option " + arg + " needs a number, got '" + value + "'");
+        if (value.empty() || *end || !(v >= range->second.first && v <= range->second.second))
+          return fail("option " + arg + " needs a number" + expected + ", got '" + value + "'");
         reals_[name] = v;
       }
     }
+    for (const std::string& name : required_)
+      if (values_[name].empty()) return fail(argc == 1 ? "" : "option --" + name + " is required");
     return true;
   }
   int exitCode() const { return exit_code_; }
@@ -70,10 +89,14 @@ public:
 private:
   struct Spec {
     std::string name, def, help;
-    bool is_integer;
   };
-  bool fail(const std::string& msg) {
-    std::fprintf(stderr, "%s: %s\n", program_.c_str(), msg.c_str());
+  static std::string text(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", v);
+    return buf;
+  }
+  bool fail(const std::string& msg) {  // an empty message: only the usage (no arguments at all)
+    if (!msg.empty()) std::fprintf(stderr, "%s: %s\n", program_.c_str(), msg.c_str());
     usage(stderr);
     exit_code_ = 2;
     return false;
@@ -88,6 +111,9 @@ private:
   std::map<std::string, std::string> values_;
   std::map<std::string, int64_t> integers_;
   std::map<std::string, double> reals_;
+  std::map<std::string, std::pair<double, double>> ranges_;
+  std::map<std::string, std::string> range_text_;
+  std::vector<std::string> required_;
   int exit_code_ = 0;
 };
 
