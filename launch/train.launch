@@ -31,6 +31,9 @@
   <arg name="total_env_steps" default=""/>     <!-- empty: the task's config/tasks/<task>.yaml value -->
   <arg name="sim_mode" default="ros"/>         <!-- ros: a sim_node; in_process: MuJoCo inside the trainer -->
   <arg name="resume" default="false"/>
+  <!-- output_dir holds one run: a new session there is refused unless resume:=true continues it or
+       overwrite:=true moves its files aside (to output_dir/replaced_<k>/). -->
+  <arg name="overwrite" default="false"/>
   <arg name="rviz" default="false"/>
   <arg name="plot" default="false"/>           <!-- a live_plot window: return, D-loss, advantage variance, ... -->
   <!-- A YAML file of trainer parameters loaded after the task's and the algorithm's files, so that
@@ -94,6 +97,7 @@
     <param name="env_groups" value="$(arg env_groups)"/>
     <param name="output_dir" value="$(arg output_dir)"/>
     <param name="resume" value="$(arg resume)"/>
+    <param name="overwrite" value="$(arg overwrite)"/>
     <param name="demo_service" value="$(arg demo_service)"/>
     <param if="$(eval algo == 'dagger' and not expert_node)" name="expert_policy" value="$(arg expert)"/>
   </node>

@@ -36,6 +36,7 @@
   <arg name="output_dir" default="$(env HOME)/gail_vr_runs/$(arg task)_$(arg algo)_$(arg seed)_dist"/>
   <arg name="total_env_steps" default=""/>      <!-- empty: the task's config/tasks/<task>.yaml value -->
   <arg name="resume" default="false"/>
+  <arg name="overwrite" default="false"/>     <!-- move an earlier run in output_dir aside (else refused) -->
   <arg name="step_timeout" default="10"/>       <!-- [s] a simulator silent for longer stops the session -->
   <arg name="params" default=""/>               <!-- a YAML file of trainer parameters loaded last (overrides) -->
   <arg name="required" default="true"/>         <!-- false: the other nodes outlive the trainer (rostest) -->
@@ -103,6 +104,7 @@
     <param name="env_groups" value="$(arg env_groups)"/>
     <param name="output_dir" value="$(arg output_dir)"/>
     <param name="resume" value="$(arg resume)"/>
+    <param name="overwrite" value="$(arg overwrite)"/>
     <rosparam if="$(eval params != '')" command="load" file="$(arg params)"/>
   </node>
 

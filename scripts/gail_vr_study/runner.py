@@ -3,6 +3,7 @@ free loopback port (so that parallel runs never share a graph), in the run's dir
 
 import json
 import os
+import re
 import shutil
 import socket
 import subprocess
@@ -25,8 +26,20 @@ def ros_env(port, log_dir):
                 ROS_HOSTNAME="127.0.0.1", ROS_LOG_DIR=str(log_dir))
 
 
+RESULT_HEADER = re.compile(r"task (\S+), algorithm (\S+), seed (\d+), (\d+) env steps")
+
+
 def is_done(run, root):
-    return os.path.exists(os.path.join(run.directory(root), "result.txt"))
+    """Whether the run's directory holds its result: a result.txt whose first line names this
+    run's task, algorithm and seed and at least its env steps (another run's, copied or left
+    there, is not this one's)."""
+    path = os.path.join(run.directory(root), "result.txt")
+    if not os.path.exists(path):
+        return False
+    with open(path) as f:
+        m = RESULT_HEADER.match(f.readline())
+    return bool(m) and (m.group(1), m.group(2), int(m.group(3))) == (run.task, run.algo, run.seed) \
+        and int(m.group(4)) >= run.steps
 
 
 def launch_command(run, out, threads, port):

@@ -8,13 +8,21 @@
 
 namespace gail_vr {
 
-PpoUpdater::PpoUpdater(const TrainerConfig& config, const GaussianPolicy& policy, const Mlp& value,
+PpoUpdater::PpoUpdater(const TrainerConfig& config, int num_envs, const GaussianPolicy& policy, const Mlp& value,
                        std::unique_ptr<BehaviorCloning> warm_start)
     : config_(config),
       policy_opt_(config.policy_optimizer, policy.net().numParams()),
       value_opt_(config.value_optimizer, value.numParams()),
       ppo_(config.ppo),
-      warm_start_(std::move(warm_start)) {}
+      warm_start_(std::move(warm_start)) {
+  // Known now, not only after the first rollout: PPO needs 2 samples a minibatch.
+  const int64_t n = int64_t(num_envs) * config.num_steps;
+  if (n / config.ppo.minibatches < 2)
+    throw std::invalid_argument("ppo/minibatches " + std::to_string(config.ppo.minibatches) +
+                                " leaves fewer than 2 samples per minibatch of the " + std::to_string(n) +
+                                "-sample rollout (num_envs " + std::to_string(num_envs) + " x num_steps " +
+                                std::to_string(config.num_steps) + ")");
+}
 
 double scheduledRate(const TrainerConfig& config, const OptimizerConfig& optimizer, double progress) {
   return config.anneal_learning_rate ? linearDecay(optimizer.learning_rate, progress) : optimizer.learning_rate;

@@ -94,6 +94,39 @@ TrainingSession::TrainingSession(SessionOptions options, SessionHooks hooks)
   if (::ftruncate(fd, 0) != 0 || ::pwrite(fd, pid.data(), pid.size(), 0) != ssize_t(pid.size()))
     log(hooks_.warn, path + ": cannot write the pid into the lock");
   lock_ = fd;
+  if (options_.resume) return;
+  try {
+    setAsideEarlierRun();
+  } catch (...) {  // a constructor that throws runs no destructor: release the lock here
+    ::close(lock_);
+    lock_ = -1;
+    throw;
+  }
+}
+
+// The files a session leaves in its directory. A new session there would mix its record with the
+// earlier one's (a truncated progress.csv beside the old result.txt, which a study takes as done).
+void TrainingSession::setAsideEarlierRun() {
+  static const char* const kRunFiles[] = {"checkpoint.ck", "progress.csv", "result.txt", "return.png", "d_loss.png",
+                                          "advantage_variance.png", "policy_grad_norm.png", "reward_distribution.png"};
+  const std::string& dir = options_.output_dir;
+  std::vector<std::string> found;
+  for (const char* f : kRunFiles)
+    if (fileExists(dir + "/" + f)) found.push_back(f);
+  if (found.empty()) return;
+  std::string list;
+  for (const std::string& f : found) list += (list.empty() ? "" : ", ") + f;
+  if (!options_.overwrite)
+    throw SessionError("output_dir: " + dir + " holds another run (" + list +
+                       "): resume it (resume: true), choose another output_dir, or set overwrite: true to move its "
+                       "files aside");
+  std::string aside;
+  for (int k = 1; aside.empty() || fileExists(aside); ++k) aside = dir + "/replaced_" + std::to_string(k);
+  makeDirs(aside);
+  for (const std::string& f : found)
+    if (std::rename((dir + "/" + f).c_str(), (aside + "/" + f).c_str()) != 0)
+      throw SessionError("output_dir: cannot move " + dir + "/" + f + " to " + aside + ": " + std::strerror(errno));
+  log(hooks_.warn, "overwrite: the earlier run's " + list + " moved to " + aside);
 }
 
 TrainingSession::~TrainingSession() {

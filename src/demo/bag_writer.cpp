@@ -1,5 +1,7 @@
 #include "gail_vr/demo/bag_writer.h"
 
+#include <sys/stat.h>
+
 #include <rosbag/bag.h>
 
 #include <boost/make_shared.hpp>
@@ -67,6 +69,10 @@ DemonstrationWriter::DemonstrationWriter(const std::string& path, int obs_dim, i
                              "observation_names has " + std::to_string(options_.observation_names.size()) +
                                  " names, expected obs_dim = " + std::to_string(obs_dim));
   }
+  // The final rename can only replace a file: a directory there would fail it after all the work.
+  struct stat st;
+  if (::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
+    throw DemonstrationError(path, "", -1, "is a directory: name the bag file to write");
   bag_ = std::make_unique<rosbag::Bag>();
   try {
     bag_->open(partial_path_, rosbag::bagmode::Write);

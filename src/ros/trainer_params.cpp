@@ -133,12 +133,14 @@ TrainerRosConfig readTrainerTable(ParamTable& t, const ros::NodeHandle* pnh) {
   t.add("seed", o.seed, L, "seed of the trainer and (in_process) the simulator");
   o.sim.seed = o.seed;
   t.addName("demo_service", o.demo_service, P, "the demonstration service");
+  t.add("demo_task_unchecked", o.demo_task_unchecked, P, "train on demonstrations that name no task");
   t.add("expert_policy", o.expert_policy, L, "dagger: an expert checkpoint run in the trainer (empty: a service)");
   t.addName("expert_service", o.expert_service, P, "dagger: the expert's get_actions service");
   t.add("output_dir", o.output_dir, P, "where checkpoint.ck, progress.csv, plots and result.txt go");
   if (o.output_dir.empty()) throw ConfigError(paramLabel("output_dir") + " must not be empty");
   t.add("checkpoint_every", o.checkpoint_every, 0, 1 << 30, P, "iterations between checkpoints (0: at the end)");
   t.add("resume", o.resume, P, "continue from <output_dir>/checkpoint.ck");
+  t.add("overwrite", o.overwrite, P, "move an earlier run's files in output_dir aside (else it is refused)");
   t.add("resume_force", o.resume_force, P, "resume despite other learning parameters or demonstrations");
   t.add("connect_timeout", o.connect_timeout, 0.1, 86400, P, "[s] to find the simulators and services");
   t.add("step_timeout", o.step_timeout, 0.01, 86400, P, "[s] for a simulator's step reply");

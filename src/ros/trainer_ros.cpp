@@ -111,6 +111,15 @@ Demonstrations TrainerRos::fetchDemonstrations() {
     ros::WallDuration(0.1).sleep();
   }
   if (!srv.response.ok) throw std::runtime_error(srv_name + " refused: " + srv.response.error_message);
+  // Equal shapes are no proof of the same task (walker2d and half_cheetah are both 17/6), and the
+  // session scores itself against its own task's expert.
+  const std::string& task = srv.response.dataset.task;
+  if (task.empty() && !config_.node.demo_task_unchecked)
+    throw ConfigError(srv_name + " serves demonstrations that name no task (a bag without /expert/info, and the "
+                      "demo_node without ~task): set the demo_node's ~task, or ~demo_task_unchecked: true here");
+  if (!task.empty() && task != trainer_task_)
+    throw ConfigError(srv_name + " serves demonstrations of task '" + task + "', this session runs '" + trainer_task_ +
+                      "'");
   return demonstrationsFromMsg(srv.response.dataset, srv_name);
 }
 
@@ -219,6 +228,7 @@ int TrainerRos::run() {
   so.seed = o.seed;
   so.checkpoint_every = o.checkpoint_every;
   so.resume = o.resume;
+  so.overwrite = o.overwrite;
   so.eval_episodes = o.eval_episodes;
   if (o.plots) so.plot_script = ros::package::getPath("gail_vr") + "/scripts/plot_run.sh";
   // A simulator node (or dagger's expert node) can be lost mid-iteration.

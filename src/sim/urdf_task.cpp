@@ -134,6 +134,10 @@ UrdfRobot readUrdf(const std::string& path, const UrdfOptions& options) {
   }
   for (const urdf::JointConstSharedPtr& j : tree_order) {
     const std::string& name = j->name;
+    // The name goes into the MJCF's motor and joint attributes: these characters would break it.
+    if (name.find_first_of("\"<>&") != std::string::npos)
+      throw std::runtime_error("URDF '" + path + "': joint '" + name +
+                               "' has a character MuJoCo's model file cannot hold in a name (\" < > &)");
     if (j->type != urdf::Joint::REVOLUTE && j->type != urdf::Joint::CONTINUOUS && j->type != urdf::Joint::PRISMATIC) {
       if (j->type != urdf::Joint::FIXED)
         throw std::runtime_error("URDF '" + path + "': joint '" + name +
@@ -164,6 +168,10 @@ UrdfRobot readUrdf(const std::string& path, const UrdfOptions& options) {
       uj.upper = j->limits->upper;
     }
     uj.limited = j->type != urdf::Joint::CONTINUOUS;
+    if (uj.limited && j->limits && !(j->limits->lower <= j->limits->upper))
+      throw std::runtime_error("URDF '" + path + "': joint '" + name + "' has lower limit " +
+                               std::to_string(j->limits->lower) + " above its upper limit " +
+                               std::to_string(j->limits->upper));
     robot.joints.push_back(uj);
   }
   if (robot.joints.empty()) throw std::runtime_error("URDF '" + path + "' has no movable joint");
@@ -184,6 +192,15 @@ UrdfRobot readUrdf(const std::string& path, const UrdfOptions& options) {
     if (!std::isfinite(a.low) || !std::isfinite(a.high) || a.low > a.high)
       throw std::runtime_error("actuator '" + name + "': control range must be finite with low <= high");
   }
+  for (const auto& [name, link] : model->links_) {
+    const urdf::InertialSharedPtr& in = link->inertial;
+    if (in && !(in->mass >= 0 && std::isfinite(in->mass)))
+      throw std::runtime_error("URDF '" + path + "': link '" + name + "' has mass " + std::to_string(in->mass) +
+                               ", expected a finite value >= 0");
+    if (in && !(in->ixx >= 0 && in->iyy >= 0 && in->izz >= 0 && std::isfinite(in->ixx + in->iyy + in->izz)))
+      throw std::runtime_error("URDF '" + path + "': link '" + name +
+                               "' has a negative or non-finite principal inertia (ixx, iyy, izz)");
+  }
   for (const auto& [name, link] : model->links_)
     for (const urdf::CollisionSharedPtr& c : link->collision_array)
       if (c && c->geometry && c->geometry->type == urdf::Geometry::MESH) {
@@ -201,8 +218,20 @@ ModelPtr compileUrdf(const std::string& path, UrdfRobot& robot, const UrdfOption
   for (const auto& [uri, file] : robot.meshes) replaceAttribute(urdf, uri, file);
   keepMeshPaths(path, urdf);
   const TempFile urdf_file(".urdf"), mjcf_file(".xml");
+  // MuJoCo's messages name the file it loads, a temporary copy gone after this call: name the
+  // user's URDF instead.
+  auto load = [&](const TempFile& file) {
+    try {
+      return loadModel(file.path);
+    } catch (const std::runtime_error& e) {
+      std::string message = e.what();
+      for (size_t at; (at = message.find(file.path)) != std::string::npos;)
+        message.replace(at, file.path.size(), path + (&file == &mjcf_file ? " (as MJCF)" : ""));
+      throw std::runtime_error(message);
+    }
+  };
   urdf_file.write(urdf);
-  const ModelPtr bare = loadModel(urdf_file.path);
+  const ModelPtr bare = load(urdf_file);
   char error[1024] = "";
   if (!mj_saveLastXML(mjcf_file.path.c_str(), bare.get(), error, sizeof error))
     throw std::runtime_error("cannot convert URDF '" + path + "' to MJCF: " + error);
@@ -238,7 +267,7 @@ ModelPtr compileUrdf(const std::string& path, UrdfRobot& robot, const UrdfOption
   if (end == std::string::npos) throw std::runtime_error("MuJoCo's MJCF of '" + path + "' has no </mujoco>");
   text.replace(end, std::string("</mujoco>").size(), extra.str());
   mjcf_file.write(text);
-  return loadModel(mjcf_file.path);
+  return load(mjcf_file);
 }
 
 void UrdfTask::resetNoise(const mjModel* m, mjData* d, Rng& rng, double scale) const {

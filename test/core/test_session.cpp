@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include "gail_vr/core/session.h"
 #include "point_mass_env.h"
@@ -75,6 +76,45 @@ TEST(Session, RunsToTheEndAndLeavesCsvCheckpointAndResult) {
       << result;
   EXPECT_NE(result.find("over 4 episodes (mean actions)"), std::string::npos) << result;
   EXPECT_EQ(result.find("normalized score"), std::string::npos) << "no demonstrations, no score";
+}
+
+// A directory holds one run: a new session (no resume) refuses an earlier run's directory before
+// touching anything, or with overwrite moves the earlier files aside and says where.
+TEST(Session, AnEarlierRunsDirectoryIsRefusedOrSetAside) {
+  const std::string dir = tempDir();
+  {
+    PointMassEnv env(4, 5);
+    Trainer trainer(ppoConfig(), env, nullptr, 5);
+    int iterations = 0;
+    TrainingSession first(options(dir), hooks(0, &iterations));
+    ASSERT_EQ(first.run(trainer, env, Demonstrations(), "point_mass"), 0);
+  }
+  const std::string csv = read(dir + "/progress.csv"), result = read(dir + "/result.txt");
+  try {
+    TrainingSession again(options(dir), hooks(0, nullptr));
+    ADD_FAILURE() << "a second session took the finished run's directory";
+  } catch (const SessionError& e) {
+    EXPECT_EQ(std::string(e.what()), "output_dir: " + dir +
+                                         " holds another run (checkpoint.ck, progress.csv, result.txt): resume it "
+                                         "(resume: true), choose another output_dir, or set overwrite: true to move "
+                                         "its files aside");
+  }
+  EXPECT_EQ(read(dir + "/progress.csv"), csv) << "untouched";
+  EXPECT_EQ(read(dir + "/result.txt"), result);
+
+  SessionOptions o = options(dir);
+  o.overwrite = true;
+  std::vector<std::string> warnings;
+  SessionHooks h = hooks(0, nullptr);
+  h.warn = [&](const std::string& l) { warnings.push_back(l); };
+  TrainingSession replacing(o, h);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_EQ(warnings[0], "overwrite: the earlier run's checkpoint.ck, progress.csv, result.txt moved to " + dir +
+                             "/replaced_1");
+  EXPECT_EQ(read(dir + "/replaced_1/result.txt"), result);
+  EXPECT_EQ(read(dir + "/replaced_1/progress.csv"), csv);
+  EXPECT_FALSE(std::ifstream(dir + "/result.txt").good());
+  EXPECT_FALSE(std::ifstream(dir + "/checkpoint.ck").good());
 }
 
 TEST(Session, AnOutputDirectoryInUseIsRefusedNamingItsOwner) {

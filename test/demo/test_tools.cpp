@@ -2,6 +2,8 @@
 // lqr_expert): exit codes and output.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <fstream>
+#include <sys/stat.h>
 
 #include <cstdio>
 #include <string>
@@ -150,6 +152,32 @@ TEST(DemoTools, OptionsAreCheckedNamingTheOption) {
   }
   // An infinite bound admits its infinity: train_expert's floor defaults to -inf (none).
   EXPECT_TRUE(contains(run(kTrainExpert + " --help").output, "--min-log-std")) << "listed";
+}
+
+// Same shapes are no proof of the same task: a walker2d policy on half_cheetah (both 17/6) is
+// refused, as policy_node refuses it. A directory given as the bag to write is refused before
+// anything is recorded, and leaves no DIR.partial behind.
+TEST(DemoTools, AnotherTasksPolicyAndADirectoryAsOutputAreRefused) {
+  GaussianPolicy policy(17, 6, {8}, Activation::Tanh, -1.0);
+  Rng rng(5);
+  policy.init(rng);
+  Checkpoint ck;
+  writePolicy(ck, policy, RunningNormalizer(17));
+  ck.putBytes("task", "walker2d");
+  const std::string walker = tempPath("walker.ck");
+  ck.write(walker);
+  const ToolRun other = run(kEvaluate + " --policy " + walker + " --task half_cheetah --episodes 1 --baselines 0");
+  EXPECT_EQ(other.exit_code, 1) << other.output;
+  EXPECT_TRUE(contains(other.output, walker + " was trained on 'walker2d', --task is 'half_cheetah'")) << other.output;
+  EXPECT_EQ(run(kEvaluate + " --policy " + walker + " --episodes 1 --baselines 0").exit_code, 0);
+
+  const std::string dir = tempPath("out_dir");
+  ASSERT_EQ(::mkdir(dir.c_str(), 0755), 0);
+  const ToolRun into_dir = run(kRecord + " --policy " + hopperPolicy() + " --episodes 1 --output " + dir);
+  EXPECT_EQ(into_dir.exit_code, 1) << into_dir.output;
+  EXPECT_TRUE(contains(into_dir.output, dir + ": is a directory: name the bag file to write")) << into_dir.output;
+  EXPECT_FALSE(std::ifstream(dir + ".partial").good());
+  ::rmdir(dir.c_str());
 }
 
 TEST(DemoTools, RecordThenRead) {

@@ -99,6 +99,27 @@ def test_demos_bag_names_each_tasks_bag_and_a_missing_one_fails_its_run(tmp_path
         spec.load(str(study), package_dir)
 
 
+def test_a_result_counts_only_for_the_run_it_names(tmp_path):
+    study = tmp_path / "one.yaml"
+    study.write_text("tasks: [hopper]\nalgorithms: [gail, gail_vr]\nseeds: [1, 2]\nsteps: 4096\n")
+    _, runs, _ = spec.load(str(study), package_dir)
+    run = next(r for r in runs if r.key == "hopper/default/gail/1")
+    root = str(tmp_path / "root")
+    os.makedirs(run.directory(root))
+    result = os.path.join(run.directory(root), "result.txt")
+    assert not runner.is_done(run, root)
+    for header, done in [("task hopper, algorithm gail, seed 1, 4096 env steps, 2 iterations", True),
+                         ("task hopper, algorithm gail, seed 1, 6144 env steps, 3 iterations", True),
+                         ("task hopper, algorithm gail_vr, seed 1, 4096 env steps, 2 iterations", False),
+                         ("task hopper, algorithm gail, seed 2, 4096 env steps, 2 iterations", False),
+                         ("task walker2d, algorithm gail, seed 1, 4096 env steps, 2 iterations", False),
+                         ("task hopper, algorithm gail, seed 1, 2048 env steps, 1 iterations", False),
+                         ("normalized score 0.9", False)]:
+        with open(result, "w") as f:
+            f.write(header + "\nnormalized score 0.500\n")
+        assert runner.is_done(run, root) == done, header
+
+
 def without_wall_clock(path):
     rows = list(csv.DictReader(open(path)))
     for r in rows:

@@ -446,6 +446,66 @@ TEST(UrdfTask, UnusableDescriptionsAreRefusedNamingWhatAndWhere) {
 
   const EditedArm floating("type=\"continuous\"", "type=\"floating\"");
   EXPECT_NE(urdfError(floating.path, armOptions()).find("joint 'elbow' is floating or planar"), std::string::npos);
+  // Physically impossible values and names MuJoCo's model file cannot hold: refused naming the
+  // user's URDF, never a temporary copy of it.
+  struct Edit {
+    std::string from, to, expect;
+  };
+  for (const Edit& e : std::vector<Edit>{
+           {"<mass value=\"1.0\"/>", "<mass value=\"-1.0\"/>", "' has mass -1.000000, expected a finite value >= 0"},
+           {"ixx=\"0.0077\"", "ixx=\"-0.0077\"", "' has a negative or non-finite principal inertia (ixx, iyy, izz)"},
+           {"name=\"shoulder\"", "name=\"sh&quot;oulder\"", "joint 'sh\"oulder' has a character MuJoCo's model file"},
+           {"lower=\"-2.5\" upper=\"2.5\"", "lower=\"2.5\" upper=\"-2.5\"",
+            "joint 'shoulder' has lower limit 2.500000 above its upper limit -2.500000"},
+           {"<mass value=\"1.0\"/>", "<mass value=\"0\"/>", "cannot load model '"}}) {
+    const EditedArm edited(e.from, e.to);
+    const std::string error = urdfError(edited.path, armOptions());
+    EXPECT_NE(error.find(e.expect), std::string::npos) << e.to << ": " << error;
+    EXPECT_NE(error.find(edited.path), std::string::npos) << e.to << ": " << error;
+    std::string others = error;  // what the message names besides the user's URDF
+    for (size_t at; (at = others.find(edited.path)) != std::string::npos;) others.erase(at, edited.path.size());
+    EXPECT_EQ(others.find("/tmp/"), std::string::npos) << e.to << " names a temporary file: " << error;
+  }
+}
+
+// Structure-aware fuzzing of a real URDF: 300 mutations of the gripper arm (an attribute's value
+// replaced by an odd one, an element's line dropped). Each loads or ends in std::runtime_error
+// naming the user's file; never a signal or another exception.
+TEST(UrdfTask, FuzzedDescriptionsLoadOrAreRefused) {
+  const EditedArm arm("package://gail_vr/test/urdf/meshes/", "meshes/");
+  std::stringstream text;
+  text << std::ifstream(arm.path).rdbuf();
+  const std::string original = text.str();
+  std::vector<size_t> values;  // where each attribute value starts (after =")
+  for (size_t at = original.find("=\""); at != std::string::npos; at = original.find("=\"", at + 2)) values.push_back(at + 2);
+  ASSERT_GT(values.size(), 40u);
+  const char* odd[] = {"nan", "-1", "1e308", "", "abc", "0", "&quot;", "-inf", "1 2", "0 0 0 0", "&lt;", "999999999999"};
+  UrdfOptions no_ros = armOptions();
+  no_ros.package_path = [](const std::string&) { return std::string(); };
+  Rng rng(7);
+  int loaded = 0, refused = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    std::string s = original;
+    if (trial % 5 == 4) {  // drop a line
+      const size_t start = s.find('\n', size_t(rng.uniform() * double(s.size() - 1)));
+      const size_t end = start == std::string::npos ? start : s.find('\n', start + 1);
+      if (end != std::string::npos) s.erase(start, end - start);
+    } else {
+      const size_t at = values[size_t(rng.uniform() * double(values.size())) % values.size()];
+      s.replace(at, s.find('"', at) - at, odd[size_t(rng.uniform() * 12) % 12]);
+    }
+    std::ofstream(arm.path, std::ios::trunc) << s;
+    const std::string error = urdfError(arm.path, no_ros);  // catches std::exception only
+    if (error.empty()) {
+      ++loaded;
+    } else {
+      ++refused;
+      EXPECT_NE(error.find(arm.path), std::string::npos) << "trial " << trial << ": " << error;
+    }
+  }
+  EXPECT_EQ(loaded + refused, 300);
+  EXPECT_GT(refused, 50);
+  EXPECT_GT(loaded, 20);
 }
 
 }  // namespace

@@ -426,6 +426,7 @@ namespace {
 // calls, then forwards to /demo; or refuses outright when g_refuse is set.
 std::atomic<int> g_demo_calls{0}, g_pending_answers{0};
 std::atomic<bool> g_refuse{false};
+const std::string* g_served_task = nullptr;  // when set, the task the forwarded dataset claims
 bool onSlowDemo(gail_vr::GetDemonstrations::Request& req, gail_vr::GetDemonstrations::Response& res) {
   const int call = ++g_demo_calls;
   if (g_refuse) {
@@ -444,9 +445,44 @@ bool onSlowDemo(gail_vr::GetDemonstrations::Request& req, gail_vr::GetDemonstrat
   srv.request = req;
   if (!ros::service::call("/demo/get_demonstrations", srv)) return false;
   res = srv.response;
+  if (g_served_task) res.dataset.task = *g_served_task;
   return true;
 }
 }  // namespace
+
+// The demonstrations' task must be the session's: equal shapes (walker2d and half_cheetah are both
+// 17/6) are no proof, and the session scores itself against its own task's expert. A dataset that
+// names no task is refused too, unless ~demo_task_unchecked.
+TEST(TrainerConfig, DemonstrationsOfAnotherTaskAreRefused) {
+  TempDir dir("gail_vr_test_demo_task");
+  ros::NodeHandle nh;
+  ros::ServiceServer srv = nh.advertiseService("/slow_demo/get_demonstrations", onSlowDemo);
+  g_pending_answers = 0;
+  struct Case {
+    std::string served, name;
+    bool unchecked;
+    int status;
+    std::string expect;
+  };
+  const std::vector<Case> cases = {
+      {"half_cheetah", "other_task", false, 2,
+       "/slow_demo/get_demonstrations serves demonstrations of task 'half_cheetah', this session runs 'hopper'"},
+      {"", "no_task", false, 2, "serves demonstrations that name no task"},
+      {"", "no_task_unchecked", true, 0, ""},
+  };
+  for (const Case& c : cases) {
+    g_served_task = &c.served;
+    ASSERT_NO_FATAL_FAILURE(templateParams("trainer_" + c.name, {{"output_dir", dir / c.name},
+                                                                 {"total_env_steps", double(kPerIteration)},
+                                                                 {"demo_task_unchecked", c.unchecked},
+                                                                 {"demo_service", "/slow_demo/get_demonstrations"}}));
+    std::string log;
+    EXPECT_EQ(runToEnd("trainer_" + c.name, dir, c.name + ".log", &log), c.status) << c.name << "\n" << log;
+    EXPECT_NE(log.find(c.expect), std::string::npos) << c.name << ": lacks '" << c.expect << "':\n" << log;
+    EXPECT_EQ(std::ifstream(dir / (c.name + "/progress.csv")).good(), c.status == 0) << c.name;
+  }
+  g_served_task = nullptr;
+}
 
 TEST(TrainerConfig, PendingDemonstrationsAreAwaitedAndARefusalStops) {
   TempDir dir("gail_vr_test_pending_demo");

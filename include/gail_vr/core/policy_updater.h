@@ -44,7 +44,9 @@ public:
 class PpoUpdater : public PolicyUpdater {
 public:
   // warm_start: behaviour cloning run for config.bc.epochs before the first rollout, or null.
-  PpoUpdater(const TrainerConfig& config, const GaussianPolicy& policy, const Mlp& value,
+  // Throws std::invalid_argument when ppo.minibatches leaves fewer than 2 of the num_envs x
+  // num_steps samples per minibatch.
+  PpoUpdater(const TrainerConfig& config, int num_envs, const GaussianPolicy& policy, const Mlp& value,
              std::unique_ptr<BehaviorCloning> warm_start);
   double schedule(double progress) override;
   void beforeRollout(int64_t iteration, GaussianPolicy& policy, Rng& rng, IterationStats& stats) override;

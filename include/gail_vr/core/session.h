@@ -30,6 +30,9 @@ struct SessionOptions {
   uint64_t seed = 0;          // the evaluation's is seed + 1
   int checkpoint_every = 10;  // iterations; 0: only at the end
   bool resume = false;        // continue from <output_dir>/checkpoint.ck
+  // A new session (resume false) refuses a directory that holds another run's files, unless this
+  // is set: then they are moved aside to output_dir/replaced_<k>/, named in the log.
+  bool overwrite = false;
   int eval_episodes = 10;     // final evaluation (mean actions) and random baseline; 0: none
   std::string plot_script;    // run as `bash plot_script output_dir` at the end; empty: no plots
   // The environment can fail in the middle of an iteration (SimulatorLost, SessionInterrupted):
@@ -50,8 +53,8 @@ struct SessionHooks {
 
 class TrainingSession {
 public:
-  // Creates output_dir and locks it; throws SessionError when it cannot, or another session
-  // holds it.
+  // Creates output_dir and locks it; throws SessionError when it cannot, another session holds
+  // it, or (without resume) it holds an earlier run that overwrite does not allow to set aside.
   TrainingSession(SessionOptions options, SessionHooks hooks);
   ~TrainingSession();
   TrainingSession(const TrainingSession&) = delete;
@@ -68,6 +71,7 @@ private:
   // the state a failure leaves.
   void writeCheckpoint(Checkpoint& ck, int64_t iteration, bool announce = true);
   void finish(Trainer& trainer, VecEnv& env, const Demonstrations& demos, const std::string& task);
+  void setAsideEarlierRun();  // SessionError, or moved aside (options_.overwrite)
   void log(const std::function<void(const std::string&)>& hook, const std::string& line) const;
 
   SessionOptions options_;

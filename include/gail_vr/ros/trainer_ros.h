@@ -39,6 +39,7 @@ struct TrainerNodeOptions {
   SimConfig sim;
   uint64_t seed = 0;                              // trainer and (in_process) simulator seed
   std::string demo_service = "/demo/get_demonstrations";
+  bool demo_task_unchecked = false;  // demonstrations that name no task are refused unless this is set
   // dagger's expert: a policy checkpoint run in the trainer, or (when empty) the GetActions
   // service of a policy_node with ~serve true (or of any program answering it).
   std::string expert_policy;
@@ -46,6 +47,7 @@ struct TrainerNodeOptions {
   std::string output_dir = "gail_vr_run";
   int checkpoint_every = 10;                      // iterations; 0: only at the end
   bool resume = false;                            // continue from <output_dir>/checkpoint.ck
+  bool overwrite = false;                         // set an earlier run in output_dir aside (SessionOptions)
   bool resume_force = false;                      // resume despite other learning parameters or demonstrations
   double connect_timeout = 30, step_timeout = 10;  // [s]
   double demo_timeout = 3600;  // [s] the demonstration service may answer "pending" this long (live: a rosbag play)

@@ -39,6 +39,9 @@ inline PolicyTask makePolicyTask(const PolicySnapshot& snap, const std::string& 
   out.sim = std::move(sim);
   if (out.sim.task.empty()) out.sim.task = snap.task;
   if (out.sim.task.empty()) throw std::invalid_argument(path + " names no task: pass --task");
+  // Same shapes are no proof of the same task (walker2d and half_cheetah are both 17/6), as policy_node checks.
+  if (!snap.task.empty() && snap.task != out.sim.task)
+    throw std::invalid_argument(path + " was trained on '" + snap.task + "', --task is '" + out.sim.task + "'");
   out.env = std::make_unique<MujocoVecEnv>(out.sim);
   const MujocoVecEnv& env = *out.env;
   if (env.obsDim() != snap.policy.obsDim() || env.actDim() != snap.policy.actDim())

@@ -20,7 +20,7 @@ AlgorithmRecipe airlRecipe() {
     return std::make_unique<AirlReward>(p.config, *p.demos, p.obs_norm, p.policy, p.rng);
   };
   r.updater = [](TrainerParts& p) {
-    return std::make_unique<PpoUpdater>(p.config, p.policy, p.value, std::move(p.bc));
+    return std::make_unique<PpoUpdater>(p.config, p.env.numEnvs(), p.policy, p.value, std::move(p.bc));
   };
   return r;
 }

@@ -18,7 +18,7 @@ AlgorithmRecipe adversarialOnPpo(const std::string& name, const std::string& sum
     return std::make_unique<AdversarialReward>(p.config, *p.demos, p.obs_norm, loss, p.rng);
   };
   r.updater = [](TrainerParts& p) {
-    return std::make_unique<PpoUpdater>(p.config, p.policy, p.value, std::move(p.bc));
+    return std::make_unique<PpoUpdater>(p.config, p.env.numEnvs(), p.policy, p.value, std::move(p.bc));
   };
   return r;
 }

@@ -16,7 +16,7 @@ AlgorithmRecipe ppoRecipe() {
                                            p.env.actDim());
   };
   r.updater = [](TrainerParts& p) {
-    return std::make_unique<PpoUpdater>(p.config, p.policy, p.value, nullptr);
+    return std::make_unique<PpoUpdater>(p.config, p.env.numEnvs(), p.policy, p.value, nullptr);
   };
   return r;
 }
