@@ -120,7 +120,7 @@ target_link_libraries(bench_vec_env gail_vr_sim)
 include(cmake/demo.cmake)
 
 # --- gail_vr_ros and nodes ---
-# gail_vr_ros: the ROS wrappers (DESIGN §2); only these targets see the catkin include dirs.
+# gail_vr_ros: the ROS wrappers (docs/ARCHITECTURE.md §2); only these targets see the catkin include dirs.
 add_library(gail_vr_ros
   src/ros/demo_ros.cpp
   src/ros/param_table.cpp

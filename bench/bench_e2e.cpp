@@ -1,4 +1,4 @@
-// End-to-end throughput of a GAIL-VR training session (DESIGN §7): env steps per second of full
+// End-to-end throughput of a GAIL-VR training session (docs/ARCHITECTURE.md §7): env steps per second of full
 // iterations (rollout + discriminator update + fake rewards + GAE + PPO) of gail_vr::Trainer with
 // the default configuration of config/tasks/<task>.yaml + config/algorithms/gail_vr.yaml, on
 // the expert demonstrations of data/demos/<task>.bag (readDemonstrations, 10 trajectories,

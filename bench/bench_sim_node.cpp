@@ -1,4 +1,4 @@
-// Lock-step throughput through sim_node vs. the in-process MujocoVecEnv (DESIGN §7).
+// Lock-step throughput through sim_node vs. the in-process MujocoVecEnv (docs/ARCHITECTURE.md §7).
 //
 // Needs a running ROS master (bench/run_sim_bench.sh starts one if there is none). For every
 // env count the benchmark starts its own sim_node (posix_spawn of the binary named by the

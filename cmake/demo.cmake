@@ -1,4 +1,4 @@
-# --- gail_vr_demo: demonstration bags (DESIGN 2: core + rosbag; no roscpp node machinery) -------
+# --- gail_vr_demo: demonstration bags (docs/ARCHITECTURE.md §2: core + rosbag; no roscpp node machinery) -------
 # Links rosbag_storage (rosbag::Bag, rosbag::View) and the message runtime only, not roscpp, so
 # the layer rule is enforced by the linker: a call into the node API does not link.
 find_package(rosbag_storage REQUIRED)

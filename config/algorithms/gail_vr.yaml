@@ -1,4 +1,4 @@
-# GAIL-VR: GAIL whose discriminator loss is BCE - vr_lambda * term(f) (DESIGN 4.2), f the mean
+# GAIL-VR: GAIL whose discriminator loss is BCE - vr_lambda * term(f) (docs/ARCHITECTURE.md §4.2), f the mean
 # squared deviation of the fake-reward return from the critic.
 algorithm: gail_vr
 # vr_scale paper: term f, the paper's loss; its lambda range 0.01 - 0.43 belongs to this form.

@@ -1,5 +1,5 @@
 # WGAIL: a Wasserstein critic with gradient penalty; reward = critic output minus the rollout's lowest
-# (DESIGN 4.2).
+# (docs/ARCHITECTURE.md §4.2).
 # vr_lambda > 0 (with vr_scale, as in gail_vr.yaml) adds GAIL-VR's variance regularizer to this
 # discriminator (on the critic's output); 0 (the default) leaves it as published.
 algorithm: wgail

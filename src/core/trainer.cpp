@@ -276,6 +276,19 @@ void Trainer::load(const Checkpoint& ck) {
   }
 }
 
+std::string demonstrationSizeWarning(const TrainerConfig& config, Eigen::Index pairs) {
+  const AlgorithmRecipe& recipe = findAlgorithm(config.algorithm);
+  const bool clones = !recipe.learns_from_rewards && !recipe.adversarial;  // bc, dagger
+  const std::string what = "the demonstrations hold only " + std::to_string(pairs) + " pairs: ";
+  if (recipe.adversarial && pairs < 2 * Eigen::Index(config.disc_minibatches))
+    return what + "fewer than 2 per discriminator minibatch (disc_minibatches " +
+           std::to_string(config.disc_minibatches) + "); the expert the policy imitates is that small";
+  if ((clones || config.bc.epochs > 0) && pairs < config.bc.batch_size)
+    return what + "fewer than one behaviour-cloning batch (bc.batch_size " + std::to_string(config.bc.batch_size) +
+           "); the expert the policy imitates is that small";
+  return "";
+}
+
 namespace {
 // Runs the envs with act(obs) -> actions (act_dim x N) until the first `episodes` episodes started
 // have finished and returns their true returns in the order they started. A fixed set, whatever

@@ -283,6 +283,8 @@ int TrainerRos::run() {
       ROS_INFO("demonstrations: %zu trajectories, %ld pairs, mean return %.2f", demos.trajectories.size(),
                long(demos.size()), demos.meanReturn());
       demonstrations_id_ = demonstrationsId(demos);
+      const std::string few = demonstrationSizeWarning(config_.trainer, demos.size());
+      if (!few.empty()) ROS_WARN("%s", few.c_str());
     }
     std::unique_ptr<ExpertPolicy> expert;
     if (recipe.needs_expert) expert = makeExpert(*env);

@@ -752,3 +752,15 @@ TEST(Trainer, TheRegularizerActsOnEveryAdversarialAlgorithm) {
 }
 
 }  // namespace
+
+// A one-pair bag is warned of: it trains against a one-step "expert".
+TEST(Trainer, TooFewDemonstrationsAreWarnedOf) {
+  EXPECT_EQ(demonstrationSizeWarning(defaultConfig("gail_vr"), 1),
+            "the demonstrations hold only 1 pairs: fewer than 2 per discriminator minibatch (disc_minibatches 4); the "
+            "expert the policy imitates is that small");
+  EXPECT_EQ(demonstrationSizeWarning(defaultConfig("gail_vr"), 8), "");
+  EXPECT_NE(demonstrationSizeWarning(defaultConfig("bc"), 63).find("bc.batch_size 64"), std::string::npos);
+  EXPECT_NE(demonstrationSizeWarning(defaultConfig("dagger"), 10).find("bc.batch_size 64"), std::string::npos);
+  EXPECT_EQ(demonstrationSizeWarning(defaultConfig("bc"), 444), "");
+  EXPECT_EQ(demonstrationSizeWarning(defaultConfig("gail"), 444), "");
+}

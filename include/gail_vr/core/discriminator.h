@@ -3,7 +3,7 @@
 //   gail / gail_vr: D = sigmoid(logit), expert label 1, BCE with logits, reward softplus(logit) = -log(1 - D).
 //   gail_gp: BCE + kappa * E[(|grad_x logit(x_hat)| - 1)^2] on uniform interpolates x_hat.
 //   wgail:   critic c = logit (linear), L = E_policy[c] - E_expert[c] + kappa * GP, reward c - min_batch c.
-// gail_vr adds -lambda * f(w), f the variance term of rollout.h (see DESIGN 4.2).
+// gail_vr adds -lambda * f(w), f the variance term of rollout.h (see docs/ARCHITECTURE.md §4.2).
 #include <Eigen/Dense>
 #include <string>
 #include <vector>
@@ -37,7 +37,7 @@ struct DiscriminatorStepStats {
 Mlp scalarNet(int input_dim, const DiscriminatorConfig& config, Rng& rng);
 
 // r less its lowest value: the reward floor of wgail and of airl's reward_floor, so that every
-// reward is >= 0 and staying alive is never a cost (DESIGN 4.2).
+// reward is >= 0 and staying alive is never a cost (docs/ARCHITECTURE.md §4.2).
 Eigen::VectorXd withLowestAtZero(const Eigen::VectorXd& r);
 
 double softplus(double x);

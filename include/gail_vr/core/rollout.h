@@ -53,7 +53,7 @@ struct RolloutBuffer {
   void computeGae(double gamma, double lambda);
 };
 
-// The GAIL-VR term of DESIGN 4.2 for fake rewards r (n): with
+// The GAIL-VR term of docs/ARCHITECTURE.md §4.2 for fake rewards r (n): with
 //   Rhat(l) = sum_{t=l}^{e} gamma^{t-l} r_t + [cut with bootstrap] gamma^{e-l+1} V(s_{e+1}),
 //   f = (1/n) sum_l (Rhat(l) - V(s_l))^2 and df/dr_t = g_t = (2/n) sum_{l<=t, same segment} gamma^{t-l} (Rhat(l) - V(s_l)).
 // centered: the deviations d_l = Rhat(l) - V(s_l) less their mean, f their variance; g has the same

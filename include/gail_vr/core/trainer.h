@@ -99,6 +99,11 @@ private:
   StepResult step_;
 };
 
+// A warning when the demonstrations are too few for the algorithm's minibatches (fewer than 2
+// expert pairs per discriminator minibatch, or fewer pairs than one behaviour-cloning batch): a
+// one-pair bag trains against a one-step "expert". Empty when they are enough.
+std::string demonstrationSizeWarning(const TrainerConfig& config, Eigen::Index pairs);
+
 // Mean-action (deterministic) or sampled evaluation: the true returns of the first `episodes`
 // episodes started (env e starts episode e at the reset, a finished env starts the next one), in
 // that order, whatever order they finish in.

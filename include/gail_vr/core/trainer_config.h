@@ -78,7 +78,7 @@ struct TrainerConfig {
 
   DiscriminatorConfig discriminator;  // airl: its g and h networks (loss and gp_coef unused)
   bool airl_state_only = false;        // airl: g(s) instead of g(s, a), the reward that transfers
-  // airl: the rollout's lowest reward is its zero (as wgail's, DESIGN 4.2). AIRL's f - log pi has
+  // airl: the rollout's lowest reward is its zero (as wgail's, docs/ARCHITECTURE.md §4.2). AIRL's f - log pi has
   // either sign, and on a task that terminates a negative per-step reward pays the policy to end
   // its episodes (docs/RESULTS.md); false is AIRL as published (config/algorithms/airl.yaml
   // ships true).
@@ -94,7 +94,7 @@ struct TrainerConfig {
   int disc_epochs = 1;
   int disc_minibatches = 4;
   // Every adversarial algorithm: > 0 adds the variance regularizer to its discriminator, whose
-  // loss becomes L - vr_lambda * vrTerm(vr_scale, gamma, f) (DESIGN 4.2; for wgail L is the
+  // loss becomes L - vr_lambda * vrTerm(vr_scale, gamma, f) (docs/ARCHITECTURE.md §4.2; for wgail L is the
   // Wasserstein loss, for gail_gp it includes the penalty). gail_vr is gail with it, so needs > 0
   // (kGailVrLambda is its shipped value); 0 leaves gail, gail_gp and wgail as published.
   double vr_lambda = 0.0;  // (airl: on its reward f - log pi; mgail has no critic, so 0)
@@ -118,7 +118,7 @@ struct IterationStats {
   double learning_rate = 0;
   // True environment return (never used for training).
   int episodes = 0;                   // episodes finished this iteration
-  int diverged_envs = 0;              // env steps whose physics diverged (the env was reset, DESIGN 6)
+  int diverged_envs = 0;              // env steps whose physics diverged (the env was reset, docs/ARCHITECTURE.md §6)
   double true_return = 0;             // mean over the last return_window finished episodes
   // Discriminator (adversarial algorithms).
   double d_loss = 0, disc_gp = 0;

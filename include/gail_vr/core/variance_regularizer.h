@@ -1,5 +1,5 @@
 #pragma once
-// The GAIL-VR regularizer (DESIGN 4.2): the discriminator minimizes BCE - lambda * term(f(w)),
+// The GAIL-VR regularizer (docs/ARCHITECTURE.md §4.2): the discriminator minimizes BCE - lambda * term(f(w)),
 // f the variance term of rollout.h, the critic held fixed. It owns lambda, gamma and the form,
 // recomputes f and g_t from the current fake rewards once per discriminator epoch, and gives each
 // minibatch column its weight in the unbiased minibatch estimate of the term's gradient.

@@ -1,5 +1,5 @@
 #pragma once
-// The two layouts of a demonstration bag (DESIGN 3, 5). Every time below is the recording's
+// The two layouts of a demonstration bag (docs/ARCHITECTURE.md §3, §5). Every time below is the recording's
 // simulated clock in seconds: it starts at DemonstrationWriterOptions::start_time (1 s; a bag
 // time of 0 is outside rosbag::View's default range), runs with the environment's sim time within
 // an episode, and jumps by episode_gap (1 s) between the last step of one episode and the first

@@ -1,5 +1,5 @@
 #pragma once
-// DemoRos: the demonstration node (DESIGN §5). Reads expert bags (gail_vr/demo, file mode) or
+// DemoRos: the demonstration node (docs/ARCHITECTURE.md §5). Reads expert bags (gail_vr/demo, file mode) or
 // listens to the same topics while `rosbag play` (or a robot) publishes them (~live; native:
 // episodes by their step numbers and end flags; joint_state: states and commands paired by
 // arrival time, episodes split on pauses of ~episode_gap), validates everything against the

@@ -1,6 +1,6 @@
 #pragma once
 // SimulatorRos: N MuJoCo environments (MujocoVecEnv) behind the lock-step ROS interface of
-// DESIGN §5. Names relative to the private handle pnh unless absolute:
+// docs/ARCHITECTURE.md §5. Names relative to the private handle pnh unless absolute:
 //   ~action         sub  gail_vr/ActionBatch (tcpNoDelay)
 //   ~step           pub  gail_vr/StepBatch, one per ActionBatch, same seq
 //   ~reset          srv  gail_vr/Reset (observations, seq 0; optionally reseeds)
@@ -55,7 +55,7 @@ struct SimulatorRosConfig {
   SimNodeOptions node;
 };
 
-// Reads the private parameters (see DESIGN §5; defaults in SimConfig and SimNodeOptions) and
+// Reads the private parameters (see docs/ARCHITECTURE.md §5; defaults in SimConfig and SimNodeOptions) and
 // validates them. model_dir is where the task models live unless ~model_dir says otherwise.
 // Throws ConfigError naming the parameter and the bad value.
 // Reads every private parameter through the node's table (param_table.h); throws ConfigError

@@ -1,9 +1,9 @@
 #pragma once
-// TrainerRos: a training session as a ROS node (DESIGN §5). Gets the demonstrations from
+// TrainerRos: a training session as a ROS node (docs/ARCHITECTURE.md §5). Gets the demonstrations from
 // demo_node, steps simulator nodes (RosVecEnv) or in-process MuJoCo envs, runs the Trainer in a
 // TrainingSession (gail_vr/core/session.h: output_dir, CSV, resume, checkpoints, the result) and
 // publishes every iteration:
-//   ~stats               gail_vr/TrainingStats   everything of DESIGN §4.5
+//   ~stats               gail_vr/TrainingStats   everything of docs/ARCHITECTURE.md §4.4
 //   ~rewards             gail_vr/RewardStats     fake-reward mean, std, median, min, max, histogram
 //   ~advantage_variance  std_msgs/Float64        (live_plot draws it; rqt_plot, if you have rqt)
 //   ~d_loss              std_msgs/Float64
