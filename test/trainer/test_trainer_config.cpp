@@ -16,6 +16,10 @@
 #include <std_srvs/Trigger.h>
 
 #include <atomic>
+#include <cstdio>
+#include <limits>
+#include <functional>
+#include <cmath>
 #include <fstream>
 #include <map>
 
@@ -24,6 +28,8 @@
 
 #include "gail_vr/core/rng.h"
 #include "gail_vr/ros/msgs.h"
+#include "gail_vr/ros/simulator_ros.h"
+#include "gail_vr/ros/trainer_ros.h"
 
 #include "trainer_test_util.h"
 
@@ -386,6 +392,112 @@ TEST(TrainerConfig, DescribeListsEveryParameterWithTheAlgorithmsDefaults) {
       << help.log();
   EXPECT_NE(help.log().find("the algorithm: ppo, gail_vr, gail, gail_gp, wgail, bc, airl, dagger or mgail"),
             std::string::npos);
+}
+
+namespace {
+// A value of another type or an extreme, for the parameter fuzz below.
+XmlRpc::XmlRpcValue oddValue(Rng& rng) {
+  XmlRpc::XmlRpcValue v;
+  switch (rng.below(11)) {
+    case 0: return XmlRpc::XmlRpcValue(std::string("x"));
+    case 1: return XmlRpc::XmlRpcValue(true);
+    case 2: return XmlRpc::XmlRpcValue(-1);
+    case 3: return XmlRpc::XmlRpcValue(0);
+    case 4: return XmlRpc::XmlRpcValue(1e300);
+    case 5: return XmlRpc::XmlRpcValue(std::nan(""));
+    case 6: return XmlRpc::XmlRpcValue(-std::numeric_limits<double>::infinity());
+    case 7: return XmlRpc::XmlRpcValue(std::string(""));
+    case 8: v[0] = 1; v[1] = std::string("a"); return v;  // a list
+    case 9: v["a"] = 1; return v;                           // a dictionary
+    default: return XmlRpc::XmlRpcValue(2147483647);
+  }
+}
+
+// 1 to 3 changes to a parameter dictionary: a value (at the top or one level down) replaced, a
+// key dropped, an unknown key added.
+void mutateParams(XmlRpc::XmlRpcValue& params, Rng& rng) {
+  for (uint64_t k = 0, n = 1 + rng.below(3); k < n; ++k) {
+    std::vector<std::string> keys;
+    for (auto& kv : params) keys.push_back(kv.first);
+    std::string key = keys[rng.below(keys.size())];
+    XmlRpc::XmlRpcValue* node = &params;
+    if ((*node)[key].getType() == XmlRpc::XmlRpcValue::TypeStruct && rng.below(2)) {
+      node = &(*node)[key];
+      keys.clear();
+      for (auto& kv : *node) keys.push_back(kv.first);
+      key = keys[rng.below(keys.size())];
+    }
+    switch (rng.below(4)) {
+      case 0: {  // XmlRpcValue cannot erase a member: copy the others
+        XmlRpc::XmlRpcValue rest;
+        for (auto& kv : *node)
+          if (kv.first != key) rest[kv.first] = kv.second;
+        *node = rest;
+        break;
+      }
+      case 1: (*node)[key + "z"] = oddValue(rng); break;
+      default: (*node)[key] = oddValue(rng); break;
+    }
+  }
+}
+
+// Loads `params` into a namespace of its own and reads it through `load`: 1 it loaded, 0 it was
+// refused with a ConfigError. Anything else (another exception, a crash) fails the test.
+int loadFuzzed(const XmlRpc::XmlRpcValue& params, const std::string& ns,
+               const std::function<void(const ros::NodeHandle&)>& load) {
+  ros::param::del(ns);
+  ros::param::set(ns, params);
+  int loaded = -1;
+  try {
+    load(ros::NodeHandle(ns));
+    loaded = 1;
+  } catch (const ConfigError&) {
+    loaded = 0;
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << ns << ": " << e.what();
+  }
+  ros::param::del(ns);
+  return loaded;
+}
+}  // namespace
+
+// The parameter files of the trainer (the task's, the algorithm's, a params file) and of a URDF
+// robot's simulator, mutated 150 times each: every one reads or is refused with a ConfigError.
+TEST(TrainerConfig, FuzzedParameterFilesLoadOrAreRefused) {
+  XmlRpc::XmlRpcValue trainer;
+  ASSERT_TRUE(ros::param::get("/resume_template", trainer));
+  XmlRpc::XmlRpcValue sim;
+  sim["task"] = std::string("urdf");
+  sim["model"] = std::string(GAIL_VR_SOURCE_DIR "/test/urdf/gripper_arm.urdf");
+  sim["default_effort"] = 4.0;
+  sim["actuators"]["finger_left"]["gear"] = 2.0;
+  sim["actuators"]["finger_left"]["ctrl_range"][0] = -1.0;
+  sim["actuators"]["finger_left"]["ctrl_range"][1] = 1.0;
+  sim["num_envs"] = 2;
+  sim["frame_skip"] = 5;
+  sim["max_episode_steps"] = 100;
+  const std::string model_dir = GAIL_VR_SOURCE_DIR "/models";
+  ASSERT_EQ(loadFuzzed(trainer, "/fuzz_trainer", [](const ros::NodeHandle& h) { loadTrainerRosConfig(h); }), 1);
+  ASSERT_EQ(loadFuzzed(sim, "/fuzz_sim", [&](const ros::NodeHandle& h) { loadSimulatorRosConfig(h, model_dir); }), 1);
+  Rng rng(17);
+  int counts[2][2] = {{0, 0}, {0, 0}};  // [trainer, sim][refused, loaded]
+  for (int trial = 0; trial < 150; ++trial) {
+    XmlRpc::XmlRpcValue t = trainer, s = sim;
+    mutateParams(t, rng);
+    mutateParams(s, rng);
+    const int a = loadFuzzed(t, "/fuzz_trainer", [](const ros::NodeHandle& h) { loadTrainerRosConfig(h); });
+    const int b = loadFuzzed(s, "/fuzz_sim", [&](const ros::NodeHandle& h) { loadSimulatorRosConfig(h, model_dir); });
+    if (a >= 0) ++counts[0][a];
+    if (b >= 0) ++counts[1][b];
+  }
+  EXPECT_EQ(counts[0][0] + counts[0][1], 150);
+  EXPECT_EQ(counts[1][0] + counts[1][1], 150);
+  for (int node = 0; node < 2; ++node) {
+    EXPECT_GT(counts[node][0], 60) << "refused";
+    EXPECT_GT(counts[node][1], 5) << "loaded";
+  }
+  std::printf("fuzzed parameters: trainer %d refused / %d loaded, sim %d refused / %d loaded\n", counts[0][0],
+              counts[0][1], counts[1][0], counts[1][1]);
 }
 
 TEST(TrainerConfig, MissingPeerFailsWithinTheConnectTimeout) {
