@@ -32,7 +32,8 @@ void gatherColumns(const Eigen::MatrixXd& src, const Eigen::Index* cols, size_t 
   for (size_t k = 0; k < count; ++k) out.col(Eigen::Index(k)) = src.col(cols[k]);
 }
 
-Mlp::Mlp(std::vector<int> sizes, Activation activation, int extra)
+template <typename Scalar>
+MlpT<Scalar>::MlpT(std::vector<int> sizes, Activation activation, int extra)
     : sizes_(std::move(sizes)), activation_(activation) {
   if (sizes_.size() < 2) throw std::invalid_argument("Mlp needs at least an input and an output size");
   for (int s : sizes_)
@@ -46,8 +47,8 @@ Mlp::Mlp(std::vector<int> sizes, Activation activation, int extra)
     offset += sizes_[l + 1];
   }
   extra_offset_ = offset;
-  params_ = Eigen::VectorXd::Zero(offset + extra);
-  grad_ = Eigen::VectorXd::Zero(offset + extra);
+  params_ = Vector::Zero(offset + extra);
+  grad_ = Vector::Zero(offset + extra);
   const int L = numLayers();
   h_.resize(L + 1);
   delta_.resize(L);
@@ -55,7 +56,8 @@ Mlp::Mlp(std::vector<int> sizes, Activation activation, int extra)
   d_.resize(L);
 }
 
-void Mlp::initOrthogonal(Rng& rng, double hidden_gain, double output_gain) {
+template <typename Scalar>
+void MlpT<Scalar>::initOrthogonal(Rng& rng, double hidden_gain, double output_gain) {
   for (int l = 0; l < numLayers(); ++l) {
     const int rows = sizes_[l + 1], cols = sizes_[l];
     const int tall = std::max(rows, cols), wide = std::min(rows, cols);
@@ -70,31 +72,44 @@ void Mlp::initOrthogonal(Rng& rng, double hidden_gain, double output_gain) {
       if (R(j, j) < 0) Q.col(j) *= -1.0;
     const double gain = (l + 1 == numLayers()) ? output_gain : hidden_gain;
     if (rows >= cols)
-      W(params_, l) = gain * Q;
+      W(params_, l) = (gain * Q).template cast<Scalar>();
     else
-      W(params_, l) = gain * Q.transpose();
+      W(params_, l) = (gain * Q.transpose()).template cast<Scalar>();
     b(params_, l).setZero();
   }
 }
 
-void Mlp::activate(Eigen::MatrixXd& z) const {
+namespace {
+// Eigen has a vectorized tanh for float but none for double (fast_tanh.h).
+inline void tanhInPlace(double* x, Eigen::Index n) { fastTanhInPlace(x, n); }
+inline void tanhInPlace(float* x, Eigen::Index n) {
+  Eigen::Map<Eigen::ArrayXf> a(x, n);
+  a = a.tanh();
+}
+}  // namespace
+
+template <typename Scalar>
+void MlpT<Scalar>::activate(Matrix& z) const {
   if (activation_ == Activation::Tanh)
-    fastTanhInPlace(z.data(), z.size());
+    tanhInPlace(z.data(), z.size());
   else
-    z = z.cwiseMax(0.0);
+    z = z.cwiseMax(Scalar(0));
 }
 
-Eigen::ArrayXXd Mlp::slope(const Eigen::MatrixXd& h) const {
-  if (activation_ == Activation::Tanh) return 1.0 - h.array().square();
-  return (h.array() > 0.0).cast<double>();
+template <typename Scalar>
+typename MlpT<Scalar>::Array MlpT<Scalar>::slope(const Matrix& h) const {
+  if (activation_ == Activation::Tanh) return Scalar(1) - h.array().square();
+  return (h.array() > Scalar(0)).template cast<Scalar>();
 }
 
-Eigen::ArrayXXd Mlp::curvature(const Eigen::MatrixXd& h) const {
-  if (activation_ == Activation::Tanh) return -2.0 * h.array() * (1.0 - h.array().square());
-  return Eigen::ArrayXXd::Zero(h.rows(), h.cols());
+template <typename Scalar>
+typename MlpT<Scalar>::Array MlpT<Scalar>::curvature(const Matrix& h) const {
+  if (activation_ == Activation::Tanh) return Scalar(-2) * h.array() * (Scalar(1) - h.array().square());
+  return Array::Zero(h.rows(), h.cols());
 }
 
-const Eigen::MatrixXd& Mlp::forward(const Eigen::MatrixXd& X) {
+template <typename Scalar>
+const typename MlpT<Scalar>::Matrix& MlpT<Scalar>::forward(const Matrix& X) {
   if (X.rows() != inputDim())
     throw std::invalid_argument("Mlp::forward: input has " + std::to_string(X.rows()) + " rows, expected " +
                                 std::to_string(inputDim()));
@@ -108,9 +123,10 @@ const Eigen::MatrixXd& Mlp::forward(const Eigen::MatrixXd& X) {
   return h_[L];
 }
 
-void Mlp::backward(const Eigen::MatrixXd& dOut, Eigen::MatrixXd* dX) {
+template <typename Scalar>
+void MlpT<Scalar>::backward(const Matrix& dOut, Matrix* dX) {
   const int L = numLayers();
-  Eigen::MatrixXd* d = &d_[L - 1];
+  Matrix* d = &d_[L - 1];
   *d = dOut;
   for (int l = L - 1; l >= 0; --l) {
     W(grad_, l).noalias() += *d * h_[l].transpose();
@@ -125,7 +141,8 @@ void Mlp::backward(const Eigen::MatrixXd& dOut, Eigen::MatrixXd* dX) {
   }
 }
 
-const Eigen::MatrixXd& Mlp::inputGradient() {
+template <typename Scalar>
+const typename MlpT<Scalar>::Matrix& MlpT<Scalar>::inputGradient() {
   if (outputDim() != 1) throw std::logic_error("Mlp::inputGradient needs a scalar output");
   const int L = numLayers();
   const Eigen::Index B = h_[0].cols();
@@ -137,14 +154,15 @@ const Eigen::MatrixXd& Mlp::inputGradient() {
   return a_[0];
 }
 
-void Mlp::inputGradientBackward(const Eigen::MatrixXd& dG) {
+template <typename Scalar>
+void MlpT<Scalar>::inputGradientBackward(const Matrix& dG) {
   const int L = numLayers();
   // Adjoint of the input-gradient pass, from the input side up. d_[l] holds the adjoint of the
   // pre-activation of layer l through sigma'(z_l); abar is the running adjoint of a_l.
-  Eigen::MatrixXd abar = dG;
+  Matrix abar = dG;
   for (int l = 0; l < L; ++l) {
     W(grad_, l).noalias() += delta_[l] * abar.transpose();
-    Eigen::MatrixXd dbar = W(params_, l) * abar;  // adjoint of delta_l
+    Matrix dbar = W(params_, l) * abar;  // adjoint of delta_l
     if (l + 1 < L) {
       d_[l] = (dbar.array() * a_[l + 1].array() * curvature(h_[l + 1])).matrix();  // zbar_l
       abar = (dbar.array() * slope(h_[l + 1])).matrix();
@@ -152,15 +170,18 @@ void Mlp::inputGradientBackward(const Eigen::MatrixXd& dG) {
   }
   // The pre-activations also feed the forward pass: propagate their adjoints down through it.
   if (L < 2) return;
-  Eigen::MatrixXd dz = d_[L - 2];
+  Matrix dz = d_[L - 2];
   for (int l = L - 2; l >= 0; --l) {
     W(grad_, l).noalias() += dz * h_[l].transpose();
     b(grad_, l) += dz.rowwise().sum();
     if (l > 0) {
-      Eigen::MatrixXd up = W(params_, l).transpose() * dz;
+      Matrix up = W(params_, l).transpose() * dz;
       dz = d_[l - 1] + (up.array() * slope(h_[l])).matrix();
     }
   }
 }
+
+template class MlpT<double>;
+template class MlpT<float>;
 
 }  // namespace gail_vr

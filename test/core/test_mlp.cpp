@@ -65,6 +65,41 @@ TEST_P(MlpGradient, DoubleBackpropOfInputGradientPenaltyMatchesFiniteDifferences
 
 INSTANTIATE_TEST_SUITE_P(Activations, MlpGradient, ::testing::Values(Activation::Tanh, Activation::Relu));
 
+// The float network is the double one's code: with the same (rounded) weights it gives the same
+// outputs, gradients, input gradients and double-backprop gradients to float precision, so the
+// double path's finite-difference checks above cover it. Its initialization draws the same numbers.
+TEST_P(MlpGradient, FloatNetworkMatchesTheDoubleOneToFloatPrecision) {
+  Rng rng(3), rng_f(3);
+  Mlp net({5, 16, 16, 1}, GetParam());
+  MlpF net_f({5, 16, 16, 1}, GetParam());
+  net.initOrthogonal(rng, std::sqrt(2.0), 1.0);
+  net_f.initOrthogonal(rng_f, std::sqrt(2.0), 1.0);
+  EXPECT_LT((net_f.params().cast<double>() - net.params()).cwiseAbs().maxCoeff(), 1e-7);
+  EXPECT_EQ(rng.next(), rng_f.next()) << "the same draws";
+  net.params() = net_f.params().cast<double>();  // the same weights exactly
+  const Eigen::MatrixXf X = randomMatrix(5, 32, rng).cast<float>();
+  auto close = [](const auto& f, const Eigen::MatrixXd& d) {
+    return (f.template cast<double>() - d).cwiseAbs().maxCoeff() / (1e-3 + d.cwiseAbs().maxCoeff());
+  };
+  EXPECT_LT(close(net_f.forward(X), net.forward(X.cast<double>())), 1e-5);
+  const Eigen::MatrixXd C = randomMatrix(1, 32, rng);
+  Eigen::MatrixXf dX_f;
+  Eigen::MatrixXd dX;
+  net.zeroGrad();
+  net_f.zeroGrad();
+  net.backward(C, &dX);
+  net_f.backward(C.cast<float>(), &dX_f);
+  EXPECT_LT(close(net_f.grad(), net.grad()), 1e-5);
+  EXPECT_LT(close(dX_f, dX), 1e-5);
+  EXPECT_LT(close(net_f.inputGradient(), net.inputGradient()), 1e-5);
+  net.zeroGrad();
+  net_f.zeroGrad();
+  const Eigen::MatrixXd dG = randomMatrix(5, 32, rng);
+  net.inputGradientBackward(dG);
+  net_f.inputGradientBackward(dG.cast<float>());
+  EXPECT_LT(close(net_f.grad(), net.grad()), 1e-4);
+}
+
 TEST(Mlp, InputGradientMatchesFiniteDifferences) {
   Rng rng(3);
   Mlp net({3, 10, 1}, Activation::Tanh);

@@ -45,6 +45,31 @@ TEST(Optimizer, RmsPropStepMatchesHandComputedValue) {
   EXPECT_EQ(rms.steps(), 2);
 }
 
+// The float optimizer is the double one's code: the same steps to float precision.
+TEST(Optimizer, FloatStepsMatchTheDoubleOnes) {
+  for (OptimizerType type : {OptimizerType::Adam, OptimizerType::RmsProp}) {
+    OptimizerConfig c;
+    c.type = type;
+    c.learning_rate = 1e-2;
+    Optimizer opt(c, 4);
+    OptimizerF opt_f(c, 4);
+    Eigen::VectorXd p(4), g(4);
+    p << 1.0, -2.0, 0.5, 3.0;
+    Eigen::VectorXf p_f = p.cast<float>();
+    for (int k = 0; k < 50; ++k) {
+      g = 2.0 * p + Eigen::VectorXd::Constant(4, 0.1 * k);
+      opt.step(p, g);
+      opt_f.step(p_f, g.cast<float>());
+    }
+    EXPECT_LT((p_f.cast<double>() - p).cwiseAbs().maxCoeff(), 1e-5) << int(type);
+    EXPECT_EQ(opt_f.steps(), 50);
+  }
+  Eigen::VectorXf g(2);
+  g << 3.0f, 4.0f;
+  EXPECT_FLOAT_EQ(float(clipGradNorm(g, 1.0)), 5.0f);
+  EXPECT_NEAR(g.norm(), 1.0f, 1e-6f);
+}
+
 TEST(Optimizer, ClipGradNormScalesToTheBoundAndReportsTheNormBefore) {
   Eigen::VectorXd g = (Eigen::VectorXd(2) << 3, 4).finished();
   EXPECT_DOUBLE_EQ(clipGradNorm(g, 1.0), 5.0);

@@ -20,15 +20,22 @@ void stackRows(const Eigen::MatrixXd& top, const Eigen::MatrixXd& bottom, Eigen:
 // The columns cols[0 .. count) of src, in that order.
 void gatherColumns(const Eigen::MatrixXd& src, const Eigen::Index* cols, size_t count, Eigen::MatrixXd& out);
 
-class Mlp {
+// Scalar: double (the on-policy learners) or float (the off-policy learners, where an update's
+// matrix products are the run's wall time). One code path for both: Mlp and MlpF below.
+template <typename Scalar>
+class MlpT {
 public:
-  Mlp() = default;
+  using Matrix = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
+  using Vector = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
+
+  MlpT() = default;
   // sizes: {input, hidden..., output}. `extra` free parameters are appended after the layers
   // (a Gaussian policy keeps its state-independent log-std there).
-  Mlp(std::vector<int> sizes, Activation activation, int extra = 0);
+  MlpT(std::vector<int> sizes, Activation activation, int extra = 0);
 
   // Orthogonal weights scaled by `hidden_gain` (hidden layers) and `output_gain` (last layer),
-  // zero biases; the extra parameters are left as they are.
+  // zero biases; the extra parameters are left as they are. Drawn and orthogonalized in double
+  // whatever Scalar is, so that both draw the same numbers from rng.
   void initOrthogonal(Rng& rng, double hidden_gain, double output_gain);
 
   int inputDim() const { return sizes_.front(); }
@@ -38,54 +45,58 @@ public:
   Activation activation() const { return activation_; }
   Eigen::Index numParams() const { return params_.size(); }
 
-  Eigen::VectorXd& params() { return params_; }
-  const Eigen::VectorXd& params() const { return params_; }
-  Eigen::VectorXd& grad() { return grad_; }
-  const Eigen::VectorXd& grad() const { return grad_; }
+  Vector& params() { return params_; }
+  const Vector& params() const { return params_; }
+  Vector& grad() { return grad_; }
+  const Vector& grad() const { return grad_; }
   void zeroGrad() { grad_.setZero(); }
-  Eigen::Map<Eigen::VectorXd> extra() { return {params_.data() + extra_offset_, numParams() - extra_offset_}; }
-  Eigen::Map<const Eigen::VectorXd> extra() const {
-    return {params_.data() + extra_offset_, numParams() - extra_offset_};
-  }
-  Eigen::Map<Eigen::VectorXd> extraGrad() { return {grad_.data() + extra_offset_, numParams() - extra_offset_}; }
+  Eigen::Map<Vector> extra() { return {params_.data() + extra_offset_, numParams() - extra_offset_}; }
+  Eigen::Map<const Vector> extra() const { return {params_.data() + extra_offset_, numParams() - extra_offset_}; }
+  Eigen::Map<Vector> extraGrad() { return {grad_.data() + extra_offset_, numParams() - extra_offset_}; }
 
   // X: (input x B) -> (output x B). Caches the activations for the backward passes below.
-  const Eigen::MatrixXd& forward(const Eigen::MatrixXd& X);
-  const Eigen::MatrixXd& output() const { return h_.back(); }  // of the last forward
+  const Matrix& forward(const Matrix& X);
+  const Matrix& output() const { return h_.back(); }  // of the last forward
 
   // Given dL/dOut (output x B) of the last forward, adds dL/dparams to grad(). With dX, also
   // writes dL/dX (input x B).
-  void backward(const Eigen::MatrixXd& dOut, Eigen::MatrixXd* dX = nullptr);
+  void backward(const Matrix& dOut, Matrix* dX = nullptr);
 
   // Scalar-output nets only: the input gradient d out_b / d x_b of every sample of the last
   // forward, (input x B).
-  const Eigen::MatrixXd& inputGradient();
+  const Matrix& inputGradient();
 
   // Double backpropagation: given dP/dG for a penalty P of the input gradient G returned by the
   // last inputGradient(), adds the exact dP/dparams to grad().
-  void inputGradientBackward(const Eigen::MatrixXd& dG);
+  void inputGradientBackward(const Matrix& dG);
 
 private:
-  using MatMap = Eigen::Map<Eigen::MatrixXd>;
-  using VecMap = Eigen::Map<Eigen::VectorXd>;
-  MatMap W(Eigen::VectorXd& v, int l) { return {v.data() + w_offset_[l], sizes_[l + 1], sizes_[l]}; }
-  VecMap b(Eigen::VectorXd& v, int l) { return {v.data() + b_offset_[l], sizes_[l + 1]}; }
+  using Array = Eigen::Array<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
+  using MatMap = Eigen::Map<Matrix>;
+  using VecMap = Eigen::Map<Vector>;
+  MatMap W(Vector& v, int l) { return {v.data() + w_offset_[l], sizes_[l + 1], sizes_[l]}; }
+  VecMap b(Vector& v, int l) { return {v.data() + b_offset_[l], sizes_[l + 1]}; }
   // Derivatives of the activation expressed through its output h.
-  void activate(Eigen::MatrixXd& z) const;
-  Eigen::ArrayXXd slope(const Eigen::MatrixXd& h) const;      // sigma'(z)
-  Eigen::ArrayXXd curvature(const Eigen::MatrixXd& h) const;  // sigma''(z)
+  void activate(Matrix& z) const;
+  Array slope(const Matrix& h) const;      // sigma'(z)
+  Array curvature(const Matrix& h) const;  // sigma''(z)
 
   std::vector<int> sizes_;
   Activation activation_ = Activation::Tanh;
   std::vector<Eigen::Index> w_offset_, b_offset_;
   Eigen::Index extra_offset_ = 0;
-  Eigen::VectorXd params_, grad_;
+  Vector params_, grad_;
 
   // Workspace of the last forward / input-gradient pass; resized only when the batch changes.
-  std::vector<Eigen::MatrixXd> h_;      // h_[0] = X, h_[l] = hidden output l, h_[L] = output
-  std::vector<Eigen::MatrixXd> delta_;  // delta_[l] = d out / d z_l (layer l = 1..L), index l-1
-  std::vector<Eigen::MatrixXd> a_;      // a_[l] = d out / d h_l, index l
-  std::vector<Eigen::MatrixXd> d_;      // backward deltas / adjoints of pre-activations
+  std::vector<Matrix> h_;      // h_[0] = X, h_[l] = hidden output l, h_[L] = output
+  std::vector<Matrix> delta_;  // delta_[l] = d out / d z_l (layer l = 1..L), index l-1
+  std::vector<Matrix> a_;      // a_[l] = d out / d h_l, index l
+  std::vector<Matrix> d_;      // backward deltas / adjoints of pre-activations
 };
+
+extern template class MlpT<double>;
+extern template class MlpT<float>;
+using Mlp = MlpT<double>;
+using MlpF = MlpT<float>;
 
 }  // namespace gail_vr

@@ -19,13 +19,17 @@ struct OptimizerConfig {
   double eps = 1e-5;
 };
 
-class Optimizer {
+// Scalar: the parameters' type (double, or float for MlpF); hyperparameters stay double.
+template <typename Scalar>
+class OptimizerT {
 public:
-  Optimizer() = default;
-  Optimizer(const OptimizerConfig& config, Eigen::Index num_params);
+  using Vector = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
+
+  OptimizerT() = default;
+  OptimizerT(const OptimizerConfig& config, Eigen::Index num_params);
 
   // One descent step: params -= update(grad). Advances the step counter once.
-  void step(Eigen::VectorXd& params, const Eigen::VectorXd& grad);
+  void step(Vector& params, const Vector& grad);
 
   void setLearningRate(double lr) { learning_rate_ = lr; }
   double learningRate() const { return learning_rate_; }
@@ -33,22 +37,33 @@ public:
   const OptimizerConfig& config() const { return config_; }
 
   // Per-run state, for checkpoints: [m, v] and the step counter.
-  Eigen::VectorXd& firstMoment() { return m_; }
-  Eigen::VectorXd& secondMoment() { return v_; }
-  const Eigen::VectorXd& firstMoment() const { return m_; }
-  const Eigen::VectorXd& secondMoment() const { return v_; }
+  Vector& firstMoment() { return m_; }
+  Vector& secondMoment() { return v_; }
+  const Vector& firstMoment() const { return m_; }
+  const Vector& secondMoment() const { return v_; }
   void setSteps(int64_t steps) { steps_ = steps; }
 
 private:
   OptimizerConfig config_;
   double learning_rate_ = 0.0;
   int64_t steps_ = 0;
-  Eigen::VectorXd m_, v_;
+  Vector m_, v_;
 };
+
+extern template class OptimizerT<double>;
+extern template class OptimizerT<float>;
+using Optimizer = OptimizerT<double>;
+using OptimizerF = OptimizerT<float>;
 
 // Scales grad so that its Euclidean norm is at most max_norm (no-op when max_norm <= 0).
 // Returns the norm before clipping.
-double clipGradNorm(Eigen::VectorXd& grad, double max_norm);
+template <typename Vector>
+double clipGradNorm(Vector& grad, double max_norm) {
+  using Scalar = typename Vector::Scalar;
+  const double norm = double(grad.norm());
+  if (max_norm > 0 && norm > max_norm) grad *= Scalar(max_norm / (norm + 1e-6));
+  return norm;
+}
 
 // Linear decay from lr0 at progress 0 to 0 at progress 1.
 inline double linearDecay(double lr0, double progress) { return lr0 * std::max(0.0, 1.0 - progress); }
