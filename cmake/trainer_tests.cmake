@@ -4,6 +4,8 @@ if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   set(GAIL_VR_TRAINER_TEST_DEFS GAIL_VR_TRAINER_NODE="$<TARGET_FILE:trainer_node>"
                                 GAIL_VR_SIM_NODE="$<TARGET_FILE:sim_node>"
+                                GAIL_VR_DEMO_NODE="$<TARGET_FILE:demo_node>"
+                                GAIL_VR_POLICY_NODE="$<TARGET_FILE:policy_node>"
                                 GAIL_VR_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
   # a, c, d: a launched ros-mode session, its in-process twin, simulator loss.
@@ -14,12 +16,15 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest_gtest(test_train_distributed test/trainer/train_distributed.test test/trainer/test_train_distributed.cpp)
   # g: train.launch rviz:=true draws the session in rviz (Xvfb, xwd).
   add_rostest_gtest(test_rviz test/trainer/rviz.test test/trainer/test_rviz.cpp)
-  foreach(t test_train_session test_trainer_config test_train_distributed test_rviz)
+  # Every peer stopped (SIGSTOP) in turn: the trainer stops at the stalled call's deadline.
+  add_rostest_gtest(test_stalled_peers test/trainer/stalled_peers.test test/trainer/test_stalled_peers.cpp)
+  foreach(t test_train_session test_trainer_config test_train_distributed test_rviz test_stalled_peers)
     target_link_libraries(${t} gail_vr_ros)
     target_include_directories(${t} PRIVATE test)
     target_compile_definitions(${t} PRIVATE ${GAIL_VR_TRAINER_TEST_DEFS})
     add_dependencies(${t} trainer_node sim_node demo_node)
   endforeach()
+  add_dependencies(test_stalled_peers policy_node)
 endif()
 
 # End-to-end env-steps/s of a GAIL-VR session: in-process, one sim node, two sim nodes, beside a

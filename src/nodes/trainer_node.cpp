@@ -15,16 +15,21 @@ int main(int argc, char** argv) {
     return 0;
   ros::init(argc, argv, "trainer");
   ros::NodeHandle nh, pnh("~");
+  int status = 0;
   try {
     gail_vr::TrainerRos trainer(nh, pnh);
-    return trainer.run();
+    status = trainer.run();
   } catch (const gail_vr::ParamListing& listing) {
-    return gail_vr::printListing(listing);
+    status = gail_vr::printListing(listing);
   } catch (const gail_vr::ConfigError& e) {
     ROS_FATAL("%s: %s", ros::this_node::getName().c_str(), e.what());
-    return 2;
+    status = 2;
   } catch (const std::exception& e) {
     ROS_FATAL("%s: %s", ros::this_node::getName().c_str(), e.what());
-    return 1;
+    status = 1;
   }
+  // Before the exit's static destructors: ends a service call abandoned at its deadline
+  // (call_deadline.h) while roscpp is whole.
+  ros::shutdown();
+  return status;
 }

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstring>
 
+#include "gail_vr/ros/call_deadline.h"
 #include "gail_vr/ros/msgs.h"
 #include "gail_vr/ros/param_table.h"
 #include "gail_vr/demo/conversions.h"
@@ -39,7 +40,7 @@ DemoNodeConfig readDemoTable(ParamTable& t) {
   t.add("subsample", c.subsample, 1, 1 << 20, L, "every k-th pair of an episode, from a random offset");
   t.add("seed", c.seed, L, "seed of the episode choice and subsampling offsets");
   t.add("live", c.live, P, "take the demonstrations from the topics (rosbag play) instead of bags");
-  t.add("connect_timeout", c.connect_timeout, 0.1, 86400, P, "[s] for the task info service");
+  t.add("connect_timeout", c.connect_timeout, 0.1, 86400, P, "[s] for the task info service to appear and to answer");
   t.finish();
   return c;
 }
@@ -65,8 +66,10 @@ DemoRos::DemoRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh), 
     if (!ros::service::waitForService(config_.task_info_service, ros::Duration(config_.connect_timeout)))
       throw ConfigError(paramLabel("task_info_service") + ": " + config_.task_info_service + " did not appear within " +
                         std::to_string(config_.connect_timeout) + " s");
+    ros::ServiceClient client = nh_.serviceClient<gail_vr::GetTaskInfo>(config_.task_info_service);
     gail_vr::GetTaskInfo info;
-    if (!ros::service::call(config_.task_info_service, info))
+    if (!callWithDeadline<ConfigError>(client, info, {"connect_timeout", config_.connect_timeout},
+                                       paramLabel("task_info_service")))
       throw ConfigError(paramLabel("task_info_service") + ": calling " + config_.task_info_service + " failed");
     if (!config_.task.empty() && info.response.task != config_.task)
       throw ConfigError(paramLabel("task") + " is '" + config_.task + "' but " + config_.task_info_service +

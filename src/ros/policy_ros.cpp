@@ -30,8 +30,9 @@ PolicyNodeConfig readPolicyTable(ParamTable& t) {
   t.add("wait_for_subscribers", c.wait_for_subscribers, 0, 1000, P, "subscribers to wait for before stepping");
   t.add("start_delay", c.start_delay, 0, 3600, P, "[s] before the first step");
   t.add("max_rate", c.max_rate, 0, 1e9, P, "[Hz] steps per second at most (0: no cap)");
-  t.add("connect_timeout", c.connect_timeout, 0.1, 86400, P, "[s] to find the simulator");
-  t.add("step_timeout", c.step_timeout, 0.01, 86400, P, "[s] for a simulator's step reply");
+  t.add("connect_timeout", c.connect_timeout, 0.1, 86400, P,
+        "[s] to find the simulator and for its get_task_info answer");
+  t.add("step_timeout", c.step_timeout, 0.01, 86400, P, "[s] for a simulator's step or reset reply");
   t.add("linger", c.linger, 0, 3600, P, "[s] to stay up after the last episode (for late subscribers)");
   t.finish();
   return c;

@@ -3,14 +3,15 @@
 #include <gail_vr/GetActions.h>
 
 #include <cmath>
+#include <utility>
 
 #include "gail_vr/core/vec_env.h"
 
 namespace gail_vr {
 
 RosExpert::RosExpert(ros::NodeHandle& nh, const std::string& service, int obs_dim, int act_dim,
-                     double connect_timeout)
-    : nh_(nh), service_(service), obs_dim_(obs_dim), act_dim_(act_dim) {
+                     double connect_timeout, CallDeadline call_deadline)
+    : nh_(nh), service_(service), obs_dim_(obs_dim), act_dim_(act_dim), call_deadline_(std::move(call_deadline)) {
   if (!ros::service::waitForService(service_, ros::Duration(connect_timeout)))
     throw SimulatorLost("the expert service " + service_ + " did not appear within " +
                         std::to_string(connect_timeout) + " s (is a policy_node with ~serve true running?)");
@@ -22,9 +23,10 @@ void RosExpert::act(const Eigen::MatrixXd& raw_obs, Eigen::MatrixXd& actions) {
   srv.request.obs_dim = uint32_t(obs_dim_);
   srv.request.observations.assign(raw_obs.data(), raw_obs.data() + raw_obs.size());
   // A persistent connection breaks when the expert restarts: one fresh one before giving up.
-  if (!client_.call(srv)) {
+  const std::string peer = "dagger's expert";
+  if (!callWithDeadline<SimulatorLost>(client_, srv, call_deadline_, peer)) {
     client_ = nh_.serviceClient<gail_vr::GetActions>(service_, true);
-    if (!client_.call(srv))
+    if (!callWithDeadline<SimulatorLost>(client_, srv, call_deadline_, peer))
       throw SimulatorLost("the expert service " + service_ + " failed for a batch of " +
                           std::to_string(raw_obs.cols()) + " observations (see its log for why)");
   }

@@ -1,5 +1,6 @@
 #include "gail_vr/ros/ros_vec_env.h"
 
+#include "gail_vr/ros/call_deadline.h"
 #include "gail_vr/ros/sim_conversions.h"
 
 #include <algorithm>
@@ -39,7 +40,9 @@ RosVecEnv::RosVecEnv(ros::NodeHandle nh, const RosVecEnvConfig& config) : config
     node->reset_srv = nh_.serviceClient<gail_vr::Reset>(node->ns + "/reset", true);
     node->info_srv = nh_.serviceClient<gail_vr::GetTaskInfo>(node->ns + "/get_task_info", true);
     gail_vr::GetTaskInfo info;
-    if (!node->info_srv.call(info)) throw SimulatorLost("simulator " + node->ns + ": get_task_info failed");
+    if (!callWithDeadline<SimulatorLost>(node->info_srv, info, {"connect_timeout", config_.connect_timeout},
+                                         "simulator " + node->ns))
+      throw SimulatorLost("simulator " + node->ns + ": get_task_info failed");
     const auto& r = info.response;
     if (r.num_envs < 1 || r.obs_dim < 1 || r.act_dim < 1 || r.action_low.size() != r.act_dim ||
         r.action_high.size() != r.act_dim)
@@ -97,7 +100,8 @@ void RosVecEnv::reset(Eigen::MatrixXd& obs) {
     node->seq = 0;
     node->in_flight.clear();
     gail_vr::Reset srv;
-    if (!node->reset_srv.call(srv))
+    if (!callWithDeadline<SimulatorLost>(node->reset_srv, srv, {"step_timeout", config_.step_timeout},
+                                         "simulator " + node->ns))
       throw SimulatorLost("simulator " + node->ns + ": reset service call failed (did the node die?)");
     const std::string problem = stepBatchFromMsg(srv.response.batch, 0, node->num_envs, obs_dim_, part_);
     if (!problem.empty()) throw SimulatorLost("simulator " + node->ns + ": bad reset reply: " + problem);
@@ -157,8 +161,8 @@ void RosVecEnv::finishStep(int first, StepResult& out) {
       if (!ros::ok()) throw SessionInterrupted("shutdown during step " + std::to_string(seq));
       if (left <= ros::WallDuration(0))
         throw SimulatorLost("simulator " + node->ns + " did not answer step " + std::to_string(seq) + " within " +
-                            std::to_string(config_.step_timeout) + " s (is the node alive? rosnode ping " + node->ns +
-                            ")");
+                            describeDeadline({"step_timeout", config_.step_timeout}) +
+                            " (is the node alive? rosnode ping " + node->ns + ")");
       queue_.callOne(left);  // replies of other ranges in flight are kept in their entries
     }
     const std::string problem =

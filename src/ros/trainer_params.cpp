@@ -140,8 +140,10 @@ TrainerRosConfig readTrainerTable(ParamTable& t, const ros::NodeHandle* pnh) {
   t.add("checkpoint_every", o.checkpoint_every, 0, 1 << 30, P, "iterations between checkpoints (0: at the end)");
   t.add("resume", o.resume, P, "continue from <output_dir>/checkpoint.ck");
   t.add("resume_force", o.resume_force, P, "resume despite other learning parameters or demonstrations");
-  t.add("connect_timeout", o.connect_timeout, 0.1, 86400, P, "[s] to find the simulators and services");
-  t.add("step_timeout", o.step_timeout, 0.01, 86400, P, "[s] for a simulator's step reply");
+  t.add("connect_timeout", o.connect_timeout, 0.1, 86400, P,
+        "[s] to find the simulators and services, and for a get_task_info or get_demonstrations answer");
+  t.add("step_timeout", o.step_timeout, 0.01, 86400, P,
+        "[s] for a simulator's step or reset reply, and dagger's expert's get_actions answer");
   t.add("demo_timeout", o.demo_timeout, 0.1, 1e7, P, "[s] the demonstrations may be pending (live)");
   t.add("eval_episodes", o.eval_episodes, 0, 100000, P, "episodes of the final evaluation");
   t.add("plots", o.plots, P, "PNG plots at the end (gnuplot)");

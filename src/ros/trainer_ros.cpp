@@ -16,6 +16,7 @@
 
 #include "gail_vr/core/stats_log.h"
 #include "gail_vr/demo/conversions.h"
+#include "gail_vr/ros/call_deadline.h"
 #include "gail_vr/ros/ros_expert.h"
 #include "gail_vr/ros/ros_vec_env.h"
 #include "gail_vr/sim/mujoco_vec_env.h"
@@ -72,7 +73,8 @@ std::unique_ptr<ExpertPolicy> TrainerRos::makeExpert(const VecEnv& env) {
   const TrainerNodeOptions& o = config_.node;
   if (o.expert_policy.empty()) {
     ROS_INFO("dagger: the expert is the service %s", o.expert_service.c_str());
-    return std::make_unique<RosExpert>(nh_, o.expert_service, env.obsDim(), env.actDim(), o.connect_timeout);
+    return std::make_unique<RosExpert>(nh_, o.expert_service, env.obsDim(), env.actDim(), o.connect_timeout,
+                                       CallDeadline{"step_timeout", o.step_timeout});
   }
   PolicySnapshot snap;
   try {
@@ -97,11 +99,15 @@ Demonstrations TrainerRos::fetchDemonstrations() {
   if (!ros::service::waitForService(srv_name, ros::Duration(config_.node.connect_timeout)))
     throw std::runtime_error("demonstration service " + srv_name + " did not appear within " +
                              std::to_string(config_.node.connect_timeout) + " s (is demo_node running?)");
+  ros::ServiceClient client = nh_.serviceClient<gail_vr::GetDemonstrations>(srv_name);
   gail_vr::GetDemonstrations srv;
-  // pending: the node is still loading its bags (live: waiting for episodes); ask again.
+  // pending: the node is still loading its bags (live: waiting for episodes); ask again. Each
+  // answer, pending or not, comes at once from a live node: a call is bounded like a connection.
   const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(config_.node.demo_timeout);
   for (;;) {
-    if (!ros::service::call(srv_name, srv)) throw std::runtime_error("calling " + srv_name + " failed");
+    if (!callWithDeadline<std::runtime_error>(client, srv, {"connect_timeout", config_.node.connect_timeout},
+                                              "the demonstration node"))
+      throw std::runtime_error("calling " + srv_name + " failed");
     if (srv.response.ok || !srv.response.pending) break;
     ROS_INFO_THROTTLE(5, "demonstrations from %s pending: %s", srv_name.c_str(), srv.response.error_message.c_str());
     if (!ros::ok()) throw std::runtime_error("shutdown while waiting for demonstrations from " + srv_name);

@@ -43,11 +43,8 @@ const int64_t kPerIteration = 2 * 64;  // resume_template: num_envs x num_steps
 // Copies /resume_template to /<name> with the given overrides (the node's private parameters).
 void templateParams(const std::string& name, const std::map<std::string, XmlRpc::XmlRpcValue>& overrides) {
   XmlRpc::XmlRpcValue params;
-  ASSERT_TRUE(ros::param::get("/resume_template", params));
+  ASSERT_NO_THROW(params = test::copyParams("/resume_template", "/" + name, overrides));
   ASSERT_EQ(int(params["num_envs"]) * int(params["num_steps"]), kPerIteration);
-  for (const auto& [key, value] : overrides) params[key] = value;
-  ros::param::del("/" + name);
-  ros::param::set("/" + name, params);
 }
 
 // Runs a trainer to its end; returns its exit code (-1 if it did not end within the timeout).

@@ -1,7 +1,9 @@
 #pragma once
 // Helpers of the trainer rostests (test/trainer/*.test): progress.csv and checkpoint files as
-// data, temporary directories, and polling with a deadline (child processes: child_process.h).
-// Header-only; each rostest client includes it.
+// data, temporary directories, polling with a deadline and parameter templates (child
+// processes: child_process.h). Header-only; each rostest client includes it.
+#include <ros/param.h>
+
 #include <chrono>
 #include <cstdint>
 #include <cstdlib>
@@ -37,6 +39,18 @@ inline bool waitUntil(const std::function<bool()>& pred, double timeout_s) {
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   return true;
+}
+
+// Sets the parameters under `from` (a template a .test file loads) as `to` (a trainer's private
+// namespace), with the overrides; returns what it set, throws when `from` has nothing.
+inline XmlRpc::XmlRpcValue copyParams(const std::string& from, const std::string& to,
+                                      const std::map<std::string, XmlRpc::XmlRpcValue>& overrides) {
+  XmlRpc::XmlRpcValue params;
+  if (!ros::param::get(from, params)) throw std::runtime_error("no parameters under " + from);
+  for (const auto& [key, value] : overrides) params[key] = value;
+  ros::param::del(to);
+  ros::param::set(to, params);
+  return params;
 }
 
 // A fresh directory under /tmp, removed by the destructor unless keep() was called (on a

@@ -39,7 +39,7 @@ struct DemoNodeConfig {
   int subsample = 1;
   uint64_t seed = 0;
   bool live = false;
-  double connect_timeout = 30;  // [s] for task_info_service
+  double connect_timeout = 30;  // [s] for task_info_service to appear and to answer
 };
 
 // Reads every private parameter through the node's table (param_table.h); throws ConfigError

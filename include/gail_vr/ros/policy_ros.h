@@ -28,8 +28,9 @@
 //                             oldest when its spinner falls behind: a burst of thousands of steps per
 //                             second on a loaded machine loses some (the reader then reports a step
 //                             gap). record_demos.launch paces at 500 Hz.
-//   ~connect_timeout   param  [s] for the simulator and the subscribers (default 30)
-//   ~step_timeout      param  [s] for one lock-step reply (default 10)
+//   ~connect_timeout   param  [s] for the simulator to appear and answer get_task_info, and for
+//                             the subscribers (default 30)
+//   ~step_timeout      param  [s] for one lock-step or reset reply (default 10)
 //   ~linger            param  [s] wall time to stay up after the info message, so that the
 //                             last messages reach the subscribers before the node exits (default 1)
 //

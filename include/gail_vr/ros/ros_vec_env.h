@@ -18,16 +18,19 @@
 
 namespace gail_vr {
 
+// The timeouts are the ~connect_timeout and ~step_timeout of the nodes that use a RosVecEnv
+// (trainer_node, policy_node), and its errors name them so.
 struct RosVecEnvConfig {
   std::vector<std::string> sim_namespaces{"/sim"};
-  double connect_timeout = 30.0;  // [s] wall time to wait for the nodes at start
-  double step_timeout = 10.0;     // [s] wall time to wait for one lock-step reply
+  double connect_timeout = 30.0;  // [s] wall time to wait for the nodes at start, and for a get_task_info answer
+  double step_timeout = 10.0;     // [s] wall time to wait for one lock-step or reset reply
 };
 
 class RosVecEnv : public VecEnv {
 public:
-  // Waits (bounded) for every node's services and topics; throws SimulatorLost if one does not
-  // come, std::invalid_argument if their tasks disagree in dimensions or bounds.
+  // Waits (bounded) for every node's services, get_task_info answers and topics; throws
+  // SimulatorLost if one does not come, std::invalid_argument if their tasks disagree in
+  // dimensions or bounds.
   RosVecEnv(ros::NodeHandle nh, const RosVecEnvConfig& config);
 
   int numEnvs() const override { return num_envs_; }
@@ -35,6 +38,8 @@ public:
   int actDim() const override { return act_dim_; }
   Eigen::VectorXd actionLow() const override { return low_; }
   Eigen::VectorXd actionHigh() const override { return high_; }
+  // Throws SimulatorLost for a node whose reset does not answer within step_timeout, fails or
+  // is malformed.
   void reset(Eigen::MatrixXd& obs) override;
   void stepRange(int first, const Eigen::MatrixXd& actions, StepResult& out) override;
   // Throws std::invalid_argument for a bad range or shape, std::logic_error for a range that

@@ -47,7 +47,10 @@ struct TrainerNodeOptions {
   int checkpoint_every = 10;                      // iterations; 0: only at the end
   bool resume = false;                            // continue from <output_dir>/checkpoint.ck
   bool resume_force = false;                      // resume despite other learning parameters or demonstrations
-  double connect_timeout = 30, step_timeout = 10;  // [s]
+  // [s] every call to a peer has a deadline: connect_timeout for finding the simulators and
+  // services and for get_task_info and get_demonstrations, step_timeout for a step, a reset and
+  // the expert's get_actions.
+  double connect_timeout = 30, step_timeout = 10;
   double demo_timeout = 3600;  // [s] the demonstration service may answer "pending" this long (live: a rosbag play)
   int eval_episodes = 10;                         // final evaluation (mean actions) and random baseline
   bool plots = true;                              // PNG plots at the end (gnuplot)
