@@ -49,8 +49,10 @@ add_library(gail_vr_core
   src/core/rng.cpp
   src/core/rollout.cpp
   src/core/session.cpp
+  src/core/squashed_gaussian.cpp
   src/core/stats_log.cpp
   src/core/policy_updater.cpp
+  src/core/replay_buffer.cpp
   src/core/reward_model.cpp
   src/core/trainer.cpp
   src/core/trainer_config.cpp
@@ -91,6 +93,8 @@ if(CATKIN_ENABLE_TESTING)
     test/core/test_mgail.cpp
     test/core/test_checkpoint.cpp
     test/core/test_checkpoint_fuzz.cpp
+    test/core/test_replay_buffer.cpp
+    test/core/test_squashed_gaussian.cpp
     test/core/test_session.cpp
     test/core/test_stats_log.cpp
     test/core/test_trainer.cpp)

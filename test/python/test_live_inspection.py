@@ -46,8 +46,9 @@ def start(cmd, env):
                             text=True, start_new_session=True)
 
 
-def finish(procs, timeout=30):
-    """Each process's (exit code, output), all run at once."""
+def finish(procs, timeout=120):
+    """Each process's (exit code, output), all run at once. The bound is generous: some twenty
+    Python tools start together beside a session that trains at full speed on two cores."""
     deadline = time.monotonic() + timeout
     results = {}
     for key, p in procs.items():

@@ -1,0 +1,55 @@
+#pragma once
+// The off-policy learners' replay buffer: a ring of the last `capacity` transitions
+// (s, a, r, s', terminated, truncated), stored in float32 (what the off-policy networks take) as
+// columns, sampled uniformly with the trainer's Rng. Terminated and truncated are kept apart: a
+// truncated transition bootstraps from V(s'), a terminated one does not. Part of the checkpoint,
+// so that a resumed run continues bit for bit.
+#include <Eigen/Dense>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "gail_vr/core/checkpoint.h"
+#include "gail_vr/core/rng.h"
+
+namespace gail_vr {
+
+// A sampled minibatch, one column per transition.
+struct ReplayBatch {
+  Eigen::MatrixXf obs, actions, next_obs;         // (obs_dim x B), (act_dim x B), (obs_dim x B)
+  Eigen::VectorXf rewards, terminated, truncated;  // (B); the flags 0 or 1
+};
+
+class ReplayBuffer {
+public:
+  ReplayBuffer() = default;
+  // Throws std::invalid_argument when capacity < 1, or when the buffer would need more memory than
+  // the machine has (saying how much it would need).
+  ReplayBuffer(int64_t capacity, int obs_dim, int act_dim);
+
+  // Appends n transitions (columns), overwriting the oldest once full.
+  void add(const Eigen::MatrixXd& obs, const Eigen::MatrixXd& actions, const Eigen::VectorXd& rewards,
+           const Eigen::MatrixXd& next_obs, const std::vector<uint8_t>& terminated,
+           const std::vector<uint8_t>& truncated);
+  // B transitions drawn uniformly (with replacement) from those stored; throws std::logic_error
+  // when the buffer is empty.
+  void sample(int batch, Rng& rng, ReplayBatch& out) const;
+
+  int64_t size() const { return size_; }
+  int64_t capacity() const { return capacity_; }
+  int64_t added() const { return added_; }  // transitions ever added
+  // Bytes the storage of `capacity` transitions of these dimensions takes.
+  static double bytesNeeded(int64_t capacity, int obs_dim, int act_dim);
+
+  // "replay.*" entries; load throws CheckpointError when they do not hold a buffer of this
+  // capacity and these dimensions (a truncated or foreign entry is named).
+  void save(Checkpoint& ck) const;
+  void load(const Checkpoint& ck);
+
+private:
+  int64_t capacity_ = 0, size_ = 0, next_ = 0, added_ = 0;
+  Eigen::MatrixXf obs_, actions_, next_obs_;
+  Eigen::VectorXf rewards_, terminated_, truncated_;
+};
+
+}  // namespace gail_vr
