@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <limits>
@@ -233,6 +234,7 @@ TEST(CheckpointRead, FuzzedStructureEndsInATypedError) {
     }
   }
   // Most mutations break the file; a few leave it loadable (a changed payload value, say).
+  std::printf("fuzzed checkpoints: %d refused, %d loaded\n", refused, loaded);
   EXPECT_EQ(loaded + refused, 3000);
   EXPECT_GT(refused, 2000);
   EXPECT_GT(loaded, 10);

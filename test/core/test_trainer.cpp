@@ -764,3 +764,23 @@ TEST(Trainer, TooFewDemonstrationsAreWarnedOf) {
   EXPECT_EQ(demonstrationSizeWarning(defaultConfig("bc"), 444), "");
   EXPECT_EQ(demonstrationSizeWarning(defaultConfig("gail"), 444), "");
 }
+
+// ppo/minibatches is checked against the rollout (num_envs x num_steps) when the run is built,
+// naming it, not after the first rollout.
+TEST(Trainer, PpoMinibatchesAreCheckedAgainstTheRolloutAtStart) {
+  PointMassEnv env(2, 1);
+  TrainerConfig c = smallConfig("ppo", 1000);
+  c.num_steps = 8;
+  c.ppo.minibatches = 9;  // 16 samples: fewer than 2 per minibatch
+  try {
+    Trainer t(c, env, nullptr, 1);
+    FAIL() << "built";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "ppo/minibatches 9 leaves fewer than 2 samples per minibatch of the 16-sample rollout (num_envs 2 x "
+              "num_steps 8)");
+  }
+  c.ppo.minibatches = 8;
+  Trainer ok(c, env, nullptr, 1);
+  EXPECT_EQ(ok.iterate().env_steps, 16);
+}

@@ -503,6 +503,7 @@ TEST(UrdfTask, FuzzedDescriptionsLoadOrAreRefused) {
       EXPECT_NE(error.find(arm.path), std::string::npos) << "trial " << trial << ": " << error;
     }
   }
+  std::printf("fuzzed URDFs: %d refused, %d loaded\n", refused, loaded);
   EXPECT_EQ(loaded + refused, 300);
   EXPECT_GT(refused, 50);
   EXPECT_GT(loaded, 20);
