@@ -48,6 +48,7 @@ add_library(gail_vr_core
   src/core/ppo.cpp
   src/core/rng.cpp
   src/core/rollout.cpp
+  src/core/sac.cpp
   src/core/session.cpp
   src/core/squashed_gaussian.cpp
   src/core/stats_log.cpp
@@ -94,6 +95,7 @@ if(CATKIN_ENABLE_TESTING)
     test/core/test_checkpoint.cpp
     test/core/test_checkpoint_fuzz.cpp
     test/core/test_replay_buffer.cpp
+    test/core/test_sac.cpp
     test/core/test_squashed_gaussian.cpp
     test/core/test_session.cpp
     test/core/test_stats_log.cpp

@@ -14,11 +14,15 @@
 
 namespace gail_vr {
 
-// A sampled minibatch, one column per transition.
-struct ReplayBatch {
-  Eigen::MatrixXf obs, actions, next_obs;         // (obs_dim x B), (act_dim x B), (obs_dim x B)
-  Eigen::VectorXf rewards, terminated, truncated;  // (B); the flags 0 or 1
+// A sampled minibatch, one column per transition (float; double for the learners' tests).
+template <typename Scalar>
+struct ReplayBatchT {
+  using Matrix = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
+  using Vector = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
+  Matrix obs, actions, next_obs;         // (obs_dim x B), (act_dim x B), (obs_dim x B)
+  Vector rewards, terminated, truncated;  // (B); the flags 0 or 1
 };
+using ReplayBatch = ReplayBatchT<float>;
 
 class ReplayBuffer {
 public:
