@@ -55,8 +55,10 @@ add_library(gail_vr_core
   src/core/policy_updater.cpp
   src/core/replay_buffer.cpp
   src/core/reward_model.cpp
+  src/core/td3.cpp
   src/core/trainer.cpp
   src/core/trainer_config.cpp
+  src/core/twin_critic.cpp
   src/core/variance_regularizer.cpp
   src/core/vec_env.cpp
   ${GAIL_VR_ALGORITHMS})
@@ -96,6 +98,7 @@ if(CATKIN_ENABLE_TESTING)
     test/core/test_checkpoint_fuzz.cpp
     test/core/test_replay_buffer.cpp
     test/core/test_sac.cpp
+    test/core/test_td3.cpp
     test/core/test_squashed_gaussian.cpp
     test/core/test_session.cpp
     test/core/test_stats_log.cpp

@@ -16,6 +16,7 @@
 #include "gail_vr/core/replay_buffer.h"
 #include "gail_vr/core/rng.h"
 #include "gail_vr/core/squashed_gaussian.h"
+#include "gail_vr/core/twin_critic.h"
 
 namespace gail_vr {
 
@@ -60,24 +61,21 @@ public:
   double actorLossAndGrad(const Batch& batch, Rng& rng, Vector& log_probs);
 
   SquashedGaussianT<Scalar>& actor() { return actor_; }
-  MlpT<Scalar>& critic(int j) { return critics_[size_t(j)]; }
-  MlpT<Scalar>& target(int j) { return targets_[size_t(j)]; }
+  MlpT<Scalar>& critic(int j) { return critics_.net(j); }
+  MlpT<Scalar>& target(int j) { return critics_.target(j); }
   double alpha() const { return std::exp(double(log_alpha_[0])); }
 
   void save(Checkpoint& ck, const std::string& prefix) const;
   void load(const Checkpoint& ck, const std::string& prefix);  // throws CheckpointError
 
 private:
-  const Matrix& q(MlpT<Scalar>& net, const Matrix& obs, const Matrix& actions);
-
   SacConfig config_;
   double target_entropy_;
   SquashedGaussianT<Scalar> actor_;
-  std::vector<MlpT<Scalar>> critics_, targets_;
+  TwinCriticT<Scalar> critics_;
   Vector log_alpha_;
   OptimizerT<Scalar> actor_opt_, alpha_opt_;
-  std::vector<OptimizerT<Scalar>> critic_opts_;
-  Matrix x_, next_actions_, actions_;
+  Matrix next_actions_, actions_;
   Vector next_log_probs_;
 };
 
