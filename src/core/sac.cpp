@@ -61,13 +61,7 @@ double SacT<Scalar>::actorLossAndGrad(const Batch& batch, Rng& rng, Vector& log_
 template <typename Scalar>
 SacStats SacT<Scalar>::update(const Batch& batch, Rng& rng) {
   SacStats s;
-  const Vector y = tdTargets(batch, rng);
-  for (int j = 0; j < 2; ++j) {
-    Vector q;
-    s.critic_loss += critics_.lossAndGrad(j, batch.obs, batch.actions, y, &q);
-    (j == 0 ? s.q1 : s.q2) = double(q.mean());
-    critics_.step(j);
-  }
+  s.critic_loss = critics_.train(batch.obs, batch.actions, tdTargets(batch, rng), s.q1, s.q2);
   Vector log_probs;
   s.actor_loss = actorLossAndGrad(batch, rng, log_probs);
   actor_opt_.step(actor_.net().params(), actor_.net().grad());

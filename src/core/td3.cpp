@@ -75,13 +75,7 @@ double Td3T<Scalar>::actorLossAndGrad(const Batch& batch) {
 template <typename Scalar>
 Td3Stats Td3T<Scalar>::update(const Batch& batch, Rng& rng) {
   Td3Stats s;
-  const Vector y = tdTargets(batch, rng);
-  for (int j = 0; j < 2; ++j) {
-    Vector q;
-    s.critic_loss += critics_.lossAndGrad(j, batch.obs, batch.actions, y, &q);
-    (j == 0 ? s.q1 : s.q2) = double(q.mean());
-    critics_.step(j);
-  }
+  s.critic_loss = critics_.train(batch.obs, batch.actions, tdTargets(batch, rng), s.q1, s.q2);
   if (++updates_ % config_.policy_delay == 0) {
     last_actor_loss_ = actorLossAndGrad(batch);
     actor_opt_.step(actor_.params(), actor_.grad());

@@ -42,6 +42,19 @@ double TwinCriticT<Scalar>::lossAndGrad(int j, const Matrix& obs, const Matrix& 
 }
 
 template <typename Scalar>
+double TwinCriticT<Scalar>::train(const Matrix& obs, const Matrix& actions, const Vector& y, double& q1_mean,
+                                  double& q2_mean) {
+  double loss = 0;
+  for (int j = 0; j < 2; ++j) {
+    Vector q;
+    loss += lossAndGrad(j, obs, actions, y, &q);
+    (j == 0 ? q1_mean : q2_mean) = double(q.mean());
+    step(j);
+  }
+  return loss;
+}
+
+template <typename Scalar>
 typename TwinCriticT<Scalar>::Matrix TwinCriticT<Scalar>::actionGradient(const Matrix& obs, const Matrix& actions,
                                                                          const Matrix& weights) {
   Matrix total = Matrix::Zero(actions.rows(), actions.cols()), d_x;

@@ -7,9 +7,11 @@
 
 #include "gail_vr/core/sac.h"
 #include "gradient_check.h"
+#include "replay_batch_util.h"
 
 using namespace gail_vr;
 using gail_vr::testing::numericalGradient;
+using gail_vr::testing::randomBatch;
 using gail_vr::testing::randomMatrix;
 using gail_vr::testing::relativeError;
 
@@ -23,17 +25,6 @@ SacConfig smallConfig(double alpha, bool learn_alpha) {
   c.init_alpha = alpha;
   c.learn_alpha = learn_alpha;
   return c;
-}
-
-ReplayBatchT<double> randomBatch(int n, Rng& rng) {
-  ReplayBatchT<double> b;
-  b.obs = randomMatrix(2, n, rng);
-  b.next_obs = randomMatrix(2, n, rng);
-  b.actions = randomMatrix(1, n, rng, 0.5).array().tanh().matrix();
-  b.rewards = randomMatrix(n, 1, rng);
-  b.terminated = Eigen::VectorXd::Zero(n);
-  b.truncated = Eigen::VectorXd::Zero(n);
-  return b;
 }
 
 // A network whose output is the constant c (weights 0, output bias c).

@@ -5,9 +5,11 @@
 
 #include "gail_vr/core/td3.h"
 #include "gradient_check.h"
+#include "replay_batch_util.h"
 
 using namespace gail_vr;
 using gail_vr::testing::numericalGradient;
+using gail_vr::testing::randomBatch;
 using gail_vr::testing::randomMatrix;
 using gail_vr::testing::relativeError;
 
@@ -19,17 +21,6 @@ Td3Config smallConfig() {
   c.hidden = {8, 8};
   c.activation = Activation::Tanh;
   return c;
-}
-
-ReplayBatchT<double> randomBatch(int n, Rng& rng) {
-  ReplayBatchT<double> b;
-  b.obs = randomMatrix(2, n, rng);
-  b.next_obs = randomMatrix(2, n, rng);
-  b.actions = randomMatrix(1, n, rng, 0.5).array().tanh().matrix();
-  b.rewards = randomMatrix(n, 1, rng);
-  b.terminated = Eigen::VectorXd::Zero(n);
-  b.truncated = Eigen::VectorXd::Zero(n);
-  return b;
 }
 }  // namespace
 

@@ -30,6 +30,8 @@ public:
   // Mean squared error of Q_j against y; leaves its gradient in net(j).grad() and Q_j in `values`.
   double lossAndGrad(int j, const Matrix& obs, const Matrix& actions, const Vector& y, Vector* values = nullptr);
   void step(int j) { opts_[size_t(j)].step(nets_[size_t(j)].params(), nets_[size_t(j)].grad()); }
+  // One optimizer step of both twins against y; returns the sum of their losses and their mean Q.
+  double train(const Matrix& obs, const Matrix& actions, const Vector& y, double& q1_mean, double& q2_mean);
   // d/d actions of sum_b w_j,b Q_j(s_b, a_b) over both twins (weights (2 x B)); adds nothing to
   // the critics' own parameter gradients that a later lossAndGrad would keep.
   Matrix actionGradient(const Matrix& obs, const Matrix& actions, const Matrix& weights);
