@@ -22,7 +22,13 @@ rm -rf "$results"
 cd "$ws"
 set +u
 source /opt/ros/*/setup.bash 2>/dev/null || true
-[ "$build" = build ] || catkin_make "${args[@]}" -j"$(nproc)"
+if [ "$build" != build ]; then
+  # catkin snapshots the environment at configure time: without the devel space's Python
+  # directory there, its cached PYTHONPATH is empty and the Python tests cannot load gail_vr's
+  # messages. Make it first, and configure again (cheap) so that an older cache is replaced.
+  mkdir -p "$ws/$devel/lib/python3/dist-packages"
+  catkin_make "${args[@]}" --force-cmake -j"$(nproc)"
+fi
 source "$devel/setup.bash"
 set -u
 source "$root/scripts/loopback.sh"
