@@ -1,7 +1,7 @@
 // Compiled-model checks for the eight locomotion task models and the arm3 URDF.
 //
-// Expected values come from /work/shared/docs/TASKS.md (statistics table, gears, ctrlranges)
-// and TASK_MODELS.md (compiled masses, joint ranges, qpos0) for MuJoCo 2.2.2.
+// Expected values are the published Gymnasium v4 models' (statistics, gears, control ranges,
+// compiled masses, joint ranges, qpos0), for MuJoCo 2.2.2.
 // The model directory is given by the compile definition GAIL_VR_MODEL_DIR (a string literal).
 // No main(): the build links gtest_main.
 

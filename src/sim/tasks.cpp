@@ -1,4 +1,4 @@
-// The eight benchmark tasks with the Gym/Gymnasium v4 semantics of ../shared/docs/TASKS.md.
+// The eight benchmark tasks with the published semantics of their Gymnasium v4 environments.
 //
 // Tasks are stateless and model-free: every call receives the model, so one task object may be
 // shared by many environments (and threads). Model sizes and the names a task needs are checked
@@ -58,7 +58,7 @@ double* copyClipped(const double* src, int n, double bound, double* dst) {
 
 double* copyRange(const double* src, int n, double* dst) { return std::copy(src, src + n, dst); }
 
-// The reset draws of the table in TASKS.md, in a fixed order: all qpos entries first, then all
+// The tasks' reset draws (uniform or normal noise of a task's scale), in a fixed order: all qpos entries first, then all
 // qvel entries. mj_resetData has already set qpos = qpos0 and qvel = 0.
 void addUniformQpos(const mjModel* m, mjData* d, Rng& rng, double scale) {
   for (int i = 0; i < m->nq; ++i) d->qpos[i] += rng.uniform(-scale, scale);

@@ -1,4 +1,4 @@
-// Checks of the eight benchmark tasks (src/sim/tasks.cpp) against ../shared/docs/TASKS.md:
+// Checks of the eight benchmark tasks (src/sim/tasks.cpp) against the Gymnasium v4 semantics:
 // observation layouts on hand-set states, rewards on hand-set steps, the healthy bounds from just
 // inside and just outside, reset noise statistics, and the registry.
 //

@@ -1,6 +1,6 @@
 #pragma once
 // A task: observation, reward, termination and reset noise on top of a MuJoCo model
-// (the Gym/Gymnasium v4 semantics of ../shared/docs/TASKS.md for the eight benchmark tasks).
+// (for the eight benchmark tasks, the published semantics of their Gymnasium v4 environments).
 #include <mujoco/mujoco.h>
 
 #include <memory>
