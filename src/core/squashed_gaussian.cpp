@@ -15,12 +15,7 @@ auto softplus(const A& x) {  // log(1 + e^x) without overflow
 template <typename Scalar>
 SquashedGaussianT<Scalar>::SquashedGaussianT(int obs_dim, const std::vector<int>& hidden, Activation activation,
                                              const Eigen::VectorXd& low, const Eigen::VectorXd& high)
-    : net_(layerSizes(obs_dim, hidden, 2 * int(low.size())), activation) {
-  if (low.size() != high.size() || low.size() == 0 || !low.allFinite() || !high.allFinite() ||
-      !(low.array() < high.array()).all())
-    throw std::invalid_argument("SquashedGaussian needs finite action bounds with low < high");
-  centre_ = ((low + high) / 2).cast<Scalar>();
-  half_range_ = ((high - low) / 2).cast<Scalar>();
+    : scale_(low, high, "SquashedGaussian"), net_(layerSizes(obs_dim, hidden, 2 * int(low.size())), activation) {
   log_half_range_sum_ = Scalar(((high - low) / 2).array().log().sum());
 }
 
@@ -36,7 +31,7 @@ void SquashedGaussianT<Scalar>::sample(const Matrix& obs, Rng& rng, Matrix& acti
     for (int i = 0; i < A; ++i) eps_(i, j) = Scalar(rng.normal());
   const auto u = (out.topRows(A).array() + log_std_.array().exp() * eps_.array()).eval();
   squashed_ = u.tanh().matrix();
-  actions = (squashed_.array().colwise() * half_range_.array()).colwise() + centre_.array();
+  actions = scale_.toEnv(squashed_);
   // log(1 - tanh(u)^2) = 2 (log 2 - u - softplus(-2u))
   const auto log_jacobian = (Scalar(2) * (Scalar(std::log(2.0)) - u - softplus((Scalar(-2) * u).eval()))).eval();
   log_probs = (Scalar(-0.5) * eps_.array().square() - log_std_.array() - log_jacobian).colwise().sum().transpose();
@@ -45,8 +40,7 @@ void SquashedGaussianT<Scalar>::sample(const Matrix& obs, Rng& rng, Matrix& acti
 
 template <typename Scalar>
 typename SquashedGaussianT<Scalar>::Matrix SquashedGaussianT<Scalar>::mean(const Matrix& obs) {
-  const Matrix m = net_.forward(obs).topRows(actDim()).array().tanh().matrix();
-  return (m.array().colwise() * half_range_.array()).colwise() + centre_.array();
+  return scale_.toEnv(net_.forward(obs).topRows(actDim()).array().tanh().matrix());
 }
 
 template <typename Scalar>
@@ -58,7 +52,9 @@ void SquashedGaussianT<Scalar>::backward(const Matrix& d_actions, const Vector& 
   const auto a = squashed_.array();
   const auto dlp = d_log_probs.transpose().array().replicate(A, 1);
   // dL/du through the action (a = tanh u, scaled) and through -log(1 - a^2) in log pi (d/du = 2a).
-  const auto du = ((d_actions.array().colwise() * half_range_.array()) * (Scalar(1) - a.square()) + dlp * Scalar(2) * a).eval();
+  const auto du =
+      ((d_actions.array().colwise() * scale_.halfRange().array()) * (Scalar(1) - a.square()) + dlp * Scalar(2) * a)
+          .eval();
   // u = mean + exp(log_std) eps; log pi also holds -log_std.
   const auto dlog_std = (du * log_std_.array().exp() * eps_.array() - dlp).eval();
   Matrix d_out(2 * A, B);

@@ -22,23 +22,13 @@ template <typename Scalar>
 Td3T<Scalar>::Td3T(int obs_dim, const Eigen::VectorXd& low, const Eigen::VectorXd& high, const Td3Config& config,
                    Rng& rng)
     : config_((config.validate(), config)),  // validated before any part is built
+      scale_(low, high, "td3"),
       actor_(layerSizes(obs_dim, config.hidden, int(low.size())), config.activation) {
-  if (low.size() != high.size() || low.size() == 0 || !low.allFinite() || !high.allFinite() ||
-      !(low.array() < high.array()).all())
-    throw std::invalid_argument("td3 needs finite action bounds with low < high");
-  centre_ = ((low + high) / 2).cast<Scalar>();
-  half_range_ = ((high - low) / 2).cast<Scalar>();
   // Weights drawn in this order: actor, critic 1, critic 2; the targets start as copies.
   actor_.initOrthogonal(rng, std::sqrt(2.0), 0.01);
   actor_target_ = actor_;
   critics_ = TwinCriticT<Scalar>(obs_dim, int(low.size()), config.hidden, config.activation, config.critic_optimizer, rng);
   actor_opt_ = OptimizerT<Scalar>(config.actor_optimizer, actor_.numParams());
-}
-
-template <typename Scalar>
-typename Td3T<Scalar>::Matrix Td3T<Scalar>::scaled(MlpT<Scalar>& net, const Matrix& obs) {
-  const Matrix squashed = net.forward(obs).array().tanh().matrix();
-  return (squashed.array().colwise() * half_range_.array()).colwise() + centre_.array();
 }
 
 template <typename Scalar>
@@ -50,15 +40,14 @@ typename Td3T<Scalar>::Vector Td3T<Scalar>::tdTargets(const Batch& batch, Rng& r
       const double noise = std::min(c, std::max(-c, config_.policy_noise * rng.normal()));
       squashed(i, j) = Scalar(std::min(1.0, std::max(-1.0, double(squashed(i, j)) + noise)));
     }
-  const Matrix next_actions = (squashed.array().colwise() * half_range_.array()).colwise() + centre_.array();
-  const Vector q = critics_.targetMin(batch.next_obs, next_actions);
+  const Vector q = critics_.targetMin(batch.next_obs, scale_.toEnv(squashed));
   return batch.rewards + (Scalar(config_.gamma) * (Scalar(1) - batch.terminated.array()) * q.array()).matrix();
 }
 
 template <typename Scalar>
 double Td3T<Scalar>::actorLossAndGrad(const Batch& batch) {
   const Matrix squashed = actor_.forward(batch.obs).array().tanh().matrix();  // its cache serves backward
-  const Matrix actions = (squashed.array().colwise() * half_range_.array()).colwise() + centre_.array();
+  const Matrix actions = scale_.toEnv(squashed);
   const Eigen::Index B = actions.cols();
   const Vector q1 = critics_.q(0, batch.obs, actions);
   Matrix weights = Matrix::Zero(2, B);
@@ -66,7 +55,7 @@ double Td3T<Scalar>::actorLossAndGrad(const Batch& batch) {
   const Matrix d_actions = critics_.actionGradient(batch.obs, actions, weights);
   // a = centre + half_range tanh(out): d a / d out = half_range (1 - tanh(out)^2)
   const Matrix d_out =
-      ((d_actions.array().colwise() * half_range_.array()) * (Scalar(1) - squashed.array().square())).matrix();
+      ((d_actions.array().colwise() * scale_.halfRange().array()) * (Scalar(1) - squashed.array().square())).matrix();
   actor_.zeroGrad();
   actor_.backward(d_out);
   return -double(q1.mean());

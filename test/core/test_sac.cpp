@@ -11,7 +11,9 @@
 
 using namespace gail_vr;
 using gail_vr::testing::numericalGradient;
+using gail_vr::testing::oneStepBatch;
 using gail_vr::testing::randomBatch;
+using gail_vr::testing::randomFloatBatch;
 using gail_vr::testing::randomMatrix;
 using gail_vr::testing::relativeError;
 
@@ -85,11 +87,7 @@ TEST(Sac, LearnsAOneStepTask) {
   SacConfig c = smallConfig(0.1, true);
   c.hidden = {32, 32};
   Sac sac(2, kLow, kHigh, c, rng);
-  ReplayBatch b;
-  b.obs = Eigen::MatrixXf::Zero(2, 64);
-  b.next_obs = b.obs;
-  b.terminated = Eigen::VectorXf::Ones(64);
-  b.truncated = Eigen::VectorXf::Zero(64);
+  ReplayBatch b = oneStepBatch(64);
   for (int step = 0; step < 3000; ++step) {
     b.actions = Eigen::MatrixXf::NullaryExpr(1, 64, [&] { return float(rng.uniform(-1, 1)); });
     b.rewards = -(b.actions.array() - 0.5f).square().matrix().transpose();
@@ -102,13 +100,7 @@ TEST(Sac, LearnsAOneStepTask) {
 TEST(Sac, ACheckpointResumesBitForBit) {
   Rng rng(4);
   Sac a(2, kLow, kHigh, smallConfig(0.2, true), rng);
-  ReplayBatch b;
-  b.obs = Eigen::MatrixXf::Random(2, 32);
-  b.next_obs = Eigen::MatrixXf::Random(2, 32);
-  b.actions = Eigen::MatrixXf::Random(1, 32) * 0.9f;
-  b.rewards = Eigen::VectorXf::Random(32);
-  b.terminated = Eigen::VectorXf::Zero(32);
-  b.truncated = Eigen::VectorXf::Zero(32);
+  const ReplayBatch b = randomFloatBatch(32, 0.9f);
   for (int k = 0; k < 5; ++k) a.update(b, rng);
   Checkpoint ck;
   a.save(ck, "sac");

@@ -9,7 +9,9 @@
 
 using namespace gail_vr;
 using gail_vr::testing::numericalGradient;
+using gail_vr::testing::oneStepBatch;
 using gail_vr::testing::randomBatch;
+using gail_vr::testing::randomFloatBatch;
 using gail_vr::testing::randomMatrix;
 using gail_vr::testing::relativeError;
 
@@ -83,11 +85,7 @@ TEST(Td3, LearnsAOneStepTask) {
   c.critic_optimizer.learning_rate = 1e-3;
   c.actor_optimizer.learning_rate = 1e-4;
   Td3 td3(2, kLow, kHigh, c, rng);
-  ReplayBatch b;
-  b.obs = Eigen::MatrixXf::Zero(2, 64);
-  b.next_obs = b.obs;
-  b.terminated = Eigen::VectorXf::Ones(64);
-  b.truncated = Eigen::VectorXf::Zero(64);
+  ReplayBatch b = oneStepBatch(64);
   for (int step = 0; step < 6000; ++step) {
     b.actions = Eigen::MatrixXf::NullaryExpr(1, 64, [&] { return float(rng.uniform(-2, 1)); });
     b.rewards = -(b.actions.array() - 0.5f).square().matrix().transpose();
@@ -99,13 +97,7 @@ TEST(Td3, LearnsAOneStepTask) {
 TEST(Td3, ACheckpointResumesBitForBit) {
   Rng rng(5);
   Td3 a(2, kLow, kHigh, smallConfig(), rng);
-  ReplayBatch b;
-  b.obs = Eigen::MatrixXf::Random(2, 32);
-  b.next_obs = Eigen::MatrixXf::Random(2, 32);
-  b.actions = Eigen::MatrixXf::Random(1, 32);
-  b.rewards = Eigen::VectorXf::Random(32);
-  b.terminated = Eigen::VectorXf::Zero(32);
-  b.truncated = Eigen::VectorXf::Zero(32);
+  const ReplayBatch b = randomFloatBatch(32, 1.0f);
   for (int k = 0; k < 5; ++k) a.update(b, rng);
   Checkpoint ck;
   a.save(ck, "td3");

@@ -12,6 +12,7 @@
 // Templated on the scalar as MlpT: float for training, double for the finite-difference tests.
 #include <Eigen/Dense>
 
+#include "gail_vr/core/action_scale.h"
 #include "gail_vr/core/mlp.h"
 #include "gail_vr/core/rng.h"
 
@@ -31,7 +32,7 @@ public:
 
   MlpT<Scalar>& net() { return net_; }
   const MlpT<Scalar>& net() const { return net_; }
-  int actDim() const { return int(centre_.size()); }
+  int actDim() const { return scale_.dim(); }
 
   // Samples env actions (act x B) and their log-probabilities (B) at normalized observations;
   // keeps what backward() needs.
@@ -43,8 +44,8 @@ public:
   void backward(const Matrix& d_actions, const Vector& d_log_probs);
 
 private:
+  ActionScaleT<Scalar> scale_;  // first: it checks the bounds before the network is built
   MlpT<Scalar> net_;
-  Vector centre_, half_range_;
   Scalar log_half_range_sum_ = 0;
   Matrix eps_, squashed_, log_std_, raw_tanh_;  // of the last sample
 };

@@ -9,6 +9,7 @@
 #include <Eigen/Dense>
 #include <vector>
 
+#include "gail_vr/core/action_scale.h"
 #include "gail_vr/core/replay_buffer.h"
 #include "gail_vr/core/twin_critic.h"
 
@@ -56,9 +57,9 @@ public:
   void load(const Checkpoint& ck, const std::string& prefix);  // throws CheckpointError
 
 private:
-  Matrix scaled(MlpT<Scalar>& net, const Matrix& obs);  // centre + half_range tanh(net(obs))
+  Matrix scaled(MlpT<Scalar>& net, const Matrix& obs) { return scale_.toEnv(net.forward(obs).array().tanh().matrix()); }
   Td3Config config_;
-  Vector centre_, half_range_;
+  ActionScaleT<Scalar> scale_;
   MlpT<Scalar> actor_, actor_target_;
   TwinCriticT<Scalar> critics_;
   OptimizerT<Scalar> actor_opt_;
