@@ -42,6 +42,7 @@ add_library(gail_vr_core
   src/core/gaussian_policy.cpp
   src/core/mgail.cpp
   src/core/mlp.cpp
+  src/core/off_policy_trainer.cpp
   src/core/normalizer.cpp
   src/core/optimizer.cpp
   src/core/policy_io.cpp
@@ -58,6 +59,7 @@ add_library(gail_vr_core
   src/core/td3.cpp
   src/core/trainer.cpp
   src/core/trainer_config.cpp
+  src/core/training_loop.cpp
   src/core/twin_critic.cpp
   src/core/variance_regularizer.cpp
   src/core/vec_env.cpp
@@ -97,6 +99,7 @@ if(CATKIN_ENABLE_TESTING)
     test/core/test_checkpoint.cpp
     test/core/test_checkpoint_fuzz.cpp
     test/core/test_replay_buffer.cpp
+    test/core/test_off_policy_trainer.cpp
     test/core/test_sac.cpp
     test/core/test_td3.cpp
     test/core/test_squashed_gaussian.cpp
@@ -121,6 +124,8 @@ find_package(benchmark QUIET)
 if(benchmark_FOUND)
   add_executable(bench_core bench/bench_core.cpp)
   target_link_libraries(bench_core gail_vr_core benchmark::benchmark)
+  add_executable(bench_offpolicy bench/bench_offpolicy.cpp)
+  target_link_libraries(bench_offpolicy gail_vr_core benchmark::benchmark)
 endif()
 add_executable(bench_vec_env bench/bench_vec_env.cpp)
 target_link_libraries(bench_vec_env gail_vr_sim)

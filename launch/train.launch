@@ -5,7 +5,7 @@
                   rostopic echo /trainer/d_loss, rostopic echo /trainer/stats.
        Afterwards: $(arg output_dir) holds checkpoint.ck, progress.csv, *.png and result.txt. -->
   <arg name="task" default="hopper"/>
-  <arg name="algo" default="gail_vr"/>         <!-- gail_vr | gail | gail_gp | wgail | mgail | airl | dagger | bc | ppo -->
+  <arg name="algo" default="gail_vr"/>         <!-- gail_vr | gail | gail_gp | wgail | mgail | airl | dagger | bc | ppo | sac | td3 -->
   <arg name="seed" default="0"/>
   <arg name="demos" default="$(find gail_vr)/data/demos/$(arg task).bag"/>
   <!-- Where the demonstrations come from:
@@ -59,7 +59,8 @@
     <rosparam if="$(eval sim_params != '')" command="load" file="$(arg sim_params)"/>
   </node>
 
-  <node if="$(eval algo != 'ppo' and demo_mode == 'file')" pkg="gail_vr" type="demo_node" name="demo" output="screen">
+  <!-- ppo, sac and td3 learn from the environment's reward: no demonstrations. -->
+  <node if="$(eval algo not in ('ppo', 'sac', 'td3') and demo_mode == 'file')" pkg="gail_vr" type="demo_node" name="demo" output="screen">
     <param name="bags" value="$(arg demos)"/>
     <param name="format" value="$(arg demo_format)"/>
     <param name="pair_tolerance" value="$(arg pair_tolerance)"/>
@@ -68,7 +69,7 @@
     <param name="subsample" value="$(arg subsample)"/>
     <param name="seed" value="$(arg seed)"/>
   </node>
-  <include if="$(eval algo != 'ppo' and demo_mode == 'live')" file="$(find gail_vr)/launch/replay.launch">
+  <include if="$(eval algo not in ('ppo', 'sac', 'td3') and demo_mode == 'live')" file="$(find gail_vr)/launch/replay.launch">
     <arg name="bag" value="$(arg demos)"/>
     <arg name="format" value="$(arg demo_format)"/>
     <arg name="task" value="$(arg task)"/>

@@ -33,3 +33,12 @@ float64 bc_validation_nll   # bc: of the held-out pairs; dagger: of the demonstr
 float64 expert_share        # dagger: beta, the probability that a rollout step took the expert's action
 int64 dataset_pairs         # dagger: labelled pairs in the aggregated dataset
 float64 model_loss          # mgail: the forward model's mean squared error (normalized observations)
+int64 updates               # sac, td3: updates this iteration
+float64 update_to_data      # sac, td3: updates per env step this iteration
+int64 replay_size           # sac, td3: transitions in the replay buffer
+float64 q1                  # sac, td3: the twin critics' mean Q on the update batches
+float64 q2
+float64 critic_loss         # sac, td3: sum of the twins' mean squared TD errors
+float64 actor_loss          # sac: mean(alpha log pi - min Q); td3: -mean Q1 (of the last delayed update)
+float64 alpha               # sac: the temperature
+float64 sac_entropy         # sac: -mean log pi of the actor's samples

@@ -1,5 +1,5 @@
 #!/bin/bash
-# Fingerprints of the trainer's numbers, for refactors that must not change them: 13 short
+# Fingerprints of the on-policy trainer's numbers, for refactors that must not change them: 13 short
 # in-process sessions (hopper, seed 3, 6000 env steps) covering every algorithm and the options
 # that take other code paths. Prints, per session, the md5 of progress.csv without its
 # wall-clock column and of checkpoint.ck. Run it before and after a change and diff the two:
@@ -17,11 +17,19 @@ printf 'bc: {epochs: 3}\n' > "$out/warm_start.yaml"
 printf 'reward_normalization: return_std\ndisc_obs_normalizer: expert\ndisc_epochs: 2\n' > "$out/scaled.yaml"
 printf 'vr_center: true\nvr_scale: log\n' > "$out/centered_log.yaml"
 port=$(python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
+# progress.csv without the wall clock and without the off-policy learners' columns (zero for these
+# algorithms, and absent before them): the fingerprints stay comparable with older builds.
+fingerprint_columns() {
+  awk -F, -v skip="env_steps_per_sec updates update_to_data replay_size q1 q2 critic_loss actor_loss alpha sac_entropy" '
+    NR == 1 { n = split(skip, s, " "); for (i = 1; i <= n; ++i) drop[s[i]] = 1
+              for (i = 1; i <= NF; ++i) keep[i] = !($i in drop) }
+    { line = ""; for (i = 1; i <= NF; ++i) if (keep[i]) line = line (line == "" ? "" : ",") $i; print line }'
+}
 run() {
   local name=$1; shift
   roslaunch -p "$port" gail_vr train.launch task:=hopper seed:=3 sim_mode:=in_process num_envs:=4 num_threads:=1 \
     total_env_steps:=6000 num_trajectories:=2 plot:=false output_dir:="$out/$name" "$@" > "$out/$name.log" 2>&1
-  echo "$(cut -d, -f1,2,4- "$out/$name/progress.csv" | md5sum | cut -c1-12)" \
+  echo "$(fingerprint_columns < "$out/$name/progress.csv" | md5sum | cut -c1-12)" \
        "$(md5sum < "$out/$name/checkpoint.ck" | cut -c1-12) $name"
 }
 for a in ppo gail gail_vr gail_gp wgail bc; do run $a algo:=$a; done

@@ -124,13 +124,15 @@ const typename MlpT<Scalar>::Matrix& MlpT<Scalar>::forward(const Matrix& X) {
 }
 
 template <typename Scalar>
-void MlpT<Scalar>::backward(const Matrix& dOut, Matrix* dX) {
+void MlpT<Scalar>::backward(const Matrix& dOut, Matrix* dX, bool param_grads) {
   const int L = numLayers();
   Matrix* d = &d_[L - 1];
   *d = dOut;
   for (int l = L - 1; l >= 0; --l) {
-    W(grad_, l).noalias() += *d * h_[l].transpose();
-    b(grad_, l) += d->rowwise().sum();
+    if (param_grads) {
+      W(grad_, l).noalias() += *d * h_[l].transpose();
+      b(grad_, l) += d->rowwise().sum();
+    }
     if (l > 0) {
       d_[l - 1].noalias() = W(params_, l).transpose() * *d;
       d_[l - 1].array() *= slope(h_[l]);

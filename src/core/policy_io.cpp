@@ -47,6 +47,10 @@ void writePolicy(Checkpoint& ck, const GaussianPolicy& policy, const RunningNorm
   ck.put("policy.sizes", s);
   ck.putBytes("policy.activation", activationName(policy.net().activation()));
   ck.put("policy", policy.net().params());
+  if (policy.squashed()) {
+    ck.put("policy.squash_low", policy.squashLow());
+    ck.put("policy.squash_high", policy.squashHigh());
+  }
   putNormalizer(ck, "obs_norm", obs_norm);
 }
 
@@ -61,6 +65,13 @@ PolicySnapshot readPolicy(const Checkpoint& ck) {
     throw CheckpointError(std::string("bad policy description: ") + e.what());
   }
   snap.policy.net().params() = ck.get("policy", snap.policy.net().numParams());
+  if (ck.has("policy.squash_low")) {
+    try {
+      snap.policy.squashTo(ck.get("policy.squash_low", act_dim), ck.get("policy.squash_high", act_dim));
+    } catch (const std::invalid_argument& e) {
+      throw CheckpointError(ck.label("policy.squash_low") + ": " + e.what());
+    }
+  }
   snap.obs_norm = readNormalizer(ck, "obs_norm", obs_dim);
   snap.obs_norm.setFrozen(true);
   if (ck.has("task")) snap.task = ck.getBytes("task");

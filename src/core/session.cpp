@@ -169,7 +169,7 @@ void keepCsvRows(const std::string& path, int64_t rows, const std::function<void
 
 }  // namespace
 
-int TrainingSession::run(Trainer& trainer, VecEnv& env, const Demonstrations& demos, const std::string& task) {
+int TrainingSession::run(TrainingLoop& trainer, VecEnv& env, const Demonstrations& demos, const std::string& task) {
   const std::string& dir = options_.output_dir;
   const std::string ck_path = dir + "/checkpoint.ck";
   auto info = [&](const std::string& l) { log(hooks_.info, l); };
@@ -182,6 +182,7 @@ int TrainingSession::run(Trainer& trainer, VecEnv& env, const Demonstrations& de
     info("resumed from " + ck_path + " at iteration " + std::to_string(trainer.iteration()) + " (" +
          std::to_string(trainer.envSteps()) + " env steps)");
   }
+  if (!trainer.resumeCaveat().empty()) warn(trainer.resumeCaveat());
   const std::string csv_path = dir + "/progress.csv";
   const bool append = options_.resume && fileExists(csv_path);
   if (append) keepCsvRows(csv_path, trainer.iteration(), info, warn);
@@ -191,6 +192,7 @@ int TrainingSession::run(Trainer& trainer, VecEnv& env, const Demonstrations& de
 
   const auto start = std::chrono::steady_clock::now();
   const int64_t start_steps = trainer.envSteps();
+  const bool off_policy = findAlgorithm(trainer.config().algorithm).offPolicy();
   // An environment lost mid-iteration leaves the trainer half-way through a rollout (iteration
   // counter, RNG, observations advanced): the failure path saves the state after the last
   // completed iteration instead, which is also what progress.csv ends with.
@@ -212,7 +214,7 @@ int TrainingSession::run(Trainer& trainer, VecEnv& env, const Demonstrations& de
       if (options_.keep_completed) trainer.save(completed);
       const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       const double rate = double(s.env_steps - start_steps) / std::max(secs, 1e-9);
-      std::printf("%s\n", progressLine(s, trainer.config().total_env_steps, rate).c_str());
+      std::printf("%s\n", progressLine(s, trainer.config().total_env_steps, rate, off_policy).c_str());
       std::fflush(stdout);
       csv << csvRow(s) << '\n';
       csv.flush();
@@ -253,7 +255,7 @@ int TrainingSession::run(Trainer& trainer, VecEnv& env, const Demonstrations& de
   return 0;
 }
 
-void TrainingSession::finish(Trainer& trainer, VecEnv& env, const Demonstrations& demos, const std::string& task) {
+void TrainingSession::finish(TrainingLoop& trainer, VecEnv& env, const Demonstrations& demos, const std::string& task) {
   const std::string& dir = options_.output_dir;
   std::string result;
   char line[512];

@@ -61,15 +61,19 @@ std::string csvRow(const IterationStats& s) {
   return out.str();
 }
 
-std::string progressLine(const IterationStats& s, int64_t total_env_steps, double average_steps_per_sec) {
+std::string progressLine(const IterationStats& s, int64_t total_env_steps, double average_steps_per_sec,
+                         bool off_policy) {
   char buf[256];
   const double pct = 100.0 * double(s.env_steps) / double(total_env_steps);
   const double eta = double(total_env_steps - s.env_steps) / average_steps_per_sec;
-  std::snprintf(buf, sizeof buf,
-                "iter %4lld | %9lld/%lld steps (%5.1f%%) | %6.0f steps/s | ETA %7s | return %9.2f | d_loss %7.4f | "
-                "adv var %9.4g",
-                (long long)s.iteration, (long long)s.env_steps, (long long)total_env_steps, pct, average_steps_per_sec,
-                duration(eta).c_str(), s.true_return, s.d_loss, s.advantage_variance);
+  const int n = std::snprintf(buf, sizeof buf, "iter %4lld | %9lld/%lld steps (%5.1f%%) | %6.0f steps/s | ETA %7s | return %9.2f | ",
+                              (long long)s.iteration, (long long)s.env_steps, (long long)total_env_steps, pct,
+                              average_steps_per_sec, duration(eta).c_str(), s.true_return);
+  if (off_policy)
+    std::snprintf(buf + n, sizeof buf - size_t(n), "q %8.2f | critic loss %8.4g", 0.5 * (s.off.q1 + s.off.q2),
+                  s.off.critic_loss);
+  else
+    std::snprintf(buf + n, sizeof buf - size_t(n), "d_loss %7.4f | adv var %9.4g", s.d_loss, s.advantage_variance);
   return buf;
 }
 

@@ -14,6 +14,7 @@ void Td3Config::validate() const {
   require(policy_noise >= 0 && std::isfinite(policy_noise), "policy_noise must be >= 0");
   require(noise_clip >= 0 && std::isfinite(noise_clip), "noise_clip must be >= 0");
   require(policy_delay >= 1, "policy_delay must be >= 1");
+  require(exploration_noise >= 0 && std::isfinite(exploration_noise), "exploration_noise must be >= 0");
   require(!hidden.empty(), "hidden must name at least one layer");
   for (int h : hidden) require(h > 0, "hidden sizes must be > 0");
 }

@@ -136,24 +136,6 @@ void Trainer::rollout(IterationStats& stats) {
   env_steps_ += buffer_.size();
 }
 
-void Trainer::fillRewardStats(IterationStats& stats) const {
-  const Eigen::VectorXd& r = buffer_.rewards;
-  std::vector<double> sorted(r.data(), r.data() + r.size());
-  std::sort(sorted.begin(), sorted.end());
-  const size_t n = sorted.size();
-  stats.reward_mean = r.mean();
-  stats.reward_std = std::sqrt(variance(r));
-  stats.reward_median = n % 2 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
-  stats.reward_min = sorted.front();
-  stats.reward_max = sorted.back();
-  stats.reward_histogram.assign(size_t(config_.reward_histogram_bins), 0.0);
-  const double width = (stats.reward_max - stats.reward_min) / config_.reward_histogram_bins;
-  for (double v : sorted) {
-    const int bin = width > 0 ? std::min(config_.reward_histogram_bins - 1, int((v - stats.reward_min) / width)) : 0;
-    stats.reward_histogram[size_t(bin)] += 1.0;
-  }
-}
-
 IterationStats Trainer::iterate() {
   const auto start = std::chrono::steady_clock::now();
   IterationStats stats;
@@ -166,7 +148,7 @@ IterationStats Trainer::iterate() {
   if (recipe_.learns_from_rewards && config_.reward_normalization != RewardNormalization::None)
     scaleRewardsByReturnStd(buffer_, config_.gamma, config_.reward_clip, running_return_,
                             config_.reward_normalization == RewardNormalization::ReturnStd ? &return_norm_ : nullptr);
-  fillRewardStats(stats);
+  fillRewardStats(buffer_.rewards, config_.reward_histogram_bins, stats);
   updater_->update(policy_, value_, buffer_, rng_, stats);
   obs_norm_.update(buffer_.raw_obs);
   if (!policy_.net().params().allFinite() || !value_.params().allFinite())
@@ -182,13 +164,6 @@ IterationStats Trainer::iterate() {
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   stats.env_steps_per_sec = double(buffer_.size()) / std::max(secs, 1e-9);
   return stats;
-}
-
-void Trainer::train(const std::function<void(const IterationStats&)>& on_iteration) {
-  while (!done()) {
-    const IterationStats s = iterate();
-    if (on_iteration) on_iteration(s);
-  }
 }
 
 namespace {

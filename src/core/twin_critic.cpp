@@ -61,7 +61,7 @@ typename TwinCriticT<Scalar>::Matrix TwinCriticT<Scalar>::actionGradient(const M
   for (int j = 0; j < 2; ++j) {
     if (weights.row(j).isZero()) continue;
     forward(nets_[size_t(j)], obs, actions);
-    nets_[size_t(j)].backward(weights.row(j), &d_x);  // its parameter gradient is zeroed by the next lossAndGrad
+    nets_[size_t(j)].backward(weights.row(j), &d_x, false);  // the action's gradient alone
     total += d_x.bottomRows(actions.rows());
   }
   return total;

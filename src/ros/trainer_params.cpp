@@ -109,6 +109,32 @@ TrainerRosConfig readTrainerTable(ParamTable& t, const ros::NodeHandle* pnh) {
   t.add("dagger/beta_decay", c.dagger.beta_decay, 0, 1, L, "dagger: the expert acts at beta_decay^(i-1) of the steps");
   t.add("dagger/updates", c.dagger.updates, 1, 1 << 24, L, "dagger: behaviour-cloning steps per iteration");
   t.add("dagger/keep_every", c.dagger.keep_every, 1, 1 << 20, L, "dagger: every k-th visited step joins the data");
+  t.add("replay/size", c.replay.size, 1, int64_t(1) << 32, L, "sac, td3: transitions the replay buffer keeps");
+  t.add("replay/learning_starts", c.replay.learning_starts, 0, int64_t(1) << 40, L,
+        "sac, td3: env steps of uniform random actions before the first update");
+  t.add("replay/batch_size", c.replay.batch_size, 1, 1 << 20, L, "sac, td3: transitions per update");
+  t.add("replay/updates_per_step", c.replay.updates_per_step, 1, 1000, L, "sac, td3: updates per env step");
+  t.add("replay/save", c.replay.save, L, "sac, td3: checkpoints hold the buffer (false: a resume restarts it empty)");
+  t.add("sac/hidden", c.sac.hidden, 1, kMaxLayer, L, "sac: actor's and critics' hidden layer sizes");
+  t.addChoice("sac/activation", c.sac.activation, parseActivation, activationName, "tanh | relu", L,
+              "sac: the networks' activation");
+  addOptimizer(t, "sac/actor_", c.sac.actor_optimizer, "sac's actor");
+  addOptimizer(t, "sac/critic_", c.sac.critic_optimizer, "sac's critics");
+  addOptimizer(t, "sac/alpha_", c.sac.alpha_optimizer, "sac's temperature");
+  t.add("sac/tau", c.sac.tau, 1e-6, 1, L, "sac: Polyak rate of the target critics");
+  t.add("sac/init_alpha", c.sac.init_alpha, 1e-8, 1e6, L, "sac: the initial (or fixed) temperature");
+  t.add("sac/learn_alpha", c.sac.learn_alpha, L, "sac: tune the temperature to keep target_entropy");
+  t.add("sac/target_entropy", c.sac.target_entropy, -1e6, 1e6, L, "sac: the entropy alpha keeps (unset: -act_dim)");
+  t.add("td3/hidden", c.td3.hidden, 1, kMaxLayer, L, "td3: actor's and critics' hidden layer sizes");
+  t.addChoice("td3/activation", c.td3.activation, parseActivation, activationName, "tanh | relu", L,
+              "td3: the networks' activation");
+  addOptimizer(t, "td3/actor_", c.td3.actor_optimizer, "td3's actor");
+  addOptimizer(t, "td3/critic_", c.td3.critic_optimizer, "td3's critics");
+  t.add("td3/tau", c.td3.tau, 1e-6, 1, L, "td3: Polyak rate of the targets");
+  t.add("td3/policy_noise", c.td3.policy_noise, 0, 10, L, "td3: target-policy smoothing noise ([-1, 1] units)");
+  t.add("td3/noise_clip", c.td3.noise_clip, 0, 10, L, "td3: its clip");
+  t.add("td3/policy_delay", c.td3.policy_delay, 1, 1000, L, "td3: critic updates per actor update");
+  t.add("td3/exploration_noise", c.td3.exploration_noise, 0, 10, L, "td3: exploration noise's std ([-1, 1] units)");
   t.add("reward_histogram_bins", c.reward_histogram_bins, 1, 10000, L, "bins of the published reward histogram");
   t.add("return_window", c.return_window, 1, 100000, L, "episodes in the running mean of the true return");
 

@@ -294,8 +294,9 @@ int TrainerRos::run() {
     }
     std::unique_ptr<ExpertPolicy> expert;
     if (recipe.needs_expert) expert = makeExpert(*env);
-    Trainer trainer(config_.trainer, *env, recipe.needs_demonstrations ? &demos : nullptr, o.seed, expert.get());
-    return session.run(trainer, *env, demos, trainer_task_);
+    const std::unique_ptr<TrainingLoop> trainer =
+        makeTrainingLoop(config_.trainer, *env, recipe.needs_demonstrations ? &demos : nullptr, o.seed, expert.get());
+    return session.run(*trainer, *env, demos, trainer_task_);
   } catch (const SessionError& e) {
     throw ConfigError(paramLabel(e.what()));
   } catch (const ConfigError&) {

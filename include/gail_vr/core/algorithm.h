@@ -3,8 +3,9 @@
 // that the trainer, the ROS parameter reader, the tools and the tests all read. A recipe says what
 // the algorithm needs, its defaults and rules over TrainerConfig, and how its parts are made: the
 // reward model (reward_model.h), the policy updater (policy_updater.h) and, where the rollout's
-// actions are not simply the policy's, an action source (action_source.h). Adding an algorithm is
-// one file under src/core/algorithms/ and one line of the registry.
+// actions are not simply the policy's, an action source (action_source.h); or, for an off-policy
+// algorithm, its learner (off_policy_learner.h), which the replay loop drives instead. Adding an
+// algorithm is one file under src/core/algorithms/ and one line of the registry.
 #include <functional>
 #include <memory>
 #include <string>
@@ -17,6 +18,7 @@
 #include "gail_vr/core/gaussian_policy.h"
 #include "gail_vr/core/mlp.h"
 #include "gail_vr/core/normalizer.h"
+#include "gail_vr/core/off_policy_learner.h"
 #include "gail_vr/core/policy_updater.h"
 #include "gail_vr/core/reward_model.h"
 #include "gail_vr/core/trainer_config.h"
@@ -58,6 +60,10 @@ struct AlgorithmRecipe {
   std::function<std::unique_ptr<PolicyUpdater>(TrainerParts&)> updater;
   // How the rollout chooses its actions; null: the policy's samples.
   std::function<std::unique_ptr<ActionSource>(TrainerParts&)> actions;
+  // Off-policy (sac, td3): the learner the replay loop drives (off_policy_trainer.h), set instead
+  // of reward and updater; it draws its initial weights from rng.
+  std::function<std::unique_ptr<OffPolicyLearner>(const TrainerConfig&, const VecEnv&, Rng& rng)> learner;
+  bool offPolicy() const { return bool(learner); }
 };
 
 // Every registered algorithm, in the registry's order.
@@ -66,6 +72,14 @@ const std::vector<AlgorithmRecipe>& algorithms();
 const AlgorithmRecipe& findAlgorithm(const std::string& name);
 // "ppo, gail_vr, ... or mgail", for messages.
 std::string algorithmList();
+
+// The start of an off-policy recipe (sac, td3): no demonstrations, its own parameter section
+// (the name), and the replay loop's defaults: raw observations (normalize_obs false, no clip),
+// iterations of 1000 vector steps.
+AlgorithmRecipe offPolicyRecipe(const std::string& name, const std::string& summary);
+// The replay loop's rules over TrainerConfig (replay.*, and the on-policy options it cannot
+// honour); throws std::invalid_argument naming the field.
+void validateReplayLoop(const TrainerConfig& c);
 
 // A TrainerConfig with the algorithm's defaults applied.
 TrainerConfig defaultConfig(const std::string& algorithm);

@@ -50,6 +50,9 @@ public:
   Vector& grad() { return grad_; }
   const Vector& grad() const { return grad_; }
   void zeroGrad() { grad_.setZero(); }
+  // Layer l's weights (out x in) and biases, views into params().
+  Eigen::Map<const Matrix> weights(int l) const { return {params_.data() + w_offset_[l], sizes_[l + 1], sizes_[l]}; }
+  Eigen::Map<const Vector> biases(int l) const { return {params_.data() + b_offset_[l], sizes_[l + 1]}; }
   Eigen::Map<Vector> extra() { return {params_.data() + extra_offset_, numParams() - extra_offset_}; }
   Eigen::Map<const Vector> extra() const { return {params_.data() + extra_offset_, numParams() - extra_offset_}; }
   Eigen::Map<Vector> extraGrad() { return {grad_.data() + extra_offset_, numParams() - extra_offset_}; }
@@ -59,8 +62,8 @@ public:
   const Matrix& output() const { return h_.back(); }  // of the last forward
 
   // Given dL/dOut (output x B) of the last forward, adds dL/dparams to grad(). With dX, also
-  // writes dL/dX (input x B).
-  void backward(const Matrix& dOut, Matrix* dX = nullptr);
+  // writes dL/dX (input x B); without param_grads only that (a critic's gradient for an actor).
+  void backward(const Matrix& dOut, Matrix* dX = nullptr, bool param_grads = true);
 
   // Scalar-output nets only: the input gradient d out_b / d x_b of every sample of the last
   // forward, (input x B).

@@ -61,7 +61,9 @@ public:
   double actorLossAndGrad(const Batch& batch, Rng& rng, Vector& log_probs);
 
   SquashedGaussianT<Scalar>& actor() { return actor_; }
+  const SquashedGaussianT<Scalar>& actor() const { return actor_; }
   MlpT<Scalar>& critic(int j) { return critics_.net(j); }
+  const MlpT<Scalar>& critic(int j) const { return critics_.net(j); }
   MlpT<Scalar>& target(int j) { return critics_.target(j); }
   double alpha() const { return std::exp(double(log_alpha_[0])); }
 

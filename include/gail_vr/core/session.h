@@ -13,6 +13,7 @@
 #include "gail_vr/core/checkpoint.h"
 #include "gail_vr/core/demonstrations.h"
 #include "gail_vr/core/trainer.h"
+#include "gail_vr/core/training_loop.h"
 #include "gail_vr/core/vec_env.h"
 
 namespace gail_vr {
@@ -64,13 +65,13 @@ public:
   // run. Returns the exit code: 0 done or stopped (resumable), 1 failed (the simulator was lost,
   // the training diverged). Other errors (a disk that fills up) are thrown; the last checkpoint
   // written stays.
-  int run(Trainer& trainer, VecEnv& env, const Demonstrations& demos, const std::string& task);
+  int run(TrainingLoop& trainer, VecEnv& env, const Demonstrations& demos, const std::string& task);
 
 private:
   // Stamps and writes ck; `announce`: tell hooks.saved (a checkpoint asked for or due), not for
   // the state a failure leaves.
   void writeCheckpoint(Checkpoint& ck, int64_t iteration, bool announce = true);
-  void finish(Trainer& trainer, VecEnv& env, const Demonstrations& demos, const std::string& task);
+  void finish(TrainingLoop& trainer, VecEnv& env, const Demonstrations& demos, const std::string& task);
   void setAsideEarlierRun();  // SessionError, or moved aside (options_.overwrite)
   void log(const std::function<void(const std::string&)>& hook, const std::string& line) const;
 

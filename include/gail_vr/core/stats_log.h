@@ -40,7 +40,16 @@
   X(bc_validation_nll, s.bc.validation_nll)     \
   X(expert_share, s.expert_share)               \
   X(dataset_pairs, s.dataset_pairs)             \
-  X(model_loss, s.model_loss)
+  X(model_loss, s.model_loss)                   \
+  X(updates, s.off.updates)                     \
+  X(update_to_data, s.off.update_to_data)       \
+  X(replay_size, s.off.replay_size)             \
+  X(q1, s.off.q1)                               \
+  X(q2, s.off.q2)                               \
+  X(critic_loss, s.off.critic_loss)             \
+  X(actor_loss, s.off.actor_loss)               \
+  X(alpha, s.off.alpha)                         \
+  X(sac_entropy, s.off.entropy)
 
 namespace gail_vr {
 
@@ -52,7 +61,9 @@ std::vector<std::string> iterationScalarNames();
 std::string csvHeader(int histogram_bins);
 std::string csvRow(const IterationStats& s);
 
-// "iter 12 | 24576/1000000 steps (2.5%) | 5123 steps/s | ETA 3m10s | return 312.4 | ..."
-std::string progressLine(const IterationStats& s, int64_t total_env_steps, double average_steps_per_sec);
+// "iter 12 | 24576/1000000 steps (2.5%) | 5123 steps/s | ETA 3m10s | return 312.4 | ...": then the
+// discriminator's loss and the advantages' variance, or (off_policy) the critics' Q and loss.
+std::string progressLine(const IterationStats& s, int64_t total_env_steps, double average_steps_per_sec,
+                         bool off_policy = false);
 
 }  // namespace gail_vr

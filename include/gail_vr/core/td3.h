@@ -23,6 +23,9 @@ struct Td3Config {
   double gamma = 0.99, tau = 0.005;
   double policy_noise = 0.2, noise_clip = 0.5;  // target-policy smoothing, in [-1, 1] units
   int policy_delay = 2;
+  // The loop's exploration (off_policy_trainer.h): Gaussian noise of this std on the actor's
+  // squashed action, in [-1, 1] units, clipped to the bounds.
+  double exploration_noise = 0.1;
   void validate() const;  // throws std::invalid_argument naming the field
 };
 
@@ -49,8 +52,10 @@ public:
   Matrix act(const Matrix& obs) { return scaled(actor_, obs); }
 
   MlpT<Scalar>& actor() { return actor_; }
+  const MlpT<Scalar>& actor() const { return actor_; }
   MlpT<Scalar>& actorTarget() { return actor_target_; }
   TwinCriticT<Scalar>& critics() { return critics_; }
+  const TwinCriticT<Scalar>& critics() const { return critics_; }
   int64_t updates() const { return updates_; }
 
   void save(Checkpoint& ck, const std::string& prefix) const;

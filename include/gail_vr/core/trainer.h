@@ -24,6 +24,7 @@
 #include "gail_vr/core/reward_model.h"
 #include "gail_vr/core/rollout.h"
 #include "gail_vr/core/trainer_config.h"
+#include "gail_vr/core/training_loop.h"
 #include "gail_vr/core/vec_env.h"
 
 namespace gail_vr {
@@ -35,45 +36,42 @@ public:
   using std::runtime_error::runtime_error;
 };
 
-class Trainer {
+class Trainer : public TrainingLoop {
 public:
   // demos is required where the recipe needs demonstrations (every algorithm but ppo), expert
   // where it needs an expert (dagger); both must outlive the trainer.
   Trainer(const TrainerConfig& config, VecEnv& env, const Demonstrations* demos, uint64_t seed,
           ExpertPolicy* expert = nullptr);
 
-  IterationStats iterate();
+  IterationStats iterate() override;
   // bc: after bc.epochs iterations (one epoch each); otherwise after total_env_steps.
-  bool done() const { return updater_->done(iteration_, env_steps_); }
-  // Iterates until done(), calling on_iteration after each iteration.
-  void train(const std::function<void(const IterationStats&)>& on_iteration);
+  bool done() const override { return updater_->done(iteration_, env_steps_); }
 
-  void save(Checkpoint& ck) const;
-  void load(const Checkpoint& ck);  // throws CheckpointError on any mismatch
+  void save(Checkpoint& ck) const override;
+  void load(const Checkpoint& ck) override;  // throws CheckpointError on any mismatch
   // Continues from a trained policy and the observation statistics it was trained with
   // (train_expert --init-from); the critic and the optimizers start fresh. Throws
   // std::invalid_argument when its layers or activation differ from the configured ones.
   void warmStart(const GaussianPolicy& policy, const RunningNormalizer& obs_norm);
 
-  GaussianPolicy& policy() { return policy_; }
+  GaussianPolicy& policy() override { return policy_; }
   Mlp& value() { return value_; }
   // The GAIL family's discriminator (AdversarialReward's), or null (ppo, bc, airl, dagger).
   Discriminator* discriminator() { return adversarial_ ? &adversarial_->discriminator() : nullptr; }
   RewardModel& rewardModel() { return *reward_; }
-  const RunningNormalizer& obsNormalizer() const { return obs_norm_; }
+  const RunningNormalizer& obsNormalizer() const override { return obs_norm_; }
   // The statistics the discriminator's inputs are normalized with (disc_obs_normalizer).
   const RunningNormalizer& discObsNormalizer() const {
     return reward_->inputNormalizer() ? *reward_->inputNormalizer() : obs_norm_;
   }
-  const TrainerConfig& config() const { return config_; }
-  int64_t envSteps() const { return env_steps_; }
-  int64_t iteration() const { return iteration_; }
+  const TrainerConfig& config() const override { return config_; }
+  int64_t envSteps() const override { return env_steps_; }
+  int64_t iteration() const override { return iteration_; }
   const RolloutBuffer& buffer() const { return buffer_; }
   Rng& rng() { return rng_; }
 
 private:
   void rollout(IterationStats& stats);
-  void fillRewardStats(IterationStats& stats) const;
 
   TrainerConfig config_;
   const AlgorithmRecipe& recipe_;

@@ -10,6 +10,8 @@
 #include "gail_vr/core/mlp.h"
 #include "gail_vr/core/optimizer.h"
 #include "gail_vr/core/ppo.h"
+#include "gail_vr/core/sac.h"
+#include "gail_vr/core/td3.h"
 #include "gail_vr/core/variance_regularizer.h"
 
 namespace gail_vr {
@@ -51,6 +53,19 @@ struct DaggerConfig {
   double beta_decay = 0.9;
   int updates = 200;
   int keep_every = 20;  // as the demonstrations' subsample: consecutive states are near copies
+};
+
+// The off-policy loop (sac, td3; off_policy_trainer.h): every env step's transition joins a
+// replay buffer of the last `size`; the first learning_starts env steps act uniformly at random,
+// after them each env step is followed by updates_per_step updates on batches of batch_size.
+struct ReplayConfig {
+  int64_t size = 1000000;
+  int64_t learning_starts = 10000;
+  int batch_size = 256;
+  int updates_per_step = 1;
+  // The buffer is part of the checkpoint, so that a resumed run continues bit for bit; false
+  // saves its memory's worth of disk, and a resumed run restarts with an empty buffer.
+  bool save = true;
 };
 
 struct TrainerConfig {
@@ -104,12 +119,26 @@ struct TrainerConfig {
   BcConfig bc;  // bc: the algorithm itself; adversarial: warm start when bc.epochs > 0; dagger: its steps
   DaggerConfig dagger;
   MgailConfig mgail;
+  // sac, td3: their networks and updates (gamma is the one above), and the replay loop's settings.
+  SacConfig sac;
+  Td3Config td3;
+  ReplayConfig replay;
   int reward_histogram_bins = 20;
   int return_window = 10;  // episodes in the running mean of the true return
 
   // The shared rules, then the algorithm's own (its recipe's); throws std::invalid_argument naming
   // the bad field, or the unknown algorithm.
   void validate() const;
+};
+
+// An off-policy iteration's updates (means over them; zero before learning_starts).
+struct OffPolicyStats {
+  int64_t updates = 0;         // this iteration's
+  double update_to_data = 0;   // updates per env step this iteration
+  int64_t replay_size = 0;     // transitions in the buffer after it
+  double q1 = 0, q2 = 0;       // the twin critics' mean Q on the batches
+  double critic_loss = 0, actor_loss = 0;
+  double alpha = 0, entropy = 0;  // sac: the temperature and -mean log pi of the actor's samples
 };
 
 struct IterationStats {
@@ -134,6 +163,7 @@ struct IterationStats {
   double expert_share = 0;    // beta: the probability that a step of this rollout took the expert's action
   int64_t dataset_pairs = 0;  // labelled pairs in the aggregated dataset after this iteration
   double model_loss = 0;      // mgail: the forward model's mean squared error (normalized units)
+  OffPolicyStats off;         // sac, td3
 };
 
 }  // namespace gail_vr

@@ -38,6 +38,7 @@ public:
   void polyak(double tau);  // targets <- (1 - tau) targets + tau critics
 
   MlpT<Scalar>& net(int j) { return nets_[size_t(j)]; }
+  const MlpT<Scalar>& net(int j) const { return nets_[size_t(j)]; }
   MlpT<Scalar>& target(int j) { return targets_[size_t(j)]; }
 
   void save(Checkpoint& ck, const std::string& prefix) const;

@@ -7,7 +7,7 @@
 namespace gail_vr {
 
 AlgorithmRecipe ppoRecipe(), gailVrRecipe(), gailRecipe(), gailGpRecipe(), wgailRecipe(), bcRecipe(), airlRecipe(),
-    daggerRecipe(), mgailRecipe();
+    daggerRecipe(), mgailRecipe(), sacRecipe(), td3Recipe();
 
 const std::vector<AlgorithmRecipe>& algorithms() {
   static const std::vector<AlgorithmRecipe> all{
@@ -20,6 +20,8 @@ const std::vector<AlgorithmRecipe>& algorithms() {
       airlRecipe(),    // airl.cpp
       daggerRecipe(),  // dagger.cpp
       mgailRecipe(),   // mgail.cpp
+      sacRecipe(),     // sac.cpp
+      td3Recipe(),     // td3.cpp
   };
   return all;
 }

@@ -1,0 +1,60 @@
+// sac: soft actor-critic (sac.h) on the environment's reward, in the replay loop
+// (off_policy_trainer.h): it explores with its own samples.
+#include "gail_vr/core/algorithm.h"
+#include "gail_vr/core/sac.h"
+
+#include <cmath>
+
+namespace gail_vr {
+
+namespace {
+class SacLearner : public OffPolicyLearner {
+public:
+  SacLearner(const TrainerConfig& c, const VecEnv& env, Rng& rng)
+      : low_(env.actionLow()), high_(env.actionHigh()), sac_(env.obsDim(), low_, high_, withGamma(c), rng) {}
+
+  void explore(const Eigen::MatrixXf& obs, Rng& rng, Eigen::MatrixXf& actions) override {
+    sac_.actor().sample(obs, rng, actions, log_probs_);
+  }
+  void update(const ReplayBatch& batch, Rng& rng, OffPolicyStats& sums) override {
+    const SacStats s = sac_.update(batch, rng);
+    sums.q1 += s.q1, sums.q2 += s.q2, sums.critic_loss += s.critic_loss, sums.actor_loss += s.actor_loss;
+    sums.alpha += s.alpha, sums.entropy += s.entropy;
+  }
+  // Sampled actions of the saved policy draw around the mean with std 0.1 (before the squashing):
+  // SAC's spread depends on the state, the file's is one per action.
+  GaussianPolicy exportPolicy() const override {
+    return squashedPolicy(sac_.actor().net(), int(low_.size()), low_, high_, std::log(0.1));
+  }
+  bool finite() const override {
+    return sac_.actor().net().params().allFinite() && sac_.critic(0).params().allFinite() &&
+           sac_.critic(1).params().allFinite() && std::isfinite(sac_.alpha());
+  }
+  void save(Checkpoint& ck) const override { sac_.save(ck, "sac"); }
+  void load(const Checkpoint& ck) override { sac_.load(ck, "sac"); }
+
+private:
+  static SacConfig withGamma(const TrainerConfig& c) {
+    SacConfig s = c.sac;
+    s.gamma = c.gamma;
+    return s;
+  }
+  Eigen::VectorXd low_, high_;
+  Sac sac_;
+  Eigen::VectorXf log_probs_;
+};
+}  // namespace
+
+AlgorithmRecipe sacRecipe() {
+  AlgorithmRecipe r = offPolicyRecipe("sac", "SAC: soft actor-critic on the environment's reward (replay loop)");
+  r.validate = [](const TrainerConfig& c) {
+    validateReplayLoop(c);
+    c.sac.validate();
+  };
+  r.learner = [](const TrainerConfig& c, const VecEnv& env, Rng& rng) {
+    return std::make_unique<SacLearner>(c, env, rng);
+  };
+  return r;
+}
+
+}  // namespace gail_vr
