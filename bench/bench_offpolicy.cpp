@@ -82,8 +82,7 @@ void td3Update(benchmark::State& state, int hidden) {
   state.counters["flops"] = 2.0 * kBatch * (2.5 * wa + 9 * wq);
 }
 
-void sgemm(benchmark::State& state) {
-  const int n = int(state.range(0));
+void sgemm(benchmark::State& state, int n) {
   const Eigen::MatrixXf A = Eigen::MatrixXf::Random(n, n), B = Eigen::MatrixXf::Random(n, n);
   Eigen::MatrixXf C(n, n);
   for (auto _ : state) {
@@ -99,6 +98,6 @@ BENCHMARK_CAPTURE(sacUpdate, h64/b256, 64)->Name("SacUpdate/h64/b256")->Unit(ben
 BENCHMARK_CAPTURE(sacUpdate, h256/b256, 256)->Name("SacUpdate/h256/b256")->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(td3Update, h64/b256, 64)->Name("Td3Update/h64/b256")->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(td3Update, h256/b256, 256)->Name("Td3Update/h256/b256")->Unit(benchmark::kMicrosecond);
-BENCHMARK(sgemm)->Name("Sgemm/n256")->Arg(256)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(sgemm, n256, 256)->Name("Sgemm/n256")->Unit(benchmark::kMicrosecond);
 
 BENCHMARK_MAIN();
