@@ -97,8 +97,7 @@ IterationStats OffPolicyTrainer::iterate() {
   const auto start = std::chrono::steady_clock::now();
   IterationStats stats;
   stats.iteration = ++iteration_;
-  stats.learning_rate = config_.algorithm == "sac" ? config_.sac.actor_optimizer.learning_rate
-                                                   : config_.td3.actor_optimizer.learning_rate;
+  stats.learning_rate = learner_->actorLearningRate();
   const int N = env_.numEnvs();
   const int64_t start_steps = env_steps_;
   Eigen::MatrixXd actions, next_obs;

@@ -163,7 +163,8 @@ void TrainerRos::publish(const IterationStats& s) {
   diagnostic_msgs::DiagnosticStatus st;
   st.name = ros::this_node::getName() + ": training";
   st.hardware_id = "gail_vr";
-  const bool finite = std::isfinite(s.d_loss) && std::isfinite(s.advantage_variance) && std::isfinite(s.ppo.value_loss);
+  const bool finite = std::isfinite(s.d_loss) && std::isfinite(s.advantage_variance) && std::isfinite(s.ppo.value_loss) &&
+                      std::isfinite(s.off.critic_loss);
   const bool saturated = findAlgorithm(config_.trainer.algorithm).adversarial && s.disc_expert_accuracy > 0.99 &&
                          s.disc_policy_accuracy > 0.99;
   st.level = !finite ? diagnostic_msgs::DiagnosticStatus::ERROR

@@ -45,16 +45,16 @@ int main(int argc, char** argv) {
   const std::string& output_opt = cli.option("output", "", "checkpoint path (empty: <task>_expert.ck)");
   const std::string& model_dir = cli.option("model-dir", defaultModelDir(), "directory of the task models");
   const double& gamma = cli.real("gamma", 0.99, 1e-6, 1, "discount factor");
-  const double& gae_lambda = cli.real("gae-lambda", 0.95, 0, 1, "GAE lambda");
-  const int64_t& batch = cli.integer("batch", 2048, 1, 1 << 26, "samples per iteration (all envs)");
-  const int64_t& epochs = cli.integer("epochs", 10, 1, 1000, "PPO epochs per iteration");
-  const int64_t& minibatches = cli.integer("minibatches", 32, 1, 1 << 20, "PPO minibatches per epoch");
-  const double& lr = cli.real("lr", 3e-4, 1e-12, 10, "Adam learning rate of policy and critic (annealed linearly to 0)");
-  const double& clip = cli.real("clip", 0.2, 1e-6, 10, "PPO clip range");
-  const double& entropy = cli.real("entropy-coef", 0.0, -1, 1, "entropy bonus coefficient");
-  const double& init_log_std = cli.real("init-log-std", 0.0, -10, 5, "initial log standard deviation of the policy");
+  const double& gae_lambda = cli.real("gae-lambda", 0.95, 0, 1, "ppo: GAE lambda");
+  const int64_t& batch = cli.integer("batch", 2048, 1, 1 << 26, "ppo: samples per iteration (all envs)");
+  const int64_t& epochs = cli.integer("epochs", 10, 1, 1000, "ppo: epochs per iteration");
+  const int64_t& minibatches = cli.integer("minibatches", 32, 1, 1 << 20, "ppo: minibatches per epoch");
+  const double& lr = cli.real("lr", 3e-4, 1e-12, 10, "ppo: Adam learning rate of policy and critic (annealed linearly to 0)");
+  const double& clip = cli.real("clip", 0.2, 1e-6, 10, "ppo: clip range");
+  const double& entropy = cli.real("entropy-coef", 0.0, -1, 1, "ppo: entropy bonus coefficient");
+  const double& init_log_std = cli.real("init-log-std", 0.0, -10, 5, "ppo: initial log standard deviation of the policy");
   const double& min_log_std = cli.real("min-log-std", -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(), 5,
-                                       "floor on the policy's log standard deviation (-inf: none)");
+                                       "ppo: floor on the policy's log standard deviation (-inf: none)");
   const double& reset_noise_scale = cli.real("reset-noise-scale", 1.0, 0, 100,
                                              "multiplies the task's reset noise in training (1: the task's own)");
   const std::string& hidden = cli.option("hidden", "", "hidden layer sizes of policy and critic (empty: ppo 64,64, "
@@ -65,7 +65,7 @@ int main(int argc, char** argv) {
   const int64_t& updates_per_step = cli.integer("updates-per-step", 1, 1, 1000, "sac, td3: updates per env step");
   const int64_t& replay_size = cli.integer("replay-size", 1000000, 1, int64_t(1) << 32, "sac, td3: replay buffer size");
   const std::string& init_from = cli.option("init-from", "",
-                                            "policy checkpoint to continue from (its layers must match --hidden and "
+                                            "ppo: policy checkpoint to continue from (its layers must match --hidden and "
                                             "--activation; the critic starts fresh)");
   if (!cli.parse(argc, argv)) return cli.exitCode();
   const std::string output = output_opt.empty() ? task + "_expert.ck" : output_opt;

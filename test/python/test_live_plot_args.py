@@ -78,4 +78,8 @@ def test_with_a_master_it_subscribes_to_the_trainer_of_its_private_parameter(tmp
         for p in (plot, master):
             if p is not None:
                 p.terminate()
-                p.communicate(timeout=20)
+                try:
+                    p.communicate(timeout=20)
+                except subprocess.TimeoutExpired:  # a loaded machine: matplotlib's first draw can outlast it
+                    p.kill()
+                    p.communicate()

@@ -11,7 +11,8 @@ namespace {
 class SacLearner : public OffPolicyLearner {
 public:
   SacLearner(const TrainerConfig& c, const VecEnv& env, Rng& rng)
-      : low_(env.actionLow()), high_(env.actionHigh()), sac_(env.obsDim(), low_, high_, withGamma(c), rng) {}
+      : low_(env.actionLow()), high_(env.actionHigh()), lr_(c.sac.actor_optimizer.learning_rate),
+        sac_(env.obsDim(), low_, high_, withGamma(c), rng) {}
 
   void explore(const Eigen::MatrixXf& obs, Rng& rng, Eigen::MatrixXf& actions) override {
     sac_.actor().sample(obs, rng, actions, log_probs_);
@@ -30,6 +31,7 @@ public:
     return sac_.actor().net().params().allFinite() && sac_.critic(0).params().allFinite() &&
            sac_.critic(1).params().allFinite() && std::isfinite(sac_.alpha());
   }
+  double actorLearningRate() const override { return lr_; }
   void save(Checkpoint& ck) const override { sac_.save(ck, "sac"); }
   void load(const Checkpoint& ck) override { sac_.load(ck, "sac"); }
 
@@ -40,6 +42,7 @@ private:
     return s;
   }
   Eigen::VectorXd low_, high_;
+  double lr_;
   Sac sac_;
   Eigen::VectorXf log_probs_;
 };

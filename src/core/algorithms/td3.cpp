@@ -14,6 +14,7 @@ class Td3Learner : public OffPolicyLearner {
 public:
   Td3Learner(const TrainerConfig& c, const VecEnv& env, Rng& rng)
       : low_(env.actionLow()), high_(env.actionHigh()), noise_(c.td3.exploration_noise),
+        lr_(c.td3.actor_optimizer.learning_rate),
         td3_(env.obsDim(), low_, high_, withGamma(c), rng), scale_(low_, high_, "td3") {}
 
   void explore(const Eigen::MatrixXf& obs, Rng& rng, Eigen::MatrixXf& actions) override {
@@ -35,6 +36,7 @@ public:
     return td3_.actor().params().allFinite() && td3_.critics().net(0).params().allFinite() &&
            td3_.critics().net(1).params().allFinite();
   }
+  double actorLearningRate() const override { return lr_; }
   void save(Checkpoint& ck) const override { td3_.save(ck, "td3"); }
   void load(const Checkpoint& ck) override { td3_.load(ck, "td3"); }
 
@@ -45,7 +47,7 @@ private:
     return t;
   }
   Eigen::VectorXd low_, high_;
-  double noise_;
+  double noise_, lr_;
   Td3 td3_;
   ActionScaleT<float> scale_;
 };
