@@ -1,5 +1,6 @@
 // sim_node: N MuJoCo environments behind the lock-step ActionBatch/StepBatch interface
 // (gail_vr::SimulatorRos; parameters and topics in include/gail_vr/ros/simulator_ros.h).
+// Exit status as every node's (docs/ARCHITECTURE.md §6): 2 for a bad parameter, 1 for a failure.
 #include <ros/ros.h>
 
 #include "gail_vr/ros/param_table.h"
@@ -17,10 +18,10 @@ int main(int argc, char** argv) {
     return gail_vr::printListing(listing);
   } catch (const gail_vr::ConfigError& e) {
     ROS_FATAL("%s: %s", ros::this_node::getName().c_str(), e.what());
-    return 1;
+    return 2;
   } catch (const std::exception& e) {
     ROS_FATAL("%s: %s", ros::this_node::getName().c_str(), e.what());
-    return 2;
+    return 1;
   }
   return 0;
 }

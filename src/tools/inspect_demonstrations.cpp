@@ -46,9 +46,8 @@ double number(const std::string& option, const std::string& text) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  Cli cli("inspect_demonstrations",
-          "Checks demonstration bags and prints their summary.\n"
-          "usage: inspect_demonstrations FILE.bag [FILE.bag ...] [options]");
+  Cli cli("inspect_demonstrations", "Checks demonstration bags and prints their summary.",
+          "FILE.bag [FILE.bag ...] [options]");
   const BagReadOptions defaults;
   const std::string& bag = cli.option("bag", "", "a bag file (or give bags as positional arguments)");
   const std::string& format = cli.option("format", "native", "native | joint_state");

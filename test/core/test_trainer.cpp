@@ -127,24 +127,59 @@ TEST(Trainer, PpoLearnsThePointMassTask) {
   EXPECT_GT(ppo, 40.0);  // the PD expert reaches about 47, a uniform random policy about 14
 }
 
-// GAIL-VR from 20 PD-expert episodes, never seeing the true reward, reaches 80% of the expert's
-// normalized return; plain GAIL is run beside it as a sanity baseline.
-TEST(Trainer, GailVrImitatesTheScriptedExpert) {
-  const Demonstrations demos = expertDemos(20, 5);
-  const double expert = demos.meanReturn(), random = randomReturn(6);
+
+// Imitation of the PD expert on the point mass, never seeing the true reward: each algorithm
+// reaches its normalized score (against 20 expert episodes and a uniform random policy) and the
+// statistics that show how. GAIL-VR, MGAIL and AIRL (f - log pi, with f = g + gamma h' - h, and
+// its state-only g) learn from 20 demonstration episodes in 150k steps; DAgger from 3 with the
+// expert labelling the visited states, in 10 iterations.
+struct ImitationCase {
+  std::string name, algo;
+  int demo_episodes;
+  int64_t steps;
+  double min_score;
+  std::function<void(TrainerConfig&)> configure = [](TrainerConfig&) {};
+  std::function<void(const IterationStats&)> check = [](const IterationStats&) {};
+};
+
+class Imitation : public ::testing::TestWithParam<ImitationCase> {};
+
+TEST_P(Imitation, ReachesTheScriptedExpertsScore) {
+  const ImitationCase& c = GetParam();
+  const Demonstrations demos = expertDemos(c.demo_episodes, 5);
+  const double expert = expertDemos(20, 5).meanReturn(), random = randomReturn(6);
+  PdExpert pd;
   PointMassEnv env(8, 2);
-  TrainerConfig c = smallConfig("gail_vr", 150000);
-  Trainer t(c, env, &demos, 2);
+  TrainerConfig config = smallConfig(c.algo, c.steps);
+  c.configure(config);
+  Trainer t(config, env, &demos, 2, &pd);
   IterationStats last;
   t.train([&](const IterationStats& s) { last = s; });
   const double score = (meanReturn(t, 7) - random) / (expert - random);
-  std::printf("GAIL-VR point mass: normalized score %.3f (expert %.2f, random %.2f), d_loss %.3f, vr %.4f\n", score,
-              expert, random, last.d_loss, last.vr_term);
-  EXPECT_GT(score, 0.8);
-  EXPECT_TRUE(std::isfinite(last.d_loss));
-  EXPECT_GT(last.vr_term, 0.0);
-  EXPECT_GT(last.advantage_variance, 0.0);
+  std::printf("%s point mass: normalized score %.3f after %lld steps (expert %.2f, random %.2f), d_loss %.3f, "
+              "vr %.4f, model loss %.2e, %lld labelled pairs\n",
+              c.name.c_str(), score, (long long)t.envSteps(), expert, random, last.d_loss, last.vr_term,
+              last.model_loss, (long long)last.dataset_pairs);
+  EXPECT_GT(score, c.min_score);
+  c.check(last);
 }
+
+INSTANTIATE_TEST_SUITE_P(
+    Trainer, Imitation,
+    ::testing::Values(
+        ImitationCase{"gail_vr", "gail_vr", 20, 150000, 0.8, [](TrainerConfig&) {},
+                      [](const IterationStats& s) {
+                        EXPECT_TRUE(std::isfinite(s.d_loss));
+                        EXPECT_GT(s.vr_term, 0.0);
+                        EXPECT_GT(s.advantage_variance, 0.0);
+                      }},
+        ImitationCase{"mgail", "mgail", 20, 150000, 0.8, [](TrainerConfig&) {},
+                      [](const IterationStats& s) { EXPECT_LT(s.model_loss, 1e-2); }},
+        ImitationCase{"dagger", "dagger", 3, 8 * 128 * 10, 0.9},
+        ImitationCase{"airl", "airl", 20, 150000, 0.8},
+        ImitationCase{"airl_state_only", "airl", 20, 150000, 0.8,
+                      [](TrainerConfig& c) { c.airl_state_only = true; }}),
+    [](const ::testing::TestParamInfo<ImitationCase>& info) { return info.param.name; });
 
 TEST(Trainer, SameSeedGivesBitwiseEqualParametersAndStatistics) {
   const Demonstrations demos = expertDemos(5, 5);
@@ -633,21 +668,6 @@ TEST(Trainer, AirlLearnedRewardIsServedToPpo) {
   std::remove(path.c_str());
 }
 
-// MGAIL from the same 20 episodes: the policy follows the discriminator's reward backpropagated
-// through its learned model of the point mass, with no PPO.
-TEST(Trainer, MgailImitatesTheScriptedExpert) {
-  const Demonstrations demos = expertDemos(20, 5);
-  const double expert = demos.meanReturn(), random = randomReturn(6);
-  PointMassEnv env(8, 2);
-  Trainer t(smallConfig("mgail", 150000), env, &demos, 2);
-  IterationStats last;
-  t.train([&](const IterationStats& s) { last = s; });
-  const double score = (meanReturn(t, 7) - random) / (expert - random);
-  std::printf("MGAIL point mass: normalized score %.3f, d_loss %.3f, model loss %.2e\n", score, last.d_loss,
-              last.model_loss);
-  EXPECT_GT(score, 0.8);
-  EXPECT_LT(last.model_loss, 1e-2);
-}
 
 // DAgger's beta schedule and dataset, counted: iteration i takes the expert's action with
 // probability beta_decay^(i-1), the expert labels every visited state, and every keep_every-th
@@ -690,41 +710,7 @@ TEST(Trainer, DaggerScheduleAndDatasetGrowth) {
   EXPECT_EQ(expert.calls, 3 * 4 * 128);  // one call per step, for all envs at once
 }
 
-// DAgger from 3 episodes and the PD expert in the loop reaches the expert's return on a small
-// budget.
-TEST(Trainer, DaggerImitatesTheScriptedExpert) {
-  const Demonstrations demos = expertDemos(3, 5);
-  const double expert_return = expertDemos(20, 5).meanReturn(), random = randomReturn(6);
-  PdExpert expert;
-  PointMassEnv env(8, 2);
-  TrainerConfig c = smallConfig("dagger", 8 * 128 * 10);
-  Trainer t(c, env, &demos, 2, &expert);
-  IterationStats last;
-  t.train([&](const IterationStats& s) { last = s; });
-  const double score = (meanReturn(t, 7) - random) / (expert_return - random);
-  std::printf("DAgger point mass: normalized score %.3f after %lld steps, %lld labelled pairs, beta %.3g\n", score,
-              (long long)t.envSteps(), (long long)last.dataset_pairs, last.expert_share);
-  EXPECT_GT(score, 0.9);
-}
 
-// AIRL from the same 20 episodes: its reward f - log pi, with f = g + gamma h' - h learned from
-// expert transitions, drives PPO to the expert's return.
-TEST(Trainer, AirlImitatesTheScriptedExpert) {
-  const Demonstrations demos = expertDemos(20, 5);
-  const double expert = demos.meanReturn(), random = randomReturn(6);
-  for (bool state_only : {false, true}) {
-    PointMassEnv env(8, 2);
-    TrainerConfig c = smallConfig("airl", 150000);
-    c.airl_state_only = state_only;
-    Trainer t(c, env, &demos, 2);
-    IterationStats last;
-    t.train([&](const IterationStats& s) { last = s; });
-    const double score = (meanReturn(t, 7) - random) / (expert - random);
-    std::printf("AIRL%s point mass: normalized score %.3f, d_loss %.3f\n", state_only ? " (state-only g)" : "", score,
-                last.d_loss);
-    EXPECT_GT(score, 0.8) << "state_only " << state_only;
-  }
-}
 
 // vr_lambda on every adversarial algorithm: the regularizer changes what gail_gp's and wgail's
 // discriminators learn (and gail's: gail with it is gail_vr, bit for bit), and vr_term reports

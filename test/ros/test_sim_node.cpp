@@ -611,7 +611,7 @@ TEST(SimNode, BadParameterExitsAtStartNamingIt) {
     const std::string cmd = "timeout 20 " GAIL_VR_SIM_NODE " __name:=bad_sim_" + std::to_string(k++) + " " + c.args +
                             " 2>&1 </dev/null";
     const int status = runCommand(cmd, out);
-    EXPECT_EQ(status, 1) << cmd << "\n" << out;
+    EXPECT_EQ(status, 2) << cmd << "\n" << out;  // a bad parameter, as every node's
     EXPECT_NE(out.find(c.expect), std::string::npos) << cmd << ": output lacks '" << c.expect << "':\n" << out;
   }
 }

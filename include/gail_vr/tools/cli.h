@@ -17,7 +17,9 @@ inline std::string defaultModelDir() { return std::string(GAIL_VR_SOURCE_DIR) + 
 
 class Cli {
 public:
-  Cli(std::string program, std::string summary) : program_(std::move(program)), summary_(std::move(summary)) {}
+  // synopsis: what follows the program's name on the usage line.
+  Cli(std::string program, std::string summary, std::string synopsis = "[options]")
+      : program_(std::move(program)), summary_(std::move(summary)), synopsis_(std::move(synopsis)) {}
 
   // Declare options before parse(); the returned references are filled by parse(), so bind them
   // as references (`const std::string& task = cli.option(...)`): a copy keeps the default.
@@ -102,11 +104,11 @@ private:
     return false;
   }
   void usage(std::FILE* out) const {
-    std::fprintf(out, "usage: %s [options]\n%s\n\noptions:\n", program_.c_str(), summary_.c_str());
+    std::fprintf(out, "usage: %s %s\n%s\n\noptions:\n", program_.c_str(), synopsis_.c_str(), summary_.c_str());
     for (const Spec& s : specs_)
       std::fprintf(out, "  --%-14s %s (default: %s)\n", s.name.c_str(), s.help.c_str(), s.def.c_str());
   }
-  std::string program_, summary_;
+  std::string program_, summary_, synopsis_;
   std::vector<Spec> specs_;
   std::map<std::string, std::string> values_;
   std::map<std::string, int64_t> integers_;
