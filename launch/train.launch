@@ -4,49 +4,51 @@
        Watch it:  plot:=true opens live curves (rosrun gail_vr live_plot), rviz:=true shows env 0,
                   rostopic echo /trainer/d_loss, rostopic echo /trainer/stats.
        Afterwards: $(arg output_dir) holds checkpoint.ck, progress.csv, *.png and result.txt. -->
-  <arg name="task" default="hopper"/>
-  <arg name="algo" default="gail_vr"/>         <!-- gail_vr | gail | gail_gp | wgail | mgail | airl | dagger | bc | ppo | sac | td3 -->
-  <arg name="seed" default="0"/>
-  <arg name="demos" default="$(find gail_vr)/data/demos/$(arg task).bag"/>
+  <!-- roslaunch's ros-args listing of these arguments calls those with an empty default "required":
+       they are optional. -->
+  <arg name="task" default="hopper" doc="MuJoCo task (config/tasks/TASK.yaml), or urdf with urdf:="/>
+  <arg name="algo" default="gail_vr" doc="gail_vr | gail | gail_gp | wgail | mgail | airl | dagger | bc | ppo | sac | td3"/>
+  <arg name="seed" default="0" doc="seed of the trainer, the simulator and the demonstrations' selection"/>
+  <arg name="demos" default="$(find gail_vr)/data/demos/$(arg task).bag" doc="the demonstration bag (file and live modes)"/>
   <!-- Where the demonstrations come from:
          file:     demo_node reads $(arg demos);
          live:     `rosbag play` of $(arg demos) feeds a live demo_node (replay.launch), so the session
                    trains on what arrives over /expert/transition (num_trajectories must be > 0);
          external: no demo_node here; the trainer asks $(arg demo_service), e.g. a demo_node of
                    yours fed by a live source or your own rosbag play. -->
-  <arg name="demo_mode" default="file"/>
-  <arg name="demo_format" default="native"/>   <!-- native | joint_state (a robot's /joint_states + /expert/action bag) -->
-  <arg name="demo_service" default="/demo/get_demonstrations"/>
-  <arg name="play_rate" default="1"/>          <!-- live: rosbag play's rate factor -->
-  <arg name="pair_tolerance" default="0.001"/> <!-- joint_state: [s] between a state and its command (live: arrival times) -->
-  <arg name="num_trajectories" default="0"/>   <!-- 0: every episode of the bag -->
-  <arg name="subsample" default="20"/>
-  <arg name="num_envs" default="8"/>
-  <arg name="num_threads" default="2"/>
+  <arg name="demo_mode" default="file" doc="file | live | external: where the demonstrations come from"/>
+  <arg name="demo_format" default="native" doc="native | joint_state (a robot's /joint_states + /expert/action bag)"/>
+  <arg name="demo_service" default="/demo/get_demonstrations" doc="external: the demonstration service to ask"/>
+  <arg name="play_rate" default="1" doc="live: rosbag play's rate factor"/>
+  <arg name="pair_tolerance" default="0.001" doc="joint_state: [s] between a state and its command (live: arrival times)"/>
+  <arg name="num_trajectories" default="0" doc="episodes of the bag to train on (0: every one)"/>
+  <arg name="subsample" default="20" doc="every k-th pair of each episode is kept"/>
+  <arg name="num_envs" default="8" doc="environments"/>
+  <arg name="num_threads" default="2" doc="the simulator's stepping threads"/>
   <!-- env_groups > 1 pipelines the rollout: the simulator steps one group of envs while the trainer
        computes the next group's actions. It pays when the simulator has a core to spare (one stepping
        thread, another host); with num_threads filling every core, 1 is faster (docs/BENCHMARKS.md). -->
-  <arg name="env_groups" default="1"/>
-  <arg name="output_dir" default="$(env HOME)/gail_vr_runs/$(arg task)_$(arg algo)_$(arg seed)"/>
-  <arg name="total_env_steps" default=""/>     <!-- empty: the task's config/tasks/<task>.yaml value -->
-  <arg name="sim_mode" default="ros"/>         <!-- ros: a sim_node; in_process: MuJoCo inside the trainer -->
-  <arg name="resume" default="false"/>
+  <arg name="env_groups" default="1" doc="envs stepped in this many groups in turn (pipelining)"/>
+  <arg name="output_dir" default="$(env HOME)/gail_vr_runs/$(arg task)_$(arg algo)_$(arg seed)" doc="where checkpoint.ck, progress.csv, plots and result.txt go"/>
+  <arg name="total_env_steps" default="" doc="(optional) env steps of the run (empty: the task file's)"/>
+  <arg name="sim_mode" default="ros" doc="ros: a sim_node; in_process: MuJoCo inside the trainer"/>
+  <arg name="resume" default="false" doc="continue from output_dir/checkpoint.ck"/>
   <!-- output_dir holds one run: a new session there is refused unless resume:=true continues it or
        overwrite:=true moves its files aside (to output_dir/replaced_<k>/). -->
-  <arg name="overwrite" default="false"/>
-  <arg name="rviz" default="false"/>
-  <arg name="plot" default="false"/>           <!-- a live_plot window: return, D-loss, advantage variance, ... -->
+  <arg name="overwrite" default="false" doc="move an earlier run's files in output_dir aside"/>
+  <arg name="rviz" default="false" doc="show env 0 in rviz"/>
+  <arg name="plot" default="false" doc="a live_plot window of the training's statistics"/>
   <!-- A YAML file of trainer parameters loaded after the task's and the algorithm's files, so that
        it overrides them (e.g. vr_lambda: 0.01, vr_scale: paper); the study runner writes one per run. -->
-  <arg name="params" default=""/>
+  <arg name="params" default="" doc="(optional) a YAML of trainer parameters loaded last (it overrides the task's and the algorithm's)"/>
   <!-- Your own robot (docs/OWN_ROBOT.md): task:=urdf urdf:=robot.urdf, and a YAML of simulator
        parameters (default_effort, actuators, max_episode_steps, frame_skip) for the sim_node. -->
-  <arg name="urdf" default=""/>
-  <arg name="sim_params" default=""/>
+  <arg name="urdf" default="" doc="(optional) task:=urdf: the robot's URDF file"/>
+  <arg name="sim_params" default="" doc="(optional) task:=urdf: a YAML of simulator parameters for the sim_node"/>
   <!-- dagger's expert: a policy_node serving $(arg expert) on /expert/get_actions, or with
        expert_node:=false, that checkpoint run inside the trainer (no service calls). -->
-  <arg name="expert" default="$(find gail_vr)/data/experts/$(arg task).ck"/>
-  <arg name="expert_node" default="true"/>
+  <arg name="expert" default="$(find gail_vr)/data/experts/$(arg task).ck" doc="dagger: the expert checkpoint"/>
+  <arg name="expert_node" default="true" doc="dagger: serve the expert from a policy_node (false: run it in the trainer)"/>
 
   <node if="$(eval sim_mode == 'ros')" pkg="gail_vr" type="sim_node" name="sim" output="log" required="true">
     <param name="task" value="$(arg task)"/>
