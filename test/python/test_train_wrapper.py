@@ -96,3 +96,12 @@ def test_the_study_runner_reports_a_failed_sessions_status(tmp_path):
     log = tmp_path / "s" / "inverted_pendulum" / "default" / "gail" / "1" / "train.log"
     assert str(e.value) == f"run inverted_pendulum/default/gail/1 failed: the session exited with status 2 (see {log})"
     assert "/trainer: ~vr_lambda must be a number in [0, 1e+06], got -1 (int)" in log.read_text()
+
+
+def test_an_undeclared_launch_argument_is_refused_before_anything_starts(tmp_path):
+    cmd, env = session(tmp_path, "sim_mode:=in_process", "total_env_step:=4096", "num_env:=2")
+    code, out, err = run(cmd, env, timeout=30)
+    assert code == 2, (out + err)[-3000:]
+    assert "train: train.launch declares no argument 'total_env_step' (did you mean total_env_steps?)" in err
+    assert "train: train.launch declares no argument 'num_env' (did you mean num_envs" in err
+    assert "roslaunch" not in out and not (tmp_path / "run").exists()  # nothing was started
