@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # PNG plots of a training run from its progress.csv (gnuplot):
 #   return.png (true return vs env steps), d_loss.png, advantage_variance.png,
-#   policy_grad_norm.png, reward_distribution.png (the fake-reward histogram at 4 points).
+#   policy_grad_norm.png, q.png and critic_loss.png (sac, td3), reward_distribution.png (the
+#   reward histogram at 4 points); a figure whose column the algorithm does not report is left out.
 # Usage: scripts/plot_run.sh OUTPUT_DIR
 set -euo pipefail
 dir=${1:?usage: plot_run.sh OUTPUT_DIR}
@@ -30,10 +31,14 @@ awk -F, -v rows="$rows" -v cmin="$(col reward_min)" -v cmax="$(col reward_max)" 
 
 written=()
 plot() {  # name column ylabel [logscale]
+  [ -n "$2" ] || return 0  # a column this progress.csv does not have (an older run's)
   # A column without a finite value (the true return before any episode has ended) has nothing
-  # to draw: no figure, rather than gnuplot's error and an empty file.
-  if ! awk -F, -v c="$2" 'NR > 1 && $c + 0 == $c && $c !~ /inf|nan/ { found = 1; exit } END { exit !found }' "$csv"; then
-    echo "plot_run: no $1.png: $csv has no finite value in that column yet" >&2
+  # to draw, nor has one that is zero throughout (a figure another kind of algorithm reports: a
+  # discriminator's loss in a bc run) or, on a log scale, one without a positive value: no
+  # figure, rather than gnuplot's error and an empty file.
+  if ! awk -F, -v c="$2" -v logscale="${4:+1}" 'NR > 1 && $c + 0 == $c && $c !~ /inf|nan/ && (logscale ? $c > 0 : $c != 0) {
+         found = 1; exit } END { exit !found }' "$csv"; then
+    echo "plot_run: no $1.png: $csv has no value to plot in that column" >&2
     rm -f "$dir/$1.png"
     return 0
   fi
@@ -55,6 +60,8 @@ plot return "$(col true_return)" "true return (mean of the last episodes)"
 plot d_loss "$(col d_loss)" "discriminator loss (BCE part)"
 plot advantage_variance "$(col advantage_variance)" "advantage variance" "set logscale y"
 plot policy_grad_norm "$(col policy_grad_norm)" "policy gradient norm (before clipping)" "set logscale y"
+plot q "$(col q1)" "Q of critic 1 (mean on the update batches)"
+plot critic_loss "$(col critic_loss)" "the critics' squared TD error" "set logscale y"
 
 gnuplot <<GP
 set terminal pngcairo size 900,540
