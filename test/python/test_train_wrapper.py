@@ -105,3 +105,17 @@ def test_an_undeclared_launch_argument_is_refused_before_anything_starts(tmp_pat
     assert "train: train.launch declares no argument 'total_env_step' (did you mean total_env_steps?)" in err
     assert "train: train.launch declares no argument 'num_env' (did you mean num_envs" in err
     assert "roslaunch" not in out and not (tmp_path / "run").exists()  # nothing was started
+
+
+def test_relative_paths_are_the_callers(tmp_path):
+    import shutil
+    shutil.copy(os.path.join(package_dir, "data", "demos", "inverted_pendulum.bag"), tmp_path / "demos.bag")
+    shutil.copy(TINY, tmp_path / "tiny.yaml")
+    port = free_port()
+    cmd = [TRAIN, "-p", str(port), "task:=inverted_pendulum", "algo:=gail", "seed:=1", "num_trajectories:=2",
+           "num_envs:=2", "num_threads:=1", "sim_mode:=in_process", "total_env_steps:=256", "output_dir:=run",
+           "params:=tiny.yaml", "demos:=demos.bag"]
+    p = subprocess.run(cmd, capture_output=True, text=True, cwd=tmp_path, env=ros_env(port, tmp_path / "ros_log"),
+                       timeout=120)
+    assert p.returncode == 0, (p.stdout + p.stderr)[-3000:]
+    assert (tmp_path / "run" / "result.txt").exists()  # output_dir:=run is the caller's ./run
