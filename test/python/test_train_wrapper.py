@@ -47,7 +47,10 @@ def test_a_finished_session_exits_0(tmp_path):
     code, out, err = run(cmd, env)
     assert code == 0, (out + err)[-3000:]
     assert "task inverted_pendulum, algorithm gail, seed 1" in (tmp_path / "run" / "result.txt").read_text()
-    assert "train:" not in err
+    # roslaunch's red "REQUIRED process [trainer-N] has died!" block of a clean end is one plain line
+    assert "REQUIRED process" not in err and "Initiating shutdown" not in err
+    assert "train: the trainer node finished; roslaunch stops the session's other nodes" in err
+    assert "train: the trainer node exited" not in err
 
 
 def test_a_bad_parameter_exits_with_the_trainers_code(tmp_path):
