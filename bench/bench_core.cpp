@@ -35,8 +35,7 @@ using gail_vr::Rng;
 constexpr int kObs = 17;  // half_cheetah
 constexpr int kAct = 6;
 
-Eigen::MatrixXd randomNormal(Eigen::Index rows, Eigen::Index cols, Rng& rng, double mean = 0.0,
-                             double stddev = 1.0) {
+Eigen::MatrixXd randomNormal(Eigen::Index rows, Eigen::Index cols, Rng& rng, double mean = 0.0, double stddev = 1.0) {
   Eigen::MatrixXd m(rows, cols);
   for (Eigen::Index j = 0; j < cols; ++j)
     for (Eigen::Index i = 0; i < rows; ++i) m(i, j) = mean + stddev * rng.normal();
@@ -165,8 +164,7 @@ void registerAll() {
   for (int h : {64, 100})
     for (int b : {64, 256, 2048}) {
       const std::string suffix = "/h" + std::to_string(h) + "/b" + std::to_string(b);
-      benchmark::RegisterBenchmark(("MlpForward" + suffix).c_str(), mlpForward, h, b)
-          ->Unit(benchmark::kMicrosecond);
+      benchmark::RegisterBenchmark(("MlpForward" + suffix).c_str(), mlpForward, h, b)->Unit(benchmark::kMicrosecond);
       benchmark::RegisterBenchmark(("MlpForwardBackward" + suffix).c_str(), mlpForwardBackward, h, b)
           ->Unit(benchmark::kMicrosecond);
     }

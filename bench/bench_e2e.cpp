@@ -71,16 +71,26 @@ Options parse(int argc, char** argv) {
     if (a.rfind("__", 0) == 0 || a.find(":=") != std::string::npos) continue;  // ROS remappings
     if (i + 1 >= argc) usage("missing value after " + a);
     const std::string v = argv[++i];
-    if (a == "--rounds") o.rounds = std::atoi(v.c_str());
-    else if (a == "--envs") o.envs = std::atoi(v.c_str());
-    else if (a == "--threads") o.threads = std::atoi(v.c_str());
-    else if (a == "--task") o.task = v;
-    else if (a == "--params") o.params = v;
-    else if (a == "--demos") o.demos = v;
-    else if (a == "--node") o.node = v;
-    else if (a == "--seed") o.seed = std::strtoull(v.c_str(), nullptr, 10);
-    else if (a == "--groups") o.groups = std::atoi(v.c_str());
-    else usage("unknown option " + a);
+    if (a == "--rounds")
+      o.rounds = std::atoi(v.c_str());
+    else if (a == "--envs")
+      o.envs = std::atoi(v.c_str());
+    else if (a == "--threads")
+      o.threads = std::atoi(v.c_str());
+    else if (a == "--task")
+      o.task = v;
+    else if (a == "--params")
+      o.params = v;
+    else if (a == "--demos")
+      o.demos = v;
+    else if (a == "--node")
+      o.node = v;
+    else if (a == "--seed")
+      o.seed = std::strtoull(v.c_str(), nullptr, 10);
+    else if (a == "--groups")
+      o.groups = std::atoi(v.c_str());
+    else
+      usage("unknown option " + a);
   }
   if (o.rounds < 1) usage("--rounds must be >= 1");
   if (o.envs < 2 || o.envs % 2) usage("--envs must be even and >= 2 (two nodes get half each)");
@@ -181,7 +191,8 @@ int main(int argc, char** argv) {
   const Options o = parse(argc, argv);
   installMujocoHandlers();
   if (!ros::master::check()) {
-    std::fprintf(stderr, "bench_e2e: no ROS master at %s (use bench/run_e2e_bench.sh)\n", ros::master::getURI().c_str());
+    std::fprintf(stderr, "bench_e2e: no ROS master at %s (use bench/run_e2e_bench.sh)\n",
+                 ros::master::getURI().c_str());
     return 1;
   }
   ros::NodeHandle nh, pnh(o.params);
@@ -208,10 +219,10 @@ int main(int argc, char** argv) {
 
   // The simulator nodes, every parameter explicit (private parameters of earlier runs stay).
   auto startNode = [&](const std::string& name, int n, uint64_t seed) {
-    return std::make_unique<test::ChildProcess>(std::vector<std::string>{
-        o.node, "__name:=" + name, "_task:=" + o.task, "_num_envs:=" + std::to_string(n), "_seed:=" + std::to_string(seed),
-        "_num_threads:=" + std::to_string(o.threads), "_max_episode_steps:=0", "_visualize:=false",
-        "_publish_clock:=false", "_model:="});
+    return std::make_unique<test::ChildProcess>(
+        std::vector<std::string>{o.node, "__name:=" + name, "_task:=" + o.task, "_num_envs:=" + std::to_string(n),
+                                 "_seed:=" + std::to_string(seed), "_num_threads:=" + std::to_string(o.threads),
+                                 "_max_episode_steps:=0", "_visualize:=false", "_publish_clock:=false", "_model:="});
   };
   const int half = o.envs / 2;
   std::vector<std::unique_ptr<test::ChildProcess>> nodes;
@@ -270,22 +281,25 @@ int main(int argc, char** argv) {
     if (record) bare_samples.add(double(o.envs) * config.num_steps, wall, bench::processCpuSeconds() - cpu0, wall);
   };
 
-  std::printf("end-to-end GAIL-VR on %s: %d envs x %d steps = %d samples per iteration; policy/value %s, "
-              "discriminator %s, PPO %d epochs x %d minibatches; %d demo trajectories (%ld pairs); "
-              "%d stepping thread(s) per env set; %d env groups; %d rounds after 1 warm-up\n",
-              o.task.c_str(), o.envs, config.num_steps, o.envs * config.num_steps,
-              [&] {
-                std::string s;
-                for (int h : config.policy_hidden) s += (s.empty() ? "" : "x") + std::to_string(h);
-                return s;
-              }().c_str(),
-              [&] {
-                std::string s;
-                for (int h : config.discriminator.hidden) s += (s.empty() ? "" : "x") + std::to_string(h);
-                return s;
-              }().c_str(),
-              config.ppo.epochs, config.ppo.minibatches, num_trajectories, long(demos.size()), o.threads,
-              config.env_groups, o.rounds);
+  std::printf(
+      "end-to-end GAIL-VR on %s: %d envs x %d steps = %d samples per iteration; policy/value %s, "
+      "discriminator %s, PPO %d epochs x %d minibatches; %d demo trajectories (%ld pairs); "
+      "%d stepping thread(s) per env set; %d env groups; %d rounds after 1 warm-up\n",
+      o.task.c_str(), o.envs, config.num_steps, o.envs * config.num_steps,
+      [&] {
+        std::string s;
+        for (int h : config.policy_hidden) s += (s.empty() ? "" : "x") + std::to_string(h);
+        return s;
+      }()
+          .c_str(),
+      [&] {
+        std::string s;
+        for (int h : config.discriminator.hidden) s += (s.empty() ? "" : "x") + std::to_string(h);
+        return s;
+      }()
+          .c_str(),
+      config.ppo.epochs, config.ppo.minibatches, num_trajectories, long(demos.size()), o.threads, config.env_groups,
+      o.rounds);
   std::fflush(stdout);
 
   bareChunk(false);
@@ -296,8 +310,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "bench_e2e: round %d/%d done\n", r + 1, o.rounds);
   }
 
-  std::printf("\n%-18s %14s %10s %10s %12s %10s\n", "set-up", "env-steps/s", "min", "max", "s/iteration",
-              "CPU-s/it");
+  std::printf("\n%-18s %14s %10s %10s %12s %10s\n", "set-up", "env-steps/s", "min", "max", "s/iteration", "CPU-s/it");
   std::printf("%-18s %14s %10s %10s %12s %10s %s\n", "", "(median)", "", "", "(median)", "(median)",
               "env-step share of wall");
   auto row = [&](const std::string& name, const Samples& s) {
@@ -317,7 +330,8 @@ int main(int argc, char** argv) {
               one_rate / in_rate >= 0.8 ? "met" : "NOT met");
   std::printf("  2 nodes / 1 node            %.3f   (%s)\n", two_rate / one_rate,
               two_rate > one_rate ? "two nodes faster" : "two nodes not faster");
-  std::printf("  CPU-s per iteration, 1 node / in-process %.3f\n", median(setups[1].samples.cpu) / median(setups[0].samples.cpu));
+  std::printf("  CPU-s per iteration, 1 node / in-process %.3f\n",
+              median(setups[1].samples.cpu) / median(setups[0].samples.cpu));
   std::fflush(stdout);
   setups.clear();  // RosVecEnvs before their nodes
   nodes.clear();

@@ -94,10 +94,10 @@ void sgemm(benchmark::State& state, int n) {
 
 }  // namespace
 
-BENCHMARK_CAPTURE(sacUpdate, h64/b256, 64)->Name("SacUpdate/h64/b256")->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(sacUpdate, h256/b256, 256)->Name("SacUpdate/h256/b256")->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(td3Update, h64/b256, 64)->Name("Td3Update/h64/b256")->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(td3Update, h256/b256, 256)->Name("Td3Update/h256/b256")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(sacUpdate, h64 / b256, 64)->Name("SacUpdate/h64/b256")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(sacUpdate, h256 / b256, 256)->Name("SacUpdate/h256/b256")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(td3Update, h64 / b256, 64)->Name("Td3Update/h64/b256")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(td3Update, h256 / b256, 256)->Name("Td3Update/h256/b256")->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(sgemm, n256, 256)->Name("Sgemm/n256")->Unit(benchmark::kMicrosecond);
 
 BENCHMARK_MAIN();

@@ -119,7 +119,8 @@ public:
     for (int k = 0; k < 20; ++k) step();  // warm-up
   }
   void run(double seconds, Side& side) {
-    timedRun(seconds, side, [this] { step(); }, [] { return bench::processCpuSeconds(); });
+    timedRun(
+        seconds, side, [this] { step(); }, [] { return bench::processCpuSeconds(); });
   }
 
 private:
@@ -142,8 +143,9 @@ public:
     for (int k = 0; k < 20; ++k) step();  // warm-up
   }
   void run(double seconds, Side& side) {
-    timedRun(seconds, side, [this] { step(); },
-             [this] { return bench::processCpuSeconds() + bench::childCpuSeconds(node_); });
+    timedRun(
+        seconds, side, [this] { step(); },
+        [this] { return bench::processCpuSeconds() + bench::childCpuSeconds(node_); });
   }
 
 private:
@@ -174,11 +176,12 @@ int main(int argc, char** argv) {
     return 1;
   }
   ros::NodeHandle nh;
-  std::printf("lock-step %s through sim_node vs. in-process MujocoVecEnv (1 thread), visualize %s, "
-              "%.1f s per side in alternating chunks of %.2f s\n",
-              o.task.c_str(), o.visualize ? "on" : "off", o.seconds, o.chunk);
-  std::printf("%5s %14s %14s %7s | %10s %10s | %12s %12s %9s\n", "envs", "in-process", "node", "ratio",
-              "in-proc", "node", "in-proc CPU", "node+client", "CPU ratio");
+  std::printf(
+      "lock-step %s through sim_node vs. in-process MujocoVecEnv (1 thread), visualize %s, "
+      "%.1f s per side in alternating chunks of %.2f s\n",
+      o.task.c_str(), o.visualize ? "on" : "off", o.seconds, o.chunk);
+  std::printf("%5s %14s %14s %7s | %10s %10s | %12s %12s %9s\n", "envs", "in-process", "node", "ratio", "in-proc",
+              "node", "in-proc CPU", "node+client", "CPU ratio");
   std::printf("%5s %14s %14s %7s | %10s %10s | %12s %12s %9s\n", "", "[steps/s]", "[steps/s]", "", "[us/batch]",
               "[us/batch]", "[us/batch]", "CPU [us/b]", "");
   std::fflush(stdout);
@@ -203,9 +206,9 @@ int main(int argc, char** argv) {
     const std::string name = "bench_sim_" + std::to_string(n);
     // Every parameter explicitly: private parameters of an earlier run stay on the server.
     test::ChildProcess node({o.node, "__name:=" + name, "_task:=" + o.task, "_num_envs:=" + std::to_string(n),
-                            "_seed:=0", "_num_threads:=1", "_max_episode_steps:=0",
-                            std::string("_visualize:=") + (o.visualize ? "true" : "false"), "_visualize_every:=1",
-                            "_publish_clock:=false", "_model:="});
+                             "_seed:=0", "_num_threads:=1", "_max_episode_steps:=0",
+                             std::string("_visualize:=") + (o.visualize ? "true" : "false"), "_visualize_every:=1",
+                             "_publish_clock:=false", "_model:="});
     test::SimClient sim(nh, "/" + name);
     const std::string problem = sim.waitReady(30);
     if (!problem.empty() || !node.running()) {

@@ -84,8 +84,8 @@ int main(int argc, char** argv) {
   const std::string model_dir = argv[1];
   const double seconds = argc > 2 ? std::atof(argv[2]) : 1.0;
   const int runs = 5;
-  std::printf("%-13s %12s %14s %14s %14s %9s %9s\n", "task", "bare [st/s]", "vec 1x1", "vec 8 envs 1t",
-              "vec 8 envs 2t", "1t/bare", "2t/1t");
+  std::printf("%-13s %12s %14s %14s %14s %9s %9s\n", "task", "bare [st/s]", "vec 1x1", "vec 8 envs 1t", "vec 8 envs 2t",
+              "1t/bare", "2t/1t");
   for (const std::string task : {"hopper", "half_cheetah", "walker2d"}) {
     SimConfig c;
     c.task = task;

@@ -58,7 +58,8 @@ public:
   std::string saveState() const override {
     std::ostringstream out;
     out << rng_.state() << '\n';
-    for (int e = 0; e < n_; ++e) out << hexfloat(state_(0, e)) << ' ' << hexfloat(state_(1, e)) << ' ' << steps_[e] << ' ';
+    for (int e = 0; e < n_; ++e)
+      out << hexfloat(state_(0, e)) << ' ' << hexfloat(state_(1, e)) << ' ' << steps_[e] << ' ';
     return out.str();
   }
   void loadState(const std::string& s) override {

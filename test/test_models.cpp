@@ -103,43 +103,127 @@ void PrintTo(const TaskFacts& f, std::ostream* os) { *os << f.task; }
 
 std::vector<TaskFacts> allTasks() {
   return {
-      {"half_cheetah", 8, 9, 9, 9, 6, 0.01, mjINT_EULER, 14.0,
+      {"half_cheetah",
+       8,
+       9,
+       9,
+       9,
+       6,
+       0.01,
+       mjINT_EULER,
+       14.0,
        {0, 0, 0, 0, 0, 0, 0, 0, 0},
-       {{"torso", 0, 6.250209205}, {"bthigh", 0, 1.543514644}, {"bfoot", 0, 1.09539749},
-        {"ffoot", 0, 0.8845188285}},
-       {{"bthigh", 120, -1, 1}, {"bshin", 90, -1, 1}, {"bfoot", 60, -1, 1},
-        {"fthigh", 120, -1, 1}, {"fshin", 60, -1, 1}, {"ffoot", 30, -1, 1}}},
-      {"hopper", 5, 6, 6, 6, 3, 0.002, mjINT_RK4, 15.82001341,
+       {{"torso", 0, 6.250209205}, {"bthigh", 0, 1.543514644}, {"bfoot", 0, 1.09539749}, {"ffoot", 0, 0.8845188285}},
+       {{"bthigh", 120, -1, 1},
+        {"bshin", 90, -1, 1},
+        {"bfoot", 60, -1, 1},
+        {"fthigh", 120, -1, 1},
+        {"fshin", 60, -1, 1},
+        {"ffoot", 30, -1, 1}}},
+      {"hopper",
+       5,
+       6,
+       6,
+       6,
+       3,
+       0.002,
+       mjINT_RK4,
+       15.82001341,
        {0, 1.25, 0, 0, 0, 0},
-       {{"torso", 0, 3.665191429}, {"thigh", 0, 4.057890511}, {"leg", 0, 2.781356696},
-        {"foot", 0, 5.31557477}},
+       {{"torso", 0, 3.665191429}, {"thigh", 0, 4.057890511}, {"leg", 0, 2.781356696}, {"foot", 0, 5.31557477}},
        {{"thigh_joint", 200, -1, 1}, {"leg_joint", 200, -1, 1}, {"foot_joint", 200, -1, 1}}},
-      {"walker2d", 8, 9, 9, 9, 6, 0.002, mjINT_RK4, 23.67713663,
+      {"walker2d",
+       8,
+       9,
+       9,
+       9,
+       6,
+       0.002,
+       mjINT_RK4,
+       23.67713663,
        {0, 1.25, 0, 0, 0, 0, 0, 0, 0},
-       {{"torso", 0, 3.665191429}, {"thigh", 0, 4.057890511}, {"foot", 0, 3.166725395},
-        {"leg_left", 0, 2.781356696}, {"foot_left", 0, 3.166725395}},
-       {{"thigh_joint", 100, -1, 1}, {"leg_joint", 100, -1, 1}, {"foot_joint", 100, -1, 1},
-        {"thigh_left_joint", 100, -1, 1}, {"leg_left_joint", 100, -1, 1}, {"foot_left_joint", 100, -1, 1}}},
-      {"ant", 14, 9, 15, 14, 8, 0.01, mjINT_RK4, 0.9108800827,
+       {{"torso", 0, 3.665191429},
+        {"thigh", 0, 4.057890511},
+        {"foot", 0, 3.166725395},
+        {"leg_left", 0, 2.781356696},
+        {"foot_left", 0, 3.166725395}},
+       {{"thigh_joint", 100, -1, 1},
+        {"leg_joint", 100, -1, 1},
+        {"foot_joint", 100, -1, 1},
+        {"thigh_left_joint", 100, -1, 1},
+        {"leg_left_joint", 100, -1, 1},
+        {"foot_left_joint", 100, -1, 1}}},
+      {"ant",
+       14,
+       9,
+       15,
+       14,
+       8,
+       0.01,
+       mjINT_RK4,
+       0.9108800827,
        {0, 0, 0.75, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0},
-       {{"torso", 0, 0.3272492347}, {"front_left_leg", 0, 0.03915775373}, {"aux_3", 0, 0.03915775373},
-        {nullptr, 4, 0.06759220453}, {nullptr, 13, 0.06759220453}},  // 4, 13: unnamed ankle bodies
-       {{"hip_4", 150, -1, 1}, {"ankle_4", 150, -1, 1}, {"hip_1", 150, -1, 1}, {"ankle_1", 150, -1, 1},
-        {"hip_2", 150, -1, 1}, {"ankle_2", 150, -1, 1}, {"hip_3", 150, -1, 1}, {"ankle_3", 150, -1, 1}}},
-      {"swimmer", 4, 5, 5, 5, 2, 0.01, mjINT_RK4, 106.8141502,
+       {{"torso", 0, 0.3272492347},
+        {"front_left_leg", 0, 0.03915775373},
+        {"aux_3", 0, 0.03915775373},
+        {nullptr, 4, 0.06759220453},
+        {nullptr, 13, 0.06759220453}},  // 4, 13: unnamed ankle bodies
+       {{"hip_4", 150, -1, 1},
+        {"ankle_4", 150, -1, 1},
+        {"hip_1", 150, -1, 1},
+        {"ankle_1", 150, -1, 1},
+        {"hip_2", 150, -1, 1},
+        {"ankle_2", 150, -1, 1},
+        {"hip_3", 150, -1, 1},
+        {"ankle_3", 150, -1, 1}}},
+      {"swimmer",
+       4,
+       5,
+       5,
+       5,
+       2,
+       0.01,
+       mjINT_RK4,
+       106.8141502,
        {0, 0, 0, 0, 0},
        {{"torso", 0, 35.60471674}, {"mid", 0, 35.60471674}, {"back", 0, 35.60471674}},
        {{"motor1_rot", 150, -1, 1}, {"motor2_rot", 150, -1, 1}}},
-      {"reacher", 5, 4, 4, 4, 2, 0.01, mjINT_RK4, 0.07845185175,
+      {"reacher",
+       5,
+       4,
+       4,
+       4,
+       2,
+       0.01,
+       mjINT_RK4,
+       0.07845185175,
        {0, 0, 0.1, -0.1},
-       {{"body0", 0, 0.03560471674}, {"body1", 0, 0.03560471674}, {"fingertip", 0, 0.004188790205},
+       {{"body0", 0, 0.03560471674},
+        {"body1", 0, 0.03560471674},
+        {"fingertip", 0, 0.004188790205},
         {"target", 0, 0.003053628059}},
        {{"joint0", 200, -1, 1}, {"joint1", 200, -1, 1}}},
-      {"inverted_pendulum", 3, 2, 2, 2, 1, 0.02, mjINT_RK4, 15.49056715,
+      {"inverted_pendulum",
+       3,
+       2,
+       2,
+       2,
+       1,
+       0.02,
+       mjINT_RK4,
+       15.49056715,
        {0, 0},
        {{"cart", 0, 10.47197551}, {"pole", 0, 5.018591641}},
        {{"slider", 100, -3, 3}}},
-      {"inverted_double_pendulum", 4, 3, 3, 3, 1, 0.01, mjINT_RK4, 18.86945268,
+      {"inverted_double_pendulum",
+       4,
+       3,
+       3,
+       3,
+       1,
+       0.01,
+       mjINT_RK4,
+       18.86945268,
        {0, 0, 0},
        {{"cart", 0, 10.47197551}, {"pole", 0, 4.198738582}, {"pole2", 0, 4.198738582}},
        {{"slider", 500, -1, 1}}},
@@ -149,7 +233,7 @@ std::vector<TaskFacts> allTasks() {
 // ---------------------------------------------------------------- parameterised checks
 
 class TaskModel : public ::testing::TestWithParam<TaskFacts> {
- protected:
+protected:
   void SetUp() override {
     warnings().clear();
     std::string err;
@@ -176,9 +260,7 @@ TEST_P(TaskModel, Options) {
   EXPECT_EQ(model_->opt.integrator, f.integrator);
 }
 
-TEST_P(TaskModel, TotalMass) {
-  EXPECT_TRUE(relNear(totalMass(model_.get()), GetParam().total_mass, 1e-6));
-}
+TEST_P(TaskModel, TotalMass) { EXPECT_TRUE(relNear(totalMass(model_.get()), GetParam().total_mass, 1e-6)); }
 
 TEST_P(TaskModel, BodyMasses) {
   const mjModel* m = model_.get();
@@ -351,7 +433,10 @@ TEST(AntModel, JointsAndContacts) {
   ASSERT_EQ(root, 0);
   EXPECT_EQ(m->jnt_type[root], mjJNT_FREE);
   EXPECT_EQ(id(m, mjOBJ_BODY, "torso"), 1);
-  struct { const char* name; double lo, hi, ax, ay; } ankles[] = {
+  struct {
+    const char* name;
+    double lo, hi, ax, ay;
+  } ankles[] = {
       {"ankle_1", 30, 70, -1, 1}, {"ankle_2", -70, -30, 1, 1}, {"ankle_3", -70, -30, -1, 1}, {"ankle_4", 30, 70, 1, 1}};
   for (const auto& a : ankles) {
     const int j = id(m, mjOBJ_JOINT, a.name);
@@ -452,10 +537,12 @@ TEST(Arm3Urdf, LoadsWithLimits) {
   EXPECT_TRUE(warnings().empty());
   EXPECT_EQ(m->njnt, 3);
   EXPECT_EQ(m->nq, 3);
-  EXPECT_EQ(m->nu, 0);  // URDF carries no actuators; effort limits are for the controller
+  EXPECT_EQ(m->nu, 0);     // URDF carries no actuators; effort limits are for the controller
   EXPECT_EQ(m->nbody, 5);  // world + base_link (kept: fusestatic="false") + 3 links
-  struct { const char* name; double lo, hi; } joints[] = {
-      {"shoulder_yaw", -2.6, 2.6}, {"shoulder_pitch", -1.6, 1.6}, {"elbow", -2.4, 2.4}};
+  struct {
+    const char* name;
+    double lo, hi;
+  } joints[] = {{"shoulder_yaw", -2.6, 2.6}, {"shoulder_pitch", -1.6, 1.6}, {"elbow", -2.4, 2.4}};
   for (const auto& j : joints) {
     const int jid = id(m, mjOBJ_JOINT, j.name);
     ASSERT_GE(jid, 0) << j.name;

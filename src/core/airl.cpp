@@ -7,7 +7,10 @@ namespace gail_vr {
 
 AirlDiscriminator::AirlDiscriminator(int obs_dim, int act_dim, const DiscriminatorConfig& config, bool state_only,
                                      double gamma, Rng& rng)
-    : obs_dim_(obs_dim), act_dim_(act_dim), state_only_(state_only), gamma_(gamma),
+    : obs_dim_(obs_dim),
+      act_dim_(act_dim),
+      state_only_(state_only),
+      gamma_(gamma),
       max_grad_norm_(config.max_grad_norm) {
   g_ = scalarNet(gInputDim(), config, rng);
   h_ = scalarNet(obs_dim, config, rng);

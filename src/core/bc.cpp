@@ -73,8 +73,8 @@ std::vector<Eigen::Index> toColumns(const Eigen::VectorXd& v, Eigen::Index n, co
   for (size_t k = 0; k < out.size(); ++k) {
     const double x = v[Eigen::Index(k)];
     if (!(x >= 0 && x < double(n) && x == std::floor(x)))
-      throw CheckpointError(what + " holds " + std::to_string(x) + ", not a column of this run's " +
-                            std::to_string(n) + " demonstration pairs");
+      throw CheckpointError(what + " holds " + std::to_string(x) + ", not a column of this run's " + std::to_string(n) +
+                            " demonstration pairs");
     out[k] = Eigen::Index(x);
   }
   return out;

@@ -109,8 +109,8 @@ std::vector<int> Checkpoint::getLayerSizes(const std::string& name, const std::s
   // than the file holds.
   const Eigen::Index stored = entry(params_name, false).values.size();
   if (stored != params)
-    throw CheckpointError(label(params_name) + " has " + std::to_string(stored) + " values, its layer sizes (" +
-                          name + ") need " + std::to_string(params));
+    throw CheckpointError(label(params_name) + " has " + std::to_string(stored) + " values, its layer sizes (" + name +
+                          ") need " + std::to_string(params));
   return sizes;
 }
 

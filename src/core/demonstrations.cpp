@@ -30,8 +30,7 @@ void Demonstrations::add(const Eigen::MatrixXd& traj_obs, const Eigen::MatrixXd&
 }
 
 void Demonstrations::add(const Eigen::MatrixXd& traj_obs, const Eigen::MatrixXd& traj_actions,
-                         const Eigen::MatrixXd& traj_next, const std::vector<uint8_t>& next_flags,
-                         double true_return) {
+                         const Eigen::MatrixXd& traj_next, const std::vector<uint8_t>& next_flags, double true_return) {
   if (traj_obs.cols() != traj_actions.cols() || traj_obs.cols() == 0)
     throw std::invalid_argument("Demonstrations::add: observation and action counts differ or are zero");
   if (size() > 0 && (traj_obs.rows() != obsDim() || traj_actions.rows() != actDim()))

@@ -101,8 +101,7 @@ double Discriminator::lossAndGradient(const Eigen::MatrixXd& expert, const Eigen
     const Eigen::Index B = std::min(BE, BP);
     if (interpolation.size() != B) throw std::invalid_argument("Discriminator: one interpolation weight per pair");
     Eigen::MatrixXd mixed = policy.leftCols(B);
-    for (Eigen::Index b = 0; b < B; ++b)
-      mixed.col(b) += interpolation[b] * (expert.col(b) - policy.col(b));
+    for (Eigen::Index b = 0; b < B; ++b) mixed.col(b) += interpolation[b] * (expert.col(b) - policy.col(b));
     gp_net_.params() = net_.params();
     gp_net_.zeroGrad();
     gp_net_.forward(mixed);
@@ -119,8 +118,9 @@ double Discriminator::lossAndGradient(const Eigen::MatrixXd& expert, const Eigen
   return total;
 }
 
-DiscriminatorStepStats MinibatchDiscriminator::update(const Eigen::MatrixXd& expert, const Eigen::MatrixXd& policy, int epochs,
-                                             int minibatches, Rng& rng, VarianceRegularizer* regularizer) {
+DiscriminatorStepStats MinibatchDiscriminator::update(const Eigen::MatrixXd& expert, const Eigen::MatrixXd& policy,
+                                                      int epochs, int minibatches, Rng& rng,
+                                                      VarianceRegularizer* regularizer) {
   const Eigen::Index n = policy.cols(), M = expert.cols();
   const Eigen::Index mb = n / minibatches;
   if (mb < 1) throw std::invalid_argument("disc_minibatches exceeds the rollout size");

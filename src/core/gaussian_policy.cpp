@@ -61,8 +61,7 @@ void GaussianPolicy::sample(const Eigen::MatrixXd& obs, Rng& rng, Eigen::MatrixX
   actions = squash_.toEnv(u.tanh().matrix());
 }
 
-void GaussianPolicy::logProb(const Eigen::MatrixXd& obs, const Eigen::MatrixXd& actions,
-                             Eigen::VectorXd& log_probs) {
+void GaussianPolicy::logProb(const Eigen::MatrixXd& obs, const Eigen::MatrixXd& actions, Eigen::VectorXd& log_probs) {
   requireUnsquashed("logProb");
   const Eigen::MatrixXd& mu = net_.forward(obs);
   const Eigen::ArrayXd inv_std = (-net_.extra().array()).exp();
@@ -79,10 +78,8 @@ void GaussianPolicy::backward(const Eigen::MatrixXd& actions, const Eigen::Vecto
   // dlogp/dmu = (a - mu) / sigma^2; dlogp/dlog_sigma = (a - mu)^2 / sigma^2 - 1.
   const Eigen::ArrayXXd diff = (actions - net_.output()).array();
   const Eigen::ArrayXXd dmu = (diff.colwise() * inv_var).rowwise() * dlogp.transpose().array();
-  net_.extraGrad() += ((diff.square().colwise() * inv_var - 1.0).rowwise() * dlogp.transpose().array())
-                          .rowwise()
-                          .sum()
-                          .matrix();
+  net_.extraGrad() +=
+      ((diff.square().colwise() * inv_var - 1.0).rowwise() * dlogp.transpose().array()).rowwise().sum().matrix();
   net_.extraGrad().array() += dentropy;
   net_.backward(dmu.matrix());
 }

@@ -29,8 +29,8 @@ double ForwardModel::lossAndGradient(const Eigen::MatrixXd& obs, const Eigen::Ma
   return diff.squaredNorm() / double(diff.size());
 }
 
-double ForwardModel::train(const Eigen::MatrixXd& obs, const Eigen::MatrixXd& actions,
-                           const Eigen::MatrixXd& next_obs, int epochs, int minibatches, Rng& rng) {
+double ForwardModel::train(const Eigen::MatrixXd& obs, const Eigen::MatrixXd& actions, const Eigen::MatrixXd& next_obs,
+                           int epochs, int minibatches, Rng& rng) {
   const Eigen::Index n = obs.cols(), mb = n / minibatches;
   if (mb < 1) throw std::invalid_argument("mgail.model_minibatches exceeds the rollout size");
   std::vector<Eigen::Index> order(static_cast<size_t>(n));

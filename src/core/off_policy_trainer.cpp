@@ -148,10 +148,10 @@ IterationStats OffPolicyTrainer::iterate() {
 
   fillRewardStats(rewards, config_.reward_histogram_bins, stats);
   stats.env_steps = env_steps_;
-  stats.true_return = finished_returns_.empty()
-                          ? std::nan("")
-                          : std::accumulate(finished_returns_.begin(), finished_returns_.end(), 0.0) /
-                                double(finished_returns_.size());
+  stats.true_return =
+      finished_returns_.empty()
+          ? std::nan("")
+          : std::accumulate(finished_returns_.begin(), finished_returns_.end(), 0.0) / double(finished_returns_.size());
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   stats.env_steps_per_sec = double(env_steps_ - start_steps) / std::max(secs, 1e-9);
   return stats;
@@ -174,8 +174,8 @@ void OffPolicyTrainer::save(Checkpoint& ck) const {
   if (config_.replay.save) replay_.save(ck);
   ck.put("obs", toVector(obs_));
   ck.put("episode_return", episode_return_);
-  ck.put("finished_returns", Eigen::Map<const Eigen::VectorXd>(finished_returns_.data(),
-                                                               Eigen::Index(finished_returns_.size())));
+  ck.put("finished_returns",
+         Eigen::Map<const Eigen::VectorXd>(finished_returns_.data(), Eigen::Index(finished_returns_.size())));
   ck.putBytes("env_state", env_.saveState());
 }
 

@@ -13,7 +13,10 @@ OptimizerType parseOptimizerType(const std::string& name) {
 
 template <typename Scalar>
 OptimizerT<Scalar>::OptimizerT(const OptimizerConfig& config, Eigen::Index num_params)
-    : config_(config), learning_rate_(config.learning_rate), m_(Vector::Zero(num_params)), v_(Vector::Zero(num_params)) {
+    : config_(config),
+      learning_rate_(config.learning_rate),
+      m_(Vector::Zero(num_params)),
+      v_(Vector::Zero(num_params)) {
   if (!(config.learning_rate > 0)) throw std::invalid_argument("optimizer learning_rate must be > 0");
   if (!(config.eps > 0)) throw std::invalid_argument("optimizer eps must be > 0");
 }

@@ -13,8 +13,7 @@ void getNormalizer(const Checkpoint& ck, const std::string& name, RunningNormali
   const double count = ck.getDouble(name + ".count");
   const Eigen::VectorXd mean = ck.get(name + ".mean", n.dim()), m2 = ck.get(name + ".m2", n.dim());
   if (count < 0) throw CheckpointError(ck.label(name + ".count") + " is " + std::to_string(count) + ", expected >= 0");
-  if ((m2.array() < 0).any())
-    throw CheckpointError(ck.label(name + ".m2") + " holds a negative sum of squares");
+  if ((m2.array() < 0).any()) throw CheckpointError(ck.label(name + ".m2") + " holds a negative sum of squares");
   n.setState(count, mean, m2);
 }
 

@@ -60,9 +60,13 @@ void PpoUpdater::load(const Checkpoint& ck) {
 DaggerUpdater::DaggerUpdater(const TrainerConfig& config, const Eigen::MatrixXd& demo_obs,
                              const Eigen::MatrixXd& demo_actions, const RunningNormalizer& obs_norm,
                              Eigen::Index num_policy_params)
-    : config_(config), obs_norm_(obs_norm), optimizer_(config.bc.optimizer, num_policy_params), obs_(demo_obs),
+    : config_(config),
+      obs_norm_(obs_norm),
+      optimizer_(config.bc.optimizer, num_policy_params),
+      obs_(demo_obs),
       actions_(demo_actions),
-      pairs_(demo_obs.cols()), demo_pairs_(demo_obs.cols()) {
+      pairs_(demo_obs.cols()),
+      demo_pairs_(demo_obs.cols()) {
   if (demo_obs.cols() != demo_actions.cols() || demo_obs.cols() == 0)
     throw std::invalid_argument("dagger needs a non-empty demonstration set");
 }

@@ -98,7 +98,8 @@ void ReplayBuffer::load(const Checkpoint& ck) {
   if (ck.getInt("replay.capacity") != capacity_)
     throw CheckpointError(ck.label("replay.capacity") + " is " + std::to_string(ck.getInt("replay.capacity")) +
                           ", this run's buffer holds " + std::to_string(capacity_));
-  const int64_t size = ck.getCount("replay.size"), next = ck.getCount("replay.next"), added = ck.getCount("replay.added");
+  const int64_t size = ck.getCount("replay.size"), next = ck.getCount("replay.next"),
+                added = ck.getCount("replay.added");
   if (size > capacity_ || next >= capacity_ || added < size || (size < capacity_ && next != size))
     throw CheckpointError(ck.label("replay.size") + " and replay.next do not describe a buffer of capacity " +
                           std::to_string(capacity_));

@@ -3,7 +3,6 @@
 #include <cmath>
 #include <stdexcept>
 
-
 namespace gail_vr {
 
 void SacConfig::validate() const {
@@ -25,7 +24,8 @@ SacT<Scalar>::SacT(int obs_dim, const Eigen::VectorXd& low, const Eigen::VectorX
       actor_(obs_dim, config.hidden, config.activation, low, high) {
   // Weights drawn in this order: actor, critic 1, critic 2.
   actor_.net().initOrthogonal(rng, std::sqrt(2.0), 0.01);
-  critics_ = TwinCriticT<Scalar>(obs_dim, int(low.size()), config.hidden, config.activation, config.critic_optimizer, rng);
+  critics_ =
+      TwinCriticT<Scalar>(obs_dim, int(low.size()), config.hidden, config.activation, config.critic_optimizer, rng);
   log_alpha_ = Vector::Constant(1, Scalar(std::log(config.init_alpha)));
   actor_opt_ = OptimizerT<Scalar>(config.actor_optimizer, actor_.net().numParams());
   alpha_opt_ = OptimizerT<Scalar>(config.alpha_optimizer, 1);

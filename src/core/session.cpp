@@ -107,8 +107,9 @@ TrainingSession::TrainingSession(SessionOptions options, SessionHooks hooks)
 // The files a session leaves in its directory. A new session there would mix its record with the
 // earlier one's (a truncated progress.csv beside the old result.txt, which a study takes as done).
 void TrainingSession::setAsideEarlierRun() {
-  static const char* const kRunFiles[] = {"checkpoint.ck", "progress.csv", "result.txt", "return.png", "d_loss.png",
-                                          "advantage_variance.png", "policy_grad_norm.png", "reward_distribution.png"};
+  static const char* const kRunFiles[] = {
+      "checkpoint.ck", "progress.csv",           "result.txt",           "return.png",
+      "d_loss.png",    "advantage_variance.png", "policy_grad_norm.png", "reward_distribution.png"};
   const std::string& dir = options_.output_dir;
   std::vector<std::string> found;
   for (const char* f : kRunFiles)
@@ -260,8 +261,8 @@ void TrainingSession::finish(TrainingLoop& trainer, VecEnv& env, const Demonstra
   std::string result;
   char line[512];
   std::snprintf(line, sizeof line, "task %s, algorithm %s, seed %llu, %lld env steps, %lld iterations\n", task.c_str(),
-                trainer.config().algorithm.c_str(), (unsigned long long)options_.seed,
-                (long long)trainer.envSteps(), (long long)trainer.iteration());
+                trainer.config().algorithm.c_str(), (unsigned long long)options_.seed, (long long)trainer.envSteps(),
+                (long long)trainer.iteration());
   result += line;
   if (options_.eval_episodes > 0) {
     const int n = options_.eval_episodes;
@@ -293,7 +294,8 @@ void TrainingSession::finish(TrainingLoop& trainer, VecEnv& env, const Demonstra
   std::ofstream out(tmp);
   out << result;
   out.close();
-  if (!out || std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error("cannot write " + path + " (disk full?)");
+  if (!out || std::rename(tmp.c_str(), path.c_str()) != 0)
+    throw std::runtime_error("cannot write " + path + " (disk full?)");
   std::printf("\n=== result ===\n%s", result.c_str());
   std::fflush(stdout);
 }

@@ -66,7 +66,8 @@ std::string progressLine(const IterationStats& s, int64_t total_env_steps, doubl
   char buf[256];
   const double pct = 100.0 * double(s.env_steps) / double(total_env_steps);
   const double eta = double(total_env_steps - s.env_steps) / average_steps_per_sec;
-  const int n = std::snprintf(buf, sizeof buf, "iter %4lld | %9lld/%lld steps (%5.1f%%) | %6.0f steps/s | ETA %7s | return %9.2f | ",
+  const int n = std::snprintf(buf, sizeof buf,
+                              "iter %4lld | %9lld/%lld steps (%5.1f%%) | %6.0f steps/s | ETA %7s | return %9.2f | ",
                               (long long)s.iteration, (long long)s.env_steps, (long long)total_env_steps, pct,
                               average_steps_per_sec, duration(eta).c_str(), s.true_return);
   if (off_policy)

@@ -28,7 +28,8 @@ Td3T<Scalar>::Td3T(int obs_dim, const Eigen::VectorXd& low, const Eigen::VectorX
   // Weights drawn in this order: actor, critic 1, critic 2; the targets start as copies.
   actor_.initOrthogonal(rng, std::sqrt(2.0), 0.01);
   actor_target_ = actor_;
-  critics_ = TwinCriticT<Scalar>(obs_dim, int(low.size()), config.hidden, config.activation, config.critic_optimizer, rng);
+  critics_ =
+      TwinCriticT<Scalar>(obs_dim, int(low.size()), config.hidden, config.activation, config.critic_optimizer, rng);
   actor_opt_ = OptimizerT<Scalar>(config.actor_optimizer, actor_.numParams());
 }
 

@@ -20,8 +20,8 @@ Trainer::Trainer(const TrainerConfig& config, VecEnv& env, const Demonstrations*
       throw std::invalid_argument(config_.algorithm + " needs a non-empty demonstration set");
     if (demos_->obsDim() != od || demos_->actDim() != ad)
       throw std::invalid_argument("demonstrations have obs/act dimensions " + std::to_string(demos_->obsDim()) + "/" +
-                                  std::to_string(demos_->actDim()) + ", the environment " + std::to_string(od) +
-                                  "/" + std::to_string(ad));
+                                  std::to_string(demos_->actDim()) + ", the environment " + std::to_string(od) + "/" +
+                                  std::to_string(ad));
   }
   if (recipe_.needs_expert && !expert)
     throw std::invalid_argument(config_.algorithm + " needs an expert policy to label the visited states");
@@ -32,8 +32,8 @@ Trainer::Trainer(const TrainerConfig& config, VecEnv& env, const Demonstrations*
   policy_.init(rng_);
   value_ = Mlp(layerSizes(od, config_.value_hidden, 1), config_.activation);
   value_.initOrthogonal(rng_, std::sqrt(2.0), 1.0);
-  TrainerParts parts{config_, env, recipe_.needs_demonstrations ? demos_ : nullptr, policy_, value_, obs_norm_, rng_,
-                     recipe_.needs_expert ? expert : nullptr};
+  TrainerParts parts{config_,   env,  recipe_.needs_demonstrations ? demos_ : nullptr, policy_, value_,
+                     obs_norm_, rng_, recipe_.needs_expert ? expert : nullptr};
   reward_ = recipe_.reward(parts);
   parts.reward = reward_.get();
   adversarial_ = dynamic_cast<AdversarialReward*>(reward_.get());
@@ -114,11 +114,12 @@ void Trainer::rollout(IterationStats& stats) {
       cut_obs.resize(obs_.rows(), Eigen::Index(cut_columns.size()));
       for (size_t k = 0; k < cut_columns.size(); ++k) {
         const int j = cut_columns[k];
-        cut_obs.col(Eigen::Index(k)) = (step_.terminated[j] || step_.truncated[j]) ? step_.final_obs.col(j)
-                                                                                   : step_.obs.col(j);
+        cut_obs.col(Eigen::Index(k)) =
+            (step_.terminated[j] || step_.truncated[j]) ? step_.final_obs.col(j) : step_.obs.col(j);
       }
       const Eigen::MatrixXd v = value_.forward(obs_norm_.normalize(cut_obs));
-      for (size_t k = 0; k < cut_columns.size(); ++k) buffer_.bootstrap_values[c0 + cut_columns[k]] = v(0, Eigen::Index(k));
+      for (size_t k = 0; k < cut_columns.size(); ++k)
+        buffer_.bootstrap_values[c0 + cut_columns[k]] = v(0, Eigen::Index(k));
     }
     obs_.middleCols(first, n) = step_.obs;
     stats.diverged_envs += int(step_.diverged.size());
@@ -157,10 +158,10 @@ IterationStats Trainer::iterate() {
                            " weights non-finite (a learning rate too high?); training stops");
 
   stats.env_steps = env_steps_;
-  stats.true_return = finished_returns_.empty()
-                          ? std::nan("")
-                          : std::accumulate(finished_returns_.begin(), finished_returns_.end(), 0.0) /
-                                double(finished_returns_.size());
+  stats.true_return =
+      finished_returns_.empty()
+          ? std::nan("")
+          : std::accumulate(finished_returns_.begin(), finished_returns_.end(), 0.0) / double(finished_returns_.size());
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   stats.env_steps_per_sec = double(buffer_.size()) / std::max(secs, 1e-9);
   return stats;
@@ -300,8 +301,8 @@ std::vector<double> runEpisodes(VecEnv& env, int episodes,
 }
 }  // namespace
 
-std::vector<double> evaluatePolicy(GaussianPolicy& policy, const RunningNormalizer& obs_norm, VecEnv& env,
-                                   int episodes, bool deterministic, Rng& rng) {
+std::vector<double> evaluatePolicy(GaussianPolicy& policy, const RunningNormalizer& obs_norm, VecEnv& env, int episodes,
+                                   bool deterministic, Rng& rng) {
   const int N = env.numEnvs();
   const Eigen::MatrixXd low = env.actionLow().replicate(1, N), high = env.actionHigh().replicate(1, N);
   Eigen::MatrixXd norm_obs;

@@ -10,11 +10,14 @@ RewardNormalization parseRewardNormalization(const std::string& name) {
   if (name == "none") return RewardNormalization::None;
   if (name == "return_std") return RewardNormalization::ReturnStd;
   if (name == "batch_return_std") return RewardNormalization::BatchReturnStd;
-  throw std::invalid_argument("unknown reward_normalization '" + name + "' (expected none, return_std or batch_return_std)");
+  throw std::invalid_argument("unknown reward_normalization '" + name +
+                              "' (expected none, return_std or batch_return_std)");
 }
 
 std::string rewardNormalizationName(RewardNormalization n) {
-  return n == RewardNormalization::None ? "none" : n == RewardNormalization::ReturnStd ? "return_std" : "batch_return_std";
+  return n == RewardNormalization::None        ? "none"
+         : n == RewardNormalization::ReturnStd ? "return_std"
+                                               : "batch_return_std";
 }
 
 std::string discObsNormalizerName(DiscObsNormalizer n) { return n == DiscObsNormalizer::Shared ? "shared" : "expert"; }

@@ -14,9 +14,12 @@ VrScale parseVrScale(const std::string& name) {
 
 std::string vrScaleName(VrScale s) {
   switch (s) {
-    case VrScale::Paper: return "paper";
-    case VrScale::PerStep: return "per_step";
-    case VrScale::Log: return "log";
+    case VrScale::Paper:
+      return "paper";
+    case VrScale::PerStep:
+      return "per_step";
+    case VrScale::Log:
+      return "log";
   }
   return "?";
 }
@@ -31,9 +34,12 @@ double vrTerm(VrScale s, double gamma, double f) {
 
 double vrTermSlope(VrScale s, double gamma, double f) {
   switch (s) {
-    case VrScale::Paper: return 1.0;
-    case VrScale::PerStep: return (1.0 - gamma) * (1.0 - gamma);
-    case VrScale::Log: return 1.0 / (f + kLogFloor);
+    case VrScale::Paper:
+      return 1.0;
+    case VrScale::PerStep:
+      return (1.0 - gamma) * (1.0 - gamma);
+    case VrScale::Log:
+      return 1.0 / (f + kLogFloor);
   }
   return 0.0;
 }

@@ -12,16 +12,17 @@ void checkEnvRange(int first, int count, int num_envs) {
 
 void VecEnv::step(const Eigen::MatrixXd& actions, StepResult& out) {
   if (actions.cols() != numEnvs())
-    throw std::invalid_argument("step: actions are " + std::to_string(actions.rows()) + " x " +
-                                std::to_string(actions.cols()) + ", expected act_dim x num_envs = " +
-                                std::to_string(actDim()) + " x " + std::to_string(numEnvs()));
+    throw std::invalid_argument(
+        "step: actions are " + std::to_string(actions.rows()) + " x " + std::to_string(actions.cols()) +
+        ", expected act_dim x num_envs = " + std::to_string(actDim()) + " x " + std::to_string(numEnvs()));
   stepRange(0, actions, out);
 }
 
 void VecEnv::startStep(int first, const Eigen::MatrixXd& actions) {
   Started* slot = nullptr;
   for (Started& s : started_) {
-    if (s.busy && s.first == first) throw std::logic_error("startStep: envs from " + std::to_string(first) + " are already started");
+    if (s.busy && s.first == first)
+      throw std::logic_error("startStep: envs from " + std::to_string(first) + " are already started");
     if (!s.busy) slot = &s;
   }
   if (!slot) slot = &started_.emplace_back();

@@ -1,8 +1,8 @@
 #include "gail_vr/demo/bag_reader.h"
 
+#include <fcntl.h>
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
-#include <fcntl.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -35,7 +35,8 @@ const ros::Time kBeginningOfTime(0, 0);
 // name instead of ending the reader. (Any exception there is left to the real read to report.)
 void probeInChild(const std::string& path) {
   const pid_t pid = ::fork();
-  if (pid < 0) throw DemonstrationError(path, "", -1, std::string("cannot fork to probe the bag: ") + std::strerror(errno));
+  if (pid < 0)
+    throw DemonstrationError(path, "", -1, std::string("cannot fork to probe the bag: ") + std::strerror(errno));
   if (pid == 0) {
     // Its only answer is how it ends: a crash report of rosbag's (or a sanitizer's) is not ours.
     const int devnull = ::open("/dev/null", O_WRONLY);

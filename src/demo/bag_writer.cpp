@@ -61,7 +61,8 @@ DemonstrationWriter::DemonstrationWriter(const std::string& path, int obs_dim, i
       throw DemonstrationError(path, options_.topics.joint_states, -1,
                                "joint_names (" + std::to_string(options_.joint_names.size()) +
                                    ") need the joint_state format, no observation_names and obs_dim = 2 x joints, "
-                                   "got obs_dim " + std::to_string(obs_dim));
+                                   "got obs_dim " +
+                                   std::to_string(obs_dim));
   } else if (options_.observation_names.empty()) {
     for (int i = 0; i < obs_dim; ++i) options_.observation_names.push_back("obs_" + std::to_string(i));
   } else if (int(options_.observation_names.size()) != obs_dim) {

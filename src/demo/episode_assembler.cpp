@@ -7,13 +7,16 @@
 namespace gail_vr {
 
 TransitionAssembler::TransitionAssembler(std::string source, std::string topic, DemoDim obs_dim, DemoDim act_dim)
-    : source_(std::move(source)), topic_(std::move(topic)), obs_dim_(std::move(obs_dim)), act_dim_(std::move(act_dim)) {}
+    : source_(std::move(source)),
+      topic_(std::move(topic)),
+      obs_dim_(std::move(obs_dim)),
+      act_dim_(std::move(act_dim)) {}
 
 bool TransitionAssembler::add(uint32_t key, const gail_vr::Transition& m, const ros::Time& t, int64_t index) {
   auto fail = [&](const std::string& detail) {
     throw DemonstrationError(source_, topic_, index,
-                             "episode " + std::to_string(m.episode) + " step " + std::to_string(m.step) + " (t = " +
-                                 seconds(t) + "): " + detail);
+                             "episode " + std::to_string(m.episode) + " step " + std::to_string(m.step) +
+                                 " (t = " + seconds(t) + "): " + detail);
   };
   DemoDim obs_dim = obs_dim_, act_dim = act_dim_;  // committed with the message
   checkDim(obs_dim, m.observation.size(), "observation", index, fail);
@@ -34,8 +37,8 @@ bool TransitionAssembler::add(uint32_t key, const gail_vr::Transition& m, const 
       fail("step numbering gap: expected step " + std::to_string(ep.last_step + 1) + ", got step " +
            std::to_string(m.step) + " (previous message " + std::to_string(ep.last_index) + ")");
     if (m.header.stamp < ep.last_stamp)
-      fail("time goes backwards: header.stamp is " + seconds(m.header.stamp) + ", expected >= " +
-           seconds(ep.last_stamp) + " (step " + std::to_string(ep.last_step) + ", message " +
+      fail("time goes backwards: header.stamp is " + seconds(m.header.stamp) +
+           ", expected >= " + seconds(ep.last_stamp) + " (step " + std::to_string(ep.last_step) + ", message " +
            std::to_string(ep.last_index) + ")");
   }
   obs_dim_ = obs_dim;

@@ -18,10 +18,10 @@ using TypeMap = std::map<std::string, std::vector<Field>>;
 
 // Bytes of a primitive, 0 for string (length-prefixed), -1 for a message type.
 long primitiveSize(const std::string& t) {
-  static const std::map<std::string, long> sizes{
-      {"bool", 1},   {"int8", 1},    {"uint8", 1},   {"byte", 1},    {"char", 1},    {"int16", 2},
-      {"uint16", 2}, {"int32", 4},   {"uint32", 4},  {"int64", 8},   {"uint64", 8},  {"float32", 4},
-      {"float64", 8}, {"time", 8},   {"duration", 8}, {"string", 0}};
+  static const std::map<std::string, long> sizes{{"bool", 1},    {"int8", 1},  {"uint8", 1},    {"byte", 1},
+                                                 {"char", 1},    {"int16", 2}, {"uint16", 2},   {"int32", 4},
+                                                 {"uint32", 4},  {"int64", 8}, {"uint64", 8},   {"float32", 4},
+                                                 {"float64", 8}, {"time", 8},  {"duration", 8}, {"string", 0}};
   const auto it = sizes.find(t);
   return it == sizes.end() ? -1 : it->second;
 }
@@ -34,8 +34,7 @@ std::vector<Field> parseFields(const std::string& block) {
     line = line.substr(0, line.find('#'));
     std::istringstream words(line);
     Field f;
-    if (!(words >> f.type >> f.name) || f.name.find('=') != std::string::npos ||
-        line.find('=') != std::string::npos)
+    if (!(words >> f.type >> f.name) || f.name.find('=') != std::string::npos || line.find('=') != std::string::npos)
       continue;  // blank, comment or constant
     const size_t bracket = f.type.find('[');
     if (bracket != std::string::npos) {
@@ -88,7 +87,8 @@ public:
           if (!readLength(f.name, len) || !take(f.name, len, 1, "string")) return false;
         }
       } else {
-        if (count > size_ - pos_ + 1) return fail(f.name, "claims " + std::to_string(count) + " " + f.type + " elements");
+        if (count > size_ - pos_ + 1)
+          return fail(f.name, "claims " + std::to_string(count) + " " + f.type + " elements");
         const std::string nested = qualified(f.type, type);
         for (uint64_t k = 0; k < count; ++k)
           if (!walk(nested, f.name)) return false;

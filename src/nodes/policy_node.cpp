@@ -7,9 +7,9 @@
 // the completed episodes), 1 when the simulator is lost or diverges, 2 for a bad parameter.
 #include <ros/ros.h>
 
-#include "gail_vr/ros/param_table.h"
 #include <signal.h>
 #include <unistd.h>
+#include "gail_vr/ros/param_table.h"
 
 #include <atomic>
 

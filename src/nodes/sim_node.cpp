@@ -7,7 +7,8 @@
 #include "gail_vr/ros/simulator_ros.h"
 
 int main(int argc, char** argv) {
-  if (gail_vr::printNodeHelp(argc, argv, "rosrun gail_vr sim_node [_name:=value ...]", gail_vr::describeSimulatorParams))
+  if (gail_vr::printNodeHelp(argc, argv, "rosrun gail_vr sim_node [_name:=value ...]",
+                             gail_vr::describeSimulatorParams))
     return 0;
   ros::init(argc, argv, "sim_node");
   ros::NodeHandle nh, pnh("~");

@@ -8,12 +8,12 @@
 #include <cstdio>
 #include <cstring>
 
-#include "gail_vr/ros/call_deadline.h"
-#include "gail_vr/ros/msgs.h"
-#include "gail_vr/ros/param_table.h"
 #include "gail_vr/demo/conversions.h"
 #include "gail_vr/demo/demonstration_error.h"
 #include "gail_vr/demo/summary.h"
+#include "gail_vr/ros/call_deadline.h"
+#include "gail_vr/ros/msgs.h"
+#include "gail_vr/ros/param_table.h"
 
 namespace gail_vr {
 
@@ -55,7 +55,8 @@ std::string describeDemoParams() {
 DemoNodeConfig loadDemoNodeConfig(const ros::NodeHandle& pnh) {
   ParamTable table(&pnh);
   DemoNodeConfig c = readDemoTable(table);
-  if (!c.live && c.read.bags.empty()) throw ConfigError(paramLabel("bags") + " must name at least one bag (or set ~live)");
+  if (!c.live && c.read.bags.empty())
+    throw ConfigError(paramLabel("bags") + " must name at least one bag (or set ~live)");
   if (c.live && c.num_trajectories == 0)
     throw ConfigError(paramLabel("num_trajectories") + " must be > 0 with ~live (how many episodes to wait for)");
   return c;
@@ -72,8 +73,8 @@ DemoRos::DemoRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh), 
                                        paramLabel("task_info_service")))
       throw ConfigError(paramLabel("task_info_service") + ": calling " + config_.task_info_service + " failed");
     if (!config_.task.empty() && info.response.task != config_.task)
-      throw ConfigError(paramLabel("task") + " is '" + config_.task + "' but " + config_.task_info_service +
-                        " runs '" + info.response.task + "'");
+      throw ConfigError(paramLabel("task") + " is '" + config_.task + "' but " + config_.task_info_service + " runs '" +
+                        info.response.task + "'");
     config_.task = info.response.task;
     config_.read.obs_dim = int(info.response.obs_dim);
     config_.read.act_dim = int(info.response.act_dim);
@@ -82,11 +83,12 @@ DemoRos::DemoRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh), 
   summary_pub_ = pnh_.advertise<std_msgs::String>("summary", 1, true);
   response_.ok = false;
   response_.pending = true;  // file mode: still loading (not an error); live: waiting for episodes
-  response_.error_message = !config_.live ? "loading"
-                            : "live: waiting for episodes on " + (config_.read.format == BagFormat::kNative
-                                                                      ? config_.read.topics.transition
-                                                                      : config_.read.topics.joint_states + " and " +
-                                                                            config_.read.topics.action);
+  response_.error_message = !config_.live
+                                ? "loading"
+                                : "live: waiting for episodes on " +
+                                      (config_.read.format == BagFormat::kNative
+                                           ? config_.read.topics.transition
+                                           : config_.read.topics.joint_states + " and " + config_.read.topics.action);
   get_srv_ = pnh_.advertiseService("get_demonstrations", &DemoRos::onGet, this);
   if (config_.live && config_.read.format == BagFormat::kNative) {
     subs_.push_back(nh_.subscribe(config_.read.topics.transition, 10000, &DemoRos::onTransition, this));
@@ -215,16 +217,16 @@ void DemoRos::reject(const std::string& reason) {
 
 void DemoRos::accept(AssembledEpisode episode, int obs_dim, int act_dim) {
   accepted_.push_back(std::move(episode));
-  const std::string so_far =
-      "live: " + std::to_string(accepted_.size()) + " of " + std::to_string(config_.num_trajectories) + " episodes so far";
+  const std::string so_far = "live: " + std::to_string(accepted_.size()) + " of " +
+                             std::to_string(config_.num_trajectories) + " episodes so far";
   if (int(accepted_.size()) < config_.num_trajectories) {
     ROS_INFO("%s", so_far.c_str());
     setPending(so_far);
     return;
   }
   const bool native = config_.read.format == BagFormat::kNative;
-  const std::string source =
-      "live " + (native ? config_.read.topics.transition : config_.read.topics.joint_states + " + " + config_.read.topics.action);
+  const std::string source = "live " + (native ? config_.read.topics.transition
+                                               : config_.read.topics.joint_states + " + " + config_.read.topics.action);
   DemonstrationSummary summary;
   summary.format = config_.read.format;
   summary.sources = {source};
@@ -308,9 +310,9 @@ void DemoRos::runLiveNative() {
   // (TransitionAssembler). A step 0 starts an episode, whatever its number, so a second `rosbag
   // play` brings new episodes; an episode that fails a rule is dropped with its reason, and the
   // ones before and after it count.
-  assembler_ = std::make_unique<TransitionAssembler>(
-      "live", config_.read.topics.transition, DemoDim{config_.read.obs_dim, "BagReadOptions::obs_dim"},
-      DemoDim{config_.read.act_dim, "BagReadOptions::act_dim"});
+  assembler_ = std::make_unique<TransitionAssembler>("live", config_.read.topics.transition,
+                                                     DemoDim{config_.read.obs_dim, "BagReadOptions::obs_dim"},
+                                                     DemoDim{config_.read.act_dim, "BagReadOptions::act_dim"});
   while (ros::ok())
     for (const Arrival& a : drain(incoming_, std::chrono::milliseconds(200))) receive(a);
 }

@@ -13,15 +13,24 @@ namespace {
 
 const char* typeName(XmlRpc::XmlRpcValue::Type t) {
   switch (t) {
-    case XmlRpc::XmlRpcValue::TypeBoolean: return "bool";
-    case XmlRpc::XmlRpcValue::TypeInt: return "int";
-    case XmlRpc::XmlRpcValue::TypeDouble: return "double";
-    case XmlRpc::XmlRpcValue::TypeString: return "string";
-    case XmlRpc::XmlRpcValue::TypeDateTime: return "date";
-    case XmlRpc::XmlRpcValue::TypeBase64: return "binary";
-    case XmlRpc::XmlRpcValue::TypeArray: return "list";
-    case XmlRpc::XmlRpcValue::TypeStruct: return "dictionary";
-    default: return "invalid";
+    case XmlRpc::XmlRpcValue::TypeBoolean:
+      return "bool";
+    case XmlRpc::XmlRpcValue::TypeInt:
+      return "int";
+    case XmlRpc::XmlRpcValue::TypeDouble:
+      return "double";
+    case XmlRpc::XmlRpcValue::TypeString:
+      return "string";
+    case XmlRpc::XmlRpcValue::TypeDateTime:
+      return "date";
+    case XmlRpc::XmlRpcValue::TypeBase64:
+      return "binary";
+    case XmlRpc::XmlRpcValue::TypeArray:
+      return "list";
+    case XmlRpc::XmlRpcValue::TypeStruct:
+      return "dictionary";
+    default:
+      return "invalid";
   }
 }
 
@@ -29,13 +38,17 @@ const char* typeName(XmlRpc::XmlRpcValue::Type t) {
 std::string describe(XmlRpc::XmlRpcValue& v) {
   char buf[64];
   switch (v.getType()) {
-    case XmlRpc::XmlRpcValue::TypeBoolean: return bool(v) ? "true (bool)" : "false (bool)";
-    case XmlRpc::XmlRpcValue::TypeInt: return std::to_string(int(v)) + " (int)";
+    case XmlRpc::XmlRpcValue::TypeBoolean:
+      return bool(v) ? "true (bool)" : "false (bool)";
+    case XmlRpc::XmlRpcValue::TypeInt:
+      return std::to_string(int(v)) + " (int)";
     case XmlRpc::XmlRpcValue::TypeDouble:
       std::snprintf(buf, sizeof buf, "%.17g (double)", double(v));
       return buf;
-    case XmlRpc::XmlRpcValue::TypeString: return "'" + std::string(v) + "' (string)";
-    default: return std::string("a ") + typeName(v.getType());
+    case XmlRpc::XmlRpcValue::TypeString:
+      return "'" + std::string(v) + "' (string)";
+    default:
+      return std::string("a ") + typeName(v.getType());
   }
 }
 
@@ -116,7 +129,8 @@ uint64_t readUint64Param(const ros::NodeHandle& pnh, const std::string& name, ui
       }
       return x;
     }
-    default: fail(name, expected, v);
+    default:
+      fail(name, expected, v);
   }
 }
 
@@ -140,13 +154,14 @@ std::vector<int> readIntListParam(const ros::NodeHandle& pnh, const std::string&
                                   int lo, int hi) {
   XmlRpc::XmlRpcValue v;
   if (!pnh.getParam(name, v)) return def;
-  const std::string expected = "a non-empty list of integers in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+  const std::string expected =
+      "a non-empty list of integers in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
   if (v.getType() != XmlRpc::XmlRpcValue::TypeArray || v.size() == 0) fail(name, expected, v);
   std::vector<int> out;
   for (int i = 0; i < v.size(); ++i) {
     if (v[i].getType() != XmlRpc::XmlRpcValue::TypeInt || int(v[i]) < lo || int(v[i]) > hi)
-      fail(name + "[" + std::to_string(i) + "]", "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]",
-           v[i]);
+      fail(name + "[" + std::to_string(i) + "]",
+           "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]", v[i]);
     out.push_back(int(v[i]));
   }
   return out;

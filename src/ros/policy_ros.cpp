@@ -53,12 +53,12 @@ PolicyNodeConfig loadPolicyNodeConfig(const ros::NodeHandle& pnh) {
   if (c.transition_topic.empty()) throw ConfigError(paramLabel("transition_topic") + " is empty");
   if (c.info_topic.empty()) throw ConfigError(paramLabel("info_topic") + " is empty");
   if (c.transition_topic == c.info_topic)
-    throw ConfigError(paramLabel("info_topic") + " and " + paramLabel("transition_topic") + " are both " + c.info_topic);
+    throw ConfigError(paramLabel("info_topic") + " and " + paramLabel("transition_topic") + " are both " +
+                      c.info_topic);
   return c;
 }
 
-PolicyRos::PolicyRos(ros::NodeHandle nh, ros::NodeHandle pnh)
-    : nh_(nh), pnh_(pnh), config_(loadPolicyNodeConfig(pnh)) {
+PolicyRos::PolicyRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh), config_(loadPolicyNodeConfig(pnh)) {
   try {
     snap_ = readPolicy(Checkpoint::read(config_.policy));
   } catch (const std::exception& e) {
@@ -157,9 +157,10 @@ void PolicyRos::run(const std::function<bool()>& keep_going) {
     while (int(transition_pub_.getNumSubscribers()) < config_.wait_for_subscribers) {
       if (!ros::ok() || !keep_going()) return;
       if (ros::WallTime::now() > deadline)
-        throw std::runtime_error(config_.transition_topic + " has " + std::to_string(transition_pub_.getNumSubscribers()) +
-                            " subscribers after " + std::to_string(config_.connect_timeout) + " s, expected " +
-                            std::to_string(config_.wait_for_subscribers) + " (~wait_for_subscribers)");
+        throw std::runtime_error(config_.transition_topic + " has " +
+                                 std::to_string(transition_pub_.getNumSubscribers()) + " subscribers after " +
+                                 std::to_string(config_.connect_timeout) + " s, expected " +
+                                 std::to_string(config_.wait_for_subscribers) + " (~wait_for_subscribers)");
       ros::WallDuration(0.01).sleep();  // start-up only
     }
   }
@@ -233,8 +234,8 @@ void PolicyRos::run(const std::function<bool()>& keep_going) {
   publishInfo();
   double mean = 0;
   for (double r : returns_) mean += r / double(returns_.size());
-  ROS_INFO("%s: %zu episodes, mean return %.2f; info on %s", name.c_str(), returns_.size(), returns_.empty() ? 0.0 : mean,
-           config_.info_topic.c_str());
+  ROS_INFO("%s: %zu episodes, mean return %.2f; info on %s", name.c_str(), returns_.size(),
+           returns_.empty() ? 0.0 : mean, config_.info_topic.c_str());
   // Publishing is asynchronous: give the subscribers time to receive the tail of the stream.
   const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(config_.linger);
   while (ros::ok() && ros::WallTime::now() < end) ros::WallDuration(0.01).sleep();

@@ -9,12 +9,12 @@
 
 namespace gail_vr {
 
-RosExpert::RosExpert(ros::NodeHandle& nh, const std::string& service, int obs_dim, int act_dim,
-                     double connect_timeout, CallDeadline call_deadline)
+RosExpert::RosExpert(ros::NodeHandle& nh, const std::string& service, int obs_dim, int act_dim, double connect_timeout,
+                     CallDeadline call_deadline)
     : nh_(nh), service_(service), obs_dim_(obs_dim), act_dim_(act_dim), call_deadline_(std::move(call_deadline)) {
   if (!ros::service::waitForService(service_, ros::Duration(connect_timeout)))
-    throw SimulatorLost("the expert service " + service_ + " did not appear within " +
-                        std::to_string(connect_timeout) + " s (is a policy_node with ~serve true running?)");
+    throw SimulatorLost("the expert service " + service_ + " did not appear within " + std::to_string(connect_timeout) +
+                        " s (is a policy_node with ~serve true running?)");
   client_ = nh_.serviceClient<gail_vr::GetActions>(service_, true);
 }
 
@@ -37,8 +37,8 @@ void RosExpert::act(const Eigen::MatrixXd& raw_obs, Eigen::MatrixXd& actions) {
                         std::to_string(act_dim_) + " and " + std::to_string(expected));
   for (size_t i = 0; i < expected; ++i)
     if (!std::isfinite(srv.response.actions[i]))
-      throw SimulatorLost("the expert service " + service_ + " answered actions[" + std::to_string(i) + "] = " +
-                          std::to_string(srv.response.actions[i]) + ", expected a finite value");
+      throw SimulatorLost("the expert service " + service_ + " answered actions[" + std::to_string(i) +
+                          "] = " + std::to_string(srv.response.actions[i]) + ", expected a finite value");
   actions = Eigen::Map<const Eigen::MatrixXd>(srv.response.actions.data(), act_dim_, raw_obs.cols());
 }
 

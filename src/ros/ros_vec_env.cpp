@@ -50,8 +50,10 @@ RosVecEnv::RosVecEnv(ros::NodeHandle nh, const RosVecEnvConfig& config) : config
                           ", obs_dim " + std::to_string(r.obs_dim) + ", act_dim " + std::to_string(r.act_dim) +
                           " and " + std::to_string(r.action_low.size()) + "/" + std::to_string(r.action_high.size()) +
                           " action bounds: expected dimensions >= 1 and act_dim bounds each");
-    const Eigen::VectorXd low = Eigen::Map<const Eigen::VectorXd>(r.action_low.data(), Eigen::Index(r.action_low.size()));
-    const Eigen::VectorXd high = Eigen::Map<const Eigen::VectorXd>(r.action_high.data(), Eigen::Index(r.action_high.size()));
+    const Eigen::VectorXd low =
+        Eigen::Map<const Eigen::VectorXd>(r.action_low.data(), Eigen::Index(r.action_low.size()));
+    const Eigen::VectorXd high =
+        Eigen::Map<const Eigen::VectorXd>(r.action_high.data(), Eigen::Index(r.action_high.size()));
     if (k == 0) {
       task_ = r.task;
       obs_dim_ = int(r.obs_dim);
@@ -63,8 +65,8 @@ RosVecEnv::RosVecEnv(ros::NodeHandle nh, const RosVecEnvConfig& config) : config
                high != high_) {
       throw std::invalid_argument("simulator " + node->ns + " runs task '" + r.task + "' (obs " +
                                   std::to_string(r.obs_dim) + ", act " + std::to_string(r.act_dim) + "), but " +
-                                  nodes_[0]->ns + " runs '" + task_ + "' (obs " + std::to_string(obs_dim_) +
-                                  ", act " + std::to_string(act_dim_) + ")");
+                                  nodes_[0]->ns + " runs '" + task_ + "' (obs " + std::to_string(obs_dim_) + ", act " +
+                                  std::to_string(act_dim_) + ")");
     }
     node->first_env = num_envs_;
     node->num_envs = int(r.num_envs);
@@ -119,8 +121,8 @@ void RosVecEnv::stepRange(int first, const Eigen::MatrixXd& actions, StepResult&
 void RosVecEnv::startStep(int first, const Eigen::MatrixXd& actions) {
   const int n = int(actions.cols());
   if (actions.rows() != act_dim_)
-    throw std::invalid_argument("RosVecEnv: actions have " + std::to_string(actions.rows()) + " rows, expected act_dim " +
-                                std::to_string(act_dim_));
+    throw std::invalid_argument("RosVecEnv: actions have " + std::to_string(actions.rows()) +
+                                " rows, expected act_dim " + std::to_string(act_dim_));
   checkEnvRange(first, n, num_envs_);
   for (const Range& r : started_)
     if (first < r.first + r.count && r.first < first + n)
@@ -139,7 +141,8 @@ void RosVecEnv::startStep(int first, const Eigen::MatrixXd& actions) {
 }
 
 void RosVecEnv::finishStep(int first, StepResult& out) {
-  const auto range = std::find_if(started_.begin(), started_.end(), [first](const Range& r) { return r.first == first; });
+  const auto range =
+      std::find_if(started_.begin(), started_.end(), [first](const Range& r) { return r.first == first; });
   if (range == started_.end())
     throw std::logic_error("RosVecEnv::finishStep: no step of envs from " + std::to_string(first) + " was started");
   const int n = range->count;

@@ -128,7 +128,8 @@ SimulatorRosConfig loadSimulatorRosConfig(const ros::NodeHandle& pnh, const std:
       throw ConfigError("~model '" + s.model + "' is a URDF: use it with ~task 'urdf' (~task is '" + s.task + "')");
   } else if (s.task != "urdf") {
     if (s.model_dir.empty())
-      throw ConfigError("~model_dir: package gail_vr is not on ROS_PACKAGE_PATH and neither ~model_dir nor ~model is set");
+      throw ConfigError(
+          "~model_dir: package gail_vr is not on ROS_PACKAGE_PATH and neither ~model_dir nor ~model is set");
     const std::string path = defaultModelPath(s.model_dir, s.task);
     if (!readable(path))
       throw ConfigError("~task '" + s.task + "': no model at '" + path + "' (~model_dir '" + s.model_dir +
@@ -153,7 +154,8 @@ SimulatorRos::SimulatorRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::s
     env_ = std::make_unique<MujocoVecEnv>(config_.sim);
   } catch (const std::exception& e) {
     const std::string model = config_.sim.model.empty() ? "the task's own model" : "~model '" + config_.sim.model + "'";
-    throw ConfigError("cannot build the simulator for ~task '" + config_.sim.task + "' from " + model + ": " + e.what());
+    throw ConfigError("cannot build the simulator for ~task '" + config_.sim.task + "' from " + model + ": " +
+                      e.what());
   }
   const TaskInfo& info = env_->info();
   for (const std::string& w : info.warnings) ROS_WARN("%s: %s", pnh_.getNamespace().c_str(), w.c_str());
@@ -173,16 +175,17 @@ SimulatorRos::SimulatorRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::s
 
   ++ticks_;
   publishSideOutputs(true);  // the model pose before the first reset, and the first clock tick
-  const std::string viz =
-      config_.node.visualize ? "every " + std::to_string(config_.node.visualize_every) + " steps (at most " +
-                                   std::to_string(int(config_.node.max_rate)) + " Hz; at rest " +
-                                   std::to_string(int(config_.node.idle_rate)) + " Hz)"
-                             : "off";
-  ROS_INFO("%s: task %s, %d envs (obs %d, act %d, dt %g s, episodes of %d steps), seed %llu, %d threads, model %s; "
-           "visualization %s, clock %s",
-           pnh_.getNamespace().c_str(), info.task.c_str(), info.num_envs, info.obs_dim, info.act_dim, info.dt,
-           info.max_episode_steps, static_cast<unsigned long long>(config_.sim.seed), config_.sim.num_threads,
-           info.model_path.c_str(), viz.c_str(), config_.node.publish_clock ? "on" : "off");
+  const std::string viz = config_.node.visualize
+                              ? "every " + std::to_string(config_.node.visualize_every) + " steps (at most " +
+                                    std::to_string(int(config_.node.max_rate)) + " Hz; at rest " +
+                                    std::to_string(int(config_.node.idle_rate)) + " Hz)"
+                              : "off";
+  ROS_INFO(
+      "%s: task %s, %d envs (obs %d, act %d, dt %g s, episodes of %d steps), seed %llu, %d threads, model %s; "
+      "visualization %s, clock %s",
+      pnh_.getNamespace().c_str(), info.task.c_str(), info.num_envs, info.obs_dim, info.act_dim, info.dt,
+      info.max_episode_steps, static_cast<unsigned long long>(config_.sim.seed), config_.sim.num_threads,
+      info.model_path.c_str(), viz.c_str(), config_.node.publish_clock ? "on" : "off");
   if (!info.observation_names.empty()) {
     std::string obs;
     for (const std::string& n : info.observation_names) obs += (obs.empty() ? "" : ", ") + n;
@@ -295,14 +298,16 @@ void SimulatorRos::processRequests() {
 }
 
 void SimulatorRos::doStep(Request& r) {
-  if (!ready_) return reject(r, "no episode is running: call ~reset first (after the node starts or a simulation failure)");
+  if (!ready_)
+    return reject(r, "no episode is running: call ~reset first (after the node starts or a simulation failure)");
   if (!r.problem.empty()) return reject(r, r.problem);
   if (r.session != session_)
     return reject(r, "session " + std::to_string(r.session) + " is not the simulator's current one: another client " +
                          "has reset it since (or the batch is not from a client of this node); call ~reset");
   if (r.seq != expected_seq_)
-    return reject(r, "seq " + std::to_string(r.seq) + (r.seq < expected_seq_ ? " is stale or a duplicate" : " skips ahead") +
-                             ": expected " + std::to_string(expected_seq_) + " (the previous seq + 1)");
+    return reject(r, "seq " + std::to_string(r.seq) +
+                         (r.seq < expected_seq_ ? " is stale or a duplicate" : " skips ahead") + ": expected " +
+                         std::to_string(expected_seq_) + " (the previous seq + 1)");
   try {
     env_->stepRange(r.first_env, r.actions, batch_);
   } catch (const std::exception& e) {

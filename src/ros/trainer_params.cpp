@@ -77,8 +77,8 @@ TrainerRosConfig readTrainerTable(ParamTable& t, const ros::NodeHandle* pnh) {
   t.add("reward_clip", c.reward_clip, 1e-3, 1e9, L, "scaled rewards are clipped to +-this");
 
   t.add("discriminator/hidden", c.discriminator.hidden, 1, kMaxLayer, L, "the discriminator's hidden layer sizes");
-  t.addChoice("discriminator/activation", c.discriminator.activation, parseActivation, activationName, "tanh | relu",
-              L, "the discriminator's activation");
+  t.addChoice("discriminator/activation", c.discriminator.activation, parseActivation, activationName, "tanh | relu", L,
+              "the discriminator's activation");
   addOptimizer(t, "discriminator/", c.discriminator.optimizer, "discriminator");
   t.add("discriminator/gp_coef", c.discriminator.gp_coef, 0, 1e6, L, "gradient penalty weight (gail_gp, wgail)");
   t.add("discriminator/max_grad_norm", c.discriminator.max_grad_norm, 0, 1e6, L, "gradient-norm clip (0: none)");
@@ -91,8 +91,7 @@ TrainerRosConfig readTrainerTable(ParamTable& t, const ros::NodeHandle* pnh) {
   t.add("disc_epochs", c.disc_epochs, 1, 1000, L, "discriminator epochs per iteration");
   t.add("disc_minibatches", c.disc_minibatches, 1, 1 << 20, L, "discriminator minibatches per epoch");
   t.add("vr_lambda", c.vr_lambda, 0, 1e6, L, "weight of GAIL-VR's variance regularizer (> 0 for gail_vr)");
-  t.addChoice("vr_scale", c.vr_scale, parseVrScale, vrScaleName, "paper | per_step | log", L,
-              "the regularizer's form");
+  t.addChoice("vr_scale", c.vr_scale, parseVrScale, vrScaleName, "paper | per_step | log", L, "the regularizer's form");
   t.add("vr_center", c.vr_center, L, "regularize the variance of Rhat - V instead of its mean square");
 
   t.add("bc/epochs", c.bc.epochs, 0, 1 << 20, L, "behaviour-cloning epochs (bc; a warm start for the others)");
@@ -216,7 +215,8 @@ std::string learningParamChanges(const std::string& before, const std::string& n
   std::string out;
   for (const std::string& k : keys) {
     const auto x = a.find(k), y = b.find(k);
-    const std::string old_value = x == a.end() ? "(unset)" : x->second, new_value = y == b.end() ? "(unset)" : y->second;
+    const std::string old_value = x == a.end() ? "(unset)" : x->second,
+                      new_value = y == b.end() ? "(unset)" : y->second;
     if (old_value != new_value) out += (out.empty() ? "" : "; ") + k + ": " + old_value + " -> " + new_value;
   }
   return out;

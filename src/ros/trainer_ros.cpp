@@ -27,8 +27,9 @@ namespace {
 
 // What a checkpoint records of the demonstrations a session trained on.
 std::string demonstrationsId(const Demonstrations& demos) {
-  const uint64_t hash = fnv1a(reinterpret_cast<const char*>(demos.obs.data()), sizeof(double) * demos.obs.size()) ^
-                        fnv1a(reinterpret_cast<const char*>(demos.actions.data()), sizeof(double) * demos.actions.size());
+  const uint64_t hash =
+      fnv1a(reinterpret_cast<const char*>(demos.obs.data()), sizeof(double) * demos.obs.size()) ^
+      fnv1a(reinterpret_cast<const char*>(demos.actions.data()), sizeof(double) * demos.actions.size());
   char id[96];
   std::snprintf(id, sizeof id, "%zu trajectories, %ld pairs, fnv1a %016llx", demos.trajectories.size(),
                 long(demos.size()), (unsigned long long)hash);
@@ -121,7 +122,8 @@ Demonstrations TrainerRos::fetchDemonstrations() {
   // session scores itself against its own task's expert.
   const std::string& task = srv.response.dataset.task;
   if (task.empty() && !config_.node.demo_task_unchecked)
-    throw ConfigError(srv_name + " serves demonstrations that name no task (a bag without /expert/info, and the "
+    throw ConfigError(srv_name +
+                      " serves demonstrations that name no task (a bag without /expert/info, and the "
                       "demo_node without ~task): set the demo_node's ~task, or ~demo_task_unchecked: true here");
   if (!task.empty() && task != trainer_task_)
     throw ConfigError(srv_name + " serves demonstrations of task '" + task + "', this session runs '" + trainer_task_ +
@@ -163,15 +165,16 @@ void TrainerRos::publish(const IterationStats& s) {
   diagnostic_msgs::DiagnosticStatus st;
   st.name = ros::this_node::getName() + ": training";
   st.hardware_id = "gail_vr";
-  const bool finite = std::isfinite(s.d_loss) && std::isfinite(s.advantage_variance) && std::isfinite(s.ppo.value_loss) &&
-                      std::isfinite(s.off.critic_loss);
+  const bool finite = std::isfinite(s.d_loss) && std::isfinite(s.advantage_variance) &&
+                      std::isfinite(s.ppo.value_loss) && std::isfinite(s.off.critic_loss);
   const bool saturated = findAlgorithm(config_.trainer.algorithm).adversarial && s.disc_expert_accuracy > 0.99 &&
                          s.disc_policy_accuracy > 0.99;
-  st.level = !finite ? diagnostic_msgs::DiagnosticStatus::ERROR
-                     : saturated ? diagnostic_msgs::DiagnosticStatus::WARN : diagnostic_msgs::DiagnosticStatus::OK;
-  st.message = !finite ? "non-finite training statistics"
-                       : saturated ? "discriminator separates perfectly: the fake rewards carry little signal"
-                                   : "training";
+  st.level = !finite     ? diagnostic_msgs::DiagnosticStatus::ERROR
+             : saturated ? diagnostic_msgs::DiagnosticStatus::WARN
+                         : diagnostic_msgs::DiagnosticStatus::OK;
+  st.message = !finite     ? "non-finite training statistics"
+               : saturated ? "discriminator separates perfectly: the fake rewards carry little signal"
+                           : "training";
   auto kv = [&st](const std::string& k, double v) {
     diagnostic_msgs::KeyValue p;
     p.key = k;
@@ -277,7 +280,8 @@ int TrainerRos::run() {
       rc.step_timeout = o.step_timeout;
       auto ros_env = std::make_unique<RosVecEnv>(nh_, rc);
       if (!o.sim.task.empty() && o.sim.task != ros_env->task())
-        throw ConfigError(paramLabel("task") + " is '" + o.sim.task + "' but the simulators run '" + ros_env->task() + "'");
+        throw ConfigError(paramLabel("task") + " is '" + o.sim.task + "' but the simulators run '" + ros_env->task() +
+                          "'");
       trainer_task_ = ros_env->task();
       env = std::move(ros_env);
     }

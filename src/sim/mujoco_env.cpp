@@ -16,7 +16,8 @@ void throwingError(const char* msg) { throw std::runtime_error(std::string("MuJo
 // is only for a human, once per process to avoid flooding a log from a diverging env.
 void quietWarning(const char* msg) {
   static std::once_flag once;
-  std::call_once(once, [msg] { std::fprintf(stderr, "MuJoCo warning (further ones are counted, not printed): %s\n", msg); });
+  std::call_once(once,
+                 [msg] { std::fprintf(stderr, "MuJoCo warning (further ones are counted, not printed): %s\n", msg); });
 }
 }  // namespace
 

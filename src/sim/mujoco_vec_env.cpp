@@ -4,7 +4,6 @@
 #include <sstream>
 #include <stdexcept>
 
-
 namespace gail_vr {
 
 uint64_t envSeed(uint64_t seed, int e) {
@@ -19,9 +18,10 @@ void SimConfig::validate() const {
     if (!ok) throw std::invalid_argument("invalid simulator config: " + what);
   };
   require(num_envs >= 1 && num_envs <= 4096, "num_envs must be in [1, 4096], got " + std::to_string(num_envs));
-  require(num_threads >= 1 && num_threads <= 256, "num_threads must be in [1, 256], got " + std::to_string(num_threads));
-  require(max_episode_steps >= 0, "max_episode_steps must be >= 0 (0: the task's own), got " +
-                                      std::to_string(max_episode_steps));
+  require(num_threads >= 1 && num_threads <= 256,
+          "num_threads must be in [1, 256], got " + std::to_string(num_threads));
+  require(max_episode_steps >= 0,
+          "max_episode_steps must be >= 0 (0: the task's own), got " + std::to_string(max_episode_steps));
   require(frame_skip >= 1, "frame_skip must be >= 1");
   require(reset_noise_scale >= 0 && reset_noise_scale <= 100,
           "reset_noise_scale must be in [0, 100], got " + std::to_string(reset_noise_scale));
@@ -54,7 +54,7 @@ MujocoVecEnv::MujocoVecEnv(const SimConfig& config) : config_(config) {
   }
   for (int e = 0; e < config_.num_envs; ++e)
     envs_.push_back(std::make_unique<MujocoEnv>(model_, task, envSeed(config_.seed, e), config_.max_episode_steps,
-                                                 config_.reset_noise_scale));
+                                                config_.reset_noise_scale));
   pool_ = std::make_unique<ThreadPool>(std::min(config_.num_threads, config_.num_envs));
 
   const mjModel* m = model_.get();

@@ -58,8 +58,8 @@ double* copyClipped(const double* src, int n, double bound, double* dst) {
 
 double* copyRange(const double* src, int n, double* dst) { return std::copy(src, src + n, dst); }
 
-// The tasks' reset draws (uniform or normal noise of a task's scale), in a fixed order: all qpos entries first, then all
-// qvel entries. mj_resetData has already set qpos = qpos0 and qvel = 0.
+// The tasks' reset draws (uniform or normal noise of a task's scale), in a fixed order: all qpos entries first, then
+// all qvel entries. mj_resetData has already set qpos = qpos0 and qvel = 0.
 void addUniformQpos(const mjModel* m, mjData* d, Rng& rng, double scale) {
   for (int i = 0; i < m->nq; ++i) d->qpos[i] += rng.uniform(-scale, scale);
 }
@@ -78,8 +78,8 @@ int siteId(const mjModel* m, const char* name) { return mj_name2id(m, mjOBJ_SITE
 void requireSizes(const mjModel* m, const std::string& task, int nq, int nv, int nu) {
   if (m->nq != nq || m->nv != nv || m->nu != nu)
     throw std::invalid_argument("task " + task + " needs a model with nq=" + std::to_string(nq) +
-                                ", nv=" + std::to_string(nv) + ", nu=" + std::to_string(nu) + "; got nq=" +
-                                std::to_string(m->nq) + ", nv=" + std::to_string(m->nv) +
+                                ", nv=" + std::to_string(nv) + ", nu=" + std::to_string(nu) +
+                                "; got nq=" + std::to_string(m->nq) + ", nv=" + std::to_string(m->nv) +
                                 ", nu=" + std::to_string(m->nu));
 }
 void requireBody(const mjModel* m, const std::string& task, const char* name) {
@@ -463,8 +463,8 @@ public:
 // ------------------------------------------------------------------------------ registry
 
 std::vector<std::string> taskNames() {
-  return {"half_cheetah", "hopper", "walker2d", "ant", "swimmer", "reacher", "inverted_pendulum",
-          "inverted_double_pendulum"};
+  return {"half_cheetah", "hopper",  "walker2d",          "ant",
+          "swimmer",      "reacher", "inverted_pendulum", "inverted_double_pendulum"};
 }
 
 std::shared_ptr<const Task> makeTask(const std::string& name) {

@@ -2,6 +2,7 @@
 
 #include <urdf_parser/urdf_parser.h>
 
+#include <unistd.h>
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -9,7 +10,6 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
-#include <unistd.h>
 
 namespace gail_vr {
 
@@ -73,7 +73,8 @@ std::string resolveMesh(const std::string& urdf, const std::string& link, const 
 void replaceAttribute(std::string& text, const std::string& from, const std::string& to) {
   for (const char q : {'"', '\''}) {
     const std::string f = q + from + q, t = q + to + q;
-    for (size_t at = text.find(f); at != std::string::npos; at = text.find(f, at + t.size())) text.replace(at, f.size(), t);
+    for (size_t at = text.find(f); at != std::string::npos; at = text.find(f, at + t.size()))
+      text.replace(at, f.size(), t);
   }
 }
 
@@ -86,7 +87,8 @@ void keepMeshPaths(const std::string& path, std::string& urdf) {
   if (compiler != std::string::npos && compiler < urdf.find("</mujoco>", ext)) {
     const size_t strip = urdf.find("strippath", compiler);
     if (strip != std::string::npos && strip < urdf.find('>', compiler))
-      throw std::runtime_error("URDF '" + path + "': remove strippath from its <mujoco><compiler>: mesh paths are resolved here");
+      throw std::runtime_error("URDF '" + path +
+                               "': remove strippath from its <mujoco><compiler>: mesh paths are resolved here");
     urdf.insert(compiler + 9, " " + keep);
   } else if (ext != std::string::npos) {
     urdf.insert(ext + 8, "<compiler " + keep + "/>");
@@ -177,14 +179,15 @@ UrdfRobot readUrdf(const std::string& path, const UrdfOptions& options) {
   if (robot.joints.empty()) throw std::runtime_error("URDF '" + path + "' has no movable joint");
   for (const UrdfJoint& j : robot.joints) {
     if (j.mimic.empty()) continue;
-    const auto master = std::find_if(robot.joints.begin(), robot.joints.end(),
-                                     [&](const UrdfJoint& o) { return o.name == j.mimic; });
+    const auto master =
+        std::find_if(robot.joints.begin(), robot.joints.end(), [&](const UrdfJoint& o) { return o.name == j.mimic; });
     if (master == robot.joints.end() || !master->mimic.empty())
       throw std::runtime_error("URDF '" + path + "': joint '" + j.name + "' mimics '" + j.mimic +
                                "', which is not an actuated movable joint");
   }
   for (const auto& [name, a] : options.actuators) {
-    const auto j = std::find_if(robot.joints.begin(), robot.joints.end(), [&](const UrdfJoint& o) { return o.name == name; });
+    const auto j =
+        std::find_if(robot.joints.begin(), robot.joints.end(), [&](const UrdfJoint& o) { return o.name == name; });
     if (j == robot.joints.end() || !j->mimic.empty())
       throw std::runtime_error("URDF '" + path + "': actuator options for '" + name + "', which is no actuated joint");
     if (!(a.gear > 0) || !std::isfinite(a.gear))

@@ -53,12 +53,14 @@ int main(int argc, char** argv) {
   const int64_t& seed = cli.integer("seed", 1000, 0, INT64_MAX, "seed of the reset noise");
   const int64_t& stochastic = cli.integer("stochastic", 0, 0, 1, "1: sample actions instead of the mean");
   const std::string& model_dir = cli.option("model-dir", defaultModelDir(), "directory of the task models");
-  const std::string& expert_opt =
-      cli.option("expert", "", "expert checkpoint for the normalized score (default: the shipped data/experts/<task>.ck)");
+  const std::string& expert_opt = cli.option(
+      "expert", "", "expert checkpoint for the normalized score (default: the shipped data/experts/<task>.ck)");
   const int64_t& baselines = cli.integer("baselines", 1, 0, 1, "1: also evaluate the expert and a random policy");
-  const std::string& model = cli.option("model", "", "urdf task: the URDF file (package:// meshes need ROS_PACKAGE_PATH)");
+  const std::string& model =
+      cli.option("model", "", "urdf task: the URDF file (package:// meshes need ROS_PACKAGE_PATH)");
   const double& default_effort = cli.real("default-effort", 0, 0, 1e9, "urdf task: effort of joints without a limit");
-  const std::string& reference = cli.option("reference", "", "urdf task: demonstration bag to measure tracking against");
+  const std::string& reference =
+      cli.option("reference", "", "urdf task: demonstration bag to measure tracking against");
   const std::string& reference_format = cli.option("reference-format", "native", "native | joint_state");
   if (!cli.parse(argc, argv)) return cli.exitCode();
   try {
@@ -83,10 +85,11 @@ int main(int argc, char** argv) {
       MujocoVecEnv zero_env(sim);
       const double policy_error = trackingError(&snap, env, ref.set, k);
       const double zero_error = trackingError(nullptr, zero_env, ref.set, k);
-      std::printf("%s on %s: joint tracking error (RMS position) %.4f against %d episodes of %s; zero torque %.4f; "
-                  "ratio %.3f (seed %lld)\n",
-                  path.c_str(), env.info().model_path.c_str(), policy_error, k, reference.c_str(), zero_error,
-                  policy_error / zero_error, (long long)seed);
+      std::printf(
+          "%s on %s: joint tracking error (RMS position) %.4f against %d episodes of %s; zero torque %.4f; "
+          "ratio %.3f (seed %lld)\n",
+          path.c_str(), env.info().model_path.c_str(), policy_error, k, reference.c_str(), zero_error,
+          policy_error / zero_error, (long long)seed);
       return 0;
     }
     Rng rng{uint64_t(seed)};
@@ -96,8 +99,7 @@ int main(int argc, char** argv) {
     for (double v : r) var += (v - mean) * (v - mean) / double(r.size());
     for (size_t k = 0; k < r.size(); ++k) std::printf("episode %2zu  return %10.2f\n", k, r[k]);
     std::printf("%s on %s: mean return %.2f +- %.2f over %zu episodes (%s actions, seed %lld)\n", path.c_str(),
-                sim.task.c_str(), mean, std::sqrt(var), r.size(), stochastic ? "sampled" : "mean",
-                (long long)seed);
+                sim.task.c_str(), mean, std::sqrt(var), r.size(), stochastic ? "sampled" : "mean", (long long)seed);
     if (baselines) {
       // The same episodes (reset seed) for the expert and for uniform random actions.
       const std::string expert_path =
@@ -105,7 +107,8 @@ int main(int argc, char** argv) {
       PolicySnapshot expert = readPolicy(Checkpoint::read(expert_path));
       MujocoVecEnv expert_env(sim), random_env(sim);
       Rng expert_rng{uint64_t(seed)}, random_rng{uint64_t(seed)};
-      const std::vector<double> er = evaluatePolicy(expert.policy, expert.obs_norm, expert_env, int(episodes), true, expert_rng);
+      const std::vector<double> er =
+          evaluatePolicy(expert.policy, expert.obs_norm, expert_env, int(episodes), true, expert_rng);
       const std::vector<double> rr = evaluateRandom(random_env, int(episodes), random_rng);
       const double expert_mean = std::accumulate(er.begin(), er.end(), 0.0) / double(er.size());
       const double random_mean = std::accumulate(rr.begin(), rr.end(), 0.0) / double(rr.size());

@@ -16,8 +16,10 @@ int main(int argc, char** argv) {
   const std::string& task = cli.option("task", "inverted_double_pendulum", "task name");
   const std::string& output_opt = cli.option("output", "", "checkpoint path (empty: <task>_expert.ck)");
   const std::string& model_dir = cli.option("model-dir", defaultModelDir(), "directory of the task models");
-  const double& action_cost = cli.real("action-cost", 1.0, 1e-12, 1e12, "weight of a'a against s's in the regulator's cost");
-  const double& log_std = cli.real("log-std", -3.0, -20, 5, "log standard deviation of sampled actions (mean actions ignore it)");
+  const double& action_cost =
+      cli.real("action-cost", 1.0, 1e-12, 1e12, "weight of a'a against s's in the regulator's cost");
+  const double& log_std =
+      cli.real("log-std", -3.0, -20, 5, "log standard deviation of sampled actions (mean actions ignore it)");
   if (!cli.parse(argc, argv)) return cli.exitCode();
   const std::string output = output_opt.empty() ? task + "_expert.ck" : output_opt;
   try {

@@ -45,7 +45,8 @@ struct PdController {
   std::vector<int> qpos, dof;  // per actuator
   std::vector<double> target;
   double kp, kd;
-  PdController(const mjModel* m, std::vector<double> t, double kp_, double kd_) : target(std::move(t)), kp(kp_), kd(kd_) {
+  PdController(const mjModel* m, std::vector<double> t, double kp_, double kd_)
+      : target(std::move(t)), kp(kp_), kd(kd_) {
     if (int(target.size()) != m->nu)
       throw std::invalid_argument("--pd-target has " + std::to_string(target.size()) + " values, the robot has " +
                                   std::to_string(m->nu) + " actuated joints");
@@ -57,7 +58,8 @@ struct PdController {
   }
   Eigen::MatrixXd act(const mjModel* m, const Eigen::MatrixXd& obs) const {
     Eigen::MatrixXd u(m->nu, 1);
-    for (int a = 0; a < m->nu; ++a) u(a, 0) = kp * (target[size_t(a)] - obs(qpos[size_t(a)], 0)) - kd * obs(m->nq + dof[size_t(a)], 0);
+    for (int a = 0; a < m->nu; ++a)
+      u(a, 0) = kp * (target[size_t(a)] - obs(qpos[size_t(a)], 0)) - kd * obs(m->nq + dof[size_t(a)], 0);
     return u;
   }
 };
@@ -67,10 +69,12 @@ struct PdController {
 int main(int argc, char** argv) {
   Cli cli("record_demonstrations", "Records a policy checkpoint's episodes to a demonstration bag.");
   const std::string& path = cli.option("policy", "", "policy or trainer checkpoint (or --pd-target)");
-  const std::string& pd_target = cli.option("pd-target", "", "urdf task: a PD controller's joint targets, one per actuator");
+  const std::string& pd_target =
+      cli.option("pd-target", "", "urdf task: a PD controller's joint targets, one per actuator");
   const double& kp = cli.real("kp", 20, 0, 1e9, "--pd-target: position gain [N m / rad]");
   const double& kd = cli.real("kd", 2, 0, 1e9, "--pd-target: velocity gain [N m s / rad]");
-  const std::string& model = cli.option("model", "", "urdf task: the URDF file (package:// meshes need ROS_PACKAGE_PATH)");
+  const std::string& model =
+      cli.option("model", "", "urdf task: the URDF file (package:// meshes need ROS_PACKAGE_PATH)");
   const double& default_effort = cli.real("default-effort", 0, 0, 1e9, "urdf task: effort of joints without a limit");
   const int64_t& episodes = cli.integer("episodes", 10, 1, 1 << 20, "whole episodes to record");
   const std::string& output = cli.required("output", "bag file to write");
@@ -105,7 +109,8 @@ int main(int argc, char** argv) {
       task.env = std::make_unique<MujocoVecEnv>(task.sim);
       pd = std::make_unique<PdController>(task.env->model().get(), parseNumbers("pd-target", pd_target), kp, kd);
     }
-    for (const std::string& w : task.env->info().warnings) std::fprintf(stderr, "record_demonstrations: %s\n", w.c_str());
+    for (const std::string& w : task.env->info().warnings)
+      std::fprintf(stderr, "record_demonstrations: %s\n", w.c_str());
     const SimConfig& sim = task.sim;
     MujocoVecEnv& env = *task.env;
     if (sim.task == "urdf" && wopt.format == BagFormat::kJointState) {

@@ -49,24 +49,29 @@ int main(int argc, char** argv) {
   const int64_t& batch = cli.integer("batch", 2048, 1, 1 << 26, "ppo: samples per iteration (all envs)");
   const int64_t& epochs = cli.integer("epochs", 10, 1, 1000, "ppo: epochs per iteration");
   const int64_t& minibatches = cli.integer("minibatches", 32, 1, 1 << 20, "ppo: minibatches per epoch");
-  const double& lr = cli.real("lr", 3e-4, 1e-12, 10, "ppo: Adam learning rate of policy and critic (annealed linearly to 0)");
+  const double& lr =
+      cli.real("lr", 3e-4, 1e-12, 10, "ppo: Adam learning rate of policy and critic (annealed linearly to 0)");
   const double& clip = cli.real("clip", 0.2, 1e-6, 10, "ppo: clip range");
   const double& entropy = cli.real("entropy-coef", 0.0, -1, 1, "ppo: entropy bonus coefficient");
-  const double& init_log_std = cli.real("init-log-std", 0.0, -10, 5, "ppo: initial log standard deviation of the policy");
-  const double& min_log_std = cli.real("min-log-std", -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(), 5,
-                                       "ppo: floor on the policy's log standard deviation (-inf: none)");
-  const double& reset_noise_scale = cli.real("reset-noise-scale", 1.0, 0, 100,
-                                             "multiplies the task's reset noise in training (1: the task's own)");
-  const std::string& hidden = cli.option("hidden", "", "hidden layer sizes of policy and critic (empty: ppo 64,64, "
+  const double& init_log_std =
+      cli.real("init-log-std", 0.0, -10, 5, "ppo: initial log standard deviation of the policy");
+  const double& min_log_std =
+      cli.real("min-log-std", -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(), 5,
+               "ppo: floor on the policy's log standard deviation (-inf: none)");
+  const double& reset_noise_scale =
+      cli.real("reset-noise-scale", 1.0, 0, 100, "multiplies the task's reset noise in training (1: the task's own)");
+  const std::string& hidden = cli.option("hidden", "",
+                                         "hidden layer sizes of policy and critic (empty: ppo 64,64, "
                                          "sac and td3 256,256)");
   const std::string& activation = cli.option("activation", "", "tanh or relu (empty: ppo tanh, sac and td3 relu)");
   const int64_t& learning_starts = cli.integer("learning-starts", 10000, 0, int64_t(1) << 40,
                                                "sac, td3: env steps of random actions before the first update");
   const int64_t& updates_per_step = cli.integer("updates-per-step", 1, 1, 1000, "sac, td3: updates per env step");
   const int64_t& replay_size = cli.integer("replay-size", 1000000, 1, int64_t(1) << 32, "sac, td3: replay buffer size");
-  const std::string& init_from = cli.option("init-from", "",
-                                            "ppo: policy checkpoint to continue from (its layers must match --hidden and "
-                                            "--activation; the critic starts fresh)");
+  const std::string& init_from =
+      cli.option("init-from", "",
+                 "ppo: policy checkpoint to continue from (its layers must match --hidden and "
+                 "--activation; the critic starts fresh)");
   if (!cli.parse(argc, argv)) return cli.exitCode();
   const std::string output = output_opt.empty() ? task + "_expert.ck" : output_opt;
   try {

@@ -37,8 +37,8 @@ TEST(Airl, HandComputedTransition) {
   d.g().params() << 2, 3, 1;
   d.h().params() << 4, -1;
   Eigen::MatrixXd x;
-  d.pack(Eigen::MatrixXd::Constant(1, 2, 0.5), Eigen::MatrixXd::Constant(1, 2, -1.0), Eigen::MatrixXd::Constant(1, 2, 2.0),
-         Eigen::Vector2d(1.0, 0.0), Eigen::Vector2d(-0.7, -0.7), x);
+  d.pack(Eigen::MatrixXd::Constant(1, 2, 0.5), Eigen::MatrixXd::Constant(1, 2, -1.0),
+         Eigen::MatrixXd::Constant(1, 2, 2.0), Eigen::Vector2d(1.0, 0.0), Eigen::Vector2d(-0.7, -0.7), x);
   const Eigen::VectorXd f = d.f(x), r = d.reward(x);
   EXPECT_NEAR(f[0], 4.3, 1e-12);
   EXPECT_NEAR(r[0], 5.0, 1e-12);

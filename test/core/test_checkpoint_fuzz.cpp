@@ -165,17 +165,21 @@ TEST(CheckpointRead, HostileValuesAreRefusedNamingTheEntry) {
   };
   Eigen::VectorXd weights = good.get("policy", -1);
   weights[7] = nan;
-  expectRefused([&](Checkpoint& ck) { ck.put("policy", weights); }, "'policy' holds a non-finite value (nan at index 7)");
+  expectRefused([&](Checkpoint& ck) { ck.put("policy", weights); },
+                "'policy' holds a non-finite value (nan at index 7)");
   expectRefused([&](Checkpoint& ck) { ck.putDouble("obs_norm.clip", nan); }, "'obs_norm.clip' holds a non-finite");
   expectRefused([&](Checkpoint& ck) { ck.putDouble("obs_norm.clip", 0); }, "'obs_norm.clip' is 0.000000, expected > 0");
-  expectRefused([&](Checkpoint& ck) { ck.putDouble("obs_norm.count", -3); }, "'obs_norm.count' is -3.000000, expected >= 0");
+  expectRefused([&](Checkpoint& ck) { ck.putDouble("obs_norm.count", -3); },
+                "'obs_norm.count' is -3.000000, expected >= 0");
   expectRefused([&](Checkpoint& ck) { ck.put("obs_norm.m2", -good.get("obs_norm.m2", 2) - Eigen::VectorXd::Ones(2)); },
                 "'obs_norm.m2' holds a negative sum of squares");
-  expectRefused([&](Checkpoint& ck) { ck.putDouble("disc_opt.lr", inf); }, "'disc_opt.lr' holds a non-finite value (inf");
+  expectRefused([&](Checkpoint& ck) { ck.putDouble("disc_opt.lr", inf); },
+                "'disc_opt.lr' holds a non-finite value (inf");
   expectRefused([&](Checkpoint& ck) { ck.putInt("iteration", -1); }, "'iteration' is -1, expected a count >= 0");
   Eigen::VectorXd huge(4);
   huge << 2, 65536, 65536, 1;
-  expectRefused([&](Checkpoint& ck) { ck.put("policy.sizes", huge); }, "'policy' has 34 values, its layer sizes (policy.sizes) need");
+  expectRefused([&](Checkpoint& ck) { ck.put("policy.sizes", huge); },
+                "'policy' has 34 values, its layer sizes (policy.sizes) need");
   huge[1] = 1e300;
   expectRefused([&](Checkpoint& ck) { ck.put("policy.sizes", huge); }, "'policy.sizes' size 1 is");
   Eigen::VectorXd order = good.get("bc.train_order", -1);
@@ -206,24 +210,46 @@ TEST(CheckpointRead, FuzzedStructureEndsInATypedError) {
     if (at + sizeof value <= b.size()) std::memcpy(&b[at], &value, sizeof value);
   };
   const uint64_t lengths[] = {0, 1, 7, 8, 1u << 20, uint64_t(1) << 61, ~uint64_t(0), ~uint64_t(0) / 8 + 1};
-  const double values[] = {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(), -1.0,
-                           0.0, 1e300, -1e300, 65537.0, 0.5};
+  const double values[] = {std::numeric_limits<double>::quiet_NaN(),
+                           std::numeric_limits<double>::infinity(),
+                           -1.0,
+                           0.0,
+                           1e300,
+                           -1e300,
+                           65537.0,
+                           0.5};
   int loaded = 0, refused = 0;
   for (int trial = 0; trial < 3000; ++trial) {
     std::string b = original;
     const EntryLayout& e = entries[pick(entries.size())];
     switch (pick(9)) {
-      case 0: put(b, 12, uint32_t(pick(2 * entries.size() + 2))); break;              // entry count
-      case 1: put(b, e.name_len, uint32_t(pick(4) == 0 ? ~0u : pick(64))); break;     // name length
-      case 2: b[e.kind] = char(pick(256)); break;                                        // kind
-      case 3: put(b, e.length, lengths[pick(8)]); break;                                  // length
-      case 4: put(b, e.length, uint64_t(int64_t((e.end - e.payload)) + int64_t(pick(5)) - 2)); break;
+      case 0:
+        put(b, 12, uint32_t(pick(2 * entries.size() + 2)));
+        break;  // entry count
+      case 1:
+        put(b, e.name_len, uint32_t(pick(4) == 0 ? ~0u : pick(64)));
+        break;  // name length
+      case 2:
+        b[e.kind] = char(pick(256));
+        break;  // kind
+      case 3:
+        put(b, e.length, lengths[pick(8)]);
+        break;  // length
+      case 4:
+        put(b, e.length, uint64_t(int64_t((e.end - e.payload)) + int64_t(pick(5)) - 2));
+        break;
       case 5:  // a payload value
         if (e.end - e.payload >= 8) put(b, e.payload + 8 * pick((e.end - e.payload) / 8), values[pick(8)]);
         break;
-      case 6: b.erase(e.payload + pick(e.end - e.payload + 1), pick(16) + 1); break;  // cut bytes
-      case 7: b.erase(e.name_len, e.end - e.name_len); break;                            // drop an entry
-      case 8: b.insert(e.end, original, e.name_len, e.end - e.name_len); break;          // repeat an entry
+      case 6:
+        b.erase(e.payload + pick(e.end - e.payload + 1), pick(16) + 1);
+        break;  // cut bytes
+      case 7:
+        b.erase(e.name_len, e.end - e.name_len);
+        break;  // drop an entry
+      case 8:
+        b.insert(e.end, original, e.name_len, e.end - e.name_len);
+        break;  // repeat an entry
     }
     writeAll(path, resealed(b));
     try {

@@ -126,13 +126,13 @@ TEST_P(RegularizedLoss, GradientMatchesFiniteDifferences) {
   EXPECT_EQ(parseVrScale(vrScaleName(p.scale)), p.scale);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    ScalesAndLosses, RegularizedLoss,
-    ::testing::Values(Regularized{VrScale::Paper, DiscriminatorLoss::Bce, 0}, Regularized{VrScale::PerStep, DiscriminatorLoss::Bce, 0},
-                      Regularized{VrScale::Log, DiscriminatorLoss::Bce, 0},
-                      Regularized{VrScale::Paper, DiscriminatorLoss::Bce, 10},         // gail_gp
-                      Regularized{VrScale::PerStep, DiscriminatorLoss::Wasserstein, 10},  // wgail
-                      Regularized{VrScale::Log, DiscriminatorLoss::Wasserstein, 10}));
+INSTANTIATE_TEST_SUITE_P(ScalesAndLosses, RegularizedLoss,
+                         ::testing::Values(Regularized{VrScale::Paper, DiscriminatorLoss::Bce, 0},
+                                           Regularized{VrScale::PerStep, DiscriminatorLoss::Bce, 0},
+                                           Regularized{VrScale::Log, DiscriminatorLoss::Bce, 0},
+                                           Regularized{VrScale::Paper, DiscriminatorLoss::Bce, 10},  // gail_gp
+                                           Regularized{VrScale::PerStep, DiscriminatorLoss::Wasserstein, 10},  // wgail
+                                           Regularized{VrScale::Log, DiscriminatorLoss::Wasserstein, 10}));
 
 TEST(GailVr, UnknownScaleIsRefusedNamingIt) {
   try {

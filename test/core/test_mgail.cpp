@@ -34,7 +34,8 @@ TEST(ForwardModel, VectorJacobianProductsMatchFiniteDifferences) {
   Eigen::MatrixXd ds, da;
   m.vjp(s, a, v, ds, da);
   auto inner = [&] { return (v.array() * m.predict(s, a).array()).sum(); };
-  Eigen::VectorXd sv = Eigen::Map<Eigen::VectorXd>(s.data(), s.size()), av = Eigen::Map<Eigen::VectorXd>(a.data(), a.size());
+  Eigen::VectorXd sv = Eigen::Map<Eigen::VectorXd>(s.data(), s.size()),
+                  av = Eigen::Map<Eigen::VectorXd>(a.data(), a.size());
   const Eigen::VectorXd ns = numericalGradient(sv, [&] {
     s = Eigen::Map<Eigen::MatrixXd>(sv.data(), 3, 4);
     return inner();
@@ -75,7 +76,8 @@ double modelRolloutLoss(GaussianPolicy& policy, Discriminator& disc, ForwardMode
     Eigen::MatrixXd x(s.rows() + a.rows(), C);
     x << s, a;
     const Eigen::VectorXd z = disc.logits(x);
-    for (Eigen::Index c = 0; c < C; ++c) loss += std::pow(gamma, k) / double(C) * ch.valid[size_t(k)][c] * softplus(-z[c]);
+    for (Eigen::Index c = 0; c < C; ++c)
+      loss += std::pow(gamma, k) / double(C) * ch.valid[size_t(k)][c] * softplus(-z[c]);
     if (k + 1 == ch.horizon()) break;
     Eigen::MatrixXd next = model.predict(s, a) + corrections[size_t(k)];
     for (Eigen::Index c = 0; c < C; ++c)

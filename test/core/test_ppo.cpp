@@ -74,7 +74,9 @@ struct RandomRollout {
   RolloutBuffer buf;
 
   RandomRollout(uint64_t seed, const std::vector<int>& hidden, int num_steps)
-      : rng(seed), policy(3, 2, hidden, Activation::Tanh), value(layerSizes(3, hidden, 1), Activation::Tanh),
+      : rng(seed),
+        policy(3, 2, hidden, Activation::Tanh),
+        value(layerSizes(3, hidden, 1), Activation::Tanh),
         buf(4, num_steps, 3, 2) {
     policy.init(rng);
     value.initOrthogonal(rng, std::sqrt(2.0), 1.0);

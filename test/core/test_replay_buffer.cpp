@@ -110,14 +110,16 @@ TEST(ReplayBuffer, BadSizesAndCheckpointsAreRefusedNamingThem) {
     }
     return std::string();
   };
-  EXPECT_NE(refusal([](Checkpoint& c) { c.put("replay.obs", Eigen::VectorXd::Zero(9)); })
-                .find("entry 'replay.obs' has 9 values, expected 10"),
+  EXPECT_NE(refusal([](Checkpoint& c) {
+              c.put("replay.obs", Eigen::VectorXd::Zero(9));
+            }).find("entry 'replay.obs' has 9 values, expected 10"),
             std::string::npos);
   EXPECT_NE(refusal([](Checkpoint& c) { c.putInt("replay.capacity", 16); }).find("this run's buffer holds 8"),
             std::string::npos);
   EXPECT_NE(refusal([](Checkpoint& c) { c.putInt("replay.size", 9); }).find("do not describe a buffer"),
             std::string::npos);
-  EXPECT_NE(refusal([](Checkpoint& c) { c.put("replay.terminated", Eigen::VectorXd::Constant(5, 0.5)); })
-                .find("'replay.terminated' holds a flag other than 0 or 1"),
+  EXPECT_NE(refusal([](Checkpoint& c) {
+              c.put("replay.terminated", Eigen::VectorXd::Constant(5, 0.5));
+            }).find("'replay.terminated' holds a flag other than 0 or 1"),
             std::string::npos);
 }

@@ -96,8 +96,8 @@ TEST(VarianceTerm, GradientMatchesFiniteDifferencesOnRandomRollout) {
   for (bool centered : {false, true}) {
     const VarianceTerm t = varianceTerm(b, b.rewards, gamma, centered);
     Eigen::VectorXd r = b.rewards;
-    const Eigen::VectorXd numeric =
-        numericalGradient(r, [&] { return varianceTerm(b, r, gamma, centered).f; }, 1e-5);
+    const Eigen::VectorXd numeric = numericalGradient(
+        r, [&] { return varianceTerm(b, r, gamma, centered).f; }, 1e-5);
     EXPECT_LT(relativeError(t.g, numeric), 1e-9) << (centered ? "centered" : "plain");
   }
   // One more unit of reward on every step more than doubles the plain f (the mean square grows

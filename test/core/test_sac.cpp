@@ -66,7 +66,8 @@ TEST(Sac, CriticAndActorGradientsMatchFiniteDifferences) {
   for (int j = 0; j < 2; ++j) {
     sac.criticLossAndGrad(j, b, y);
     const Eigen::VectorXd analytic = sac.critic(j).grad();
-    const Eigen::VectorXd numeric = numericalGradient(sac.critic(j).params(), [&] { return sac.criticLossAndGrad(j, b, y); });
+    const Eigen::VectorXd numeric =
+        numericalGradient(sac.critic(j).params(), [&] { return sac.criticLossAndGrad(j, b, y); });
     EXPECT_LT(relativeError(analytic, numeric), 1e-7) << "critic " << j;
   }
   Eigen::VectorXd log_pi;

@@ -109,8 +109,8 @@ TEST(Session, AnEarlierRunsDirectoryIsRefusedOrSetAside) {
   h.warn = [&](const std::string& l) { warnings.push_back(l); };
   TrainingSession replacing(o, h);
   ASSERT_EQ(warnings.size(), 1u);
-  EXPECT_EQ(warnings[0], "overwrite: the earlier run's checkpoint.ck, progress.csv, result.txt moved to " + dir +
-                             "/replaced_1");
+  EXPECT_EQ(warnings[0],
+            "overwrite: the earlier run's checkpoint.ck, progress.csv, result.txt moved to " + dir + "/replaced_1");
   EXPECT_EQ(read(dir + "/replaced_1/result.txt"), result);
   EXPECT_EQ(read(dir + "/replaced_1/progress.csv"), csv);
   EXPECT_FALSE(std::ifstream(dir + "/result.txt").good());

@@ -50,7 +50,8 @@ TEST(SquashedGaussian, LogProbabilityIsTheChangeOfVariablesOfTheGaussian) {
 // from the smallest sample up to each decile's, it gives that decile's share of the samples.
 TEST(SquashedGaussian, TheSamplesHaveTheDensityItReports) {
   Rng rng(8);
-  SquashedGaussian head(1, {4}, Activation::Tanh, Eigen::VectorXd::Constant(1, -2.0), Eigen::VectorXd::Constant(1, 3.0));
+  SquashedGaussian head(1, {4}, Activation::Tanh, Eigen::VectorXd::Constant(1, -2.0),
+                        Eigen::VectorXd::Constant(1, 3.0));
   head.net().params().setZero();
   head.net().params()[head.net().numParams() - 2] = 0.4f;  // output bias: mean 0.4
   head.net().params()[head.net().numParams() - 1] = 0.1f;  // raw log-std: log_std = -5 + 3.5 (tanh 0.1 + 1)

@@ -127,7 +127,6 @@ TEST(Trainer, PpoLearnsThePointMassTask) {
   EXPECT_GT(ppo, 40.0);  // the PD expert reaches about 47, a uniform random policy about 14
 }
 
-
 // Imitation of the PD expert on the point mass, never seeing the true reward: each algorithm
 // reaches its normalized score (against 20 expert episodes and a uniform random policy) and the
 // statistics that show how. GAIL-VR, MGAIL and AIRL (f - log pi, with f = g + gamma h' - h, and
@@ -156,30 +155,30 @@ TEST_P(Imitation, ReachesTheScriptedExpertsScore) {
   IterationStats last;
   t.train([&](const IterationStats& s) { last = s; });
   const double score = (meanReturn(t, 7) - random) / (expert - random);
-  std::printf("%s point mass: normalized score %.3f after %lld steps (expert %.2f, random %.2f), d_loss %.3f, "
-              "vr %.4f, model loss %.2e, %lld labelled pairs\n",
-              c.name.c_str(), score, (long long)t.envSteps(), expert, random, last.d_loss, last.vr_term,
-              last.model_loss, (long long)last.dataset_pairs);
+  std::printf(
+      "%s point mass: normalized score %.3f after %lld steps (expert %.2f, random %.2f), d_loss %.3f, "
+      "vr %.4f, model loss %.2e, %lld labelled pairs\n",
+      c.name.c_str(), score, (long long)t.envSteps(), expert, random, last.d_loss, last.vr_term, last.model_loss,
+      (long long)last.dataset_pairs);
   EXPECT_GT(score, c.min_score);
   c.check(last);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Trainer, Imitation,
-    ::testing::Values(
-        ImitationCase{"gail_vr", "gail_vr", 20, 150000, 0.8, [](TrainerConfig&) {},
-                      [](const IterationStats& s) {
-                        EXPECT_TRUE(std::isfinite(s.d_loss));
-                        EXPECT_GT(s.vr_term, 0.0);
-                        EXPECT_GT(s.advantage_variance, 0.0);
-                      }},
-        ImitationCase{"mgail", "mgail", 20, 150000, 0.8, [](TrainerConfig&) {},
-                      [](const IterationStats& s) { EXPECT_LT(s.model_loss, 1e-2); }},
-        ImitationCase{"dagger", "dagger", 3, 8 * 128 * 10, 0.9},
-        ImitationCase{"airl", "airl", 20, 150000, 0.8},
-        ImitationCase{"airl_state_only", "airl", 20, 150000, 0.8,
-                      [](TrainerConfig& c) { c.airl_state_only = true; }}),
-    [](const ::testing::TestParamInfo<ImitationCase>& info) { return info.param.name; });
+INSTANTIATE_TEST_SUITE_P(Trainer, Imitation,
+                         ::testing::Values(ImitationCase{"gail_vr", "gail_vr", 20, 150000, 0.8, [](TrainerConfig&) {},
+                                                         [](const IterationStats& s) {
+                                                           EXPECT_TRUE(std::isfinite(s.d_loss));
+                                                           EXPECT_GT(s.vr_term, 0.0);
+                                                           EXPECT_GT(s.advantage_variance, 0.0);
+                                                         }},
+                                           ImitationCase{
+                                               "mgail", "mgail", 20, 150000, 0.8, [](TrainerConfig&) {},
+                                               [](const IterationStats& s) { EXPECT_LT(s.model_loss, 1e-2); }},
+                                           ImitationCase{"dagger", "dagger", 3, 8 * 128 * 10, 0.9},
+                                           ImitationCase{"airl", "airl", 20, 150000, 0.8},
+                                           ImitationCase{"airl_state_only", "airl", 20, 150000, 0.8,
+                                                         [](TrainerConfig& c) { c.airl_state_only = true; }}),
+                         [](const ::testing::TestParamInfo<ImitationCase>& info) { return info.param.name; });
 
 TEST(Trainer, SameSeedGivesBitwiseEqualParametersAndStatistics) {
   const Demonstrations demos = expertDemos(5, 5);
@@ -196,8 +195,7 @@ TEST(Trainer, SameSeedGivesBitwiseEqualParametersAndStatistics) {
       params.push_back(p);
       losses.push_back(loss_sum);
     }
-    EXPECT_EQ(std::memcmp(params[0].data(), params[1].data(), sizeof(double) * params[0].size()), 0)
-        << algo;
+    EXPECT_EQ(std::memcmp(params[0].data(), params[1].data(), sizeof(double) * params[0].size()), 0) << algo;
     EXPECT_EQ(std::memcmp(&losses[0], &losses[1], sizeof(double)), 0) << algo;
   }
 }
@@ -231,12 +229,12 @@ TEST(Trainer, EnvGroupsArePipelined) {
   Trainer t(c, env, &demos, 42);
   t.iterate();
   const std::vector<std::string> first_iteration(env.calls.begin(), env.calls.end());
-  EXPECT_EQ(first_iteration, (std::vector<std::string>{
-                                 "start 0+2", "start 2+2", "start 4+3",                      // t = 0
-                                 "finish 0", "start 0+2", "finish 2", "start 2+2", "finish 4", "start 4+3",  // 1
-                                 "finish 0", "start 0+2", "finish 2", "start 2+2", "finish 4", "start 4+3",  // 2
-                                 "finish 0", "start 0+2", "finish 2", "start 2+2", "finish 4", "start 4+3",  // 3
-                                 "finish 0", "finish 2", "finish 4"}));
+  EXPECT_EQ(first_iteration,
+            (std::vector<std::string>{"start 0+2", "start 2+2", "start 4+3",  // t = 0
+                                      "finish 0",  "start 0+2", "finish 2",  "start 2+2", "finish 4", "start 4+3",  // 1
+                                      "finish 0",  "start 0+2", "finish 2",  "start 2+2", "finish 4", "start 4+3",  // 2
+                                      "finish 0",  "start 0+2", "finish 2",  "start 2+2", "finish 4", "start 4+3",  // 3
+                                      "finish 0",  "finish 2",  "finish 4"}));
   env.calls.clear();
   t.iterate();
   EXPECT_EQ(env.calls, first_iteration);
@@ -396,7 +394,8 @@ TEST(Trainer, RewardNormalizationNames) {
     parseRewardNormalization("batch_std");
     FAIL() << "batch_std was accepted";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("'batch_std' (expected none, return_std or batch_return_std)"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("'batch_std' (expected none, return_std or batch_return_std)"),
+              std::string::npos)
         << e.what();
   }
 }
@@ -614,9 +613,7 @@ TEST(Trainer, AirlRewardFloorShiftsTheRolloutsRewards) {
 // with the same discriminator (seeded alike, the same rollout): the two rewards differ by exactly
 // the rollout's log pi.
 TEST(Trainer, AirlWithoutEntropyBonusRewardsFAlone) {
-  auto run = [](bool bonus) {
-    return firstAirlRollout([bonus](TrainerConfig& c) { c.airl_entropy_bonus = bonus; });
-  };
+  auto run = [](bool bonus) { return firstAirlRollout([bonus](TrainerConfig& c) { c.airl_entropy_bonus = bonus; }); };
   const RolloutBuffer logit = run(true), f = run(false);
   ASSERT_EQ(logit.raw_obs, f.raw_obs);
   EXPECT_GT(logit.log_probs.cwiseAbs().minCoeff(), 1e-3);
@@ -668,7 +665,6 @@ TEST(Trainer, AirlLearnedRewardIsServedToPpo) {
   std::remove(path.c_str());
 }
 
-
 // DAgger's beta schedule and dataset, counted: iteration i takes the expert's action with
 // probability beta_decay^(i-1), the expert labels every visited state, and every keep_every-th
 // step of each env joins the dataset (T = 128, keep_every 16: 8 per env whatever the offset).
@@ -709,8 +705,6 @@ TEST(Trainer, DaggerScheduleAndDatasetGrowth) {
   }
   EXPECT_EQ(expert.calls, 3 * 4 * 128);  // one call per step, for all envs at once
 }
-
-
 
 // vr_lambda on every adversarial algorithm: the regularizer changes what gail_gp's and wgail's
 // discriminators learn (and gail's: gail with it is gail_vr, bit for bit), and vr_term reports

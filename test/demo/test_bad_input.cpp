@@ -13,9 +13,9 @@
 #include <limits>
 
 #include "demo_test_util.h"
-#include "gail_vr/demo/episode_assembler.h"
 #include "gail_vr/core/rng.h"
 #include "gail_vr/demo/conversions.h"
+#include "gail_vr/demo/episode_assembler.h"
 #include "gail_vr/demo/serialized_lengths.h"
 
 using namespace gail_vr;
@@ -114,8 +114,10 @@ TEST(DemoBadInput, LengthsAreCheckedAgainstTheMessageSize) {
   const uint32_t huge = 0xffffffffu;
   std::memcpy(raw.data() + at, &huge, 4);
   const size_t remain = raw.size() - at - 4;
-  EXPECT_EQ(check.check(raw.data(), raw.size()), "field observation claims 4294967295 float64 values (34359738360 "
-                                                 "bytes), " + std::to_string(remain) + " bytes remain");
+  EXPECT_EQ(check.check(raw.data(), raw.size()),
+            "field observation claims 4294967295 float64 values (34359738360 "
+            "bytes), " +
+                std::to_string(remain) + " bytes remain");
   std::memcpy(raw.data() + at, &claimed, 4);
   raw.push_back(0);
   EXPECT_EQ(check.check(raw.data(), raw.size()), "field message 1 bytes after the last field");

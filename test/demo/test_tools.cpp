@@ -1,9 +1,9 @@
 // The built tools (inspect_demonstrations, record_demonstrations, evaluate_policy, train_expert,
 // lqr_expert): exit codes and output.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <fstream>
-#include <sys/stat.h>
 
 #include <cstdio>
 #include <string>
@@ -120,14 +120,18 @@ TEST(DemoTools, OptionsAreCheckedNamingTheOption) {
     std::string command, expect;
   };
   const std::vector<Case> cases = {
-      {kEvaluate + " --policy " + policy + " --episodes 2147483648", "option --episodes needs an integer in [1, 100000], got '2147483648'"},
-      {kEvaluate + " --policy " + policy + " --episodes 4294967297", "option --episodes needs an integer in [1, 100000]"},
-      {kEvaluate + " --policy " + policy + " --episodes 0", "option --episodes needs an integer in [1, 100000], got '0'"},
+      {kEvaluate + " --policy " + policy + " --episodes 2147483648",
+       "option --episodes needs an integer in [1, 100000], got '2147483648'"},
+      {kEvaluate + " --policy " + policy + " --episodes 4294967297",
+       "option --episodes needs an integer in [1, 100000]"},
+      {kEvaluate + " --policy " + policy + " --episodes 0",
+       "option --episodes needs an integer in [1, 100000], got '0'"},
       {kEvaluate + " --policy " + policy + " --episodes 99999999999999999999", "option --episodes needs an integer"},
       {kEvaluate + " --policy " + policy + " --stochastic 2", "option --stochastic needs an integer in [0, 1]"},
       {kEvaluate + " --episodes 3", "option --policy is required"},
       {kTrainExpert + " --task hopper --batch 0", "option --batch needs an integer in [1, 67108864], got '0'"},
-      {kTrainExpert + " --task hopper --init-log-std nan", "option --init-log-std needs a number in [-10, 5], got 'nan'"},
+      {kTrainExpert + " --task hopper --init-log-std nan",
+       "option --init-log-std needs a number in [-10, 5], got 'nan'"},
       {kTrainExpert + " --task hopper --entropy-coef nan", "option --entropy-coef needs a number in [-1, 1]"},
       {kTrainExpert + " --task hopper --gamma inf", "option --gamma needs a number in [1e-06, 1], got 'inf'"},
       {kTrainExpert + " --task hopper --epochs 2.5", "option --epochs needs an integer in [1, 1000], got '2.5'"},
@@ -244,9 +248,9 @@ TEST(DemoTools, RecordsAScriptedUrdfRobotAsJointStates) {
   const LoadedDemonstrations d = readDemonstrations(jointStateOptions(bag));
   ASSERT_EQ(d.set.trajectories.size(), 2u);
   EXPECT_EQ(d.set.size(), 100);
-  ASSERT_EQ(d.set.obsDim(), 8);  // 4 joints (the mimic finger included): position, velocity
-  ASSERT_EQ(d.set.actDim(), 3);  // 3 motors (the mimic finger has none)
-  EXPECT_NEAR(d.set.obs(0, 49), 1.0, 0.3);   // the shoulder went towards its target
+  ASSERT_EQ(d.set.obsDim(), 8);                           // 4 joints (the mimic finger included): position, velocity
+  ASSERT_EQ(d.set.actDim(), 3);                           // 3 motors (the mimic finger has none)
+  EXPECT_NEAR(d.set.obs(0, 49), 1.0, 0.3);                // the shoulder went towards its target
   EXPECT_NEAR(d.set.obs(3, 49), d.set.obs(2, 49), 1e-3);  // the fingers move together
   EXPECT_EQ(d.summary.policy, "pd-target 1.0,-1.2,0.03");
   rosbag::Bag b(bag, rosbag::bagmode::Read);
@@ -263,5 +267,6 @@ TEST(DemoTools, RecordsAScriptedUrdfRobotAsJointStates) {
   const ToolRun no_path = run("ROS_PACKAGE_PATH=/nonexistent " + kRecord + args +
                               " --default-effort 4 --pd-target 1,1,0 --output " + tempPath("y.bag"));
   EXPECT_EQ(no_path.exit_code, 1);
-  EXPECT_TRUE(contains(no_path.output, "names package 'gail_vr', which is not on the ROS package path")) << no_path.output;
+  EXPECT_TRUE(contains(no_path.output, "names package 'gail_vr', which is not on the ROS package path"))
+      << no_path.output;
 }

@@ -47,9 +47,9 @@ inline ::testing::AssertionResult sameSet(const Demonstrations& a, const Demonst
   for (size_t k = 0; k < a.trajectories.size(); ++k) {
     const Trajectory &x = a.trajectories[k], &y = b.trajectories[k];
     if (x.start != y.start || x.length != y.length || !sameBits(x.true_return, y.true_return))
-      return ::testing::AssertionFailure() << "trajectory " << k << ": start " << x.start << " length " << x.length
-                                           << " return " << x.true_return << " vs start " << y.start << " length "
-                                           << y.length << " return " << y.true_return;
+      return ::testing::AssertionFailure()
+             << "trajectory " << k << ": start " << x.start << " length " << x.length << " return " << x.true_return
+             << " vs start " << y.start << " length " << y.length << " return " << y.true_return;
   }
   return ::testing::AssertionSuccess();
 }

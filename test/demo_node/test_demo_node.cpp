@@ -25,8 +25,8 @@
 #include <mutex>
 #include <thread>
 
-#include "demo/demo_test_util.h"
 #include "child_process.h"
+#include "demo/demo_test_util.h"
 #include "demo_node/dataset_compare.h"
 #include "gail_vr/demo/conversions.h"
 #include "gail_vr/ros/msgs.h"
@@ -66,15 +66,16 @@ public:
   // (the node comes from a launch file).
   DemoNode(const std::string& name, const std::vector<std::string>& params, bool spawn = true) : name_("/" + name) {
     ros::NodeHandle nh;
-    set_sub_ = nh.subscribe<gail_vr::DemonstrationSet>(
-        name_ + "/demonstrations", 4,
-        boost::function<void(const gail_vr::DemonstrationSet::ConstPtr&)>(
-            [this](const gail_vr::DemonstrationSet::ConstPtr& m) {
-              std::lock_guard<std::mutex> lock(mutex_);
-              sets_.push_back(m);
-            }));
+    set_sub_ =
+        nh.subscribe<gail_vr::DemonstrationSet>(name_ + "/demonstrations", 4,
+                                                boost::function<void(const gail_vr::DemonstrationSet::ConstPtr&)>(
+                                                    [this](const gail_vr::DemonstrationSet::ConstPtr& m) {
+                                                      std::lock_guard<std::mutex> lock(mutex_);
+                                                      sets_.push_back(m);
+                                                    }));
     summary_sub_ = nh.subscribe<std_msgs::String>(
-        name_ + "/summary", 16, boost::function<void(const std_msgs::String::ConstPtr&)>([this](const std_msgs::String::ConstPtr& m) {
+        name_ + "/summary", 16,
+        boost::function<void(const std_msgs::String::ConstPtr&)>([this](const std_msgs::String::ConstPtr& m) {
           std::lock_guard<std::mutex> lock(mutex_);
           summaries_.push_back(m->data);
         }));
@@ -112,8 +113,8 @@ public:
       ++pending;
       sleepFor(0.05);
     }
-    EXPECT_TRUE(res.ok || !res.pending) << service() << " still pending after " << timeout << " s: "
-                                        << res.error_message;
+    EXPECT_TRUE(res.ok || !res.pending) << service() << " still pending after " << timeout
+                                        << " s: " << res.error_message;
     if (pending_answers) *pending_answers = pending;
     return res;
   }
@@ -204,9 +205,9 @@ void expectRejected(const std::string& tag, const std::vector<std::string>& para
 // --- file mode ----------------------------------------------------------------------------------
 
 TEST(DemoNodeFile, ServesTheSelectionBitForBit) {
-  DemoNode node(uniqueName("file"), {"_bags:=" + g_good, "_num_trajectories:=" + std::to_string(kNum),
-                                     "_subsample:=" + std::to_string(kSubsample), "_seed:=" + std::to_string(kSeed),
-                                     "_task:=hopper"});
+  DemoNode node(uniqueName("file"),
+                {"_bags:=" + g_good, "_num_trajectories:=" + std::to_string(kNum),
+                 "_subsample:=" + std::to_string(kSubsample), "_seed:=" + std::to_string(kSeed), "_task:=hopper"});
   ASSERT_TRUE(node.waitService(20)) << node.describe();
   const gail_vr::GetDemonstrations::Response r = node.waitFinal(20);
   ASSERT_TRUE(r.ok) << r.error_message << "\n" << node.describe();
@@ -236,7 +237,8 @@ TEST(DemoNodeFile, ServesTheSelectionBitForBit) {
                          << " pairs of episode " << k;
     EXPECT_EQ(t.length, (ep.obs.cols() - offset + kSubsample - 1) / kSubsample) << k;
     for (Eigen::Index j = 0; j < t.length; ++j) {
-      EXPECT_TRUE(sameBits(Eigen::MatrixXd(got.obs.col(t.start + j)), Eigen::MatrixXd(ep.obs.col(offset + j * kSubsample))))
+      EXPECT_TRUE(
+          sameBits(Eigen::MatrixXd(got.obs.col(t.start + j)), Eigen::MatrixXd(ep.obs.col(offset + j * kSubsample))))
           << "trajectory " << k << " pair " << j;
       EXPECT_TRUE(sameBits(Eigen::MatrixXd(got.actions.col(t.start + j)),
                            Eigen::MatrixXd(ep.actions.col(offset + j * kSubsample))))
@@ -303,11 +305,11 @@ TEST(DemoNodeLive, ReplayLaunchServesTheFileModeDataset) {
   const std::string name = uniqueName("live");
   DemoNode listener(name, {}, false);
   // The launch file starts demo_node (~live) as <demo_name> and `rosbag play` of the bag.
-  ChildProcess launch({"/usr/bin/python3", "/usr/bin/roslaunch", std::string(GAIL_VR_SOURCE_DIR) + "/launch/replay.launch",
-                       "bag:=" + g_good, "task:=hopper", "num_trajectories:=" + std::to_string(kNum),
-                       "subsample:=" + std::to_string(kSubsample), "seed:=" + std::to_string(kSeed), "delay:=1",
-                       "demo_name:=" + name},
-                      g_dir->file(name + "_launch.log"), 15);
+  ChildProcess launch(
+      {"/usr/bin/python3", "/usr/bin/roslaunch", std::string(GAIL_VR_SOURCE_DIR) + "/launch/replay.launch",
+       "bag:=" + g_good, "task:=hopper", "num_trajectories:=" + std::to_string(kNum),
+       "subsample:=" + std::to_string(kSubsample), "seed:=" + std::to_string(kSeed), "delay:=1", "demo_name:=" + name},
+      g_dir->file(name + "_launch.log"), 15);
   ASSERT_TRUE(listener.waitService(30)) << launch.describe();
   gail_vr::GetDemonstrations::Response first;
   ASSERT_TRUE(listener.call(first));
@@ -402,9 +404,7 @@ TEST(DemoNodeBadInput, TruncatedFile) {
 
 TEST(DemoNodeBadInput, EmptyBag) {
   const std::string path = g_dir->file("empty.bag");
-  {
-    rosbag::Bag bag(path, rosbag::bagmode::Write);
-  }
+  { rosbag::Bag bag(path, rosbag::bagmode::Write); }
   expectRejected("empty", {"_bags:=" + path}, {path, kTransition, "empty"});
 }
 

@@ -32,11 +32,11 @@
 
 #include "child_process.h"
 #include "demo_node/dataset_compare.h"
-#include "ros/sim_client.h"
 #include "gail_vr/core/policy_io.h"
 #include "gail_vr/core/trainer.h"
 #include "gail_vr/demo/bag_reader.h"
 #include "gail_vr/sim/mujoco_vec_env.h"
+#include "ros/sim_client.h"
 
 #ifndef GAIL_VR_POLICY_NODE
 #error "GAIL_VR_POLICY_NODE must name the policy_node binary"
@@ -73,13 +73,13 @@ public:
           transitions_.push_back(m);
         }),
         ros::VoidPtr(), ros::TransportHints().tcpNoDelay());
-    info_sub_ = nh.subscribe<gail_vr::DemonstrationInfo>(
-        info_topic, 4,
-        boost::function<void(const gail_vr::DemonstrationInfo::ConstPtr&)>(
-            [this](const gail_vr::DemonstrationInfo::ConstPtr& m) {
-              std::lock_guard<std::mutex> lock(mutex_);
-              infos_.push_back(m);
-            }));
+    info_sub_ =
+        nh.subscribe<gail_vr::DemonstrationInfo>(info_topic, 4,
+                                                 boost::function<void(const gail_vr::DemonstrationInfo::ConstPtr&)>(
+                                                     [this](const gail_vr::DemonstrationInfo::ConstPtr& m) {
+                                                       std::lock_guard<std::mutex> lock(mutex_);
+                                                       infos_.push_back(m);
+                                                     }));
   }
   std::vector<gail_vr::Transition::ConstPtr> transitions() {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -281,10 +281,10 @@ TEST(PolicyNode, PublishesEnvZeroBitForBitWithTheBagClock) {
 
 TEST(PolicyNode, SigintInEndlessModeStillPublishesTheInfo) {
   StreamListener listener("/endless/transition", "/endless/info");
-  auto node = startPolicyNode("policy_endless", {"_policy:=" + kHopper, "_sim_namespace:=" + g_sim_ns, "_episodes:=0",
-                                                 "_stochastic:=true", "_seed:=3", "_transition_topic:=/endless/transition",
-                                                 "_info_topic:=/endless/info", "_wait_for_subscribers:=1",
-                                                 "_linger:=0.5"});
+  auto node =
+      startPolicyNode("policy_endless", {"_policy:=" + kHopper, "_sim_namespace:=" + g_sim_ns, "_episodes:=0",
+                                         "_stochastic:=true", "_seed:=3", "_transition_topic:=/endless/transition",
+                                         "_info_topic:=/endless/info", "_wait_for_subscribers:=1", "_linger:=0.5"});
   const double end = wallNow() + 60;
   while (listener.lastEpisode() < 2 && wallNow() < end && node->running()) sleepFor(0.02);
   ASSERT_GE(listener.lastEpisode(), 2u) << node->describe();
@@ -320,9 +320,13 @@ TEST(PolicyNode, BadParametersExitAtStart) {
       {"policy_no_policy", {"_sim_namespace:=" + g_sim_ns}, 2, "~policy is required"},
       {"policy_missing_ck", {"_policy:=" + g_dir->file("none.ck"), "_sim_namespace:=" + g_sim_ns}, 2, "none.ck"},
       {"policy_wrong_task", {"_policy:=" + kHopper, "_sim_namespace:=" + g_sim_ns, "_task:=walker2d"}, 2, "walker2d"},
-      {"policy_no_sim", {"_policy:=" + kHopper, "_sim_namespace:=/no_such_sim", "_connect_timeout:=0.5"}, 1,
+      {"policy_no_sim",
+       {"_policy:=" + kHopper, "_sim_namespace:=/no_such_sim", "_connect_timeout:=0.5"},
+       1,
        "/no_such_sim"},
-      {"policy_typo", {"_policy:=" + kHopper, "_sim_namespace:=" + g_sim_ns, "_episode:=3"}, 2,
+      {"policy_typo",
+       {"_policy:=" + kHopper, "_sim_namespace:=" + g_sim_ns, "_episode:=3"},
+       2,
        "unknown parameter ~episode (a typo?"},
   };
   std::vector<std::unique_ptr<ChildProcess>> nodes;
@@ -339,8 +343,8 @@ TEST(PolicyNode, BadParametersExitAtStart) {
 
 TEST(RecordDemosLaunch, RecordedBagValidatesAndEqualsTheInProcessRecording) {
   const std::string bag = g_dir->file("recorded.bag");
-  ChildProcess launch({"/usr/bin/python3", "/usr/bin/roslaunch", kSource + "/launch/record_demos.launch", "task:=hopper",
-                       "episodes:=2", "seed:=1000", "output:=" + bag, "sim_name:=record_sim_test"},
+  ChildProcess launch({"/usr/bin/python3", "/usr/bin/roslaunch", kSource + "/launch/record_demos.launch",
+                       "task:=hopper", "episodes:=2", "seed:=1000", "output:=" + bag, "sim_name:=record_sim_test"},
                       g_dir->file("record_demos_launch.log"), 30);
   ASSERT_TRUE(launch.wait(90)) << launch.describe();
   EXPECT_EQ(launch.status(), 0) << launch.describe();

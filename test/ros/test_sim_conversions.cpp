@@ -98,10 +98,12 @@ TEST(SimConversions, ActionShapeIsChecked) {
   ASSERT_EQ(actionsFromMsg(msg, 4, 3, out), "");
   EXPECT_TRUE(bitwiseEqual(out, a));
   EXPECT_EQ(actionsFromMsg(msg, 5, 3, out), "") << "envs [0, 4) of a simulator of 5 envs";
-  EXPECT_EQ(actionsFromMsg(msg, 3, 3, out), "envs [first_env, first_env + num_envs) = [0, 4) is not a non-empty range of the simulator's 3 envs");
+  EXPECT_EQ(actionsFromMsg(msg, 3, 3, out),
+            "envs [first_env, first_env + num_envs) = [0, 4) is not a non-empty range of the simulator's 3 envs");
   msg.first_env = 2;
   EXPECT_EQ(actionsFromMsg(msg, 6, 3, out), "");
-  EXPECT_EQ(actionsFromMsg(msg, 5, 3, out), "envs [first_env, first_env + num_envs) = [2, 6) is not a non-empty range of the simulator's 5 envs");
+  EXPECT_EQ(actionsFromMsg(msg, 5, 3, out),
+            "envs [first_env, first_env + num_envs) = [2, 6) is not a non-empty range of the simulator's 5 envs");
   msg.first_env = 0xffffffffu;  // no wrap-around in the range check
   EXPECT_NE(actionsFromMsg(msg, 5, 3, out), "");
   msg.first_env = 0;
@@ -143,7 +145,8 @@ TEST(SimVisualizer, HopperMarkers) {
   // foot_geom: fromto (-0.26 0 0.1) (0.13 0 0.1): ends at x = -0.26 and 0.13.
   std::set<double> foot_ends;
   for (const Marker& mk : a.markers)
-    if (mk.header.frame_id == "foot" && mk.type == Marker::SPHERE) foot_ends.insert(std::round(mk.pose.position.x * 1e9) / 1e9);
+    if (mk.header.frame_id == "foot" && mk.type == Marker::SPHERE)
+      foot_ends.insert(std::round(mk.pose.position.x * 1e9) / 1e9);
   EXPECT_EQ(foot_ends, (std::set<double>{-0.26, 0.13}));
   std::set<int> ids;
   for (size_t k = 1; k < a.markers.size(); ++k) {
@@ -176,7 +179,8 @@ TEST(SimVisualizer, EveryShapeAndUnnamedBodies) {
   const std::vector<std::string> frames = bodyFrames(m, "p/");
   EXPECT_EQ(frames, (std::vector<std::string>{"p/world", "p/body_1", "p/named"}));
   const visualization_msgs::MarkerArray a = geomMarkers(m, frames);
-  ASSERT_EQ(a.markers.size(), 7u);  // DELETEALL, plane, box, sphere, ellipsoid, cylinder, mesh (the invisible sphere is skipped)
+  ASSERT_EQ(a.markers.size(),
+            7u);  // DELETEALL, plane, box, sphere, ellipsoid, cylinder, mesh (the invisible sphere is skipped)
   EXPECT_EQ(a.markers[1].type, Marker::CUBE);
   EXPECT_DOUBLE_EQ(a.markers[1].scale.x, 100.0);  // infinite plane drawn 50 m each way
   EXPECT_EQ(a.markers[2].type, Marker::CUBE);

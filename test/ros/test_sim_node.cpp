@@ -1,6 +1,6 @@
 // rostest client of sim_node (test/ros/sim_node.test): the lock-step protocol is bitwise the
-// in-process MujocoVecEnv (whole batches, and ranges pipelined through RosVecEnv), malformed batches are rejected without a state change, the
-// visualization of env 0 matches the simulated state, /clock is monotonic across resets,
+// in-process MujocoVecEnv (whole batches, and ranges pipelined through RosVecEnv), malformed batches are rejected
+// without a state change, the visualization of env 0 matches the simulated state, /clock is monotonic across resets,
 // diverging envs (an unstable model, node started by the test) are reported and reset exactly
 // as in-process, and a bad parameter makes the node exit at start naming it.
 //
@@ -19,15 +19,15 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
-#include <sstream>
 #include <memory>
 #include <mutex>
 #include <set>
+#include <sstream>
 
+#include "child_process.h"
 #include "gail_vr/ros/ros_vec_env.h"
 #include "gail_vr/ros/sim_conversions.h"
 #include "gail_vr/sim/mujoco_vec_env.h"
-#include "child_process.h"
 #include "sim_client.h"
 
 #ifndef GAIL_VR_MODEL_DIR
@@ -61,7 +61,8 @@ Eigen::MatrixXd randomActions(Rng& rng, int act_dim, int n) {
   if (std::memcmp(msg.data(), ref.data(), sizeof(double) * msg.size()) != 0) {
     for (size_t k = 0; k < msg.size(); ++k)
       if (std::memcmp(&msg[k], ref.data() + k, sizeof(double)) != 0)
-        return ::testing::AssertionFailure() << what << "[" << k << "] is " << msg[k] << ", in-process " << ref.data()[k];
+        return ::testing::AssertionFailure()
+               << what << "[" << k << "] is " << msg[k] << ", in-process " << ref.data()[k];
   }
   return ::testing::AssertionSuccess();
 }
@@ -244,8 +245,10 @@ TEST(SimNode, MalformedBatchesAreRejectedWithoutStateChange) {
     EXPECT_EQ(r->session, b.msg.session ? b.msg.session : g_sim->session()) << b.what << ": the reply is the sender's";
     EXPECT_EQ(r->first_env, b.msg.first_env) << b.what << ": the reply names the batch's envs";
     for (const std::string& s : b.expect)
-      EXPECT_NE(r->error_message.find(s), std::string::npos) << b.what << ": '" << r->error_message << "' lacks '" << s << "'";
-    EXPECT_TRUE(r->obs.empty() && r->reward.empty() && r->final_obs.empty()) << b.what << ": an error reply carries no state";
+      EXPECT_NE(r->error_message.find(s), std::string::npos)
+          << b.what << ": '" << r->error_message << "' lacks '" << s << "'";
+    EXPECT_TRUE(r->obs.empty() && r->reward.empty() && r->final_obs.empty())
+        << b.what << ": an error reply carries no state";
   }
   // Nothing was stepped: the next good batches are exactly the in-process ones.
   for (int k = 0; k < 3; ++k) ASSERT_NO_FATAL_FAILURE(good());
@@ -293,10 +296,12 @@ TEST(SimNode, PipelinedRangesAreBitwiseTheInProcessEnv) {
   Eigen::MatrixXd obs_remote, obs_local;
   remote.reset(obs_remote);
   local.reset(obs_local);
-  ASSERT_TRUE(sameBits("reset obs", std::vector<double>(obs_remote.data(), obs_remote.data() + obs_remote.size()), obs_local));
+  ASSERT_TRUE(
+      sameBits("reset obs", std::vector<double>(obs_remote.data(), obs_remote.data() + obs_remote.size()), obs_local));
 
   auto same = [](const StepResult& a, const StepResult& b) {
-    return a.obs.size() == b.obs.size() && std::memcmp(a.obs.data(), b.obs.data(), sizeof(double) * a.obs.size()) == 0 &&
+    return a.obs.size() == b.obs.size() &&
+           std::memcmp(a.obs.data(), b.obs.data(), sizeof(double) * a.obs.size()) == 0 &&
            std::memcmp(a.final_obs.data(), b.final_obs.data(), sizeof(double) * a.obs.size()) == 0 &&
            std::memcmp(a.reward.data(), b.reward.data(), sizeof(double) * a.reward.size()) == 0 &&
            a.terminated == b.terminated && a.truncated == b.truncated && a.diverged == b.diverged;
@@ -338,10 +343,11 @@ TEST(SimNode, RobotAtRestIsShownAndStepsAreRateLimited) {
   ros::NodeHandle nh;
   std::mutex mu;
   std::vector<sensor_msgs::JointState::ConstPtr> got;
-  ros::Subscriber js = nh.subscribe<sensor_msgs::JointState>("/joint_states", 1000, [&](const sensor_msgs::JointState::ConstPtr& m) {
-    std::lock_guard<std::mutex> l(mu);
-    got.push_back(m);
-  });
+  ros::Subscriber js =
+      nh.subscribe<sensor_msgs::JointState>("/joint_states", 1000, [&](const sensor_msgs::JointState::ConstPtr& m) {
+        std::lock_guard<std::mutex> l(mu);
+        got.push_back(m);
+      });
   const ros::WallTime connect_end = ros::WallTime::now() + ros::WallDuration(10);
   while (js.getNumPublishers() == 0 && ros::WallTime::now() < connect_end) ros::WallDuration(0.01).sleep();
   ASSERT_GT(js.getNumPublishers(), 0u);
@@ -386,10 +392,11 @@ TEST(SimNode, VisualizationOfEnv0) {
   std::mutex mu;
   sensor_msgs::JointState::ConstPtr joints;
   visualization_msgs::MarkerArray::ConstPtr markers;
-  ros::Subscriber js = nh.subscribe<sensor_msgs::JointState>("/joint_states", 10, [&](const sensor_msgs::JointState::ConstPtr& m) {
-    std::lock_guard<std::mutex> l(mu);
-    joints = m;
-  });
+  ros::Subscriber js =
+      nh.subscribe<sensor_msgs::JointState>("/joint_states", 10, [&](const sensor_msgs::JointState::ConstPtr& m) {
+        std::lock_guard<std::mutex> l(mu);
+        joints = m;
+      });
   ros::Subscriber ms = nh.subscribe<visualization_msgs::MarkerArray>(
       g_sim_ns + "/markers", 1, [&](const visualization_msgs::MarkerArray::ConstPtr& m) {
         std::lock_guard<std::mutex> l(mu);
@@ -454,7 +461,8 @@ TEST(SimNode, VisualizationOfEnv0) {
   }
   EXPECT_TRUE(tf_matched || tf_error.empty()) << "world -> torso: " << tf_error;
   EXPECT_TRUE(tf_matched) << "world -> torso is (" << torso.transform.translation.x << ", "
-                          << torso.transform.translation.z << "), env 0 has (" << d->qpos[0] << ", " << d->qpos[1] << ")";
+                          << torso.transform.translation.z << "), env 0 has (" << d->qpos[0] << ", " << d->qpos[1]
+                          << ")";
   EXPECT_NEAR(torso.transform.translation.y, 0.0, 1e-12);
   EXPECT_TRUE(tf_buffer.canTransform("world", "foot", ros::Time(0), ros::Duration(2.0))) << "no chain world -> foot";
 
@@ -548,8 +556,8 @@ TEST(SimNode, DivergingEnvsAreReportedAndResetLikeInProcess) {
   c.seed = 3;
   MujocoVecEnv local(c);
   ros::NodeHandle nh;
-  test::ChildProcess node({GAIL_VR_SIM_NODE, "__name:=sim_diverge", "_task:=hopper", "_model:=" + path,
-                          "_num_envs:=2", "_seed:=3", "_visualize:=false"});
+  test::ChildProcess node({GAIL_VR_SIM_NODE, "__name:=sim_diverge", "_task:=hopper", "_model:=" + path, "_num_envs:=2",
+                           "_seed:=3", "_visualize:=false"});
   test::SimClient sim(nh, "/sim_diverge");
   ASSERT_EQ(sim.waitReady(20), "");
   ASSERT_NO_FATAL_FAILURE(resetBoth(sim, local, c.seed));
@@ -577,9 +585,10 @@ TEST(SimNode, HelpAndDescribeListEveryParameter) {
   for (const char* name : {"~task ", "~num_envs ", "~actuators ", "~frame_prefix ", "~allow_unknown ", "~describe "})
     EXPECT_NE(out.find(name), std::string::npos) << name << " missing:\n" << out;
   EXPECT_NE(out.find("int, default 1, [1, 4096], plumbing"), std::string::npos) << out;
-  ASSERT_EQ(runCommand("timeout 20 " GAIL_VR_SIM_NODE " __name:=described_sim _describe:=true _num_envs:=3 2>&1 </dev/null",
-                       out),
-            0)
+  ASSERT_EQ(
+      runCommand("timeout 20 " GAIL_VR_SIM_NODE " __name:=described_sim _describe:=true _num_envs:=3 2>&1 </dev/null",
+                 out),
+      0)
       << out;
   EXPECT_NE(out.find("/described_sim parameters:"), std::string::npos) << out;
   EXPECT_NE(out.find("~num_envs"), std::string::npos) << out;
@@ -603,13 +612,14 @@ TEST(SimNode, BadParameterExitsAtStartNamingIt) {
       {"_actuators/elbow/gear:=2 _task:=hopper _nested/key:=1", "unknown parameter ~nested/key"},
       // The URDF loader's message, its package:// meshes resolved through the ROS package path.
       {"_task:=urdf _model:=" GAIL_VR_MODEL_DIR "/../test/urdf/gripper_arm.urdf",
-       "joint 'elbow' has no positive effort limit: give it one in the URDF, or a default effort (sim_node ~default_effort"},
+       "joint 'elbow' has no positive effort limit: give it one in the URDF, or a default effort (sim_node "
+       "~default_effort"},
   };
   int k = 0;
   for (const Case& c : cases) {
     std::string out;
-    const std::string cmd = "timeout 20 " GAIL_VR_SIM_NODE " __name:=bad_sim_" + std::to_string(k++) + " " + c.args +
-                            " 2>&1 </dev/null";
+    const std::string cmd =
+        "timeout 20 " GAIL_VR_SIM_NODE " __name:=bad_sim_" + std::to_string(k++) + " " + c.args + " 2>&1 </dev/null";
     const int status = runCommand(cmd, out);
     EXPECT_EQ(status, 2) << cmd << "\n" << out;  // a bad parameter, as every node's
     EXPECT_NE(out.find(c.expect), std::string::npos) << cmd << ": output lacks '" << c.expect << "':\n" << out;

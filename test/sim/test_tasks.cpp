@@ -105,9 +105,12 @@ double clip10(double v) { return std::min(std::max(v, -10.0), 10.0); }
 double qposValue(int i) { return (i % 2 ? -1.0 : 1.0) * 0.05 * (i + 1); }
 double qvelValue(int i) {
   switch (i % 3) {
-    case 0: return 15.0 + i;
-    case 1: return -12.5 - i;
-    default: return 0.3 * (i + 1);
+    case 0:
+      return 15.0 + i;
+    case 1:
+      return -12.5 - i;
+    default:
+      return 0.3 * (i + 1);
   }
 }
 void setRecognizableState(Sim& s) {
@@ -274,9 +277,9 @@ void checkClippedPlanarWalker(const std::string& name, int nq) {
   for (int i = 0; i < nq - 1; ++i) EXPECT_EQ(o[i], s.m->qpos0[i + 1] + qposValue(i + 1)) << name << " " << i;
   EXPECT_EQ(o[0], 1.25 - 0.1) << name << ": obs[0] is the torso height";
   for (int i = 0; i < nq; ++i) EXPECT_EQ(o[nq - 1 + i], clip10(qvelValue(i))) << name << " " << i;
-  EXPECT_EQ(o[nq - 1], 10.0) << name;       // qvel[0] = 15 clipped
-  EXPECT_EQ(o[nq], -10.0) << name;          // qvel[1] = -13.5 clipped
-  EXPECT_EQ(o[nq + 1], 0.3 * 3) << name;    // qvel[2] = 0.9 unclipped
+  EXPECT_EQ(o[nq - 1], 10.0) << name;     // qvel[0] = 15 clipped
+  EXPECT_EQ(o[nq], -10.0) << name;        // qvel[1] = -13.5 clipped
+  EXPECT_EQ(o[nq + 1], 0.3 * 3) << name;  // qvel[2] = 0.9 unclipped
 }
 TEST(Observe, HopperQpos1PlusClippedQvel) { checkClippedPlanarWalker("hopper", 6); }
 TEST(Observe, Walker2dQpos1PlusClippedQvel) { checkClippedPlanarWalker("walker2d", 9); }
@@ -292,7 +295,7 @@ TEST(Observe, AntQpos2PlusQvelUnclipped) {
   EXPECT_DOUBLE_EQ(o[0], 0.75 + 0.15);  // torso z
   double qn = 0;
   for (int i = 3; i < 7; ++i) qn += sq(s.m->qpos0[i] + qposValue(i));
-  EXPECT_NEAR(o[1], (1.0 - 0.2) / std::sqrt(qn), 1e-15);  // quaternion w
+  EXPECT_NEAR(o[1], (1.0 - 0.2) / std::sqrt(qn), 1e-15);                // quaternion w
   for (int i = 5; i < 13; ++i) EXPECT_EQ(o[i], qposValue(i + 2)) << i;  // hinge angles
   for (int i = 0; i < 14; ++i) EXPECT_EQ(o[13 + i], qvelValue(i)) << i;
 }
@@ -436,7 +439,8 @@ TEST(Reward, InvertedDoublePendulumFromTipSiteAndVelocitiesAfterTheStep) {
   for (int k = 0; k < 3; ++k) {
     const TaskStep r = s.step({0.7});
     const double* tip = s.d->site_xpos + 3 * mj_name2id(s.m.get(), mjOBJ_SITE, "tip");
-    const double expected = 10.0 - (0.01 * sq(tip[0]) + sq(tip[2] - 2)) - (1e-3 * sq(s.d->qvel[1]) + 5e-3 * sq(s.d->qvel[2]));
+    const double expected =
+        10.0 - (0.01 * sq(tip[0]) + sq(tip[2] - 2)) - (1e-3 * sq(s.d->qvel[1]) + 5e-3 * sq(s.d->qvel[2]));
     EXPECT_DOUBLE_EQ(r.reward, expected) << k;
     EXPECT_FALSE(r.terminated) << k;
     EXPECT_GT(tip[2], 1.0);
@@ -454,8 +458,8 @@ TEST(Reward, HealthyRewardIsPaidOnTheTerminatingStep) {
     int z_index;
     double z, healthy, weight;
   };
-  for (const Case& c : {Case{"hopper", 1, 0.5, 1.0, 1e-3}, Case{"walker2d", 1, 0.5, 1.0, 1e-3},
-                        Case{"ant", 2, 0.1, 1.0, 0.5}}) {
+  for (const Case& c :
+       {Case{"hopper", 1, 0.5, 1.0, 1e-3}, Case{"walker2d", 1, 0.5, 1.0, 1e-3}, Case{"ant", 2, 0.1, 1.0, 0.5}}) {
     Sim s(c.task, /*frozen=*/true);
     s.set({{c.z_index, c.z}}, {{0, 0.6}});
     std::vector<double> a(s.nu(), 0.8);
@@ -549,14 +553,16 @@ TEST(Termination, InvertedDoublePendulumTipHeight) {
   bool found = false;
   for (int k = 0; k < 128 && !found; ++k) {
     f.set({{2, q2}});
-    if (tipZ(f) == 1.0) found = true;
-    else q2 = std::nextafter(q2, 10.0);
+    if (tipZ(f) == 1.0)
+      found = true;
+    else
+      q2 = std::nextafter(q2, 10.0);
   }
   ASSERT_TRUE(found) << "no q2 with tip z exactly 1";
   probe("inverted_double_pendulum", {{2, q2}}, {}, true, rule);
   probe("inverted_double_pendulum", {{2, q2 - 1e-9}}, {}, false, rule);  // tip higher
-  probe("inverted_double_pendulum", {{1, 2.0}}, {}, true, rule);  // fallen
-  probe("inverted_double_pendulum", {}, {}, false, rule);        // upright
+  probe("inverted_double_pendulum", {{1, 2.0}}, {}, true, rule);         // fallen
+  probe("inverted_double_pendulum", {}, {}, false, rule);                // upright
 }
 
 TEST(Termination, HalfCheetahSwimmerAndReacherNeverTerminate) {
@@ -588,7 +594,8 @@ NoiseStats collectNoise(Sim& s, int resets, uint64_t seed) {
     // quaternion (ant), which is MuJoCo's business, not the task's.
     mj_resetData(s.m.get(), s.d.get());
     s.task->resetNoise(s.m.get(), s.d.get(), rng, 1.0);
-    for (int i = 0; i < s.nq(); ++i) st.max_abs_qpos_dev = std::max(st.max_abs_qpos_dev, std::fabs(s.d->qpos[i] - s.m->qpos0[i]));
+    for (int i = 0; i < s.nq(); ++i)
+      st.max_abs_qpos_dev = std::max(st.max_abs_qpos_dev, std::fabs(s.d->qpos[i] - s.m->qpos0[i]));
     for (int i = 0; i < s.nv(); ++i) {
       st.max_abs_qvel = std::max(st.max_abs_qvel, std::fabs(s.d->qvel[i]));
       st.qvel_sum += s.d->qvel[i];
@@ -604,8 +611,8 @@ TEST(ResetNoise, UniformTasksStayWithinScaleAndUseIt) {
     const char* task;
     double scale;
   };
-  for (const Case& c : {Case{"hopper", 5e-3}, Case{"walker2d", 5e-3}, Case{"swimmer", 0.1},
-                        Case{"inverted_pendulum", 0.01}}) {
+  for (const Case& c :
+       {Case{"hopper", 5e-3}, Case{"walker2d", 5e-3}, Case{"swimmer", 0.1}, Case{"inverted_pendulum", 0.01}}) {
     Sim s(c.task);
     const NoiseStats st = collectNoise(s, 200, 11);
     EXPECT_LE(st.max_abs_qpos_dev, c.scale) << c.task;

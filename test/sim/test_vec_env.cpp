@@ -120,8 +120,8 @@ TEST(MujocoVecEnv, AutoResetReturnsTheTrueFinalObservationAndTruncatesAtTheLimit
   env.step(act, s);
   EXPECT_EQ(s.truncated[0], 1);
   EXPECT_EQ(s.terminated[0], 0);
-  EXPECT_EQ(env.env(0).episodeStep(), 0);  // reset
-  EXPECT_TRUE(bitwiseEqual(s.final_obs, u.obs));   // the true last observation of the episode
+  EXPECT_EQ(env.env(0).episodeStep(), 0);                  // reset
+  EXPECT_TRUE(bitwiseEqual(s.final_obs, u.obs));           // the true last observation of the episode
   EXPECT_FALSE(bitwiseEqual(s.obs.col(0), u.obs.col(0)));  // the next episode's first
 }
 
@@ -309,12 +309,11 @@ TEST(UrdfTask, ArmLoadsWithTheFileJointNamesLimitsAndEffortMotors) {
   Eigen::MatrixXd a = Eigen::MatrixXd::Zero(3, 2);
   a(2, 0) = 5.0;  // elbow torque moves env 0's elbow, not env 1's
   for (int t = 0; t < 20; ++t) env.step(a, s);
-  EXPECT_GT(s.obs(2, 0), 1.0);              // the elbow swung (to its 2.4 rad limit)
-  EXPECT_LT(std::abs(s.obs(2, 1)), 0.1);    // the unactuated arm barely moved
+  EXPECT_GT(s.obs(2, 0), 1.0);            // the elbow swung (to its 2.4 rad limit)
+  EXPECT_LT(std::abs(s.obs(2, 1)), 0.1);  // the unactuated arm barely moved
   EXPECT_EQ(s.reward[0], 0.0);
   EXPECT_THROW(readUrdf("/nonexistent.urdf"), std::runtime_error);
 }
-
 
 // ---------------------------------------------------------------- a real robot description
 // test/urdf/gripper_arm.urdf: package:// STL meshes, a fixed joint, a continuous joint without an
@@ -389,7 +388,8 @@ TEST(UrdfTask, RealDescriptionLoadsWithMeshesFixedMimicAndDefaultEffort) {
   }
   EXPECT_DOUBLE_EQ(m->actuator_gear[6 * 2], 2.0);
   ASSERT_EQ(env.info().warnings.size(), 1u);
-  EXPECT_NE(env.info().warnings[0].find("joint 'elbow' has no effort limit: using the default effort 4"), std::string::npos);
+  EXPECT_NE(env.info().warnings[0].find("joint 'elbow' has no effort limit: using the default effort 4"),
+            std::string::npos);
 
   // The right finger follows the left one; the hanging arm swings with a shoulder torque.
   Eigen::MatrixXd obs;
@@ -422,14 +422,16 @@ TEST(UrdfTask, UnusableDescriptionsAreRefusedNamingWhatAndWhere) {
   const EditedArm dae("meshes/forearm.stl", "meshes/forearm.dae");
   const std::string e2 = urdfError(dae.path, armOptions());
   EXPECT_NE(e2.find("link 'forearm': collision mesh 'package://gail_vr/test/urdf/meshes/forearm.dae' is COLLADA"),
-            std::string::npos) << e2;
+            std::string::npos)
+      << e2;
   EXPECT_NE(e2.find("convert it to STL"), std::string::npos) << e2;
 
   const EditedArm missing("package://gail_vr/test/urdf/meshes/forearm.stl", "meshes/nothing.stl");
   const std::string e3 = urdfError(missing.path, armOptions());
   EXPECT_NE(e3.find("collision mesh 'meshes/nothing.stl' resolves to '" + missing.dir +
                     "/meshes/nothing.stl', which cannot be read"),
-            std::string::npos) << e3;
+            std::string::npos)
+      << e3;
 
   // A relative path is the URDF's directory's; file:// and absolute paths are taken as they are.
   const EditedArm relative("package://gail_vr/test/urdf/meshes/", "meshes/");
@@ -477,9 +479,11 @@ TEST(UrdfTask, FuzzedDescriptionsLoadOrAreRefused) {
   text << std::ifstream(arm.path).rdbuf();
   const std::string original = text.str();
   std::vector<size_t> values;  // where each attribute value starts (after =")
-  for (size_t at = original.find("=\""); at != std::string::npos; at = original.find("=\"", at + 2)) values.push_back(at + 2);
+  for (size_t at = original.find("=\""); at != std::string::npos; at = original.find("=\"", at + 2))
+    values.push_back(at + 2);
   ASSERT_GT(values.size(), 40u);
-  const char* odd[] = {"nan", "-1", "1e308", "", "abc", "0", "&quot;", "-inf", "1 2", "0 0 0 0", "&lt;", "999999999999"};
+  const char* odd[] = {"nan",    "-1",   "1e308", "",        "abc",  "0",
+                       "&quot;", "-inf", "1 2",   "0 0 0 0", "&lt;", "999999999999"};
   UrdfOptions no_ros = armOptions();
   no_ros.package_path = [](const std::string&) { return std::string(); };
   Rng rng(7);

@@ -85,19 +85,19 @@ TEST(Rviz, TrainLaunchShowsTheHopperOfTheSession) {
   auto socket = [&] { return "/tmp/.X11-unix/X" + std::to_string(display); };
   while (test::fileExists(socket()) || test::fileExists("/tmp/.X" + std::to_string(display) + "-lock")) ++display;
   const std::string name = ":" + std::to_string(display);
-  test::ChildProcess xvfb({"/usr/bin/Xvfb", name, "-screen", "0", "1280x1024x24", "-nolisten", "tcp", "+extension", "GLX"},
-                          dir / "xvfb.log");
-  ASSERT_TRUE(test::waitUntil([&] { return test::fileExists(socket()) || !xvfb.running(); }, 20))
-      << xvfb.describe();
+  test::ChildProcess xvfb(
+      {"/usr/bin/Xvfb", name, "-screen", "0", "1280x1024x24", "-nolisten", "tcp", "+extension", "GLX"},
+      dir / "xvfb.log");
+  ASSERT_TRUE(test::waitUntil([&] { return test::fileExists(socket()) || !xvfb.running(); }, 20)) << xvfb.describe();
   ASSERT_TRUE(xvfb.running()) << xvfb.describe();
   setenv("DISPLAY", name.c_str(), 1);
   setenv("LIBGL_ALWAYS_SOFTWARE", "1", 1);
 
   // The session runs until the test stops it; rviz is part of the launch file.
-  test::ChildProcess launch({"/usr/bin/python3", "/usr/bin/roslaunch", std::string(GAIL_VR_SOURCE_DIR) + "/launch/train.launch",
-                             "task:=hopper", "rviz:=true", "num_envs:=2", "total_env_steps:=100000000",
-                             "output_dir:=" + dir.path() + "/run"},
-                            dir / "roslaunch.log", 20);
+  test::ChildProcess launch(
+      {"/usr/bin/python3", "/usr/bin/roslaunch", std::string(GAIL_VR_SOURCE_DIR) + "/launch/train.launch",
+       "task:=hopper", "rviz:=true", "num_envs:=2", "total_env_steps:=100000000", "output_dir:=" + dir.path() + "/run"},
+      dir / "roslaunch.log", 20);
   const std::string shot = dir / "screen.xwd";
   Image img;
   std::string problem = "no screen captured";

@@ -60,9 +60,9 @@ private:
 };
 
 ChildProcess startSim(const std::string& name, const TempDir& dir) {
-  return ChildProcess({GAIL_VR_SIM_NODE, "__name:=" + name, "_task:=hopper", "_num_envs:=2", "_seed:=1",
-                       "_visualize:=false"},
-                      dir / "sim.log");
+  return ChildProcess(
+      {GAIL_VR_SIM_NODE, "__name:=" + name, "_task:=hopper", "_num_envs:=2", "_seed:=1", "_visualize:=false"},
+      dir / "sim.log");
 }
 
 bool servicesUp(const std::vector<std::string>& services) {
@@ -159,9 +159,9 @@ TEST(StalledPeers, SimulatorStoppedBeforeItsReset) {
   const bool asked = test::waitUntil([&] { return !g_stall_on_demonstrations || !trainer.running(); }, 60);
   g_stall_on_demonstrations = nullptr;
   ASSERT_TRUE(asked && trainer.running()) << "no demonstrations asked for:\n" << trainer.describe();
-  ASSERT_NO_FATAL_FAILURE(expectStopped(
-      trainer, stall.since(), kStepTimeout,
-      {"simulator /stall_sim_reset: /stall_sim_reset/reset did not answer within ~step_timeout 3 s"}));
+  ASSERT_NO_FATAL_FAILURE(
+      expectStopped(trainer, stall.since(), kStepTimeout,
+                    {"simulator /stall_sim_reset: /stall_sim_reset/reset did not answer within ~step_timeout 3 s"}));
   EXPECT_FALSE(test::fileExists(dir / "checkpoint.ck")) << "nothing was trained";
 }
 
@@ -201,18 +201,18 @@ TEST(StalledPeers, DemoNodeStoppedWhenAsked) {
 
 TEST(StalledPeers, DaggerExpertStoppedAfterAnIteration) {
   TestDir dir("gail_vr_test_stall_expert");
-  ChildProcess expert({GAIL_VR_POLICY_NODE, "__name:=stall_expert", "_policy:=" + kSource + "/data/experts/hopper.ck",
-                       "_serve:=true"},
-                      dir / "expert.log");
+  ChildProcess expert(
+      {GAIL_VR_POLICY_NODE, "__name:=stall_expert", "_policy:=" + kSource + "/data/experts/hopper.ck", "_serve:=true"},
+      dir / "expert.log");
   ASSERT_TRUE(servicesUp({"/stall_expert/get_actions"})) << expert.describe();
   Stall stall(expert);
   ChildProcess trainer = startTrainer("stall_trainer_expert", "/stall_dagger_template", dir,
                                       {{"expert_service", std::string("/stall_expert/get_actions")}});
   ASSERT_TRUE(firstIteration(trainer, dir)) << trainer.describe();
   stall.stop();
-  ASSERT_NO_FATAL_FAILURE(expectStopped(
-      trainer, stall.since(), kStepTimeout,
-      {"dagger's expert: /stall_expert/get_actions did not answer within ~step_timeout 3 s"}));
+  ASSERT_NO_FATAL_FAILURE(
+      expectStopped(trainer, stall.since(), kStepTimeout,
+                    {"dagger's expert: /stall_expert/get_actions did not answer within ~step_timeout 3 s"}));
   expectFailureCheckpoint(dir, trainer.log());
 }
 

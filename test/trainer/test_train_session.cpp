@@ -42,7 +42,7 @@ using test::waitUntil;
 
 namespace {
 
-const std::string kTrainer = "/trainer";           // the launched session's trainer
+const std::string kTrainer = "/trainer";  // the launched session's trainer
 const std::string kDemoService = "/demo/get_demonstrations";
 
 // Everything the launched trainer published, as received.
@@ -117,27 +117,32 @@ ros::Subscriber subscribe(ros::NodeHandle& nh, const std::string& topic,
 }
 
 void subscribeSession(ros::NodeHandle& nh) {
-  g_subs.push_back(subscribe<gail_vr::TrainingStats>(nh, kTrainer + "/stats", [](const gail_vr::TrainingStats::ConstPtr& m) {
-    std::lock_guard<std::mutex> l(g_rx.mu);
-    g_rx.stats.push_back(*m);
-  }));
-  g_subs.push_back(subscribe<gail_vr::RewardStats>(nh, kTrainer + "/rewards", [](const gail_vr::RewardStats::ConstPtr& m) {
-    std::lock_guard<std::mutex> l(g_rx.mu);
-    g_rx.rewards.push_back(*m);
-  }));
-  g_subs.push_back(subscribe<std_msgs::Float64>(nh, kTrainer + "/advantage_variance", [](const std_msgs::Float64::ConstPtr& m) {
-    std::lock_guard<std::mutex> l(g_rx.mu);
-    g_rx.advantage_variance.push_back(m->data);
-  }));
+  g_subs.push_back(
+      subscribe<gail_vr::TrainingStats>(nh, kTrainer + "/stats", [](const gail_vr::TrainingStats::ConstPtr& m) {
+        std::lock_guard<std::mutex> l(g_rx.mu);
+        g_rx.stats.push_back(*m);
+      }));
+  g_subs.push_back(
+      subscribe<gail_vr::RewardStats>(nh, kTrainer + "/rewards", [](const gail_vr::RewardStats::ConstPtr& m) {
+        std::lock_guard<std::mutex> l(g_rx.mu);
+        g_rx.rewards.push_back(*m);
+      }));
+  g_subs.push_back(
+      subscribe<std_msgs::Float64>(nh, kTrainer + "/advantage_variance", [](const std_msgs::Float64::ConstPtr& m) {
+        std::lock_guard<std::mutex> l(g_rx.mu);
+        g_rx.advantage_variance.push_back(m->data);
+      }));
   g_subs.push_back(subscribe<std_msgs::Float64>(nh, kTrainer + "/d_loss", [](const std_msgs::Float64::ConstPtr& m) {
     std::lock_guard<std::mutex> l(g_rx.mu);
     g_rx.d_loss.push_back(m->data);
   }));
-  g_diag_sub = subscribe<diagnostic_msgs::DiagnosticArray>(nh, "/diagnostics", [](const diagnostic_msgs::DiagnosticArray::ConstPtr& m) {
-    std::lock_guard<std::mutex> l(g_rx.mu);
-    for (const auto& s : m->status)
-      if (s.name.rfind(kTrainer + ":", 0) == 0) g_rx.diagnostics.push_back(s);
-  });
+  g_diag_sub = subscribe<diagnostic_msgs::DiagnosticArray>(nh, "/diagnostics",
+                                                           [](const diagnostic_msgs::DiagnosticArray::ConstPtr& m) {
+                                                             std::lock_guard<std::mutex> l(g_rx.mu);
+                                                             for (const auto& s : m->status)
+                                                               if (s.name.rfind(kTrainer + ":", 0) == 0)
+                                                                 g_rx.diagnostics.push_back(s);
+                                                           });
 }
 
 // The launched session's output_dir once the trainer has finished (result.txt is its last file).
@@ -176,11 +181,13 @@ TEST(TrainSession, PublishesFiniteStatisticsAndWritesOutputs) {
   const int bins = 20;  // the trainer's default reward_histogram_bins
   EXPECT_EQ(iterations, 16);
   // The last messages were published before result.txt; let them arrive.
-  waitUntil([&] {
-    std::lock_guard<std::mutex> l(g_rx.mu);
-    return int64_t(g_rx.stats.size()) >= iterations && int64_t(g_rx.rewards.size()) >= iterations &&
-           int64_t(g_rx.d_loss.size()) >= iterations && int64_t(g_rx.advantage_variance.size()) >= iterations;
-  }, 10);
+  waitUntil(
+      [&] {
+        std::lock_guard<std::mutex> l(g_rx.mu);
+        return int64_t(g_rx.stats.size()) >= iterations && int64_t(g_rx.rewards.size()) >= iterations &&
+               int64_t(g_rx.d_loss.size()) >= iterations && int64_t(g_rx.advantage_variance.size()) >= iterations;
+      },
+      10);
 
   std::lock_guard<std::mutex> l(g_rx.mu);
   // One call, or more when /demo answered "pending" (still reading its bag) and the trainer asked
@@ -208,10 +215,10 @@ TEST(TrainSession, PublishesFiniteStatisticsAndWritesOutputs) {
     EXPECT_EQ(s.iteration, int64_t(k) + 1);
     EXPECT_EQ(s.env_steps, s.iteration * per_iteration);
     EXPECT_EQ(s.algorithm, "gail_vr");
-    for (double v : {s.learning_rate, s.d_loss, s.vr_term, s.disc_expert_accuracy, s.disc_policy_accuracy,
-                     s.reward_mean, s.reward_std, s.reward_median, s.reward_min, s.reward_max, s.advantage_variance,
-                     s.value_loss, s.policy_loss, s.policy_grad_norm, s.entropy, s.approx_kl, s.clip_fraction,
-                     s.explained_variance, s.env_steps_per_sec})
+    for (double v :
+         {s.learning_rate, s.d_loss, s.vr_term, s.disc_expert_accuracy, s.disc_policy_accuracy, s.reward_mean,
+          s.reward_std, s.reward_median, s.reward_min, s.reward_max, s.advantage_variance, s.value_loss, s.policy_loss,
+          s.policy_grad_norm, s.entropy, s.approx_kl, s.clip_fraction, s.explained_variance, s.env_steps_per_sec})
       EXPECT_TRUE(std::isfinite(v)) << v;
     episodes += s.episodes;
     if (episodes > 0) {
@@ -358,16 +365,16 @@ void simulatorLoss(const std::string& sim_name, int sig, bool interrupt = false)
   const std::string ns = "/" + sim_name;
   double step_timeout = 0;
   ASSERT_TRUE(ros::param::get("/trainer_lost/step_timeout", step_timeout));
-  ChildProcess sim({GAIL_VR_SIM_NODE, "__name:=" + sim_name, "_task:=hopper", "_num_envs:=2", "_seed:=1",
-                    "_visualize:=false"},
-                   dir / "sim.log");
+  ChildProcess sim(
+      {GAIL_VR_SIM_NODE, "__name:=" + sim_name, "_task:=hopper", "_num_envs:=2", "_seed:=1", "_visualize:=false"},
+      dir / "sim.log");
   ros::NodeHandle nh;
   std::atomic<int> stats{0};
-  ros::Subscriber sub = nh.subscribe<gail_vr::TrainingStats>(
-      "/trainer_lost/stats", 100, [&](const gail_vr::TrainingStats::ConstPtr&) { ++stats; });
-  ChildProcess trainer({GAIL_VR_TRAINER_NODE, "__name:=trainer_lost", "_sim_namespaces:=" + ns,
-                        "_output_dir:=" + dir.path()},
-                       dir / "trainer.log");
+  ros::Subscriber sub = nh.subscribe<gail_vr::TrainingStats>("/trainer_lost/stats", 100,
+                                                             [&](const gail_vr::TrainingStats::ConstPtr&) { ++stats; });
+  ChildProcess trainer(
+      {GAIL_VR_TRAINER_NODE, "__name:=trainer_lost", "_sim_namespaces:=" + ns, "_output_dir:=" + dir.path()},
+      dir / "trainer.log");
   const std::string ck_path = dir / "checkpoint.ck";
   ASSERT_TRUE(waitUntil([&] { return stats >= 2 || !trainer.running(); }, 90)) << trainer.log();
   ASSERT_FALSE(!trainer.running()) << "the trainer stopped by itself:\n" << trainer.log();
@@ -419,9 +426,7 @@ TEST(TrainSession, KilledSimulatorStopsTheTrainerWithACheckpoint) { simulatorLos
 
 TEST(TrainSession, StalledSimulatorStopsTheTrainerWithACheckpoint) { simulatorLoss("sim_stalled", SIGSTOP); }
 
-TEST(TrainSession, CtrlCWhileWaitingForTheSimulatorIsACleanStop) {
-  simulatorLoss("sim_paused", SIGSTOP, true);
-}
+TEST(TrainSession, CtrlCWhileWaitingForTheSimulatorIsACleanStop) { simulatorLoss("sim_paused", SIGSTOP, true); }
 
 int main(int argc, char** argv) {
   testing::InitGoogleTest(&argc, argv);

@@ -16,11 +16,11 @@
 #include <std_srvs/Trigger.h>
 
 #include <atomic>
-#include <cstdio>
-#include <limits>
-#include <functional>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
+#include <functional>
+#include <limits>
 #include <map>
 
 #include <gail_vr/GetDemonstrations.h>
@@ -141,8 +141,8 @@ TEST(TrainerResume, InterruptedAndResumedRunEqualsTheStraightRun) {
   RecordProperty("interrupted_at", int(stopped_at));
 
   // B resumed, same total.
-  ASSERT_NO_FATAL_FAILURE(templateParams("trainer_resume_b",
-                                         {{"output_dir", b.path()}, {"total_env_steps", total}, {"resume", true}}));
+  ASSERT_NO_FATAL_FAILURE(
+      templateParams("trainer_resume_b", {{"output_dir", b.path()}, {"total_env_steps", total}, {"resume", true}}));
   ASSERT_EQ(runToEnd("trainer_resume_b", b, "trainer_2.log", &log), 0) << log;
   EXPECT_NE(log.find("resumed from " + b / "checkpoint.ck" + " at iteration " + std::to_string(stopped_at)),
             std::string::npos)
@@ -156,14 +156,14 @@ TEST(TrainerResume, FinishedRunContinuedWithALargerTotalEqualsTheStraightRun) {
   const int64_t k = 4;
   TempDir a("gail_vr_test_continue_a"), b("gail_vr_test_continue_b");
   std::string log;
-  ASSERT_NO_FATAL_FAILURE(templateParams("trainer_continue_a", {{"output_dir", a.path()},
-                                                                {"total_env_steps", double(2 * k * kPerIteration)},
-                                                                {"anneal_learning_rate", false}}));
+  ASSERT_NO_FATAL_FAILURE(templateParams(
+      "trainer_continue_a",
+      {{"output_dir", a.path()}, {"total_env_steps", double(2 * k * kPerIteration)}, {"anneal_learning_rate", false}}));
   ASSERT_EQ(runToEnd("trainer_continue_a", a, "trainer.log", &log), 0) << log;
 
-  ASSERT_NO_FATAL_FAILURE(templateParams("trainer_continue_b", {{"output_dir", b.path()},
-                                                                {"total_env_steps", double(k * kPerIteration)},
-                                                                {"anneal_learning_rate", false}}));
+  ASSERT_NO_FATAL_FAILURE(templateParams(
+      "trainer_continue_b",
+      {{"output_dir", b.path()}, {"total_env_steps", double(k * kPerIteration)}, {"anneal_learning_rate", false}}));
   ASSERT_EQ(runToEnd("trainer_continue_b", b, "trainer_1.log", &log), 0) << log;
   EXPECT_EQ(Checkpoint::read(b / "checkpoint.ck").getInt("iteration"), k);
   EXPECT_NE(test::readText(b / "result.txt").find(std::to_string(k) + " iterations"), std::string::npos);
@@ -236,8 +236,9 @@ TEST(TrainerConfig, SecondTrainerOnOneOutputDirIsRefused) {
   ASSERT_NO_FATAL_FAILURE(templateParams("trainer_second", {{"output_dir", dir.path()}}));
   std::string log;
   EXPECT_EQ(runToEnd("trainer_second", dir, "second.log", &log), 2) << log;
-  EXPECT_NE(log.find("~output_dir: " + dir.path() + " is in use by another trainer (pid " + std::to_string(first.pid())),
-            std::string::npos)
+  EXPECT_NE(
+      log.find("~output_dir: " + dir.path() + " is in use by another trainer (pid " + std::to_string(first.pid())),
+      std::string::npos)
       << log;
   const int64_t before = last_iteration;
   ASSERT_TRUE(waitUntil([&] { return last_iteration >= before + 2 || !first.running(); }, 60)) << first.log();
@@ -254,10 +255,10 @@ TEST(TrainerConfig, SecondTrainerOnOneOutputDirIsRefused) {
 // the session with a clear error, and the checkpoint written before it is whole and loads.
 TEST(TrainerConfig, FullDiskStopsWithAClearErrorAndKeepsTheCheckpoint) {
   TempDir dir("gail_vr_test_full_disk");
-  ASSERT_NO_FATAL_FAILURE(templateParams("trainer_full", {{"output_dir", dir.path()},
-                                                          {"total_env_steps", 1.0e7},
-                                                          {"checkpoint_every", 1}}));
-  ChildProcess p({"/usr/bin/prlimit", "--fsize=65536", GAIL_VR_TRAINER_NODE, "__name:=trainer_full"}, dir / "trainer.log");
+  ASSERT_NO_FATAL_FAILURE(templateParams(
+      "trainer_full", {{"output_dir", dir.path()}, {"total_env_steps", 1.0e7}, {"checkpoint_every", 1}}));
+  ChildProcess p({"/usr/bin/prlimit", "--fsize=65536", GAIL_VR_TRAINER_NODE, "__name:=trainer_full"},
+                 dir / "trainer.log");
   ASSERT_TRUE(p.wait(120)) << p.log();
   const std::string log = p.log();
   EXPECT_EQ(p.status(), 1) << log;
@@ -280,11 +281,11 @@ TEST(TrainerResume, KilledAtRandomMomentsTheCheckpointAlwaysLoadsAndResumes) {
   int64_t last = 0;
   for (int round = 0; round < 8; ++round) {
     SCOPED_TRACE("round " + std::to_string(round));
-    ASSERT_NO_FATAL_FAILURE(templateParams("trainer_kill9", {{"output_dir", dir.path()},
-                                                             {"total_env_steps", 1.0e8},
-                                                             {"checkpoint_every", 1},
-                                                             {"resume", round > 0}}));
-    ChildProcess p({GAIL_VR_TRAINER_NODE, "__name:=trainer_kill9"}, dir / ("trainer_" + std::to_string(round) + ".log"));
+    ASSERT_NO_FATAL_FAILURE(templateParams(
+        "trainer_kill9",
+        {{"output_dir", dir.path()}, {"total_env_steps", 1.0e8}, {"checkpoint_every", 1}, {"resume", round > 0}}));
+    ChildProcess p({GAIL_VR_TRAINER_NODE, "__name:=trainer_kill9"},
+                   dir / ("trainer_" + std::to_string(round) + ".log"));
     ASSERT_TRUE(waitUntil([&] { return test::fileExists(dir / "progress.csv") || !p.running(); }, 60)) << p.log();
     std::this_thread::sleep_for(std::chrono::milliseconds(500 + rng.below(2000)));
     ASSERT_TRUE(p.running()) << p.log();
@@ -397,17 +398,31 @@ namespace {
 XmlRpc::XmlRpcValue oddValue(Rng& rng) {
   XmlRpc::XmlRpcValue v;
   switch (rng.below(11)) {
-    case 0: return XmlRpc::XmlRpcValue(std::string("x"));
-    case 1: return XmlRpc::XmlRpcValue(true);
-    case 2: return XmlRpc::XmlRpcValue(-1);
-    case 3: return XmlRpc::XmlRpcValue(0);
-    case 4: return XmlRpc::XmlRpcValue(1e300);
-    case 5: return XmlRpc::XmlRpcValue(std::nan(""));
-    case 6: return XmlRpc::XmlRpcValue(-std::numeric_limits<double>::infinity());
-    case 7: return XmlRpc::XmlRpcValue(std::string(""));
-    case 8: v[0] = 1; v[1] = std::string("a"); return v;  // a list
-    case 9: v["a"] = 1; return v;                           // a dictionary
-    default: return XmlRpc::XmlRpcValue(2147483647);
+    case 0:
+      return XmlRpc::XmlRpcValue(std::string("x"));
+    case 1:
+      return XmlRpc::XmlRpcValue(true);
+    case 2:
+      return XmlRpc::XmlRpcValue(-1);
+    case 3:
+      return XmlRpc::XmlRpcValue(0);
+    case 4:
+      return XmlRpc::XmlRpcValue(1e300);
+    case 5:
+      return XmlRpc::XmlRpcValue(std::nan(""));
+    case 6:
+      return XmlRpc::XmlRpcValue(-std::numeric_limits<double>::infinity());
+    case 7:
+      return XmlRpc::XmlRpcValue(std::string(""));
+    case 8:
+      v[0] = 1;
+      v[1] = std::string("a");
+      return v;  // a list
+    case 9:
+      v["a"] = 1;
+      return v;  // a dictionary
+    default:
+      return XmlRpc::XmlRpcValue(2147483647);
   }
 }
 
@@ -433,8 +448,12 @@ void mutateParams(XmlRpc::XmlRpcValue& params, Rng& rng) {
         *node = rest;
         break;
       }
-      case 1: (*node)[key + "z"] = oddValue(rng); break;
-      default: (*node)[key] = oddValue(rng); break;
+      case 1:
+        (*node)[key + "z"] = oddValue(rng);
+        break;
+      default:
+        (*node)[key] = oddValue(rng);
+        break;
     }
   }
 }
@@ -517,8 +536,8 @@ TEST(TrainerConfig, MissingPeerFailsWithinTheConnectTimeout) {
   int k = 0;
   for (const Case& c : cases) {
     const std::string name = "lonely_trainer_" + std::to_string(k++);
-    std::vector<std::string> args{GAIL_VR_TRAINER_NODE, "__name:=" + name, "_connect_timeout:=" + std::to_string(timeout),
-                                  "_output_dir:=" + dir / name};
+    std::vector<std::string> args{GAIL_VR_TRAINER_NODE, "__name:=" + name,
+                                  "_connect_timeout:=" + std::to_string(timeout), "_output_dir:=" + dir / name};
     args.insert(args.end(), c.args.begin(), c.args.end());
     ChildProcess p(args, dir / (name + ".log"));
     const bool exited = p.wait(30);
@@ -620,9 +639,9 @@ TEST(TrainerConfig, PendingDemonstrationsAreAwaitedAndARefusalStops) {
   // Pending for longer than ~demo_timeout: the trainer stops, saying what it waited for.
   g_demo_calls = 0;
   g_pending_answers = 1 << 30;
-  ASSERT_NO_FATAL_FAILURE(templateParams("trainer_starved", {{"output_dir", dir / "starved"},
-                                                             {"demo_timeout", 1.0},
-                                                             {"demo_service", "/slow_demo/get_demonstrations"}}));
+  ASSERT_NO_FATAL_FAILURE(templateParams(
+      "trainer_starved",
+      {{"output_dir", dir / "starved"}, {"demo_timeout", 1.0}, {"demo_service", "/slow_demo/get_demonstrations"}}));
   EXPECT_EQ(runToEnd("trainer_starved", dir, "starved.log", &log), 1) << log;
   EXPECT_GE(g_demo_calls, 2);
   EXPECT_NE(log.find("demonstrations from /slow_demo/get_demonstrations still pending after ~demo_timeout 1"),
@@ -659,8 +678,8 @@ TEST(TrainerConfig, HostileSimulatorRepliesAreIgnoredOrRefused) {
   ros::NodeHandle nh;
   ros::Publisher step_pub = nh.advertise<gail_vr::StepBatch>("/fake_sim/step", 10);
   std::atomic<int> actions{0};
-  ros::Subscriber action_sub = nh.subscribe<gail_vr::ActionBatch>(
-      "/fake_sim/action", 10, [&](const gail_vr::ActionBatch::ConstPtr& a) {
+  ros::Subscriber action_sub =
+      nh.subscribe<gail_vr::ActionBatch>("/fake_sim/action", 10, [&](const gail_vr::ActionBatch::ConstPtr& a) {
         ++actions;
         if (a->seq == 1) return step_pub.publish(fakeBatch(a->session, 1, a->num_envs, 11));
         step_pub.publish(fakeBatch(a->session, 1, a->num_envs, 11));
@@ -688,10 +707,9 @@ TEST(TrainerConfig, HostileSimulatorRepliesAreIgnoredOrRefused) {
   ros::ServiceServer reset = nh.advertiseService("/fake_sim/reset", on_reset);
   XmlRpc::XmlRpcValue sims;
   sims[0] = std::string("/fake_sim");
-  ASSERT_NO_FATAL_FAILURE(templateParams("trainer_hostile", {{"output_dir", dir.path()},
-                                                             {"sim_mode", std::string("ros")},
-                                                             {"sim_namespaces", sims},
-                                                             {"step_timeout", 5.0}}));
+  ASSERT_NO_FATAL_FAILURE(templateParams(
+      "trainer_hostile",
+      {{"output_dir", dir.path()}, {"sim_mode", std::string("ros")}, {"sim_namespaces", sims}, {"step_timeout", 5.0}}));
   std::string log;
   EXPECT_EQ(runToEnd("trainer_hostile", dir, "trainer.log", &log), 1) << log;
   EXPECT_EQ(actions, 2) << "the trainer stopped at its second step";

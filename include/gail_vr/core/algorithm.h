@@ -35,9 +35,9 @@ struct TrainerParts {
   Mlp& value;
   RunningNormalizer& obs_norm;
   Rng& rng;
-  ExpertPolicy* expert;                  // set whenever the recipe needs an expert
-  RewardModel* reward = nullptr;         // built before the updater
-  std::unique_ptr<BehaviorCloning> bc;   // behaviour cloning of bc.epochs on the demonstrations, or null
+  ExpertPolicy* expert;                 // set whenever the recipe needs an expert
+  RewardModel* reward = nullptr;        // built before the updater
+  std::unique_ptr<BehaviorCloning> bc;  // behaviour cloning of bc.epochs on the demonstrations, or null
 };
 
 struct AlgorithmRecipe {

@@ -27,8 +27,8 @@ struct DiscriminatorConfig {
 
 // Statistics of one discriminator step (on its minibatch).
 struct DiscriminatorStepStats {
-  double loss = 0;       // BCE (or Wasserstein) part
-  double gp = 0;         // gradient penalty, before kappa
+  double loss = 0;                                  // BCE (or Wasserstein) part
+  double gp = 0;                                    // gradient penalty, before kappa
   double expert_accuracy = 0, policy_accuracy = 0;  // logit > 0 on expert, < 0 on policy
 };
 

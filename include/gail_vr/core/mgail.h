@@ -37,8 +37,8 @@ public:
   double lossAndGradient(const Eigen::MatrixXd& obs, const Eigen::MatrixXd& actions, const Eigen::MatrixXd& next_obs);
   // `epochs` passes of shuffled minibatches (n / minibatches columns), one Adam step each;
   // returns the last epoch's mean loss.
-  double train(const Eigen::MatrixXd& obs, const Eigen::MatrixXd& actions, const Eigen::MatrixXd& next_obs,
-               int epochs, int minibatches, Rng& rng);
+  double train(const Eigen::MatrixXd& obs, const Eigen::MatrixXd& actions, const Eigen::MatrixXd& next_obs, int epochs,
+               int minibatches, Rng& rng);
   // Given dL/ds' (obs x B) at (obs, actions), the vector-Jacobian products dL/ds and dL/da.
   void vjp(const Eigen::MatrixXd& obs, const Eigen::MatrixXd& actions, const Eigen::MatrixXd& dnext,
            Eigen::MatrixXd& dobs, Eigen::MatrixXd& dactions);

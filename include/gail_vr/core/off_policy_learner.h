@@ -24,7 +24,7 @@ public:
   virtual void update(const ReplayBatch& batch, Rng& rng, OffPolicyStats& sums) = 0;
   // The deterministic actor as a squashed policy (policy_io.h's file format).
   virtual GaussianPolicy exportPolicy() const = 0;
-  virtual bool finite() const = 0;  // every weight is finite
+  virtual bool finite() const = 0;               // every weight is finite
   virtual double actorLearningRate() const = 0;  // for the statistics' learning_rate
   virtual void save(Checkpoint& ck) const = 0;
   virtual void load(const Checkpoint& ck) = 0;  // throws CheckpointError

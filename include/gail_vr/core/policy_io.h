@@ -1,7 +1,7 @@
 #pragma once
 // A policy checkpoint: the Gaussian policy (layer sizes, activation, parameters, and for an
-// off-policy actor its squashing bounds) and the observation normalizer it was trained with. Trainer checkpoints contain the same entries, so
-// every trainer checkpoint is also a policy checkpoint.
+// off-policy actor its squashing bounds) and the observation normalizer it was trained with. Trainer checkpoints
+// contain the same entries, so every trainer checkpoint is also a policy checkpoint.
 #include <string>
 
 #include "gail_vr/core/checkpoint.h"

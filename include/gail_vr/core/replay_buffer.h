@@ -19,7 +19,7 @@ template <typename Scalar>
 struct ReplayBatchT {
   using Matrix = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
   using Vector = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
-  Matrix obs, actions, next_obs;         // (obs_dim x B), (act_dim x B), (obs_dim x B)
+  Matrix obs, actions, next_obs;          // (obs_dim x B), (act_dim x B), (obs_dim x B)
   Vector rewards, terminated, truncated;  // (B); the flags 0 or 1
 };
 using ReplayBatch = ReplayBatchT<float>;

@@ -39,9 +39,7 @@ public:
 
 class EnvironmentReward : public RewardModel {
 public:
-  void label(RolloutBuffer& rollout, Rng&, IterationStats&) override {
-    rollout.rewards = rollout.true_rewards;
-  }
+  void label(RolloutBuffer& rollout, Rng&, IterationStats&) override { rollout.rewards = rollout.true_rewards; }
 };
 
 class AdversarialReward : public RewardModel {

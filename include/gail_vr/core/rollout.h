@@ -21,26 +21,24 @@ struct RolloutBuffer {
   Eigen::Index size() const { return Eigen::Index(num_envs) * num_steps; }
   Eigen::Index index(int t, int e) const { return Eigen::Index(t) * num_envs + e; }
 
-  Eigen::MatrixXd obs;            // (obs_dim x n) normalized observations seen by the networks
-  Eigen::MatrixXd raw_obs;        // (obs_dim x n) the same unnormalized (for the normalizer)
-  Eigen::MatrixXd raw_next_obs;   // (obs_dim x n) unnormalized observation after each step (the
-                                  // episode's final one where it ended): AIRL's s'
-  Eigen::MatrixXd actions;        // (act_dim x n) sampled actions (before clipping to the bounds)
-  Eigen::MatrixXd env_actions;    // (act_dim x n) actions sent to the env (clipped to the bounds)
-  Eigen::MatrixXd expert_actions; // (act_dim x n) dagger: the expert's action at every state (clipped);
-                                  // empty for the other algorithms
-  Eigen::VectorXd log_probs;      // (n) log pi_old(a|s)
-  Eigen::VectorXd values;         // (n) V_old(s)
-  Eigen::VectorXd rewards;        // (n) training reward (true or discriminator's)
-  Eigen::VectorXd true_rewards;   // (n) environment reward, for reporting only
-  std::vector<uint8_t> terminated;       // (n) episode ended in a terminal state
-  std::vector<uint8_t> truncated;        // (n) episode ended by the time limit
-  Eigen::VectorXd bootstrap_values;      // (n) V(next obs) where a segment is cut with bootstrap
-  Eigen::VectorXd advantages, returns;   // (n) from computeGae()
+  Eigen::MatrixXd obs;                  // (obs_dim x n) normalized observations seen by the networks
+  Eigen::MatrixXd raw_obs;              // (obs_dim x n) the same unnormalized (for the normalizer)
+  Eigen::MatrixXd raw_next_obs;         // (obs_dim x n) unnormalized observation after each step (the
+                                        // episode's final one where it ended): AIRL's s'
+  Eigen::MatrixXd actions;              // (act_dim x n) sampled actions (before clipping to the bounds)
+  Eigen::MatrixXd env_actions;          // (act_dim x n) actions sent to the env (clipped to the bounds)
+  Eigen::MatrixXd expert_actions;       // (act_dim x n) dagger: the expert's action at every state (clipped);
+                                        // empty for the other algorithms
+  Eigen::VectorXd log_probs;            // (n) log pi_old(a|s)
+  Eigen::VectorXd values;               // (n) V_old(s)
+  Eigen::VectorXd rewards;              // (n) training reward (true or discriminator's)
+  Eigen::VectorXd true_rewards;         // (n) environment reward, for reporting only
+  std::vector<uint8_t> terminated;      // (n) episode ended in a terminal state
+  std::vector<uint8_t> truncated;       // (n) episode ended by the time limit
+  Eigen::VectorXd bootstrap_values;     // (n) V(next obs) where a segment is cut with bootstrap
+  Eigen::VectorXd advantages, returns;  // (n) from computeGae()
 
-  bool endsSegment(Eigen::Index i) const {
-    return terminated[i] || truncated[i] || i >= size() - num_envs;
-  }
+  bool endsSegment(Eigen::Index i) const { return terminated[i] || truncated[i] || i >= size() - num_envs; }
   // Value that follows sample i inside its trajectory: 0 after termination, the bootstrap after
   // a cut, else V of the next step.
   double nextValue(Eigen::Index i) const {
@@ -55,7 +53,8 @@ struct RolloutBuffer {
 
 // The GAIL-VR term of docs/ARCHITECTURE.md §4.2 for fake rewards r (n): with
 //   Rhat(l) = sum_{t=l}^{e} gamma^{t-l} r_t + [cut with bootstrap] gamma^{e-l+1} V(s_{e+1}),
-//   f = (1/n) sum_l (Rhat(l) - V(s_l))^2 and df/dr_t = g_t = (2/n) sum_{l<=t, same segment} gamma^{t-l} (Rhat(l) - V(s_l)).
+//   f = (1/n) sum_l (Rhat(l) - V(s_l))^2 and df/dr_t = g_t = (2/n) sum_{l<=t, same segment} gamma^{t-l} (Rhat(l) -
+//   V(s_l)).
 // centered: the deviations d_l = Rhat(l) - V(s_l) less their mean, f their variance; g has the same
 // form with the centered deviations (the mean's own derivative sums to zero).
 struct VarianceTerm {

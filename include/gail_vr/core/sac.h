@@ -35,8 +35,8 @@ struct SacConfig {
 };
 
 struct SacStats {
-  double q1 = 0, q2 = 0;           // mean Q of the batch's pairs
-  double critic_loss = 0;          // sum of the twins' mean squared TD errors
+  double q1 = 0, q2 = 0;                          // mean Q of the batch's pairs
+  double critic_loss = 0;                         // sum of the twins' mean squared TD errors
   double actor_loss = 0, alpha = 0, entropy = 0;  // entropy: -mean log pi of the actor's samples
 };
 

@@ -34,8 +34,8 @@ struct SessionOptions {
   // A new session (resume false) refuses a directory that holds another run's files, unless this
   // is set: then they are moved aside to output_dir/replaced_<k>/, named in the log.
   bool overwrite = false;
-  int eval_episodes = 10;     // final evaluation (mean actions) and random baseline; 0: none
-  std::string plot_script;    // run as `bash plot_script output_dir` at the end; empty: no plots
+  int eval_episodes = 10;   // final evaluation (mean actions) and random baseline; 0: none
+  std::string plot_script;  // run as `bash plot_script output_dir` at the end; empty: no plots
   // The environment can fail in the middle of an iteration (SimulatorLost, SessionInterrupted):
   // keep the state after every completed iteration, and write that one when it does.
   bool keep_completed = false;
@@ -47,9 +47,9 @@ struct SessionHooks {
   std::function<void(const IterationStats&)> iterated;  // after each iteration's CSV row
   std::function<bool()> save_requested;                 // true: write a checkpoint after this iteration
   std::function<void(const std::string& path, int64_t iteration)> saved;  // after each checkpoint written
-  std::function<void(Checkpoint&)> stamp;               // the session's record in every checkpoint
+  std::function<void(Checkpoint&)> stamp;                                 // the session's record in every checkpoint
   std::function<void(const Checkpoint&, const std::string& path)> check_resume;  // throws to refuse a resume
-  std::function<void(const std::string&)> info, warn, error;  // log lines
+  std::function<void(const std::string&)> info, warn, error;                     // log lines
 };
 
 class TrainingSession {

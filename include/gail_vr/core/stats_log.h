@@ -10,45 +10,45 @@
 // Every scalar of IterationStats `s` in CSV column order, as X(name, value): the one list from
 // which the CSV header and rows (here) and the trainer's gail_vr/TrainingStats message (whose
 // fields carry the same names; test_trainer checks the .msg against this list) are made.
-#define GAIL_VR_ITERATION_SCALARS(X)            \
-  X(iteration, s.iteration)                     \
-  X(env_steps, s.env_steps)                     \
-  X(env_steps_per_sec, s.env_steps_per_sec)     \
-  X(learning_rate, s.learning_rate)             \
-  X(episodes, s.episodes)                       \
-  X(diverged_envs, s.diverged_envs)             \
-  X(true_return, s.true_return)                 \
-  X(d_loss, s.d_loss)                           \
-  X(disc_gp, s.disc_gp)                         \
-  X(vr_term, s.vr_term)                         \
+#define GAIL_VR_ITERATION_SCALARS(X)              \
+  X(iteration, s.iteration)                       \
+  X(env_steps, s.env_steps)                       \
+  X(env_steps_per_sec, s.env_steps_per_sec)       \
+  X(learning_rate, s.learning_rate)               \
+  X(episodes, s.episodes)                         \
+  X(diverged_envs, s.diverged_envs)               \
+  X(true_return, s.true_return)                   \
+  X(d_loss, s.d_loss)                             \
+  X(disc_gp, s.disc_gp)                           \
+  X(vr_term, s.vr_term)                           \
   X(disc_expert_accuracy, s.disc_expert_accuracy) \
   X(disc_policy_accuracy, s.disc_policy_accuracy) \
-  X(reward_mean, s.reward_mean)                 \
-  X(reward_std, s.reward_std)                   \
-  X(reward_median, s.reward_median)             \
-  X(reward_min, s.reward_min)                   \
-  X(reward_max, s.reward_max)                   \
-  X(advantage_variance, s.advantage_variance)   \
-  X(value_loss, s.ppo.value_loss)               \
-  X(policy_loss, s.ppo.policy_loss)             \
-  X(policy_grad_norm, s.ppo.policy_grad_norm)   \
-  X(entropy, s.ppo.entropy)                     \
-  X(approx_kl, s.ppo.approx_kl)                 \
-  X(clip_fraction, s.ppo.clip_fraction)         \
+  X(reward_mean, s.reward_mean)                   \
+  X(reward_std, s.reward_std)                     \
+  X(reward_median, s.reward_median)               \
+  X(reward_min, s.reward_min)                     \
+  X(reward_max, s.reward_max)                     \
+  X(advantage_variance, s.advantage_variance)     \
+  X(value_loss, s.ppo.value_loss)                 \
+  X(policy_loss, s.ppo.policy_loss)               \
+  X(policy_grad_norm, s.ppo.policy_grad_norm)     \
+  X(entropy, s.ppo.entropy)                       \
+  X(approx_kl, s.ppo.approx_kl)                   \
+  X(clip_fraction, s.ppo.clip_fraction)           \
   X(explained_variance, s.ppo.explained_variance) \
-  X(bc_train_nll, s.bc.train_nll)               \
-  X(bc_validation_nll, s.bc.validation_nll)     \
-  X(expert_share, s.expert_share)               \
-  X(dataset_pairs, s.dataset_pairs)             \
-  X(model_loss, s.model_loss)                   \
-  X(updates, s.off.updates)                     \
-  X(update_to_data, s.off.update_to_data)       \
-  X(replay_size, s.off.replay_size)             \
-  X(q1, s.off.q1)                               \
-  X(q2, s.off.q2)                               \
-  X(critic_loss, s.off.critic_loss)             \
-  X(actor_loss, s.off.actor_loss)               \
-  X(alpha, s.off.alpha)                         \
+  X(bc_train_nll, s.bc.train_nll)                 \
+  X(bc_validation_nll, s.bc.validation_nll)       \
+  X(expert_share, s.expert_share)                 \
+  X(dataset_pairs, s.dataset_pairs)               \
+  X(model_loss, s.model_loss)                     \
+  X(updates, s.off.updates)                       \
+  X(update_to_data, s.off.update_to_data)         \
+  X(replay_size, s.off.replay_size)               \
+  X(q1, s.off.q1)                                 \
+  X(q2, s.off.q2)                                 \
+  X(critic_loss, s.off.critic_loss)               \
+  X(actor_loss, s.off.actor_loss)                 \
+  X(alpha, s.off.alpha)                           \
   X(sac_entropy, s.off.entropy)
 
 namespace gail_vr {

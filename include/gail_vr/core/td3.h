@@ -31,7 +31,7 @@ struct Td3Config {
 
 struct Td3Stats {
   double q1 = 0, q2 = 0, critic_loss = 0;
-  double actor_loss = 0;      // of the last actor update
+  double actor_loss = 0;       // of the last actor update
   bool actor_updated = false;  // this update was a policy_delay-th one
 };
 

@@ -91,8 +91,8 @@ private:
   Eigen::VectorXd running_return_;  // (N)
 
   RolloutBuffer buffer_;
-  Eigen::MatrixXd obs_;          // (obs x N) current raw observations
-  Eigen::VectorXd episode_return_;  // (N) true return of the running episodes
+  Eigen::MatrixXd obs_;                   // (obs x N) current raw observations
+  Eigen::VectorXd episode_return_;        // (N) true return of the running episodes
   std::vector<double> finished_returns_;  // the last return_window finished episodes
   StepResult step_;
 };
@@ -105,8 +105,8 @@ std::string demonstrationSizeWarning(const TrainerConfig& config, Eigen::Index p
 // Mean-action (deterministic) or sampled evaluation: the true returns of the first `episodes`
 // episodes started (env e starts episode e at the reset, a finished env starts the next one), in
 // that order, whatever order they finish in.
-std::vector<double> evaluatePolicy(GaussianPolicy& policy, const RunningNormalizer& obs_norm, VecEnv& env,
-                                   int episodes, bool deterministic, Rng& rng);
+std::vector<double> evaluatePolicy(GaussianPolicy& policy, const RunningNormalizer& obs_norm, VecEnv& env, int episodes,
+                                   bool deterministic, Rng& rng);
 // The random-policy baseline the same way: uniform actions within the bounds (+-1 where unbounded).
 std::vector<double> evaluateRandom(VecEnv& env, int episodes, Rng& rng);
 

@@ -92,7 +92,7 @@ struct TrainerConfig {
   double reward_clip = 10.0;  // after return_std or batch_return_std scaling
 
   DiscriminatorConfig discriminator;  // airl: its g and h networks (loss and gp_coef unused)
-  bool airl_state_only = false;        // airl: g(s) instead of g(s, a), the reward that transfers
+  bool airl_state_only = false;       // airl: g(s) instead of g(s, a), the reward that transfers
   // airl: the rollout's lowest reward is its zero (as wgail's, docs/ARCHITECTURE.md §4.2). AIRL's f - log pi has
   // either sign, and on a task that terminates a negative per-step reward pays the policy to end
   // its episodes (docs/RESULTS.md); false is AIRL as published (config/algorithms/airl.yaml
@@ -133,10 +133,10 @@ struct TrainerConfig {
 
 // An off-policy iteration's updates (means over them; zero before learning_starts).
 struct OffPolicyStats {
-  int64_t updates = 0;         // this iteration's
-  double update_to_data = 0;   // updates per env step this iteration
-  int64_t replay_size = 0;     // transitions in the buffer after it
-  double q1 = 0, q2 = 0;       // the twin critics' mean Q on the batches
+  int64_t updates = 0;        // this iteration's
+  double update_to_data = 0;  // updates per env step this iteration
+  int64_t replay_size = 0;    // transitions in the buffer after it
+  double q1 = 0, q2 = 0;      // the twin critics' mean Q on the batches
   double critic_loss = 0, actor_loss = 0;
   double alpha = 0, entropy = 0;  // sac: the temperature and -mean log pi of the actor's samples
 };
@@ -146,9 +146,9 @@ struct IterationStats {
   double env_steps_per_sec = 0;  // wall clock, the only non-deterministic field
   double learning_rate = 0;
   // True environment return (never used for training).
-  int episodes = 0;                   // episodes finished this iteration
-  int diverged_envs = 0;              // env steps whose physics diverged (the env was reset, docs/ARCHITECTURE.md §6)
-  double true_return = 0;             // mean over the last return_window finished episodes
+  int episodes = 0;        // episodes finished this iteration
+  int diverged_envs = 0;   // env steps whose physics diverged (the env was reset, docs/ARCHITECTURE.md §6)
+  double true_return = 0;  // mean over the last return_window finished episodes
   // Discriminator (adversarial algorithms).
   double d_loss = 0, disc_gp = 0;
   double vr_term = 0;  // vrTerm(vr_scale, gamma, f) of the final fake rewards (every adversarial algorithm)
@@ -156,7 +156,7 @@ struct IterationStats {
   // Training reward statistics (fake reward for adversarial, scaled true reward for ppo).
   double reward_mean = 0, reward_std = 0, reward_median = 0, reward_min = 0, reward_max = 0;
   std::vector<double> reward_histogram;  // counts in equal bins over [reward_min, reward_max]
-  double advantage_variance = 0;          // before advantage normalization
+  double advantage_variance = 0;         // before advantage normalization
   PpoStats ppo;
   BcStats bc;
   // dagger

@@ -12,12 +12,12 @@ namespace gail_vr {
 
 // What one batched step returns (the core side of the StepBatch message).
 struct StepResult {
-  Eigen::MatrixXd obs;                 // (obs_dim x N) observation after the step (after auto-reset)
-  Eigen::VectorXd reward;              // (N) true reward of the step
-  std::vector<uint8_t> terminated;     // (N) the episode reached a terminal state
-  std::vector<uint8_t> truncated;      // (N) the episode hit its time limit
-  Eigen::MatrixXd final_obs;           // (obs_dim x N) true last observation where an episode ended
-  std::vector<int> diverged;           // envs whose simulation diverged this step (reset, reported truncated)
+  Eigen::MatrixXd obs;              // (obs_dim x N) observation after the step (after auto-reset)
+  Eigen::VectorXd reward;           // (N) true reward of the step
+  std::vector<uint8_t> terminated;  // (N) the episode reached a terminal state
+  std::vector<uint8_t> truncated;   // (N) the episode hit its time limit
+  Eigen::MatrixXd final_obs;        // (obs_dim x N) true last observation where an episode ended
+  std::vector<int> diverged;        // envs whose simulation diverged this step (reset, reported truncated)
 };
 
 class VecEnv {

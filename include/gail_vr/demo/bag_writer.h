@@ -33,8 +33,8 @@ struct DemonstrationWriterOptions {
   // name = observation_names (empty: "obs_0", "obs_1", ...) and position = the observation.
   std::vector<std::string> joint_names;
   std::vector<std::string> observation_names;
-  double start_time = 1.0;                     // [s] bag time of the first observation (must be > 0)
-  double episode_gap = 1.0;                    // [s] between the last step of an episode and the first of the next
+  double start_time = 1.0;   // [s] bag time of the first observation (must be > 0)
+  double episode_gap = 1.0;  // [s] between the last step of an episode and the first of the next
 };
 
 class DemonstrationWriter {

@@ -82,12 +82,12 @@ private:
   // and the counts for messages.
   std::unique_ptr<TransitionAssembler> assembler_;
   std::vector<AssembledEpisode> accepted_;
-  uint32_t live_key_ = 0;       // the assembler's key of the episode being received
-  bool receiving_ = false;      // an episode is open
-  bool skipping_ = false;       // the rest of a rejected episode is arriving
-  int live_started_ = 0;        // episodes started in all
-  int live_steps_ = 0;          // steps of the open episode
-  int64_t live_index_ = 0;      // messages received in all (their index on the topic)
+  uint32_t live_key_ = 0;   // the assembler's key of the episode being received
+  bool receiving_ = false;  // an episode is open
+  bool skipping_ = false;   // the rest of a rejected episode is arriving
+  int live_started_ = 0;    // episodes started in all
+  int live_steps_ = 0;      // steps of the open episode
+  int64_t live_index_ = 0;  // messages received in all (their index on the topic)
   void receive(const Arrival& a);
   template <typename T>
   std::vector<T> drain(std::deque<T>& queue, std::chrono::milliseconds wait);
@@ -101,7 +101,7 @@ private:
   // of a recording), the pause-delimited episode being received, and the dimensions of the first
   // accepted one.
   struct RobotArrival {
-    sensor_msgs::JointState::ConstPtr state;        // or
+    sensor_msgs::JointState::ConstPtr state;  // or
     std_msgs::Float64MultiArray::ConstPtr action;
     ros::Time time;
   };

@@ -66,7 +66,8 @@ public:
 
   // A dictionary parameter whose reader checks it, its own keys included: the table covers every
   // key under name/. `read` runs when the table reads.
-  void addDictionary(const std::string& name, ParamRole role, const std::string& help, const std::function<void()>& read);
+  void addDictionary(const std::string& name, ParamRole role, const std::string& help,
+                     const std::function<void()>& read);
 
   // Keys under `section`/ are refused as unknown keys are, for `reason` ("is dagger's, and this
   // session runs gail"): a section of another algorithm than the session's.

@@ -45,9 +45,9 @@
 // With ~episodes > 0 the node publishes the info message after the last episode, lingers, and
 // run() returns; with ~episodes 0 it publishes the info of the completed episodes on shutdown
 // (a recording then ends with an unfinished episode, which the reader reports as a truncated bag).
-#include "gail_vr/ros/msgs.h"
-#include "gail_vr/demo/demo_msgs.h"
 #include <gail_vr/GetActions.h>
+#include "gail_vr/demo/demo_msgs.h"
+#include "gail_vr/ros/msgs.h"
 
 #include <ros/ros.h>
 

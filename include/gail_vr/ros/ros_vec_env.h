@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "gail_vr/ros/msgs.h"
 #include "gail_vr/core/vec_env.h"
+#include "gail_vr/ros/msgs.h"
 
 namespace gail_vr {
 
@@ -54,8 +54,8 @@ public:
 private:
   struct InFlight {  // one ActionBatch sent to a node
     uint64_t seq;
-    int first_env, num_envs;                 // global env indices
-    gail_vr::StepBatch::ConstPtr reply;   // set by the callback when it arrives
+    int first_env, num_envs;             // global env indices
+    gail_vr::StepBatch::ConstPtr reply;  // set by the callback when it arrives
   };
   struct Node {
     std::string ns;
@@ -64,7 +64,7 @@ private:
     ros::Subscriber step_sub;
     ros::ServiceClient reset_srv, info_srv;
     uint64_t session = 0;  // of the node's last reset reply; replies of another session are not ours
-    uint64_t seq = 0;  // of the last ActionBatch sent; the node expects +1 per batch after a reset
+    uint64_t seq = 0;      // of the last ActionBatch sent; the node expects +1 per batch after a reset
     std::vector<InFlight> in_flight;
     gail_vr::ActionBatch action_msg;
   };

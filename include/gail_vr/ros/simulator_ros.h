@@ -86,9 +86,9 @@ private:
     enum Kind { kStep, kReset } kind = kStep;
     uint64_t session = 0, seq = 0;
     int first_env = 0, num_envs = 0;  // kStep: the envs the batch steps, as sent
-    Eigen::MatrixXd actions;  // (act_dim x num_envs), kStep with an empty problem
-    std::string problem;      // kStep: why the batch is malformed
-    bool reseed = false;      // kReset
+    Eigen::MatrixXd actions;          // (act_dim x num_envs), kStep with an empty problem
+    std::string problem;              // kStep: why the batch is malformed
+    bool reseed = false;              // kReset
     uint64_t seed = 0;
     std::shared_ptr<std::promise<gail_vr::StepBatch>> reply;  // kReset
   };
@@ -123,11 +123,11 @@ private:
   std::vector<Eigen::MatrixXd> spare_;  // recycled action matrices: no allocation per step
 
   // Loop thread only.
-  bool ready_ = false;            // reset since start (or since a simulation failure)
-  uint64_t expected_seq_ = 1;     // previous accepted seq + 1
-  uint64_t session_ = 0;          // drawn at every reset; 0: none yet
+  bool ready_ = false;         // reset since start (or since a simulation failure)
+  uint64_t expected_seq_ = 1;  // previous accepted seq + 1
+  uint64_t session_ = 0;       // drawn at every reset; 0: none yet
   std::random_device session_rng_;
-  int64_t ticks_ = 0;             // clock: env-0 steps and resets since start, x dt
+  int64_t ticks_ = 0;  // clock: env-0 steps and resets since start, x dt
   int viz_countdown_ = 0;
   ros::WallTime last_viz_;  // of the last visualization posted
   bool viz_due_ = false;    // a step's visualization was held back by max_rate: post it when allowed

@@ -37,7 +37,7 @@ struct TrainerNodeOptions {
   // in_process: the simulator, seed = the trainer's (parameter defaults: 8 envs, 2 threads);
   // ros: sim.task, when set, is checked against the simulators'.
   SimConfig sim;
-  uint64_t seed = 0;                              // trainer and (in_process) simulator seed
+  uint64_t seed = 0;  // trainer and (in_process) simulator seed
   std::string demo_service = "/demo/get_demonstrations";
   bool demo_task_unchecked = false;  // demonstrations that name no task are refused unless this is set
   // dagger's expert: a policy checkpoint run in the trainer, or (when empty) the GetActions
@@ -45,17 +45,17 @@ struct TrainerNodeOptions {
   std::string expert_policy;
   std::string expert_service = "/expert/get_actions";
   std::string output_dir = "gail_vr_run";
-  int checkpoint_every = 10;                      // iterations; 0: only at the end
-  bool resume = false;                            // continue from <output_dir>/checkpoint.ck
-  bool overwrite = false;                         // set an earlier run in output_dir aside (SessionOptions)
-  bool resume_force = false;                      // resume despite other learning parameters or demonstrations
+  int checkpoint_every = 10;  // iterations; 0: only at the end
+  bool resume = false;        // continue from <output_dir>/checkpoint.ck
+  bool overwrite = false;     // set an earlier run in output_dir aside (SessionOptions)
+  bool resume_force = false;  // resume despite other learning parameters or demonstrations
   // [s] every call to a peer has a deadline: connect_timeout for finding the simulators and
   // services and for get_task_info and get_demonstrations, step_timeout for a step, a reset and
   // the expert's get_actions.
   double connect_timeout = 30, step_timeout = 10;
   double demo_timeout = 3600;  // [s] the demonstration service may answer "pending" this long (live: a rosbag play)
-  int eval_episodes = 10;                         // final evaluation (mean actions) and random baseline
-  bool plots = true;                              // PNG plots at the end (gnuplot)
+  int eval_episodes = 10;      // final evaluation (mean actions) and random baseline
+  bool plots = true;           // PNG plots at the end (gnuplot)
 };
 
 struct TrainerRosConfig {

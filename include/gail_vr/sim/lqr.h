@@ -26,8 +26,8 @@ Linearization linearizeAtRest(const mjModel* m, const Task& task);
 // nq != nv, the Riccati iteration does not converge, the closed loop is not stable, or the
 // observation does not determine the state to first order (gain C != -K).
 struct ObservationFeedback {
-  Eigen::MatrixXd gain;    // (nu x obs)
-  Eigen::VectorXd offset;  // (nu)
+  Eigen::MatrixXd gain;        // (nu x obs)
+  Eigen::VectorXd offset;      // (nu)
   double spectral_radius = 0;  // of A - B K, < 1
 };
 ObservationFeedback lqrFeedback(const mjModel* m, const Task& task, double action_cost = 1.0);

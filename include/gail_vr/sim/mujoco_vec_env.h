@@ -19,12 +19,12 @@ struct SimConfig {
   std::string model_dir;        // where the shipped models live
   int num_envs = 1;
   uint64_t seed = 0;
-  int max_episode_steps = 0;    // 0: the task's own limit
+  int max_episode_steps = 0;  // 0: the task's own limit
   int num_threads = 1;
-  int frame_skip = 5;           // urdf task only
-  double reset_noise_scale = 1; // multiplies the task's reset noise of the state (0: no noise)
-  UrdfOptions urdf;             // urdf task only: package path, default effort, actuator gains and ranges
-  void validate() const;        // throws std::invalid_argument naming the bad field
+  int frame_skip = 5;            // urdf task only
+  double reset_noise_scale = 1;  // multiplies the task's reset noise of the state (0: no noise)
+  UrdfOptions urdf;              // urdf task only: package path, default effort, actuator gains and ranges
+  void validate() const;         // throws std::invalid_argument naming the bad field
 };
 
 struct TaskInfo {

@@ -52,8 +52,8 @@ struct UrdfJoint {
 
 struct UrdfRobot {
   std::string name;
-  std::vector<UrdfJoint> joints;        // revolute, continuous and prismatic joints, MuJoCo order
-  std::vector<std::string> warnings;    // what the loader chose for the file (default efforts)
+  std::vector<UrdfJoint> joints;              // revolute, continuous and prismatic joints, MuJoCo order
+  std::vector<std::string> warnings;          // what the loader chose for the file (default efforts)
   std::map<std::string, std::string> meshes;  // collision mesh URI in the file -> the path MuJoCo reads
 };
 

@@ -70,7 +70,8 @@ public:
         char* end = nullptr;
         errno = 0;
         const long long v = std::strtoll(value.c_str(), &end, 10);
-        if (value.empty() || *end || errno == ERANGE || double(v) < range->second.first || double(v) > range->second.second)
+        if (value.empty() || *end || errno == ERANGE || double(v) < range->second.first ||
+            double(v) > range->second.second)
           return fail("option " + arg + " needs an integer" + expected + ", got '" + value + "'");
         integers_[name] = v;
       }

@@ -31,7 +31,8 @@ void requireNoGradientPenalty(const TrainerConfig& c) {
 }  // namespace
 
 AlgorithmRecipe gailRecipe() {
-  AlgorithmRecipe r = adversarialOnPpo("gail", "GAIL: BCE discriminator, reward -log(1 - D), PPO", DiscriminatorLoss::Bce);
+  AlgorithmRecipe r =
+      adversarialOnPpo("gail", "GAIL: BCE discriminator, reward -log(1 - D), PPO", DiscriminatorLoss::Bce);
   r.validate = requireNoGradientPenalty;
   return r;
 }
@@ -51,14 +52,15 @@ AlgorithmRecipe gailVrRecipe() {
 }
 
 AlgorithmRecipe gailGpRecipe() {
-  AlgorithmRecipe r = adversarialOnPpo("gail_gp", "gail with a gradient penalty on interpolates", DiscriminatorLoss::Bce);
+  AlgorithmRecipe r =
+      adversarialOnPpo("gail_gp", "gail with a gradient penalty on interpolates", DiscriminatorLoss::Bce);
   r.defaults = [](TrainerConfig& c) { c.discriminator.gp_coef = 10.0; };
   return r;
 }
 
 AlgorithmRecipe wgailRecipe() {
-  AlgorithmRecipe r = adversarialOnPpo("wgail", "WGAIL: Wasserstein critic with gradient penalty",
-                                       DiscriminatorLoss::Wasserstein);
+  AlgorithmRecipe r =
+      adversarialOnPpo("wgail", "WGAIL: Wasserstein critic with gradient penalty", DiscriminatorLoss::Wasserstein);
   r.defaults = [](TrainerConfig& c) { c.discriminator.gp_coef = 10.0; };
   return r;
 }

@@ -1,7 +1,7 @@
 // mgail: MGAIL (Baram et al. 2017), gail's discriminator and a policy trained by backpropagating
 // its score through a learned forward model (core/mgail.h) instead of PPO.
-#include "gail_vr/core/algorithm.h"
 #include "gail_vr/core/mgail.h"
+#include "gail_vr/core/algorithm.h"
 
 namespace gail_vr {
 

@@ -11,7 +11,7 @@ AlgorithmRecipe ppoRecipe(), gailVrRecipe(), gailRecipe(), gailGpRecipe(), wgail
 
 const std::vector<AlgorithmRecipe>& algorithms() {
   static const std::vector<AlgorithmRecipe> all{
-      ppoRecipe(),   // ppo.cpp
+      ppoRecipe(),     // ppo.cpp
       gailVrRecipe(),  // gail.cpp
       gailRecipe(),    // gail.cpp
       gailGpRecipe(),  // gail.cpp
@@ -29,8 +29,7 @@ const std::vector<AlgorithmRecipe>& algorithms() {
 std::string algorithmList() {
   std::string out;
   const auto& all = algorithms();
-  for (size_t i = 0; i < all.size(); ++i)
-    out += (i == 0 ? "" : i + 1 == all.size() ? " or " : ", ") + all[i].name;
+  for (size_t i = 0; i < all.size(); ++i) out += (i == 0 ? "" : i + 1 == all.size() ? " or " : ", ") + all[i].name;
   return out;
 }
 

@@ -1,7 +1,7 @@
 // sac: soft actor-critic (sac.h) on the environment's reward, in the replay loop
 // (off_policy_trainer.h): it explores with its own samples.
-#include "gail_vr/core/algorithm.h"
 #include "gail_vr/core/sac.h"
+#include "gail_vr/core/algorithm.h"
 
 #include <cmath>
 
@@ -11,7 +11,9 @@ namespace {
 class SacLearner : public OffPolicyLearner {
 public:
   SacLearner(const TrainerConfig& c, const VecEnv& env, Rng& rng)
-      : low_(env.actionLow()), high_(env.actionHigh()), lr_(c.sac.actor_optimizer.learning_rate),
+      : low_(env.actionLow()),
+        high_(env.actionHigh()),
+        lr_(c.sac.actor_optimizer.learning_rate),
         sac_(env.obsDim(), low_, high_, withGamma(c), rng) {}
 
   void explore(const Eigen::MatrixXf& obs, Rng& rng, Eigen::MatrixXf& actions) override {

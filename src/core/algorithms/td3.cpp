@@ -13,9 +13,12 @@ namespace {
 class Td3Learner : public OffPolicyLearner {
 public:
   Td3Learner(const TrainerConfig& c, const VecEnv& env, Rng& rng)
-      : low_(env.actionLow()), high_(env.actionHigh()), noise_(c.td3.exploration_noise),
+      : low_(env.actionLow()),
+        high_(env.actionHigh()),
+        noise_(c.td3.exploration_noise),
         lr_(c.td3.actor_optimizer.learning_rate),
-        td3_(env.obsDim(), low_, high_, withGamma(c), rng), scale_(low_, high_, "td3") {}
+        td3_(env.obsDim(), low_, high_, withGamma(c), rng),
+        scale_(low_, high_, "td3") {}
 
   void explore(const Eigen::MatrixXf& obs, Rng& rng, Eigen::MatrixXf& actions) override {
     Eigen::MatrixXf squashed = td3_.actor().forward(obs).array().tanh().matrix();
