@@ -22,3 +22,13 @@ status=0
 echo
 echo "=== run_demo: GAIL-VR on hopper finished in $(( $(date +%s) - start )) s ==="
 cat "$out/result.txt"
+# The README quotes this run's score; say how this machine's compares (another CPU rounds differently).
+quoted=$(grep -o 'normalized score [0-9.]*\*\*' "$root/README.md" | head -1 | grep -o '[0-9][0-9.]*' || true)
+got=$(grep -o 'normalized score [0-9.-]*' "$out/result.txt" | grep -o -- '-\?[0-9][0-9.]*' || true)
+if [ -n "$quoted" ] && [ -n "$got" ] && [ $# = 0 ]; then
+  if awk -v a="$quoted" -v b="$got" 'BEGIN { d = a - b; exit !(d < 0.1 && d > -0.1) }'; then
+    echo "run_demo: README.md quotes normalized score $quoted for this run; this machine gives $got (within 0.1)"
+  else
+    echo "run_demo: README.md quotes normalized score $quoted for this run; this machine gives $got: more than 0.1 apart" >&2
+  fi
+fi
