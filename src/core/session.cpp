@@ -193,7 +193,6 @@ int TrainingSession::run(TrainingLoop& trainer, VecEnv& env, const Demonstration
 
   const auto start = std::chrono::steady_clock::now();
   const int64_t start_steps = trainer.envSteps();
-  const bool off_policy = findAlgorithm(trainer.config().algorithm).offPolicy();
   // An environment lost mid-iteration leaves the trainer half-way through a rollout (iteration
   // counter, RNG, observations advanced): the failure path saves the state after the last
   // completed iteration instead, which is also what progress.csv ends with.
@@ -215,7 +214,7 @@ int TrainingSession::run(TrainingLoop& trainer, VecEnv& env, const Demonstration
       if (options_.keep_completed) trainer.save(completed);
       const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       const double rate = double(s.env_steps - start_steps) / std::max(secs, 1e-9);
-      std::printf("%s\n", progressLine(s, trainer.config().total_env_steps, rate, off_policy).c_str());
+      std::printf("%s\n", progressLine(s, trainer.config().total_env_steps, rate, trainer.config().algorithm).c_str());
       std::fflush(stdout);
       csv << csvRow(s) << '\n';
       csv.flush();

@@ -1,5 +1,7 @@
 #include "gail_vr/core/stats_log.h"
 
+#include "gail_vr/core/algorithm.h"
+
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -62,7 +64,7 @@ std::string csvRow(const IterationStats& s) {
 }
 
 std::string progressLine(const IterationStats& s, int64_t total_env_steps, double average_steps_per_sec,
-                         bool off_policy) {
+                         const std::string& algorithm) {
   char buf[256];
   const double pct = 100.0 * double(s.env_steps) / double(total_env_steps);
   const double eta = double(total_env_steps - s.env_steps) / average_steps_per_sec;
@@ -70,11 +72,17 @@ std::string progressLine(const IterationStats& s, int64_t total_env_steps, doubl
                               "iter %4lld | %9lld/%lld steps (%5.1f%%) | %6.0f steps/s | ETA %7s | return %9.2f | ",
                               (long long)s.iteration, (long long)s.env_steps, (long long)total_env_steps, pct,
                               average_steps_per_sec, duration(eta).c_str(), s.true_return);
-  if (off_policy)
-    std::snprintf(buf + n, sizeof buf - size_t(n), "q %8.2f | critic loss %8.4g", 0.5 * (s.off.q1 + s.off.q2),
-                  s.off.critic_loss);
+  char* rest = buf + n;
+  const size_t room = sizeof buf - size_t(n);
+  const AlgorithmRecipe& recipe = findAlgorithm(algorithm);
+  if (recipe.offPolicy())
+    std::snprintf(rest, room, "q %8.2f | critic loss %8.4g", 0.5 * (s.off.q1 + s.off.q2), s.off.critic_loss);
+  else if (recipe.adversarial)
+    std::snprintf(rest, room, "d_loss %7.4f | adv var %9.4g", s.d_loss, s.advantage_variance);
+  else if (!recipe.learns_from_rewards)  // bc, dagger: they clone actions
+    std::snprintf(rest, room, "bc nll %8.4f", s.bc.train_nll);
   else
-    std::snprintf(buf + n, sizeof buf - size_t(n), "d_loss %7.4f | adv var %9.4g", s.d_loss, s.advantage_variance);
+    std::snprintf(rest, room, "value loss %8.4g | adv var %9.4g", s.ppo.value_loss, s.advantage_variance);
   return buf;
 }
 

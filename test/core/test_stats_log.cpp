@@ -69,8 +69,16 @@ TEST(StatsLog, ProgressLineShowsProgressReturnAndTheDiscriminator) {
   s.true_return = 312.4;
   s.d_loss = 0.5;
   s.advantage_variance = 2.5;
-  const std::string line = progressLine(s, 100000, 5000);
+  const std::string line = progressLine(s, 100000, 5000, "gail_vr");
   EXPECT_NE(line.find("iter   12 |     25000/100000 steps ( 25.0%) |   5000 steps/s | ETA   0m15s"), std::string::npos)
       << line;
   EXPECT_NE(line.find("return    312.40 | d_loss  0.5000 | adv var       2.5"), std::string::npos) << line;
+  // What each other kind of algorithm learns from, instead of a discriminator it does not have.
+  s.bc.train_nll = -1.25;
+  s.ppo.value_loss = 0.75;
+  s.off.q1 = 10, s.off.q2 = 12, s.off.critic_loss = 0.5;
+  EXPECT_NE(progressLine(s, 100000, 5000, "bc").find("return    312.40 | bc nll  -1.2500"), std::string::npos);
+  EXPECT_NE(progressLine(s, 100000, 5000, "dagger").find("| bc nll  -1.2500"), std::string::npos);
+  EXPECT_NE(progressLine(s, 100000, 5000, "ppo").find("| value loss     0.75 | adv var       2.5"), std::string::npos);
+  EXPECT_NE(progressLine(s, 100000, 5000, "sac").find("| q    11.00 | critic loss      0.5"), std::string::npos);
 }

@@ -61,9 +61,10 @@ std::vector<std::string> iterationScalarNames();
 std::string csvHeader(int histogram_bins);
 std::string csvRow(const IterationStats& s);
 
-// "iter 12 | 24576/1000000 steps (2.5%) | 5123 steps/s | ETA 3m10s | return 312.4 | ...": then the
-// discriminator's loss and the advantages' variance, or (off_policy) the critics' Q and loss.
+// "iter 12 | 24576/1000000 steps (2.5%) | 5123 steps/s | ETA 3m10s | return 312.4 | ...": then what
+// the algorithm learns from: the discriminator's loss and the advantages' variance (adversarial),
+// the critics' Q and loss (off-policy), the cloning loss (bc, dagger), the critic's loss (ppo).
 std::string progressLine(const IterationStats& s, int64_t total_env_steps, double average_steps_per_sec,
-                         bool off_policy = false);
+                         const std::string& algorithm);
 
 }  // namespace gail_vr
