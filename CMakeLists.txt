@@ -19,6 +19,9 @@ find_package(Eigen3 REQUIRED)
 find_package(mujoco REQUIRED)
 find_package(urdfdom REQUIRED)
 
+# The study runner's Python package (setup.py), into the devel space's Python path.
+catkin_python_setup()
+
 add_message_files(FILES ActionBatch.msg DemonstrationInfo.msg DemonstrationSet.msg RewardStats.msg StepBatch.msg TrainingStats.msg
   Transition.msg)
 add_service_files(FILES GetActions.srv GetDemonstrations.srv GetTaskInfo.srv Reset.srv)

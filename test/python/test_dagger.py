@@ -12,8 +12,7 @@ import time
 import yaml
 
 package_dir = os.path.dirname(os.path.dirname(os.path.dirname(os.path.realpath(__file__))))
-sys.path.insert(0, os.path.join(package_dir, "scripts"))
-from gail_vr_study.runner import free_port, ros_env  # noqa: E402
+from gail_vr_study.runner import free_port, ros_env
 
 EXPERT = os.path.join(package_dir, "data", "experts", "inverted_pendulum.ck")
 

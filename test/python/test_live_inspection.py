@@ -14,8 +14,7 @@ import time
 import rosgraph
 
 package_dir = os.path.dirname(os.path.dirname(os.path.dirname(os.path.realpath(__file__))))
-sys.path.insert(0, os.path.join(package_dir, "scripts"))
-from gail_vr_study.runner import free_port, ros_env  # noqa: E402
+from gail_vr_study.runner import free_port, ros_env
 
 TINY = os.path.join(package_dir, "test", "trainer", "tiny.yaml")
 # train.launch as with rviz:=true (the simulator publishes tf, /joint_states, markers) without rviz.

@@ -10,8 +10,7 @@ import time
 import numpy as np
 
 package_dir = os.path.dirname(os.path.dirname(os.path.dirname(os.path.realpath(__file__))))
-sys.path.insert(0, os.path.join(package_dir, "scripts"))
-from gail_vr_study.runner import free_port, ros_env  # noqa: E402
+from gail_vr_study.runner import free_port, ros_env
 
 
 def read_xwd(path):

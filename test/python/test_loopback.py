@@ -10,8 +10,7 @@ import time
 import pytest
 
 package_dir = os.path.dirname(os.path.dirname(os.path.dirname(os.path.realpath(__file__))))
-sys.path.insert(0, os.path.join(package_dir, "scripts"))
-from gail_vr_study.runner import free_port  # noqa: E402
+from gail_vr_study.runner import free_port
 
 
 def loopback_env():

@@ -12,8 +12,7 @@ import sys
 import pytest
 
 package_dir = os.path.dirname(os.path.dirname(os.path.dirname(os.path.realpath(__file__))))
-sys.path.insert(0, os.path.join(package_dir, "scripts"))
-from gail_vr_study.runner import free_port, ros_env  # noqa: E402
+from gail_vr_study.runner import free_port, ros_env
 
 TRAIN = os.path.join(package_dir, "scripts", "train")
 # Small networks and short iterations: 250 env steps each, updates from the 500th step.

@@ -13,8 +13,7 @@ import time
 import yaml
 
 package_dir = os.path.dirname(os.path.dirname(os.path.dirname(os.path.realpath(__file__))))
-sys.path.insert(0, os.path.join(package_dir, "scripts"))
-from gail_vr_study.runner import free_port, ros_env  # noqa: E402
+from gail_vr_study.runner import free_port, ros_env
 
 ARM = os.path.join(package_dir, "test", "urdf", "gripper_arm.urdf")
 SIM_PARAMS = os.path.join(package_dir, "test", "urdf", "gripper_arm_sim.yaml")

@@ -14,8 +14,7 @@ import numpy as np
 import pytest
 
 package_dir = os.path.dirname(os.path.dirname(os.path.dirname(os.path.realpath(__file__))))
-sys.path.insert(0, os.path.join(package_dir, "scripts"))
-from gail_vr_study import runner, spec, stats  # noqa: E402
+from gail_vr_study import runner, spec, stats
 
 STUDY = os.path.join(package_dir, "scripts", "study")
 TINY = os.path.join(package_dir, "test", "python", "tiny_study.yaml")

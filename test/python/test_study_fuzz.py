@@ -8,8 +8,7 @@ import sys
 import yaml
 
 package_dir = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-sys.path.insert(0, os.path.join(package_dir, "scripts"))
-from gail_vr_study import spec  # noqa: E402
+from gail_vr_study import spec
 
 VALID = {
     "tasks": ["hopper", "reacher"], "algorithms": ["gail", "gail_vr"], "seeds": {"hopper": [1, 2], "default": [3]},

@@ -8,8 +8,7 @@ import sys
 import pytest
 
 package_dir = os.path.dirname(os.path.dirname(os.path.dirname(os.path.realpath(__file__))))
-sys.path.insert(0, os.path.join(package_dir, "scripts"))
-from gail_vr_study import spec  # noqa: E402
+from gail_vr_study import spec
 
 STUDY = os.path.join(package_dir, "scripts", "study")
 BASE = "tasks: [inverted_pendulum]\nalgorithms: [gail]\nseeds: [1]\n"

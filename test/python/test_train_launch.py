@@ -6,8 +6,7 @@ import subprocess
 import sys
 
 package_dir = os.path.dirname(os.path.dirname(os.path.dirname(os.path.realpath(__file__))))
-sys.path.insert(0, os.path.join(package_dir, "scripts"))
-from gail_vr_study.runner import free_port, ros_env  # noqa: E402
+from gail_vr_study.runner import free_port, ros_env
 
 
 def test_a_session_trains_on_a_rosbag_play(tmp_path):

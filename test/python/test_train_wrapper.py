@@ -14,9 +14,8 @@ import pytest
 import rosgraph
 
 package_dir = os.path.dirname(os.path.dirname(os.path.dirname(os.path.realpath(__file__))))
-sys.path.insert(0, os.path.join(package_dir, "scripts"))
-from gail_vr_study import runner, spec  # noqa: E402
-from gail_vr_study.runner import free_port, ros_env  # noqa: E402
+from gail_vr_study import runner, spec
+from gail_vr_study.runner import free_port, ros_env
 
 TRAIN = os.path.join(package_dir, "scripts", "train")
 TINY = os.path.join(package_dir, "test", "trainer", "tiny.yaml")
