@@ -67,6 +67,9 @@ int main(int argc, char** argv) {
   const int64_t& learning_starts = cli.integer("learning-starts", 10000, 0, int64_t(1) << 40,
                                                "sac, td3: env steps of random actions before the first update");
   const int64_t& updates_per_step = cli.integer("updates-per-step", 1, 1, 1000, "sac, td3: updates per env step");
+  const int64_t& save_every =
+      cli.integer("save-every", 0, 0, int64_t(1) << 30,
+                  "write the policy to --output every this many iterations too (0: at the end only)");
   const int64_t& replay_size = cli.integer("replay-size", 1000000, 1, int64_t(1) << 32, "sac, td3: replay buffer size");
   const std::string& init_from =
       cli.option("init-from", "",
@@ -117,6 +120,16 @@ int main(int argc, char** argv) {
       const PolicySnapshot start = readPolicy(Checkpoint::read(init_from));
       static_cast<Trainer&>(*trainer).warmStart(start.policy, start.obs_norm);
     }
+    // The shipped expert is the policy alone (with its observation normalizer), a few tens of kB.
+    auto writeExpert = [&] {
+      Checkpoint ck;
+      writePolicy(ck, trainer->policy(), trainer->obsNormalizer());
+      ck.putBytes("task", task);
+      ck.putBytes("algorithm", algo);
+      ck.putInt("env_steps", trainer->envSteps());
+      ck.putInt("seed", int64_t(seed));
+      ck.write(output);  // a temporary file renamed: a reader never sees half of it
+    };
     const bool off_policy = algo != "ppo";
     trainer->train([&](const IterationStats& s) {
       if (off_policy)
@@ -127,16 +140,10 @@ int main(int argc, char** argv) {
         std::printf("iter %4lld  steps %8lld/%lld  return %9.2f  %6.0f steps/s  kl %.4f  ev %.3f\n",
                     (long long)s.iteration, (long long)s.env_steps, (long long)steps, s.true_return,
                     s.env_steps_per_sec, s.ppo.approx_kl, s.ppo.explained_variance);
+      if (save_every > 0 && s.iteration % save_every == 0) writeExpert();
       std::fflush(stdout);
     });
-    // The shipped expert is the policy alone (with its observation normalizer), a few tens of kB.
-    Checkpoint ck;
-    writePolicy(ck, trainer->policy(), trainer->obsNormalizer());
-    ck.putBytes("task", task);
-    ck.putBytes("algorithm", algo);
-    ck.putInt("env_steps", trainer->envSteps());
-    ck.putInt("seed", int64_t(seed));
-    ck.write(output);
+    writeExpert();
     std::printf("wrote %s\n", output.c_str());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "train_expert: %s\n", e.what());
