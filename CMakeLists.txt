@@ -145,6 +145,7 @@ add_library(gail_vr_ros
   src/ros/ros_expert.cpp
   src/ros/ros_vec_env.cpp
   src/ros/sim_conversions.cpp
+  src/ros/sim_params.cpp
   src/ros/sim_visualizer.cpp
   src/ros/simulator_ros.cpp
   src/ros/trainer_params.cpp

@@ -102,6 +102,9 @@
     <param name="resume" value="$(arg resume)"/>
     <param name="overwrite" value="$(arg overwrite)"/>
     <param name="demo_service" value="$(arg demo_service)"/>
+    <!-- in_process, your own robot's model and simulator settings go to the trainer's MuJoCo -->
+    <param if="$(eval urdf != '' and sim_mode == 'in_process')" name="model" value="$(arg urdf)"/>
+    <rosparam if="$(eval sim_params != '' and sim_mode == 'in_process')" command="load" file="$(arg sim_params)"/>
     <param if="$(eval algo == 'dagger' and not expert_node)" name="expert_policy" value="$(arg expert)"/>
   </node>
 

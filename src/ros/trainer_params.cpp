@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "gail_vr/ros/param_table.h"
+#include "gail_vr/ros/sim_params.h"
 #include "gail_vr/ros/trainer_ros.h"
 
 namespace gail_vr {
@@ -155,6 +156,7 @@ TrainerRosConfig readTrainerTable(ParamTable& t, const ros::NodeHandle* pnh) {
   t.add("num_threads", o.sim.num_threads, 1, 256, P, "in_process: stepping threads");
   t.add("max_episode_steps", o.sim.max_episode_steps, 0, 1 << 30, L, "in_process: episode limit (0: the task's)");
   t.add("model_dir", o.sim.model_dir, P, "in_process: where the models are (empty: the package's)");
+  addSimModelParams(t, o.sim, pnh, "in_process: ");
   t.add("seed", o.seed, L, "seed of the trainer and (in_process) the simulator");
   o.sim.seed = o.seed;
   t.addName("demo_service", o.demo_service, P, "the demonstration service");
@@ -187,6 +189,14 @@ TrainerRosConfig loadTrainerRosConfig(const ros::NodeHandle& pnh) {
   } catch (const std::invalid_argument& e) {
     throw ConfigError(e.what());
   }
+  const SimConfig& s = out.node.sim;
+  const SimConfig unset;
+  if (out.node.sim_mode == SimMode::Ros &&
+      (!s.model.empty() || s.frame_skip != unset.frame_skip || s.urdf.default_effort != unset.urdf.default_effort ||
+       !s.urdf.actuators.empty()))
+    throw ConfigError(paramLabel("model") +
+                      ", ~frame_skip, ~default_effort and ~actuators are the in-process "
+                      "simulator's: with ~sim_mode ros the sim_node reads its own");
   out.learning_params = table.learningRecord();
   return out;
 }

@@ -19,6 +19,7 @@
 #include "gail_vr/ros/call_deadline.h"
 #include "gail_vr/ros/ros_expert.h"
 #include "gail_vr/ros/ros_vec_env.h"
+#include "gail_vr/ros/sim_params.h"
 #include "gail_vr/sim/mujoco_vec_env.h"
 
 namespace gail_vr {
@@ -271,6 +272,7 @@ int TrainerRos::run() {
     if (o.sim_mode == SimMode::InProcess) {
       SimConfig sim = o.sim;
       if (sim.model_dir.empty()) sim.model_dir = ros::package::getPath("gail_vr") + "/models";
+      checkSimModel(sim);
       env = std::make_unique<MujocoVecEnv>(sim);
       trainer_task_ = sim.task;
     } else {

@@ -162,3 +162,26 @@ def test_a_robot_bag_played_live_trains_on_the_file_modes_demonstrations(tmp_pat
     assert "demonstrations: 2 trajectories, 400 pairs" in log, log[-3000:]
     result = (run_dir / "result.txt").read_text() if (run_dir / "result.txt").exists() else ""
     assert "task urdf, algorithm gail_vr, seed 1" in result, log[-3000:]
+
+
+def test_a_urdf_robot_trains_in_process_as_through_the_nodes(tmp_path):
+    """task:=urdf with sim_mode:=in_process: the trainer's own MuJoCo takes the URDF and the simulator
+    settings (sim_params) that the sim_node takes otherwise, and the two sessions' numbers are the same."""
+    port = free_port()
+    env = ros_env(port, tmp_path / "ros_log")
+    bag = str(tmp_path / "arm.bag")
+    code, out = record(env, bag, 2)
+    assert code == 0, out
+    rows = {}
+    for mode in ("ros", "in_process"):
+        run_dir = tmp_path / mode
+        code, log = run(["roslaunch", "-p", str(port), "gail_vr", "train.launch", "task:=urdf", f"urdf:={ARM}",
+                         f"sim_params:={SIM_PARAMS}", f"demos:={bag}", "demo_format:=joint_state", "subsample:=1",
+                         "seed:=1", "total_env_steps:=4096", f"sim_mode:={mode}", f"output_dir:={run_dir}"], env,
+                        timeout=300)
+        assert (run_dir / "result.txt").exists(), log[-3000:]
+        with open(run_dir / "progress.csv") as f:
+            header, *lines = [line.rstrip("\n").split(",") for line in f]
+        wall = header.index("env_steps_per_sec")
+        rows[mode] = [[v for i, v in enumerate(line) if i != wall] for line in lines]
+    assert len(rows["ros"]) == 2 and rows["in_process"] == rows["ros"]
