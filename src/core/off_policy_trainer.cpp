@@ -2,7 +2,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <numeric>
 #include <stdexcept>
 
 #include "gail_vr/core/policy_io.h"
@@ -139,8 +138,6 @@ IterationStats OffPolicyTrainer::iterate() {
   }
   off.update_to_data = double(off.updates) / double(env_steps_ - start_steps);
   off.replay_size = replay_.size();
-  if (finished_returns_.size() > size_t(config_.return_window))
-    finished_returns_.erase(finished_returns_.begin(), finished_returns_.end() - config_.return_window);
   if (!learner_->finite())
     throw TrainingDiverged("iteration " + std::to_string(iteration_) +
                            " made the learner's weights non-finite (a learning rate too high?); training stops");
@@ -148,10 +145,7 @@ IterationStats OffPolicyTrainer::iterate() {
 
   fillRewardStats(rewards, config_.reward_histogram_bins, stats);
   stats.env_steps = env_steps_;
-  stats.true_return =
-      finished_returns_.empty()
-          ? std::nan("")
-          : std::accumulate(finished_returns_.begin(), finished_returns_.end(), 0.0) / double(finished_returns_.size());
+  stats.true_return = windowMean(finished_returns_, config_.return_window);
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   stats.env_steps_per_sec = double(env_steps_ - start_steps) / std::max(secs, 1e-9);
   return stats;
@@ -162,13 +156,7 @@ Eigen::VectorXd toVector(const Eigen::MatrixXd& m) { return Eigen::Map<const Eig
 }  // namespace
 
 void OffPolicyTrainer::save(Checkpoint& ck) const {
-  ck.putBytes("algorithm", config_.algorithm);
-  ck.putInt("obs_dim", env_.obsDim());
-  ck.putInt("act_dim", env_.actDim());
-  ck.putInt("num_envs", env_.numEnvs());
-  ck.putInt("iteration", iteration_);
-  ck.putInt("env_steps", env_steps_);
-  ck.putBytes("rng", rng_.state());
+  putLoopFrame(ck, config_.algorithm, env_, {iteration_, env_steps_, rng_.state()});
   writePolicy(ck, policy_, obs_norm_);
   learner_->save(ck);
   if (config_.replay.save) replay_.save(ck);
@@ -180,28 +168,16 @@ void OffPolicyTrainer::save(Checkpoint& ck) const {
 }
 
 void OffPolicyTrainer::load(const Checkpoint& ck) {
-  if (ck.getBytes("algorithm") != config_.algorithm)
-    throw CheckpointError("checkpoint was written by algorithm '" + ck.getBytes("algorithm") + "', this run is '" +
-                          config_.algorithm + "'");
-  if (ck.getInt("obs_dim") != env_.obsDim() || ck.getInt("act_dim") != env_.actDim() ||
-      ck.getInt("num_envs") != env_.numEnvs())
-    throw CheckpointError("checkpoint dimensions (obs, act, envs) differ from this environment's");
-  const int64_t iteration = ck.getCount("iteration"), env_steps = ck.getCount("env_steps");
-  Rng rng = rng_;
-  try {
-    rng.setState(ck.getBytes("rng"));
-  } catch (const std::invalid_argument& e) {
-    throw CheckpointError(ck.label("rng") + ": " + e.what());
-  }
+  const LoopFrame frame = readLoopFrame(ck, config_.algorithm, env_);
   ReplayBuffer replay(replay_.capacity(), env_.obsDim(), env_.actDim());
   replay_restarted_ = !ck.has("replay.capacity");
   if (!replay_restarted_) replay.load(ck);
   learner_->load(ck);
   const Eigen::VectorXd fr = ck.get("finished_returns", -1);
   const std::string env_state = ck.getBytes("env_state");
-  iteration_ = iteration;
-  env_steps_ = env_steps;
-  rng_ = rng;
+  iteration_ = frame.iteration;
+  env_steps_ = frame.env_steps;
+  rng_.setState(frame.rng);
   replay_ = std::move(replay);
   finished_returns_.assign(fr.data(), fr.data() + fr.size());
   policy_ = learner_->exportPolicy();

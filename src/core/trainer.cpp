@@ -132,8 +132,6 @@ void Trainer::rollout(IterationStats& stats) {
       record(t, first, n);
       if (t + 1 < T) act(t + 1, first, n);
     }
-  if (finished_returns_.size() > size_t(config_.return_window))
-    finished_returns_.erase(finished_returns_.begin(), finished_returns_.end() - config_.return_window);
   env_steps_ += buffer_.size();
 }
 
@@ -158,10 +156,7 @@ IterationStats Trainer::iterate() {
                            " weights non-finite (a learning rate too high?); training stops");
 
   stats.env_steps = env_steps_;
-  stats.true_return =
-      finished_returns_.empty()
-          ? std::nan("")
-          : std::accumulate(finished_returns_.begin(), finished_returns_.end(), 0.0) / double(finished_returns_.size());
+  stats.true_return = windowMean(finished_returns_, config_.return_window);
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   stats.env_steps_per_sec = double(buffer_.size()) / std::max(secs, 1e-9);
   return stats;
@@ -175,13 +170,7 @@ Eigen::VectorXd toVector(const std::vector<double>& v) {
 }  // namespace
 
 void Trainer::save(Checkpoint& ck) const {
-  ck.putBytes("algorithm", config_.algorithm);
-  ck.putInt("obs_dim", env_.obsDim());
-  ck.putInt("act_dim", env_.actDim());
-  ck.putInt("num_envs", env_.numEnvs());
-  ck.putInt("iteration", iteration_);
-  ck.putInt("env_steps", env_steps_);
-  ck.putBytes("rng", rng_.state());
+  putLoopFrame(ck, config_.algorithm, env_, {iteration_, env_steps_, rng_.state()});
   writePolicy(ck, policy_, obs_norm_);
   ck.put("value", value_.params());
   putNormalizer(ck, "return_norm", return_norm_);
@@ -211,19 +200,10 @@ void Trainer::warmStart(const GaussianPolicy& policy, const RunningNormalizer& o
 }
 
 void Trainer::load(const Checkpoint& ck) {
-  if (ck.getBytes("algorithm") != config_.algorithm)
-    throw CheckpointError("checkpoint was written by algorithm '" + ck.getBytes("algorithm") + "', this run is '" +
-                          config_.algorithm + "'");
-  if (ck.getInt("obs_dim") != env_.obsDim() || ck.getInt("act_dim") != env_.actDim() ||
-      ck.getInt("num_envs") != env_.numEnvs())
-    throw CheckpointError("checkpoint dimensions (obs, act, envs) differ from this environment's");
-  iteration_ = ck.getCount("iteration");
-  env_steps_ = ck.getCount("env_steps");
-  try {
-    rng_.setState(ck.getBytes("rng"));
-  } catch (const std::invalid_argument& e) {
-    throw CheckpointError(ck.label("rng") + ": " + e.what());
-  }
+  const LoopFrame frame = readLoopFrame(ck, config_.algorithm, env_);
+  iteration_ = frame.iteration;
+  env_steps_ = frame.env_steps;
+  rng_.setState(frame.rng);
   policy_.net().params() = ck.get("policy", policy_.net().numParams());
   value_.params() = ck.get("value", value_.numParams());
   getNormalizer(ck, "obs_norm", obs_norm_);

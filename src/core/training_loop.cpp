@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 
 #include "gail_vr/core/off_policy_trainer.h"
 #include "gail_vr/core/rollout.h"
@@ -24,6 +25,42 @@ void fillRewardStats(const Eigen::VectorXd& r, int bins, IterationStats& stats) 
     const int bin = width > 0 ? std::min(bins - 1, int((v - stats.reward_min) / width)) : 0;
     stats.reward_histogram[size_t(bin)] += 1.0;
   }
+}
+
+void putLoopFrame(Checkpoint& ck, const std::string& algorithm, const VecEnv& env, const LoopFrame& frame) {
+  ck.putBytes("algorithm", algorithm);
+  ck.putInt("obs_dim", env.obsDim());
+  ck.putInt("act_dim", env.actDim());
+  ck.putInt("num_envs", env.numEnvs());
+  ck.putInt("iteration", frame.iteration);
+  ck.putInt("env_steps", frame.env_steps);
+  ck.putBytes("rng", frame.rng);
+}
+
+LoopFrame readLoopFrame(const Checkpoint& ck, const std::string& algorithm, const VecEnv& env) {
+  if (ck.getBytes("algorithm") != algorithm)
+    throw CheckpointError("checkpoint was written by algorithm '" + ck.getBytes("algorithm") + "', this run is '" +
+                          algorithm + "'");
+  if (ck.getInt("obs_dim") != env.obsDim() || ck.getInt("act_dim") != env.actDim() ||
+      ck.getInt("num_envs") != env.numEnvs())
+    throw CheckpointError("checkpoint dimensions (obs, act, envs) differ from this environment's");
+  LoopFrame frame;
+  frame.iteration = ck.getCount("iteration");
+  frame.env_steps = ck.getCount("env_steps");
+  frame.rng = ck.getBytes("rng");
+  try {
+    Rng(0).setState(frame.rng);
+  } catch (const std::invalid_argument& e) {
+    throw CheckpointError(ck.label("rng") + ": " + e.what());
+  }
+  return frame;
+}
+
+double windowMean(std::vector<double>& finished_returns, int window) {
+  if (finished_returns.size() > size_t(window))
+    finished_returns.erase(finished_returns.begin(), finished_returns.end() - window);
+  if (finished_returns.empty()) return std::nan("");
+  return std::accumulate(finished_returns.begin(), finished_returns.end(), 0.0) / double(finished_returns.size());
 }
 
 std::unique_ptr<TrainingLoop> makeTrainingLoop(const TrainerConfig& config, VecEnv& env, const Demonstrations* demos,

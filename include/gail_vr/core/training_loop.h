@@ -7,6 +7,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "gail_vr/core/checkpoint.h"
 #include "gail_vr/core/demonstrations.h"
@@ -43,6 +44,19 @@ public:
   virtual int64_t envSteps() const = 0;
   virtual int64_t iteration() const = 0;
 };
+
+// The frame of every loop's checkpoint: the algorithm, the environment's dimensions, the counters
+// and the Rng's state. readLoopFrame throws CheckpointError for another algorithm's or
+// environment's checkpoint, or an Rng state that does not parse, and changes nothing.
+struct LoopFrame {
+  int64_t iteration = 0, env_steps = 0;
+  std::string rng;  // Rng::state()
+};
+void putLoopFrame(Checkpoint& ck, const std::string& algorithm, const VecEnv& env, const LoopFrame& frame);
+LoopFrame readLoopFrame(const Checkpoint& ck, const std::string& algorithm, const VecEnv& env);
+
+// Keeps the last `window` finished episodes' true returns and gives their mean (NaN before any).
+double windowMean(std::vector<double>& finished_returns, int window);
 
 // The training rewards' statistics of an iteration: reward_mean, _std, _median, _min, _max and
 // the histogram of `bins` equal bins.
