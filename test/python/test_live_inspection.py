@@ -40,9 +40,9 @@ NODE_SERVICE_TYPES = {"get_loggers": "roscpp/GetLoggers", "set_logger_level": "r
 ROS_TOOLS = ("/rostopic_", "/rosservice_", "/test_live_inspection")
 
 
-def start(cmd, env):
-    return subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL, env=env,
-                            text=True, start_new_session=True)
+def start(cmd, env, log=subprocess.PIPE):
+    return subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL, env=env, text=True,
+                            start_new_session=True)
 
 
 def finish(procs, timeout=120):
@@ -60,10 +60,11 @@ def finish(procs, timeout=120):
     return results
 
 
-def wait_for(condition, what, seconds, session=None):
+def wait_for(condition, what, seconds, session=None, log=None):
     deadline = time.monotonic() + seconds
     while not condition():
-        assert session is None or session.poll() is None, session.communicate()[0][-3000:]
+        assert session is None or session.poll() is None, \
+            f"the session ended: exit {session.returncode}\n{log.read_text()[-3000:]}"
         assert time.monotonic() < deadline, f"no {what} after {seconds} s"
         time.sleep(0.2)
 
@@ -91,9 +92,12 @@ def test_every_topic_and_service_of_a_session_answers(tmp_path):
         wait_for(lambda: len(subscribed("/rosout_agg") or []) == 1, "/rosout_agg subscriber", 30)
         early["/rosout"] = start(["rostopic", "echo", "-n", "1", "/rosout"], env)
         wait_for(lambda: len(subscribed("/rosout") or []) == 2, "/rosout subscriber", 30)
-        session = start(["roslaunch", "-p", str(port), str(launch)], env)
+        # To a file: a pipe nobody reads fills after some 400 progress lines and blocks the trainer.
+        session_log = tmp_path / "session.log"
+        session = start(["roslaunch", "-p", str(port), str(launch)], env, open(session_log, "w"))
         progress = out / "progress.csv"
-        wait_for(lambda: progress.exists() and len(progress.read_text().splitlines()) >= 2, "iteration", 60, session)
+        wait_for(lambda: progress.exists() and len(progress.read_text().splitlines()) >= 2, "iteration", 60, session,
+                 session_log)
 
         publishers, _, services = api.getSystemState()
         nodes = {n for _, ns in publishers + services for n in ns if not n.startswith(ROS_TOOLS)}
