@@ -30,7 +30,7 @@
        thread, another host); with num_threads filling every core, 1 is faster (docs/BENCHMARKS.md). -->
   <arg name="env_groups" default="1" doc="envs stepped in this many groups in turn (pipelining)"/>
   <arg name="output_dir" default="$(env HOME)/gail_vr_runs/$(arg task)_$(arg algo)_$(arg seed)" doc="where checkpoint.ck, progress.csv, plots and result.txt go"/>
-  <arg name="total_env_steps" default="" doc="(optional) env steps of the run (empty: the task file's)"/>
+  <arg name="total_env_steps" default="" doc="(optional) env steps of the run (empty: the task file's; on resume, the checkpoint's)"/>
   <arg name="sim_mode" default="ros" doc="ros: a sim_node; in_process: MuJoCo inside the trainer"/>
   <arg name="resume" default="false" doc="continue from output_dir/checkpoint.ck"/>
   <!-- output_dir holds one run: a new session there is refused unless resume:=true continues it or
@@ -92,6 +92,7 @@
     <rosparam command="load" file="$(find gail_vr)/config/algorithms/$(arg algo).yaml"/>
     <rosparam if="$(eval params != '')" command="load" file="$(arg params)"/>
     <param if="$(eval total_env_steps != '')" name="total_env_steps" value="$(arg total_env_steps)"/>
+    <param if="$(eval total_env_steps == '')" name="resume_keeps_budget" value="true"/>
     <param name="task" value="$(arg task)"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="sim_mode" value="$(arg sim_mode)"/>

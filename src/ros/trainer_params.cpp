@@ -169,6 +169,9 @@ TrainerRosConfig readTrainerTable(ParamTable& t, const ros::NodeHandle* pnh) {
   t.add("resume", o.resume, P, "continue from <output_dir>/checkpoint.ck");
   t.add("overwrite", o.overwrite, P, "move an earlier run's files in output_dir aside (else it is refused)");
   t.add("resume_force", o.resume_force, P, "resume despite other learning parameters or demonstrations");
+  t.add("resume_keeps_budget", o.resume_keeps_budget, P,
+        "a resume runs to the checkpoint's total_env_steps, not ~total_env_steps (train.launch: when its "
+        "total_env_steps is not given)");
   t.add("connect_timeout", o.connect_timeout, 0.1, 86400, P,
         "[s] to find the simulators and services, and for a get_task_info or get_demonstrations answer");
   t.add("step_timeout", o.step_timeout, 0.01, 86400, P,

@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 
 #include <gail_vr/GetDemonstrations.h>
 #include <gail_vr/RewardStats.h>
@@ -196,6 +197,24 @@ void TrainerRos::stampSession(Checkpoint& ck) const {
   ck.putBytes("task", trainer_task_);
   ck.putBytes("session.learning_params", learning_params_);
   ck.putBytes("session.demonstrations", demonstrations_id_);
+  ck.putInt("session.total_env_steps", config_.trainer.total_env_steps);
+}
+
+void TrainerRos::keepCheckpointBudget(const std::string& path) {
+  if (!config_.node.resume_keeps_budget || !std::ifstream(path)) return;  // a missing file: the session says so
+  const Checkpoint ck = Checkpoint::read(path);
+  int64_t& budget = config_.trainer.total_env_steps;
+  if (!ck.has("session.total_env_steps")) {
+    ROS_WARN("resume: %s records no budget (written by an older build): the run goes to ~total_env_steps %lld",
+             path.c_str(), (long long)budget);
+    return;
+  }
+  const int64_t kept = ck.getCount("session.total_env_steps");
+  if (kept != budget)
+    ROS_INFO("resume: the run keeps its budget of %lld env steps, the checkpoint's (not ~total_env_steps %lld; "
+             "give total_env_steps:=N to change it)",
+             (long long)kept, (long long)budget);
+  budget = kept;
 }
 
 void TrainerRos::checkResumable(const Checkpoint& ck, const std::string& path) const {
@@ -301,6 +320,7 @@ int TrainerRos::run() {
     }
     std::unique_ptr<ExpertPolicy> expert;
     if (recipe.needs_expert) expert = makeExpert(*env);
+    if (o.resume) keepCheckpointBudget(o.output_dir + "/checkpoint.ck");
     const std::unique_ptr<TrainingLoop> trainer =
         makeTrainingLoop(config_.trainer, *env, recipe.needs_demonstrations ? &demos : nullptr, o.seed, expert.get());
     return session.run(*trainer, *env, demos, trainer_task_);

@@ -218,6 +218,19 @@ TEST(TrainerResume, FinishedRunContinuedWithALargerTotalEqualsTheStraightRun) {
   EXPECT_EQ(runToEnd("trainer_continue_b", b, "trainer_5.log", &log), 0) << log;
   EXPECT_NE(log.find("resuming despite other learning parameters (vr_lambda: 0.1 -> 0.43)"), std::string::npos) << log;
   EXPECT_EQ(Checkpoint::read(b / "checkpoint.ck").getInt("iteration"), 3 * k);
+
+  // ~resume_keeps_budget (train.launch's resume without total_env_steps): the run keeps the
+  // checkpoint's budget, says so, and, already there, trains nothing more.
+  changed["total_env_steps"] = double(5 * k * kPerIteration);
+  changed["resume_keeps_budget"] = true;
+  ASSERT_NO_FATAL_FAILURE(templateParams("trainer_continue_b", changed));
+  EXPECT_EQ(runToEnd("trainer_continue_b", b, "trainer_6.log", &log), 0) << log;
+  EXPECT_NE(log.find("resume: the run keeps its budget of " + std::to_string(3 * k * kPerIteration) +
+                     " env steps, the checkpoint's (not ~total_env_steps " + std::to_string(5 * k * kPerIteration)),
+            std::string::npos)
+      << log;
+  EXPECT_EQ(Checkpoint::read(b / "checkpoint.ck").getInt("iteration"), 3 * k);
+  EXPECT_EQ(int64_t(test::readCsv(b / "progress.csv").rows.size()), 3 * k);
   if (HasFailure()) a.keep(), b.keep();
 }
 

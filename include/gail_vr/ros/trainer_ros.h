@@ -49,6 +49,9 @@ struct TrainerNodeOptions {
   bool resume = false;        // continue from <output_dir>/checkpoint.ck
   bool overwrite = false;     // set an earlier run in output_dir aside (SessionOptions)
   bool resume_force = false;  // resume despite other learning parameters or demonstrations
+  // A resume runs to the checkpoint's budget (session.total_env_steps), not ~total_env_steps:
+  // train.launch sets it when its total_env_steps is not given (~total_env_steps is then the task file's).
+  bool resume_keeps_budget = false;
   // [s] every call to a peer has a deadline: connect_timeout for finding the simulators and
   // services and for get_task_info and get_demonstrations, step_timeout for a step, a reset and
   // the expert's get_actions.
@@ -102,6 +105,9 @@ private:
   // Throws ConfigError when the checkpoint at `path` belongs to another task, or (unless
   // ~resume_force) to other learning parameters or demonstrations, naming each difference.
   void checkResumable(const Checkpoint& ck, const std::string& path) const;
+  // With ~resume_keeps_budget, sets the trainer's total_env_steps to the one the checkpoint at
+  // `path` records, and says so when it differs from ~total_env_steps.
+  void keepCheckpointBudget(const std::string& path);
 
   std::mutex save_mutex_;
   std::condition_variable save_cv_;
