@@ -209,3 +209,61 @@ def speedup_lines(rows, fast="gail_vr", slow="gail"):
             out.append(f"- {task} ({variant}): 0.9 reached by {r['reached_0.9']} {fast} and "
                        f"{other['reached_0.9']} {slow} seeds: no step ratio")
     return out
+
+
+PAGE = "README.md"
+BEGIN = "<!-- written by `study`: everything up to the end mark is rewritten at each aggregate -->"
+END = "<!-- end of what `study` writes; the verdict below is yours and is kept -->"
+
+
+def study_question(study_file):
+    """The study file's leading comment: what the study asks, in its author's words."""
+    lines = []
+    with open(study_file) as f:
+        for line in f:
+            if not line.startswith("#"):
+                break
+            lines.append(line[1:].strip())
+    return " ".join(l for l in lines if l) or "(the study file has no leading comment saying what it asks)"
+
+
+def _settings(runs, variants, results):
+    tasks = sorted({r.task for r in runs})
+    steps = {t: sorted({r.steps for r in runs if r.task == t}) for t in tasks}
+    first = runs[0]
+    lines = [f"- {len(runs)} runs ({len(results)} with a result): tasks {', '.join(tasks)}; "
+             f"algorithms {', '.join(sorted({r.algo for r in runs}))}; "
+             f"seeds {', '.join(str(s) for s in sorted({r.seed for r in runs}))}.",
+             "- env steps per run: " + "; ".join(f"{t} {', '.join(f'{s:,}' for s in steps[t])}" for t in tasks) + ".",
+             f"- {first.demos or 'all'} demonstration episodes, every {first.subsample}th pair, "
+             f"{first.num_envs} envs per run (in-process train.launch, the shipped configs)."]
+    for name, v in variants.items():
+        if v:
+            lines.append(f"- variant `{name}`: {v}")
+    if first.params:
+        lines.append("- parameters of every run: " + ", ".join(f"`{k}: {v}`" for k, v in first.params.items()))
+    return lines
+
+
+def write_page(out, name, study_file, command, runs, variants, results, figures, commit):
+    """<out>/README.md, the study's page (question, command, settings and binaries, table, figures,
+    verdict): what the runner knows is written between the two marks; the verdict after them is
+    the author's and is kept. A page without the marks is hand-written and left alone. Returns
+    the page's path, or None when it was left alone."""
+    path = os.path.join(out, PAGE)
+    verdict = "## Verdict\n\n(What the table says: to be written by the study's author.)\n"
+    if os.path.exists(path):
+        text = open(path).read()
+        if BEGIN not in text or END not in text:
+            return None
+        verdict = text.split(END, 1)[1].lstrip("\n")
+    summary = open(os.path.join(out, "summary.md")).read().rstrip("\n")
+    body = [f"# Study `{name}`", "", BEGIN, "", "## Question", "", study_question(study_file), "",
+            "## Command", "", "```", command, "```", "", "## Settings and binaries", "",
+            *_settings(runs, variants, results), f"- binaries: gail_vr {commit}.", "",
+            "## Results", "", "Files: [summary.md](summary.md), [summary.csv](summary.csv), [runs.csv](runs.csv).", "",
+            summary, "", "## Figures", ""]
+    body += [f"![{os.path.basename(p)}]({os.path.relpath(p, out)})" for p in figures] or ["(none drawn)"]
+    with open(path, "w") as f:
+        f.write("\n".join(body + ["", END, "", verdict]))
+    return path

@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 
 package_dir = os.path.dirname(os.path.dirname(os.path.dirname(os.path.realpath(__file__))))
-from gail_vr_study import runner, spec, stats
+from gail_vr_study import aggregate, runner, spec, stats
 
 STUDY = os.path.join(package_dir, "scripts", "study")
 TINY = os.path.join(package_dir, "test", "python", "tiny_study.yaml")
@@ -177,6 +177,24 @@ def test_tiny_study_runs_resumes_prints_commands_aggregates_and_merges(tmp_path)
     d_loss = [float(r["d_loss"]) for r in csv.DictReader(open(runs / "gail" / "1" / "progress.csv"))][-50:]
     assert float(row["final_d_loss"]) == pytest.approx(statistics.median(d_loss), rel=1e-5)
     assert 0 <= float(row["final_disc_expert_accuracy"]) <= 1
+
+    # The study's page: question (the study file's leading comment), command, settings, table,
+    # figures; the verdict below the end mark is the author's and survives the next aggregate.
+    page = (out / "README.md").read_text()
+    for part_of_page in ("# Study `tiny_study`", "## Question\n\nThe study runner's end-to-end test",
+                         "rosrun gail_vr study ", "- 4 runs (4 with a result): tasks inverted_pendulum; algorithms "
+                         "gail, gail_vr; seeds 1, 2.", "inverted_pendulum 4,096", "| inverted_pendulum | default | gail |",
+                         "![curves_default.png](curves_default.png)", "- binaries: gail_vr ", "## Verdict"):
+        assert part_of_page in page, page
+    (out / "README.md").write_text(page.split(aggregate.END)[0] + aggregate.END + "\n\n## Verdict\n\nGAIL wins.\n")
+    assert run_study(tmp_path, "--aggregate", "--out", str(out)).returncode == 0
+    again = (out / "README.md").read_text()
+    assert again.endswith(aggregate.END + "\n\n## Verdict\n\nGAIL wins.\n") and again.count("## Verdict") == 1
+    assert "| inverted_pendulum | default | gail_vr |" in again
+    (tmp_path / "part" / "README.md").write_text("# A page written by hand\n")
+    kept_page = run_study(tmp_path, "--aggregate", "--only", "*/gail/*", "--out", str(tmp_path / "part"))
+    assert "README.md has no marks of ours: left as it is" in kept_page.stdout
+    assert (tmp_path / "part" / "README.md").read_text() == "# A page written by hand\n"
 
     # A run whose directory is gone counts from an earlier aggregate's runs.csv (--merge): the
     # same records and scores, with the curve figures drawn from the other three runs.
