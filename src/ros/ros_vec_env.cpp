@@ -166,7 +166,10 @@ void RosVecEnv::finishStep(int first, StepResult& out) {
         throw SimulatorLost("simulator " + node->ns + " did not answer step " + std::to_string(seq) + " within " +
                             describeDeadline({"step_timeout", config_.step_timeout}) +
                             " (is the node alive? rosnode ping " + node->ns + ")");
-      queue_.callOne(left);  // replies of other ranges in flight are kept in their entries
+      // In slices, so that a Ctrl-C (ros::ok false) is seen within 0.1 s even when the simulator,
+      // stopped by the same Ctrl-C, will never answer. Replies of other ranges in flight are kept
+      // in their entries.
+      queue_.callOne(std::min(left, ros::WallDuration(0.1)));
     }
     const std::string problem =
         stepBatchFromMsg(*f->reply, f->first_env - node->first_env, f->num_envs, obs_dim_, part_);

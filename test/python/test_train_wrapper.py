@@ -121,3 +121,31 @@ def test_relative_paths_are_the_callers(tmp_path):
                        timeout=120)
     assert p.returncode == 0, (p.stdout + p.stderr)[-3000:]
     assert (tmp_path / "run" / "result.txt").exists()  # output_dir:=run is the caller's ./run
+
+
+def test_ctrl_c_stops_a_ros_mode_session_without_waiting_for_the_simulator(tmp_path):
+    # A terminal's Ctrl-C reaches the whole process group: sim_node stops at once, and the
+    # trainer, waiting for that step's reply, must see the shutdown then, not after
+    # ~step_timeout (10 s here, the default), as it did.
+    cmd, env = session(tmp_path, "sim_mode:=ros", "total_env_steps:=100000000")
+    p = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, stdin=subprocess.DEVNULL, env=env,
+                         text=True, start_new_session=True)
+    try:
+        progress = tmp_path / "run" / "progress.csv"
+        deadline = time.monotonic() + 60
+        while not (progress.exists() and len(progress.read_text().splitlines()) >= 3):
+            assert p.poll() is None and time.monotonic() < deadline, "the session did not start iterating"
+            time.sleep(0.2)
+        interrupted = time.monotonic()
+        os.killpg(p.pid, signal.SIGINT)
+        err = p.communicate(timeout=60)[1]
+        took = time.monotonic() - interrupted
+    finally:
+        if p.poll() is None:
+            os.killpg(p.pid, signal.SIGKILL)
+            p.communicate()
+    assert "/trainer: shutdown at iteration" in err and "(resume with resume:=true)" in err, err[-3000:]
+    assert (tmp_path / "run" / "checkpoint.ck").exists()
+    # About 1.5 s on an idle 2-core machine (10.9 s before); the bound stays below the step
+    # timeout the trainer used to wait out.
+    assert took < 8, f"the session took {took:.1f} s to stop\n{err[-3000:]}"
