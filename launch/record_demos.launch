@@ -16,6 +16,11 @@
        rosbag record drops messages (queue of 100) when it falls behind a burst: the bag reader then
        reports a step gap. 500 Hz is safe on a loaded 2-core machine. -->
   <arg name="sim_name" default="record_sim"/>   <!-- not "sim": leaves a training session's simulator alone -->
+  <!-- The file arguments as the nodes read them: a relative path from the directory roslaunch was
+       started in ($PWD; the nodes themselves run in ~/.ros), ~/ from $HOME. An empty one becomes
+       that directory: every use of an optional one is guarded by the argument's own test. -->
+  <arg name="policy_path" value="$(eval optenv('HOME', '') + policy[1:] if policy[:2] == '~/' else policy if policy[:1] == '/' else optenv('PWD', '.') + '/' + policy)"/>
+  <arg name="output_path" value="$(eval optenv('HOME', '') + output[1:] if output[:2] == '~/' else output if output[:1] == '/' else optenv('PWD', '.') + '/' + output)"/>
 
   <node pkg="gail_vr" type="sim_node" name="$(arg sim_name)" output="log" required="true">
     <param name="task" value="$(arg task)"/>
@@ -26,7 +31,7 @@
   </node>
 
   <node pkg="gail_vr" type="policy_node" name="policy" output="screen" required="true">
-    <param name="policy" value="$(arg policy)"/>
+    <param name="policy" value="$(arg policy_path)"/>
     <param name="sim_namespace" value="/$(arg sim_name)"/>
     <param name="task" value="$(arg task)"/>
     <param name="episodes" value="$(arg episodes)"/>
@@ -39,5 +44,5 @@
   </node>
 
   <node pkg="rosbag" type="record" name="record" output="log"
-        args="--lz4 -O $(arg output) /expert/transition /expert/info"/>
+        args="--lz4 -O $(arg output_path) /expert/transition /expert/info"/>
 </launch>

@@ -32,8 +32,9 @@
   <!-- Only the data topics (demo_node live does not read the info), not before demo_node listens,
        and with a deep outgoing queue: rosbag play's default of 100 drops the oldest messages when
        the connection stalls for a moment (seen at start-up), and a subscriber that connects late
-       misses the first steps; demo_node rejects either as a step numbering gap. -->
+       misses the first steps; demo_node rejects either as a step numbering gap. The bag is made
+       absolute here (rosbag play runs in ~/.ros): a relative one from $PWD, ~/ from $HOME. -->
   <arg name="play_topics" value="$(eval '/expert/transition' if format == 'native' else '/joint_states /expert/action')"/>
   <node pkg="rosbag" type="play" name="play" output="log"
-        args="--wait-for-subscribers --queue=100000 --delay $(arg delay) --rate $(arg rate) $(arg bag) --topics $(arg play_topics)"/>
+        args="$(eval '--wait-for-subscribers --queue=100000 --delay %s --rate %s %s --topics %s' % (delay, rate, optenv('HOME', '') + bag[1:] if bag[:2] == '~/' else bag if bag[:1] == '/' else optenv('PWD', '.') + '/' + bag, play_topics))"/>
 </launch>

@@ -13,12 +13,17 @@
   <arg name="publish_clock" default="false"/> <!-- true: /clock from the simulation, /use_sim_time for everyone -->
   <arg name="rviz" default="false"/>
   <arg name="sim_params" default=""/>         <!-- a YAML of further sim_node parameters (urdf: default_effort, actuators) -->
+  <!-- The file arguments as the nodes read them: a relative path from the directory roslaunch was
+       started in ($PWD; the nodes themselves run in ~/.ros), ~/ from $HOME. An empty one becomes
+       that directory: every use of an optional one is guarded by the argument's own test. -->
+  <arg name="model_path" value="$(eval optenv('HOME', '') + model[1:] if model[:2] == '~/' else model if model[:1] == '/' else optenv('PWD', '.') + '/' + model)"/>
+  <arg name="sim_params_path" value="$(eval optenv('HOME', '') + sim_params[1:] if sim_params[:2] == '~/' else sim_params if sim_params[:1] == '/' else optenv('PWD', '.') + '/' + sim_params)"/>
 
   <param name="/use_sim_time" value="$(arg publish_clock)"/>
 
   <node pkg="gail_vr" type="sim_node" name="sim" output="screen" required="true">
     <param name="task" value="$(arg task)"/>
-    <param name="model" value="$(arg model)"/>
+    <param if="$(eval model != '')" name="model" value="$(arg model_path)"/>
     <param name="num_envs" value="$(arg num_envs)"/>
     <param name="seed" value="$(arg seed)"/>
     <param if="$(eval str(max_episode_steps) != '0')" name="max_episode_steps" value="$(arg max_episode_steps)"/>
@@ -26,7 +31,7 @@
     <param name="visualize" value="$(arg visualize)"/>
     <param name="visualize_every" value="$(arg visualize_every)"/>
     <param name="publish_clock" value="$(arg publish_clock)"/>
-    <rosparam if="$(eval sim_params != '')" command="load" file="$(arg sim_params)"/>
+    <rosparam if="$(eval sim_params != '')" command="load" file="$(arg sim_params_path)"/>
   </node>
 
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find gail_vr)/config/rviz/sim.rviz"/>

@@ -49,6 +49,15 @@
        expert_node:=false, that checkpoint run inside the trainer (no service calls). -->
   <arg name="expert" default="$(find gail_vr)/data/experts/$(arg task).ck" doc="dagger: the expert checkpoint"/>
   <arg name="expert_node" default="true" doc="dagger: serve the expert from a policy_node (false: run it in the trainer)"/>
+  <!-- The file arguments as the nodes read them: a relative path from the directory roslaunch was
+       started in ($PWD; the nodes themselves run in ~/.ros), ~/ from $HOME. An empty one becomes
+       that directory: every use of an optional one is guarded by the argument's own test. -->
+  <arg name="demos_path" value="$(eval optenv('HOME', '') + demos[1:] if demos[:2] == '~/' else demos if demos[:1] == '/' else optenv('PWD', '.') + '/' + demos)"/>
+  <arg name="output_dir_path" value="$(eval optenv('HOME', '') + output_dir[1:] if output_dir[:2] == '~/' else output_dir if output_dir[:1] == '/' else optenv('PWD', '.') + '/' + output_dir)"/>
+  <arg name="params_path" value="$(eval optenv('HOME', '') + params[1:] if params[:2] == '~/' else params if params[:1] == '/' else optenv('PWD', '.') + '/' + params)"/>
+  <arg name="urdf_path" value="$(eval optenv('HOME', '') + urdf[1:] if urdf[:2] == '~/' else urdf if urdf[:1] == '/' else optenv('PWD', '.') + '/' + urdf)"/>
+  <arg name="sim_params_path" value="$(eval optenv('HOME', '') + sim_params[1:] if sim_params[:2] == '~/' else sim_params if sim_params[:1] == '/' else optenv('PWD', '.') + '/' + sim_params)"/>
+  <arg name="expert_path" value="$(eval optenv('HOME', '') + expert[1:] if expert[:2] == '~/' else expert if expert[:1] == '/' else optenv('PWD', '.') + '/' + expert)"/>
 
   <node if="$(eval sim_mode == 'ros')" pkg="gail_vr" type="sim_node" name="sim" output="log" required="true">
     <param name="task" value="$(arg task)"/>
@@ -57,13 +66,13 @@
     <param name="seed" value="$(arg seed)"/>
     <param name="visualize" value="$(arg rviz)"/>
     <param name="visualize_every" value="4"/>
-    <param if="$(eval urdf != '')" name="model" value="$(arg urdf)"/>
-    <rosparam if="$(eval sim_params != '')" command="load" file="$(arg sim_params)"/>
+    <param if="$(eval urdf != '')" name="model" value="$(arg urdf_path)"/>
+    <rosparam if="$(eval sim_params != '')" command="load" file="$(arg sim_params_path)"/>
   </node>
 
   <!-- ppo, sac and td3 learn from the environment's reward: no demonstrations. -->
   <node if="$(eval algo not in ('ppo', 'sac', 'td3') and demo_mode == 'file')" pkg="gail_vr" type="demo_node" name="demo" output="screen">
-    <param name="bags" value="$(arg demos)"/>
+    <param name="bags" value="$(arg demos_path)"/>
     <param name="format" value="$(arg demo_format)"/>
     <param name="pair_tolerance" value="$(arg pair_tolerance)"/>
     <param name="task" value="$(arg task)"/>
@@ -72,7 +81,7 @@
     <param name="seed" value="$(arg seed)"/>
   </node>
   <include if="$(eval algo not in ('ppo', 'sac', 'td3') and demo_mode == 'live')" file="$(find gail_vr)/launch/replay.launch">
-    <arg name="bag" value="$(arg demos)"/>
+    <arg name="bag" value="$(arg demos_path)"/>
     <arg name="format" value="$(arg demo_format)"/>
     <arg name="task" value="$(arg task)"/>
     <arg name="num_trajectories" value="$(arg num_trajectories)"/>
@@ -83,14 +92,14 @@
   </include>
 
   <node if="$(eval algo == 'dagger' and expert_node)" pkg="gail_vr" type="policy_node" name="expert" output="screen" required="true">
-    <param name="policy" value="$(arg expert)"/>
+    <param name="policy" value="$(arg expert_path)"/>
     <param name="serve" value="true"/>
   </node>
 
   <node pkg="gail_vr" type="trainer_node" name="trainer" output="screen" required="true">
     <rosparam command="load" file="$(find gail_vr)/config/tasks/$(arg task).yaml"/>
     <rosparam command="load" file="$(find gail_vr)/config/algorithms/$(arg algo).yaml"/>
-    <rosparam if="$(eval params != '')" command="load" file="$(arg params)"/>
+    <rosparam if="$(eval params != '')" command="load" file="$(arg params_path)"/>
     <param if="$(eval total_env_steps != '')" name="total_env_steps" value="$(arg total_env_steps)"/>
     <param if="$(eval total_env_steps == '')" name="resume_keeps_budget" value="true"/>
     <param name="task" value="$(arg task)"/>
@@ -99,14 +108,14 @@
     <param name="num_envs" value="$(arg num_envs)"/>
     <param name="num_threads" value="$(arg num_threads)"/>
     <param name="env_groups" value="$(arg env_groups)"/>
-    <param name="output_dir" value="$(arg output_dir)"/>
+    <param name="output_dir" value="$(arg output_dir_path)"/>
     <param name="resume" value="$(arg resume)"/>
     <param name="overwrite" value="$(arg overwrite)"/>
     <param name="demo_service" value="$(arg demo_service)"/>
     <!-- in_process, your own robot's model and simulator settings go to the trainer's MuJoCo -->
-    <param if="$(eval urdf != '' and sim_mode == 'in_process')" name="model" value="$(arg urdf)"/>
-    <rosparam if="$(eval sim_params != '' and sim_mode == 'in_process')" command="load" file="$(arg sim_params)"/>
-    <param if="$(eval algo == 'dagger' and not expert_node)" name="expert_policy" value="$(arg expert)"/>
+    <param if="$(eval urdf != '' and sim_mode == 'in_process')" name="model" value="$(arg urdf_path)"/>
+    <rosparam if="$(eval sim_params != '' and sim_mode == 'in_process')" command="load" file="$(arg sim_params_path)"/>
+    <param if="$(eval algo == 'dagger' and not expert_node)" name="expert_policy" value="$(arg expert_path)"/>
   </node>
 
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find gail_vr)/config/rviz/sim.rviz"/>

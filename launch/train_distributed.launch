@@ -41,6 +41,12 @@
   <arg name="params" default=""/>               <!-- a YAML file of trainer parameters loaded last (overrides) -->
   <arg name="required" default="true"/>         <!-- false: the other nodes outlive the trainer (rostest) -->
   <arg name="rviz" default="false"/>            <!-- shows env 0 of /sim_0 -->
+  <!-- The file arguments as the nodes read them: a relative path from the directory roslaunch was
+       started in ($PWD; the nodes themselves run in ~/.ros), ~/ from $HOME. An empty one becomes
+       that directory: every use of an optional one is guarded by the argument's own test. -->
+  <arg name="demos_path" value="$(eval optenv('HOME', '') + demos[1:] if demos[:2] == '~/' else demos if demos[:1] == '/' else optenv('PWD', '.') + '/' + demos)"/>
+  <arg name="output_dir_path" value="$(eval optenv('HOME', '') + output_dir[1:] if output_dir[:2] == '~/' else output_dir if output_dir[:1] == '/' else optenv('PWD', '.') + '/' + output_dir)"/>
+  <arg name="params_path" value="$(eval optenv('HOME', '') + params[1:] if params[:2] == '~/' else params if params[:1] == '/' else optenv('PWD', '.') + '/' + params)"/>
 
   <node pkg="gail_vr" type="sim_node" name="sim_0" output="log" required="$(arg required)">
         <!-- machine="hostA" -->
@@ -78,7 +84,7 @@
   </node>
 
   <node if="$(eval algo not in ('ppo', 'sac', 'td3'))" pkg="gail_vr" type="demo_node" name="demo" output="screen">
-    <param name="bags" value="$(arg demos)"/>
+    <param name="bags" value="$(arg demos_path)"/>
     <param name="task" value="$(arg task)"/>
     <param name="num_trajectories" value="$(arg num_trajectories)"/>
     <param name="subsample" value="$(arg subsample)"/>
@@ -102,10 +108,10 @@
     <rosparam param="sim_namespaces" subst_value="true">$(eval str(['/sim_%d' % k for k in range(int(arg('num_sims')))]))</rosparam>
     <param name="step_timeout" value="$(arg step_timeout)"/>
     <param name="env_groups" value="$(arg env_groups)"/>
-    <param name="output_dir" value="$(arg output_dir)"/>
+    <param name="output_dir" value="$(arg output_dir_path)"/>
     <param name="resume" value="$(arg resume)"/>
     <param name="overwrite" value="$(arg overwrite)"/>
-    <rosparam if="$(eval params != '')" command="load" file="$(arg params)"/>
+    <rosparam if="$(eval params != '')" command="load" file="$(arg params_path)"/>
   </node>
 
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find gail_vr)/config/rviz/sim.rviz"/>

@@ -9,6 +9,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "gail_vr/core/path_note.h"
+
 namespace gail_vr {
 
 namespace {
@@ -186,7 +188,7 @@ void Checkpoint::write(const std::string& path) const {
 
 Checkpoint Checkpoint::read(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw CheckpointError(path + ": cannot open checkpoint");
+  if (!in) throw CheckpointError(path + ": cannot open checkpoint" + relativePathNote(path));
   std::stringstream ss;
   ss << in.rdbuf();
   const std::string data = ss.str();

@@ -16,6 +16,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "gail_vr/core/path_note.h"
 #include "gail_vr/demo/demo_msgs.h"
 #include "gail_vr/demo/episode_assembler.h"
 #include "gail_vr/demo/serialized_lengths.h"
@@ -68,7 +69,8 @@ public:
   explicit BagFile(const std::string& path) : path_(path) {
     struct stat st;
     if (::stat(path.c_str(), &st) != 0)
-      throw DemonstrationError(path, "", -1, std::string("cannot open the bag: ") + std::strerror(errno));
+      throw DemonstrationError(path, "", -1,
+                               std::string("cannot open the bag: ") + std::strerror(errno) + relativePathNote(path));
     if (S_ISDIR(st.st_mode)) throw DemonstrationError(path, "", -1, "is a directory, expected a bag file");
     probeInChild(path);
     try {

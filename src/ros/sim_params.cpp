@@ -6,6 +6,7 @@
 #include <cmath>
 #include <fstream>
 
+#include "gail_vr/core/path_note.h"
 #include "gail_vr/ros/params.h"
 
 namespace gail_vr {
@@ -78,7 +79,7 @@ void checkSimModel(const SimConfig& s) {
   if (s.task != "urdf" && (s.urdf.default_effort > 0 || !s.urdf.actuators.empty()))
     throw ConfigError("~default_effort and ~actuators apply to ~task 'urdf' only (~task is '" + s.task + "')");
   if (!s.model.empty()) {
-    if (!readable(s.model)) throw ConfigError("~model: cannot read '" + s.model + "'");
+    if (!readable(s.model)) throw ConfigError("~model: cannot read '" + s.model + "'" + relativePathNote(s.model));
     if (s.task != "urdf" && endsWith(s.model, ".urdf"))
       throw ConfigError("~model '" + s.model + "' is a URDF: use it with ~task 'urdf' (~task is '" + s.task + "')");
   } else if (s.task != "urdf") {

@@ -109,18 +109,28 @@ def test_an_undeclared_launch_argument_is_refused_before_anything_starts(tmp_pat
     assert "roslaunch" not in out and not (tmp_path / "run").exists()  # nothing was started
 
 
-def test_relative_paths_are_the_callers(tmp_path):
+@pytest.mark.parametrize("launcher", [[TRAIN], ["roslaunch", "gail_vr", "train.launch"]], ids=["train", "roslaunch"])
+def test_relative_paths_are_the_callers(tmp_path, launcher):
     import shutil
     shutil.copy(os.path.join(package_dir, "data", "demos", "inverted_pendulum.bag"), tmp_path / "demos.bag")
     shutil.copy(TINY, tmp_path / "tiny.yaml")
     port = free_port()
-    cmd = [TRAIN, "-p", str(port), "task:=inverted_pendulum", "algo:=gail", "seed:=1", "num_trajectories:=2",
-           "num_envs:=2", "num_threads:=1", "sim_mode:=in_process", "total_env_steps:=256", "output_dir:=run",
-           "params:=tiny.yaml", "demos:=demos.bag"]
-    p = subprocess.run(cmd, capture_output=True, text=True, cwd=tmp_path, env=ros_env(port, tmp_path / "ros_log"),
-                       timeout=120)
+    cmd = launcher + ["-p", str(port), "task:=inverted_pendulum", "algo:=gail", "seed:=1", "num_trajectories:=2",
+                      "num_envs:=2", "num_threads:=1", "total_env_steps:=256", "output_dir:=run", "params:=tiny.yaml",
+                      "demos:=demos.bag"]
+    # PWD as a shell in tmp_path sets it: the launch file reads relative paths from there.
+    env = dict(ros_env(port, tmp_path / "ros_log"), PWD=str(tmp_path))
+    p = subprocess.run(cmd, capture_output=True, text=True, cwd=tmp_path, env=env, timeout=120)
     assert p.returncode == 0, (p.stdout + p.stderr)[-3000:]
     assert (tmp_path / "run" / "result.txt").exists()  # output_dir:=run is the caller's ./run
+    assert f"sources:       {tmp_path}/demos.bag" in p.stdout + p.stderr
+
+
+def test_a_file_that_cannot_be_opened_is_named_with_the_path_tried(tmp_path):
+    p = subprocess.run(["rosrun", "gail_vr", "evaluate_policy", "--policy", "nosuch.ck", "--episodes", "1"],
+                       capture_output=True, text=True, cwd=tmp_path, timeout=60)
+    assert p.returncode == 1, p.stdout + p.stderr  # a file that cannot be read (ARCHITECTURE.md, exit status)
+    assert f"nosuch.ck: cannot open checkpoint (a relative path: tried {tmp_path}/nosuch.ck)" in p.stderr, p.stderr
 
 
 def test_ctrl_c_stops_a_ros_mode_session_without_waiting_for_the_simulator(tmp_path):
