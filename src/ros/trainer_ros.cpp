@@ -211,9 +211,10 @@ void TrainerRos::keepCheckpointBudget(const std::string& path) {
   }
   const int64_t kept = ck.getCount("session.total_env_steps");
   if (kept != budget)
-    ROS_INFO("resume: the run keeps its budget of %lld env steps, the checkpoint's (not ~total_env_steps %lld; "
-             "give total_env_steps:=N to change it)",
-             (long long)kept, (long long)budget);
+    ROS_INFO(
+        "resume: the run keeps its budget of %lld env steps, the checkpoint's (not ~total_env_steps %lld; "
+        "give total_env_steps:=N to change it)",
+        (long long)kept, (long long)budget);
   budget = kept;
 }
 
