@@ -48,13 +48,14 @@ double trackingError(PolicySnapshot* policy, MujocoVecEnv& env, const Demonstrat
 int main(int argc, char** argv) {
   Cli cli("evaluate_policy", "Evaluates a policy checkpoint on its MuJoCo task.");
   const std::string& path = cli.required("policy", "policy or trainer checkpoint");
-  const std::string& task_opt = cli.option("task", "", "task (default: the checkpoint's)");
+  const std::string& task_opt = cli.option("task", "", "task", "the checkpoint's");
   const int64_t& episodes = cli.integer("episodes", 10, 1, 100000, "episodes");
   const int64_t& seed = cli.integer("seed", 1000, 0, INT64_MAX, "seed of the reset noise");
   const int64_t& stochastic = cli.integer("stochastic", 0, 0, 1, "1: sample actions instead of the mean");
-  const std::string& model_dir = cli.option("model-dir", defaultModelDir(), "directory of the task models");
-  const std::string& expert_opt = cli.option(
-      "expert", "", "expert checkpoint for the normalized score (default: the shipped data/experts/<task>.ck)");
+  const std::string& model_dir =
+      cli.option("model-dir", defaultModelDir(), "directory of the task models", "the package's models/");
+  const std::string& expert_opt =
+      cli.option("expert", "", "expert checkpoint for the normalized score", "the shipped data/experts/<task>.ck");
   const int64_t& baselines = cli.integer("baselines", 1, 0, 1, "1: also evaluate the expert and a random policy");
   const std::string& model =
       cli.option("model", "", "urdf task: the URDF file (package:// meshes need ROS_PACKAGE_PATH)");
@@ -103,7 +104,7 @@ int main(int argc, char** argv) {
     if (baselines) {
       // The same episodes (reset seed) for the expert and for uniform random actions.
       const std::string expert_path =
-          expert_opt.empty() ? std::string(GAIL_VR_SOURCE_DIR) + "/data/experts/" + sim.task + ".ck" : expert_opt;
+          expert_opt.empty() ? packageDir() + "/data/experts/" + sim.task + ".ck" : expert_opt;
       PolicySnapshot expert = readPolicy(Checkpoint::read(expert_path));
       MujocoVecEnv expert_env(sim), random_env(sim);
       Rng expert_rng{uint64_t(seed)}, random_rng{uint64_t(seed)};

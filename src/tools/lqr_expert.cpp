@@ -15,7 +15,8 @@ int main(int argc, char** argv) {
   Cli cli("lqr_expert", "Writes the linear-quadratic regulator of a balancing task as a policy checkpoint.");
   const std::string& task = cli.option("task", "inverted_double_pendulum", "task name");
   const std::string& output_opt = cli.option("output", "", "checkpoint path (empty: <task>_expert.ck)");
-  const std::string& model_dir = cli.option("model-dir", defaultModelDir(), "directory of the task models");
+  const std::string& model_dir =
+      cli.option("model-dir", defaultModelDir(), "directory of the task models", "the package's models/");
   const double& action_cost =
       cli.real("action-cost", 1.0, 1e-12, 1e12, "weight of a'a against s's in the regulator's cost");
   const double& log_std =

@@ -78,13 +78,14 @@ int main(int argc, char** argv) {
   const double& default_effort = cli.real("default-effort", 0, 0, 1e9, "urdf task: effort of joints without a limit");
   const int64_t& episodes = cli.integer("episodes", 10, 1, 1 << 20, "whole episodes to record");
   const std::string& output = cli.required("output", "bag file to write");
-  const std::string& task_opt = cli.option("task", "", "task (default: the checkpoint's)");
+  const std::string& task_opt = cli.option("task", "", "task", "the checkpoint's");
   const int64_t& stochastic = cli.integer("stochastic", 0, 0, 1, "1: sample actions instead of the mean");
   const int64_t& seed = cli.integer("seed", 1000, 0, INT64_MAX, "seed of the reset noise and of the action sampling");
   const std::string& format = cli.option("format", "native", "native | joint_state");
   const std::string& compression = cli.option("compression", "lz4", "lz4 | bz2 | none");
   const int64_t& max_steps = cli.integer("max-episode-steps", 0, 0, INT32_MAX, "episode time limit (0: the task's)");
-  const std::string& model_dir = cli.option("model-dir", defaultModelDir(), "directory of the task models");
+  const std::string& model_dir =
+      cli.option("model-dir", defaultModelDir(), "directory of the task models", "the package's models/");
   if (!cli.parse(argc, argv)) return cli.exitCode();
   try {
     if (path.empty() == pd_target.empty()) throw std::invalid_argument("give one of --policy and --pd-target");

@@ -43,7 +43,8 @@ int main(int argc, char** argv) {
   const int64_t& num_envs = cli.integer("num-envs", 4, 1, 4096, "environments");
   const int64_t& threads = cli.integer("threads", 2, 1, 256, "simulation threads");
   const std::string& output_opt = cli.option("output", "", "checkpoint path (empty: <task>_expert.ck)");
-  const std::string& model_dir = cli.option("model-dir", defaultModelDir(), "directory of the task models");
+  const std::string& model_dir =
+      cli.option("model-dir", defaultModelDir(), "directory of the task models", "the package's models/");
   const double& gamma = cli.real("gamma", 0.99, 1e-6, 1, "discount factor");
   const double& gae_lambda = cli.real("gae-lambda", 0.95, 0, 1, "ppo: GAE lambda");
   const int64_t& batch = cli.integer("batch", 2048, 1, 1 << 26, "ppo: samples per iteration (all envs)");

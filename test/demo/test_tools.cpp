@@ -156,6 +156,12 @@ TEST(DemoTools, OptionsAreCheckedNamingTheOption) {
   }
   // An infinite bound admits its infinity: train_expert's floor defaults to -inf (none).
   EXPECT_TRUE(contains(run(kTrainExpert + " --help").output, "--min-log-std")) << "listed";
+  // Defaults found at run time are named, not printed as the build machine's paths.
+  for (const std::string& tool : {kEvaluate, kRecord, kTrainExpert}) {
+    const ToolRun help = run(tool + " --help");
+    EXPECT_TRUE(contains(help.output, "directory of the task models (default: the package's models/)")) << help.output;
+    EXPECT_FALSE(contains(help.output, GAIL_VR_SOURCE_DIR)) << help.output;
+  }
 }
 
 // Same shapes are no proof of the same task: a walker2d policy on half_cheetah (both 17/6) is

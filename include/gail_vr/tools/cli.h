@@ -2,6 +2,8 @@
 // The tools' one command-line reader: --name value options with defaults, ranges and --help.
 // Unknown options, missing values, malformed, non-finite or out-of-range numbers and missing
 // required options are errors that name the option (exit code 2).
+#include <unistd.h>
+
 #include <cerrno>
 #include <cstdint>
 #include <cstdio>
@@ -12,8 +14,20 @@
 
 namespace gail_vr {
 
-// The shipped models (the build defines GAIL_VR_SOURCE_DIR for the tools).
-inline std::string defaultModelDir() { return std::string(GAIL_VR_SOURCE_DIR) + "/models"; }
+// The package's shipped files (models/, data/): beside an installed program (<prefix>/lib/gail_vr/
+// → <prefix>/share/gail_vr/), otherwise the source tree the build came from (GAIL_VR_SOURCE_DIR,
+// defined by the build): a devel space has no copy of them.
+inline std::string packageDir() {
+  char exe[4096];
+  const ssize_t n = ::readlink("/proc/self/exe", exe, sizeof exe - 1);
+  if (n > 0) {
+    const std::string path(exe, size_t(n));
+    const std::string share = path.substr(0, path.rfind('/')) + "/../../share/gail_vr";
+    if (::access((share + "/models").c_str(), R_OK) == 0) return share;
+  }
+  return GAIL_VR_SOURCE_DIR;
+}
+inline std::string defaultModelDir() { return packageDir() + "/models"; }
 
 class Cli {
 public:
@@ -23,8 +37,10 @@ public:
 
   // Declare options before parse(); the returned references are filled by parse(), so bind them
   // as references (`const std::string& task = cli.option(...)`): a copy keeps the default.
-  const std::string& option(const std::string& name, const std::string& def, const std::string& help) {
-    specs_.push_back({name, def, help});
+  // `shown`: what the help calls the default, when it is found at run time (a path of this machine).
+  const std::string& option(const std::string& name, const std::string& def, const std::string& help,
+                            const std::string& shown = "") {
+    specs_.push_back({name, shown.empty() ? def : shown, help});
     return values_[name] = def;
   }
   // A required option: with it missing the tool prints its usage and exits 2 (so a tool run
