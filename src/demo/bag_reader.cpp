@@ -209,126 +209,20 @@ void readNative(BagFile& bag, const BagReadOptions& o, DemoDim& obs_dim, DemoDim
   act_dim = assembler.actDim();
 }
 
-void checkLayout(const std_msgs::MultiArrayLayout& layout, size_t values,
-                 const std::function<void(const std::string&)>& fail) {
-  if (layout.data_offset != 0) fail("layout.data_offset is " + std::to_string(layout.data_offset) + ", expected 0");
-  if (layout.dim.empty()) return;
-  size_t product = 1;
-  for (const auto& d : layout.dim) product *= d.size;
-  if (product != values)
-    fail("layout.dim describes " + std::to_string(product) + " values, data has " + std::to_string(values));
-}
-
 void readJointState(BagFile& bag, const BagReadOptions& o, DemoDim& obs_dim, DemoDim& act_dim, FileData& out) {
   const std::string &st_topic = o.topics.joint_states, &act_topic = o.topics.action;
   const std::string hint =
       bag.hasMessagesOn(o.topics.transition) ? "; " + o.topics.transition + " has messages: is it a native bag?" : "";
   out.num_messages += int64_t(bag.checkTopic<sensor_msgs::JointState>(st_topic, true, hint));
   out.num_messages += int64_t(bag.checkTopic<std_msgs::Float64MultiArray>(act_topic, true));
-
-  struct Stamped {
-    ros::Time time, stamp;  // bag time, header stamp (states only)
-    int64_t index;
-  };
-  std::vector<Stamped> states, actions;
-  std::vector<double> positions, action_values;
-  std::vector<std::string> names;
-  bool with_velocity = false;  // as message 0: the observation is position, or position then velocity
-  bag.forEach<sensor_msgs::JointState>(
-      st_topic, [&](const sensor_msgs::JointState& m, const ros::Time& t, int64_t index) {
-        auto fail = [&](const std::string& detail) {
-          throw DemonstrationError(bag.path(), st_topic, index, "at t = " + seconds(t) + ": " + detail);
-        };
-        if (index == 0) {
-          names = m.name;
-          with_velocity = !m.velocity.empty();
-        } else if (m.name != names) {
-          size_t i = 0;
-          while (i < m.name.size() && i < names.size() && m.name[i] == names[i]) ++i;
-          fail("joint names differ from message 0: name has " + std::to_string(m.name.size()) + " entries" +
-               (i < m.name.size() && i < names.size()
-                    ? ", name[" + std::to_string(i) + "] is '" + m.name[i] + "', expected '" + names[i] + "'"
-                    : ", expected " + std::to_string(names.size())));
-        }
-        if (!m.name.empty() && m.name.size() != m.position.size())
-          fail("position has " + std::to_string(m.position.size()) + " values, expected one per name (" +
-               std::to_string(m.name.size()) + ")");
-        if (with_velocity && m.velocity.size() != m.position.size())
-          fail("velocity has " + std::to_string(m.velocity.size()) + " values, expected one per position (" +
-               std::to_string(m.position.size()) + ")");
-        if (!with_velocity && !m.velocity.empty())
-          fail("velocity has " + std::to_string(m.velocity.size()) + " values, expected none (message 0 has none)");
-        // effort (a measurement) is not part of the observation: the command is the action topic.
-        checkDim(obs_dim, m.position.size() + m.velocity.size(), with_velocity ? "position + velocity" : "position",
-                 index, fail);
-        checkFinite(m.position, "position", fail);
-        checkFinite(m.velocity, "velocity", fail);
-        states.push_back({t, m.header.stamp, index});
-        positions.insert(positions.end(), m.position.begin(), m.position.end());
-        positions.insert(positions.end(), m.velocity.begin(), m.velocity.end());
-      });
-  bag.forEach<std_msgs::Float64MultiArray>(
-      act_topic, [&](const std_msgs::Float64MultiArray& m, const ros::Time& t, int64_t index) {
-        auto fail = [&](const std::string& detail) {
-          throw DemonstrationError(bag.path(), act_topic, index, "at t = " + seconds(t) + ": " + detail);
-        };
-        checkLayout(m.layout, m.data.size(), fail);
-        checkDim(act_dim, m.data.size(), "data", index, fail);
-        checkFinite(m.data, "data", fail);
-        actions.push_back({t, ros::Time(), index});
-        action_values.insert(action_values.end(), m.data.begin(), m.data.end());
-      });
-
-  // One-to-one pairing in time order.
-  struct Pair {
-    size_t state, action;
-  };
-  std::vector<Pair> pairs;
-  auto unpaired = [&](const std::string& topic, const Stamped& m, const std::string& other_topic,
-                      const std::vector<Stamped>& others, size_t next_other) {
-    std::string nearest = "none is left unpaired";
-    if (next_other < others.size())
-      nearest = "the next unpaired one is message " + std::to_string(others[next_other].index) +
-                " at t = " + seconds(others[next_other].time);
-    throw DemonstrationError(bag.path(), topic, m.index,
-                             "unpaired message at t = " + seconds(m.time) + ": expected a " + other_topic +
-                                 " message within pair_tolerance = " + demoNumber(o.pair_tolerance) + " s, " + nearest);
-  };
-  size_t i = 0, j = 0;
-  while (i < states.size() && j < actions.size()) {
-    const double dt = (states[i].time - actions[j].time).toSec();
-    if (std::abs(dt) <= o.pair_tolerance)
-      pairs.push_back({i++, j++});
-    else if (dt < 0)
-      unpaired(st_topic, states[i], act_topic, actions, j);
-    else
-      unpaired(act_topic, actions[j], st_topic, states, i);
-  }
-  if (i < states.size()) unpaired(st_topic, states[i], act_topic, actions, j);
-  if (j < actions.size()) unpaired(act_topic, actions[j], st_topic, states, i);
-
-  const size_t od = size_t(obs_dim.value), ad = size_t(act_dim.value);
-  for (size_t p = 0; p < pairs.size(); ++p) {
-    const Stamped& s = states[pairs[p].state];
-    if (p == 0 || (s.time - states[pairs[p - 1].state].time).toSec() > o.episode_gap) {
-      out.episodes.emplace_back();
-    } else if (s.stamp < states[pairs[p - 1].state].stamp) {
-      const Stamped& prev = states[pairs[p - 1].state];
-      throw DemonstrationError(bag.path(), st_topic, s.index,
-                               "at t = " + seconds(s.time) + ": time goes backwards: header.stamp is " +
-                                   seconds(s.stamp) + ", expected >= " + seconds(prev.stamp) + " (message " +
-                                   std::to_string(prev.index) + " of the same episode)");
-    }
-    AssembledEpisode& ep = out.episodes.back();
-    ep.obs.insert(ep.obs.end(), positions.begin() + long(pairs[p].state * od),
-                  positions.begin() + long((pairs[p].state + 1) * od));
-    ep.act.insert(ep.act.end(), action_values.begin() + long(pairs[p].action * ad),
-                  action_values.begin() + long((pairs[p].action + 1) * ad));
-    ep.ret = std::nan("");
-    ep.ended = true;
-    ep.last_index = s.index;
-    ep.last_time = s.time;
-  }
+  JointStateAssembler assembler(bag.path(), st_topic, act_topic, obs_dim, act_dim, o.pair_tolerance, o.episode_gap);
+  bag.forEach<sensor_msgs::JointState>(st_topic, [&](const sensor_msgs::JointState& m, const ros::Time& t,
+                                                     int64_t index) { assembler.addState(m, t, index); });
+  bag.forEach<std_msgs::Float64MultiArray>(act_topic, [&](const std_msgs::Float64MultiArray& m, const ros::Time& t,
+                                                          int64_t index) { assembler.addAction(m, t, index); });
+  out.episodes = assembler.episodes();
+  obs_dim = assembler.obsDim();
+  act_dim = assembler.actDim();
 }
 
 // The info message must agree with the data it describes; zero dims, a zero episode count and empty

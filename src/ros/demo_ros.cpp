@@ -1,10 +1,7 @@
 #include "gail_vr/ros/demo_ros.h"
 
-#include <rosbag/bag.h>
 #include <std_msgs/String.h>
-#include <unistd.h>
 
-#include <cerrno>
 #include <cstdio>
 #include <cstring>
 
@@ -234,46 +231,39 @@ void DemoRos::accept(AssembledEpisode episode, int obs_dim, int act_dim) {
   serve(toDemonstrations(accepted_, obs_dim, act_dim, summary), source);
 }
 
-void DemoRos::endRobotEpisode(const std::string& tmp) {
+void DemoRos::endRobotEpisode() {
   // A robot's episode ends with a pause (~episode_gap): its states and commands, at their arrival
-  // times, go through the file reader's joint_state rules (pairing, names, sizes) once.
+  // times, are assembled under the file reader's joint_state rules (pairing, names, sizes), in
+  // memory; later episodes must have the first accepted one's dimensions.
   std::vector<RobotArrival> ended;
   ended.swap(robot_episode_);
   if (int(accepted_.size()) >= config_.num_trajectories) return;  // served already
   ++live_started_;
-  LoadedDemonstrations loaded;
+  const bool first = accepted_.empty();
+  JointStateAssembler assembler("live", config_.read.topics.joint_states, config_.read.topics.action,
+                                first ? DemoDim{config_.read.obs_dim, "BagReadOptions::obs_dim"}
+                                      : DemoDim{robot_obs_dim_, "as in live episode 0"},
+                                first ? DemoDim{config_.read.act_dim, "BagReadOptions::act_dim"}
+                                      : DemoDim{robot_act_dim_, "as in live episode 0"},
+                                config_.read.pair_tolerance, config_.read.episode_gap);
+  std::vector<AssembledEpisode> episodes;
   try {
-    {
-      rosbag::Bag bag(tmp, rosbag::bagmode::Write);
-      for (const RobotArrival& a : ended) {
-        if (a.state)
-          bag.write(config_.read.topics.joint_states, a.time, *a.state);
-        else
-          bag.write(config_.read.topics.action, a.time, *a.action);
-      }
+    int64_t states = 0, actions = 0;  // each topic's messages numbered within the episode
+    for (const RobotArrival& a : ended) {
+      if (a.state)
+        assembler.addState(*a.state, a.time, states++);
+      else
+        assembler.addAction(*a.action, a.time, actions++);
     }
-    BagReadOptions read = config_.read;
-    read.bags = {tmp};
-    if (!accepted_.empty()) {
-      read.obs_dim = robot_obs_dim_;
-      read.act_dim = robot_act_dim_;
-    }
-    loaded = readDemonstrations(read);
+    episodes = assembler.episodes();
   } catch (const std::exception& e) {
     reject(e.what());
     return;
   }
-  robot_obs_dim_ = loaded.set.obsDim();
-  robot_act_dim_ = loaded.set.actDim();
-  for (const Trajectory& t : loaded.set.trajectories) {
+  robot_obs_dim_ = assembler.obsDim().value;
+  robot_act_dim_ = assembler.actDim().value;
+  for (AssembledEpisode& ep : episodes) {
     if (int(accepted_.size()) >= config_.num_trajectories) break;
-    AssembledEpisode ep;
-    const Eigen::MatrixXd obs = loaded.set.obs.middleCols(t.start, t.length);
-    const Eigen::MatrixXd act = loaded.set.actions.middleCols(t.start, t.length);
-    ep.obs.assign(obs.data(), obs.data() + obs.size());
-    ep.act.assign(act.data(), act.data() + act.size());
-    ep.ret = t.true_return;
-    ep.ended = true;
     accept(std::move(ep), robot_obs_dim_, robot_act_dim_);
   }
 }
@@ -318,11 +308,6 @@ void DemoRos::runLiveNative() {
 }
 
 void DemoRos::runLiveJointState() {
-  char tmpl[] = "/tmp/gail_vr_live_XXXXXX.bag";
-  const int fd = mkstemps(tmpl, 4);  // created here, exclusively: no planted file or link is followed
-  if (fd < 0) throw ConfigError(std::string("live: cannot create a temporary bag in /tmp: ") + std::strerror(errno));
-  close(fd);
-  const std::string tmp = tmpl;
   while (ros::ok()) {
     // Short waits: the end of an episode is noticed as a pause of episode_gap.
     for (RobotArrival& a : drain(robot_incoming_, std::chrono::milliseconds(50))) {
@@ -331,9 +316,8 @@ void DemoRos::runLiveJointState() {
     }
     const ros::Time now(ros::SteadyTime::now().toSec());
     if (!robot_episode_.empty() && (now - robot_episode_.back().time).toSec() > config_.read.episode_gap)
-      endRobotEpisode(tmp);
+      endRobotEpisode();
   }
-  std::remove(tmp.c_str());
 }
 
 }  // namespace gail_vr

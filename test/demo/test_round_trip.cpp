@@ -8,6 +8,7 @@
 
 #include "demo_test_util.h"
 #include "gail_vr/demo/conversions.h"
+#include "gail_vr/demo/episode_assembler.h"
 #include "gail_vr/demo/summary.h"
 
 using namespace gail_vr;
@@ -230,6 +231,41 @@ TEST(DemoRoundTrip, JointStatePairsWithinToleranceAndSplitsOnGaps) {
   BagReadOptions o = jointStateOptions(path);
   o.episode_gap = 2.0;
   EXPECT_EQ(readDemonstrations(o).set.trajectories.size(), 1u);
+}
+
+// Live joint_state input: the messages in arrival order (each state, then its action) make the
+// episodes the file reader makes of the same stream written to a bag, bit for bit; a bad message
+// is refused naming the source, and the ones before it are kept.
+TEST(DemoRoundTrip, JointStateAssemblerInArrivalOrderEqualsTheBag) {
+  JointStateStream s = goodJointStates(3, 4);
+  const std::string path = tempPath("arrival.bag");
+  writeJointStates(path, s);
+  const LoadedDemonstrations from_bag = readDemonstrations(jointStateOptions(path));
+  const BagReadOptions o = jointStateOptions(path);
+  JointStateAssembler live("live", o.topics.joint_states, o.topics.action, DemoDim{}, DemoDim{}, o.pair_tolerance,
+                           o.episode_gap);
+  for (size_t i = 0; i < s.states.size(); ++i) {
+    live.addState(s.states[i], s.state_times[i], int64_t(i));
+    live.addAction(s.actions[i], s.action_times[i], int64_t(i));
+  }
+  const std::vector<AssembledEpisode> episodes = live.episodes();
+  ASSERT_EQ(episodes.size(), from_bag.set.trajectories.size());
+  const LoadedDemonstrations d = toDemonstrations(episodes, live.obsDim().value, live.actDim().value, {});
+  EXPECT_TRUE(d.set.obs == from_bag.set.obs);
+  EXPECT_TRUE(d.set.actions == from_bag.set.actions);
+
+  sensor_msgs::JointState bad = s.states[0];
+  bad.name[1] = "elbow";
+  try {
+    live.addState(bad, s.state_times[0], 12);
+    FAIL() << "a renamed joint was accepted";
+  } catch (const DemonstrationError& e) {
+    EXPECT_NE(std::string(e.what()).find("live: topic /joint_states, message 12: at t = 1.000000000 s"),
+              std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("name[1] is 'elbow', expected 'obs_1'"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(live.episodes().size(), episodes.size());  // nothing of the refused message was kept
 }
 
 TEST(DemoRoundTrip, SelectTrajectories) {

@@ -59,6 +59,43 @@ private:
   std::map<uint32_t, AssembledEpisode> episodes_;
 };
 
+// joint_state-format input (sensor_msgs/JointState states, std_msgs/Float64MultiArray actions)
+// assembled into episodes under the rules of bag_reader.h. Each message is checked as it is added
+// (joint names as the first state's, sizes, finiteness, the action's layout); episodes() then
+// pairs states and actions one to one in time order within pair_tolerance and cuts episodes at
+// pauses longer than episode_gap. The file reader adds a bag's messages topic by topic;
+// demo_node's live mode adds one episode's messages as they arrive (each topic in arrival order),
+// so both validate the same way, in memory.
+class JointStateAssembler {
+public:
+  // source names the input in errors ("a.bag", "live"); t is the message's bag (or arrival) time,
+  // index its number on its topic. Each add throws DemonstrationError naming source, topic,
+  // index and time; a refused message is not kept.
+  JointStateAssembler(std::string source, std::string state_topic, std::string action_topic, DemoDim obs_dim,
+                      DemoDim act_dim, double pair_tolerance, double episode_gap);
+  void addState(const sensor_msgs::JointState& m, const ros::Time& t, int64_t index);
+  void addAction(const std_msgs::Float64MultiArray& m, const ros::Time& t, int64_t index);
+  // The episodes of every message added, in time order; throws DemonstrationError for a message
+  // left unpaired or a header stamp going backwards within an episode.
+  std::vector<AssembledEpisode> episodes() const;
+
+  const DemoDim& obsDim() const { return obs_dim_; }
+  const DemoDim& actDim() const { return act_dim_; }
+
+private:
+  struct Stamped {
+    ros::Time time, stamp;  // bag time, header stamp (states only)
+    int64_t index;
+  };
+  std::string source_, state_topic_, action_topic_;
+  DemoDim obs_dim_, act_dim_;
+  double pair_tolerance_, episode_gap_;
+  std::vector<Stamped> states_, actions_;
+  std::vector<double> positions_, action_values_;  // flat, one observation (action) after another
+  std::vector<std::string> names_;
+  bool with_velocity_ = false;  // as the first state: the observation is position, or position then velocity
+};
+
 // The demonstration set of whole episodes (in order) and its summary: returns, lengths, episode
 // ends (native), dimensions and counts; the other summary fields as given in `summary`.
 LoadedDemonstrations toDemonstrations(const std::vector<AssembledEpisode>& episodes, int obs_dim, int act_dim,

@@ -108,7 +108,7 @@ private:
   std::deque<RobotArrival> robot_incoming_;
   std::vector<RobotArrival> robot_episode_;
   int robot_obs_dim_ = 0, robot_act_dim_ = 0;
-  void endRobotEpisode(const std::string& tmp);
+  void endRobotEpisode();
 };
 
 }  // namespace gail_vr
