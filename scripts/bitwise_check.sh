@@ -51,6 +51,10 @@ run() {
   local name=$1; shift
   roslaunch -p "$port" gail_vr train.launch task:=hopper seed:=3 sim_mode:=in_process num_envs:=4 num_threads:=1 \
     total_env_steps:=6000 num_trajectories:=2 plot:=false output_dir:="$out/$name" "$@" > "$out/$name.log" 2>&1
+  if [ ! -s "$out/$name/checkpoint.ck" ]; then  # roslaunch exits 0 whatever the trainer did
+    echo "bitwise_check: session $name wrote no checkpoint (a stale build?): see $out/$name.log" >&2
+    exit 1
+  fi
   echo "$(fingerprint_columns < "$out/$name/progress.csv" | md5sum | cut -c1-12)" \
        "$(checkpoint_fingerprint "$out/$name/checkpoint.ck") $name"
 }

@@ -26,6 +26,41 @@ double bceWithLogits(const Eigen::VectorXd& logits, double label, Eigen::VectorX
   return loss / double(B);
 }
 
+RewardForm parseRewardForm(const std::string& name) {
+  if (name == "gail") return RewardForm::Gail;
+  if (name == "airl_logit") return RewardForm::AirlLogit;
+  if (name == "positive_log") return RewardForm::PositiveLog;
+  throw std::invalid_argument("unknown reward_form '" + name + "' (expected gail, airl_logit or positive_log)");
+}
+
+std::string rewardFormName(RewardForm form) {
+  return form == RewardForm::Gail ? "gail" : form == RewardForm::AirlLogit ? "airl_logit" : "positive_log";
+}
+
+double rewardOfLogit(RewardForm form, double z) {
+  switch (form) {
+    case RewardForm::Gail:
+      return softplus(z);
+    case RewardForm::AirlLogit:
+      return z;
+    case RewardForm::PositiveLog:
+      return -softplus(-z);
+  }
+  return 0;
+}
+
+double rewardSlopeOfLogit(RewardForm form, double z) {
+  switch (form) {
+    case RewardForm::Gail:
+      return sigmoid(z);
+    case RewardForm::AirlLogit:
+      return 1.0;
+    case RewardForm::PositiveLog:
+      return sigmoid(-z);
+  }
+  return 0;
+}
+
 Eigen::VectorXd withLowestAtZero(const Eigen::VectorXd& r) { return (r.array() - r.minCoeff()).matrix(); }
 
 Mlp scalarNet(int input_dim, const DiscriminatorConfig& config, Rng& rng) {
@@ -42,7 +77,8 @@ Discriminator::Discriminator(int input_dim, const DiscriminatorConfig& config, R
 
 Eigen::VectorXd Discriminator::rewardSlope(const Eigen::VectorXd& logits) const {
   if (config_.loss == DiscriminatorLoss::Wasserstein) return Eigen::VectorXd::Ones(logits.size());
-  return logits.unaryExpr([](double z) { return sigmoid(z); });
+  const RewardForm form = config_.reward_form;
+  return logits.unaryExpr([form](double z) { return rewardSlopeOfLogit(form, z); });
 }
 
 Eigen::VectorXd Discriminator::reward(const Eigen::MatrixXd& x) {
@@ -52,7 +88,8 @@ Eigen::VectorXd Discriminator::reward(const Eigen::MatrixXd& x) {
   // policy on a terminating task learns to fall at once. The batch's lowest critic value is the
   // reward's zero, so every reward is >= 0 like GAIL's -log(1 - D).
   if (config_.loss == DiscriminatorLoss::Wasserstein) return withLowestAtZero(z);
-  return z.unaryExpr([](double v) { return softplus(v); });
+  const RewardForm form = config_.reward_form;
+  return z.unaryExpr([form](double v) { return rewardOfLogit(form, v); });
 }
 
 Eigen::VectorXd Discriminator::regularizedReward(const Eigen::MatrixXd& x) {
@@ -85,9 +122,11 @@ double Discriminator::lossAndGradient(const Eigen::MatrixXd& expert, const Eigen
   double total = loss;
   if (vr_weights) {
     const Eigen::VectorXd slope = rewardSlope(z.tail(BP));
-    const Eigen::VectorXd r = config_.loss == DiscriminatorLoss::Bce
-                                  ? Eigen::VectorXd(z.tail(BP).unaryExpr([](double v) { return softplus(v); }))
-                                  : Eigen::VectorXd(z.tail(BP));
+    const RewardForm form = config_.reward_form;
+    const Eigen::VectorXd r =
+        config_.loss == DiscriminatorLoss::Bce
+            ? Eigen::VectorXd(z.tail(BP).unaryExpr([form](double v) { return rewardOfLogit(form, v); }))
+            : Eigen::VectorXd(z.tail(BP));
     total -= vr_weights->dot(r);
     dz.tail(BP) -= vr_weights->cwiseProduct(slope);
   }

@@ -49,6 +49,9 @@ void TrainerConfig::validate() const {
   const AlgorithmRecipe& recipe = findAlgorithm(algorithm);
   require(recipe.adversarial || vr_lambda == 0,
           "vr_lambda must be 0 for " + algorithm + " (the regularizer acts on a discriminator's reward)");
+  require(recipe.bce_reward || discriminator.reward_form == RewardForm::Gail,
+          "reward_form must be gail for " + algorithm +
+              " (the other forms map a BCE discriminator's logit: gail, gail_vr and gail_gp)");
   require(reward_histogram_bins > 0, "reward_histogram_bins must be > 0");
   require(return_window > 0, "return_window must be > 0");
   require(obs_clip > 0, "obs_clip must be > 0");

@@ -83,6 +83,9 @@ TrainerRosConfig readTrainerTable(ParamTable& t, const ros::NodeHandle* pnh) {
   addOptimizer(t, "discriminator/", c.discriminator.optimizer, "discriminator");
   t.add("discriminator/gp_coef", c.discriminator.gp_coef, 0, 1e6, L, "gradient penalty weight (gail_gp, wgail)");
   t.add("discriminator/max_grad_norm", c.discriminator.max_grad_norm, 0, 1e6, L, "gradient-norm clip (0: none)");
+  t.addChoice("reward_form", c.discriminator.reward_form, parseRewardForm, rewardFormName,
+              "gail | airl_logit | positive_log", L,
+              "the reward of a BCE discriminator's logit z: softplus(z) = -log(1 - D), z, or log D");
   t.add("airl/state_only", c.airl_state_only, L, "airl: g(s) instead of g(s, a), the reward that transfers");
   t.add("airl/reward_floor", c.airl_reward_floor, L, "airl: the rollout's lowest reward is its zero");
   t.add("airl/entropy_bonus", c.airl_entropy_bonus, L, "airl: the policy's reward is f - log pi (false: f)");

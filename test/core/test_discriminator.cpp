@@ -33,14 +33,39 @@ TEST(Bce, ValuesAndGradientMatchClosedForm) {
   EXPECT_NEAR(softplus(-1000.0), 0.0, 1e-300);
 }
 
-class DiscriminatorGradient : public ::testing::TestWithParam<std::tuple<DiscriminatorLoss, double>> {};
+// Each reward form and its slope dr/dz: the closed forms at moderate and saturated logits, and
+// the slope against central differences; where the slope vanishes on policy pairs (z -> -inf)
+// and where it does not (docs/OFF_POLICY_VR.md).
+TEST(RewardForms, ValuesAndSlopesMatchTheirDefinitions) {
+  for (const double z : {-30.0, -3.0, -0.5, 0.0, 0.7, 4.0, 30.0}) {
+    // -log(1 - D) = log(1 + e^z) and log D = -log(1 + e^-z), D = sigmoid(z).
+    EXPECT_NEAR(rewardOfLogit(RewardForm::Gail, z), std::log1p(std::exp(z)), 1e-12 * (1 + std::abs(z))) << z;
+    EXPECT_EQ(rewardOfLogit(RewardForm::AirlLogit, z), z);
+    EXPECT_NEAR(rewardOfLogit(RewardForm::PositiveLog, z), -std::log1p(std::exp(-z)), 1e-12 * (1 + std::abs(z))) << z;
+    for (const RewardForm form : {RewardForm::Gail, RewardForm::AirlLogit, RewardForm::PositiveLog}) {
+      const double h = 1e-5;
+      const double numeric = (rewardOfLogit(form, z + h) - rewardOfLogit(form, z - h)) / (2 * h);
+      EXPECT_NEAR(rewardSlopeOfLogit(form, z), numeric, 1e-8) << rewardFormName(form) << " at " << z;
+    }
+  }
+  EXPECT_LT(rewardSlopeOfLogit(RewardForm::Gail, -30.0), 1e-12);  // gail's push vanishes
+  EXPECT_GT(rewardSlopeOfLogit(RewardForm::PositiveLog, -30.0), 1 - 1e-12);
+  EXPECT_EQ(rewardSlopeOfLogit(RewardForm::AirlLogit, -30.0), 1.0);
+  for (const RewardForm form : {RewardForm::Gail, RewardForm::AirlLogit, RewardForm::PositiveLog})
+    EXPECT_EQ(parseRewardForm(rewardFormName(form)), form);
+  EXPECT_THROW(parseRewardForm("logit"), std::invalid_argument);
+}
+
+class DiscriminatorGradient : public ::testing::TestWithParam<std::tuple<DiscriminatorLoss, double, RewardForm>> {};
 
 // The full minibatch loss (BCE or Wasserstein, with or without the gradient penalty, plus a
-// variance-weight term) against central differences in the weights.
+// variance-weight term on each reward form) against central differences in the weights.
 TEST_P(DiscriminatorGradient, LossGradientMatchesFiniteDifferences) {
-  const auto [loss, gp] = GetParam();
+  const auto [loss, gp, form] = GetParam();
   Rng rng(11);
-  Discriminator d(5, config(loss, gp), rng);
+  DiscriminatorConfig c = config(loss, gp);
+  c.reward_form = form;
+  Discriminator d(5, c, rng);
   const Eigen::MatrixXd expert = randomMatrix(5, 7, rng), policy = randomMatrix(5, 7, rng);
   const Eigen::VectorXd weights = 0.3 * randomMatrix(7, 1, rng);
   Eigen::VectorXd mix(7);
@@ -53,9 +78,11 @@ TEST_P(DiscriminatorGradient, LossGradientMatchesFiniteDifferences) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Losses, DiscriminatorGradient,
-                         ::testing::Values(std::make_tuple(DiscriminatorLoss::Bce, 0.0),
-                                           std::make_tuple(DiscriminatorLoss::Bce, 10.0),
-                                           std::make_tuple(DiscriminatorLoss::Wasserstein, 10.0)));
+                         ::testing::Values(std::make_tuple(DiscriminatorLoss::Bce, 0.0, RewardForm::Gail),
+                                           std::make_tuple(DiscriminatorLoss::Bce, 10.0, RewardForm::Gail),
+                                           std::make_tuple(DiscriminatorLoss::Wasserstein, 10.0, RewardForm::Gail),
+                                           std::make_tuple(DiscriminatorLoss::Bce, 0.0, RewardForm::AirlLogit),
+                                           std::make_tuple(DiscriminatorLoss::Bce, 10.0, RewardForm::PositiveLog)));
 
 // The GAIL-VR term as a function of the discriminator weights: f(w) over a random rollout with
 // terminations and truncations, r = softplus(logit_w). sum_t g_t dr_t/dw must equal d f / dw.

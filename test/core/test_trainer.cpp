@@ -558,6 +558,26 @@ TEST(Trainer, BadConfigAndDemonstrationsAreRefusedWithTheirName) {
   EXPECT_NE(refusal("ppo", 0.1).find("vr_lambda must be 0 for ppo"), std::string::npos);
   EXPECT_NE(refusal("bc", 0.1).find("vr_lambda must be 0 for bc"), std::string::npos);
   EXPECT_NE(refusal("mgail", 0.1).find("vr_lambda must be 0 for mgail"), std::string::npos);
+  // A reward form maps a BCE discriminator's logit: wgail's critic and airl's and mgail's own
+  // rewards have none to map.
+  auto form_refusal = [&](const std::string& algo, RewardForm form) {
+    TrainerConfig cfg = smallConfig(algo, 1000);
+    cfg.discriminator.reward_form = form;
+    try {
+      cfg.validate();
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  for (const char* algo : {"gail", "gail_vr", "gail_gp"}) {
+    EXPECT_EQ(form_refusal(algo, RewardForm::AirlLogit), "") << algo;
+    EXPECT_EQ(form_refusal(algo, RewardForm::PositiveLog), "") << algo;
+  }
+  for (const char* algo : {"wgail", "airl", "mgail", "ppo"})
+    EXPECT_NE(form_refusal(algo, RewardForm::AirlLogit).find(std::string("reward_form must be gail for ") + algo),
+              std::string::npos)
+        << algo;
   // airl learns from transitions: a set without successors is refused, not trained on nothing.
   Demonstrations no_successors = expertDemos(1, 1);
   no_successors.has_next.assign(size_t(no_successors.size()), 0);

@@ -1,6 +1,7 @@
 #pragma once
 // Discriminators of the adversarial family over inputs x = [normalized obs; action] (columns).
-//   gail / gail_vr: D = sigmoid(logit), expert label 1, BCE with logits, reward softplus(logit) = -log(1 - D).
+//   gail / gail_vr: D = sigmoid(logit), expert label 1, BCE with logits, reward softplus(logit) = -log(1 - D)
+//                   (or another RewardForm of the logit).
 //   gail_gp: BCE + kappa * E[(|grad_x logit(x_hat)| - 1)^2] on uniform interpolates x_hat.
 //   wgail:   critic c = logit (linear), L = E_policy[c] - E_expert[c] + kappa * GP, reward c - min_batch c.
 // gail_vr adds -lambda * f(w), f the variance term of rollout.h (see docs/ARCHITECTURE.md §4.2).
@@ -16,6 +17,17 @@ namespace gail_vr {
 
 enum class DiscriminatorLoss { Bce, Wasserstein };
 
+// The reward a BCE discriminator hands out, as a function of its logit z = log D - log(1 - D):
+//   gail          -log(1 - D) = softplus(z), always > 0: it pays for surviving;
+//   airl_logit    log D - log(1 - D) = z, DAC's and AIRL's;
+//   positive_log  log D = -softplus(-z), always < 0: it pays for ending an episode.
+// Their slopes dr/dz decide where GAIL-VR's push vanishes (docs/OFF_POLICY_VR.md).
+enum class RewardForm { Gail, AirlLogit, PositiveLog };
+RewardForm parseRewardForm(const std::string& name);  // throws std::invalid_argument naming the choices
+std::string rewardFormName(RewardForm form);
+double rewardOfLogit(RewardForm form, double z);
+double rewardSlopeOfLogit(RewardForm form, double z);  // dr/dz
+
 struct DiscriminatorConfig {
   DiscriminatorLoss loss = DiscriminatorLoss::Bce;
   std::vector<int> hidden{100, 100};
@@ -23,6 +35,7 @@ struct DiscriminatorConfig {
   OptimizerConfig optimizer{OptimizerType::Adam, 3e-4, 0.9, 0.999, 0.99, 1e-8};
   double gp_coef = 0.0;  // kappa; 0 disables the gradient penalty
   double max_grad_norm = 0.0;
+  RewardForm reward_form = RewardForm::Gail;  // BCE only: the Wasserstein critic's reward is its output
 };
 
 // Statistics of one discriminator step (on its minibatch).

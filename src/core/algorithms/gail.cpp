@@ -1,6 +1,6 @@
 // The GAIL family on PPO: a discriminator of expert vs. policy pairs (AdversarialReward), the
 // variance regularizer on it when vr_lambda > 0.
-//   gail     BCE discriminator, reward -log(1 - D) (Ho & Ermon 2016)
+//   gail     BCE discriminator, reward -log(1 - D) (Ho & Ermon 2016), or another reward_form of its logit
 //   gail_vr  gail with the variance regularizer (Zhang, Luo & Yu 2022): vr_lambda > 0
 //   gail_gp  gail with a gradient penalty on interpolates
 //   wgail    a Wasserstein critic with gradient penalty, reward the critic's output
@@ -14,6 +14,7 @@ AlgorithmRecipe adversarialOnPpo(const std::string& name, const std::string& sum
   r.name = name;
   r.summary = summary;
   r.adversarial = true;
+  r.bce_reward = loss == DiscriminatorLoss::Bce;
   r.reward = [loss](TrainerParts& p) {
     return std::make_unique<AdversarialReward>(p.config, *p.demos, p.obs_norm, loss, p.rng);
   };
