@@ -14,6 +14,13 @@
   <build_depend>message_generation</build_depend>
   <exec_depend>message_runtime</exec_depend>
   <exec_depend>rviz</exec_depend>  <!-- rviz:=true in the launch files -->
+  <!-- The Python tools (study, live_plot, compare_bags) and the run plots (plot_run.sh). -->
+  <exec_depend>rospy</exec_depend>
+  <exec_depend>rosgraph</exec_depend>
+  <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-matplotlib</exec_depend>
+  <exec_depend>python3-yaml</exec_depend>
+  <exec_depend>gnuplot</exec_depend>
 
   <depend>roscpp</depend>
   <depend>rosbag</depend>
