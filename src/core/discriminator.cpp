@@ -87,13 +87,17 @@ Eigen::VectorXd Discriminator::reward(const Eigen::MatrixXd& x) {
   // that constant is a per-step bonus (or cost) of staying alive: once it drifts below zero a
   // policy on a terminating task learns to fall at once. The batch's lowest critic value is the
   // reward's zero, so every reward is >= 0 like GAIL's -log(1 - D).
-  if (config_.loss == DiscriminatorLoss::Wasserstein) return withLowestAtZero(z);
-  const RewardForm form = config_.reward_form;
-  return z.unaryExpr([form](double v) { return rewardOfLogit(form, v); });
+  return config_.loss == DiscriminatorLoss::Wasserstein ? withLowestAtZero(z) : regularizedRewardOfLogits(z);
 }
 
 Eigen::VectorXd Discriminator::regularizedReward(const Eigen::MatrixXd& x) {
-  return config_.loss == DiscriminatorLoss::Wasserstein ? logits(x) : reward(x);
+  return regularizedRewardOfLogits(logits(x));
+}
+
+Eigen::VectorXd Discriminator::regularizedRewardOfLogits(const Eigen::VectorXd& logits) const {
+  if (config_.loss == DiscriminatorLoss::Wasserstein) return logits;
+  const RewardForm form = config_.reward_form;
+  return logits.unaryExpr([form](double z) { return rewardOfLogit(form, z); });
 }
 
 double Discriminator::lossAndGradient(const Eigen::MatrixXd& expert, const Eigen::MatrixXd& policy,
@@ -122,11 +126,7 @@ double Discriminator::lossAndGradient(const Eigen::MatrixXd& expert, const Eigen
   double total = loss;
   if (vr_weights) {
     const Eigen::VectorXd slope = rewardSlope(z.tail(BP));
-    const RewardForm form = config_.reward_form;
-    const Eigen::VectorXd r =
-        config_.loss == DiscriminatorLoss::Bce
-            ? Eigen::VectorXd(z.tail(BP).unaryExpr([form](double v) { return rewardOfLogit(form, v); }))
-            : Eigen::VectorXd(z.tail(BP));
+    const Eigen::VectorXd r = regularizedRewardOfLogits(z.tail(BP));
     total -= vr_weights->dot(r);
     dz.tail(BP) -= vr_weights->cwiseProduct(slope);
   }

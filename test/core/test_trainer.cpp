@@ -544,15 +544,19 @@ TEST(Trainer, BadConfigAndDemonstrationsAreRefusedWithTheirName) {
   }
   // gail_vr without its regularizer would be gail under another name; ppo and bc have no
   // discriminator for it to act on.
-  auto refusal = [&](const std::string& algo, double lambda) {
+  // validate()'s message for algo's small config changed by `edit` ("" when it is accepted).
+  auto refusalOf = [&](const std::string& algo, const std::function<void(TrainerConfig&)>& edit) {
     TrainerConfig cfg = smallConfig(algo, 1000);
-    cfg.vr_lambda = lambda;
+    edit(cfg);
     try {
       cfg.validate();
     } catch (const std::invalid_argument& e) {
       return std::string(e.what());
     }
     return std::string();
+  };
+  auto refusal = [&](const std::string& algo, double lambda) {
+    return refusalOf(algo, [lambda](TrainerConfig& c) { c.vr_lambda = lambda; });
   };
   EXPECT_NE(refusal("gail_vr", 0).find("vr_lambda must be > 0 for gail_vr"), std::string::npos);
   EXPECT_NE(refusal("ppo", 0.1).find("vr_lambda must be 0 for ppo"), std::string::npos);
@@ -561,14 +565,7 @@ TEST(Trainer, BadConfigAndDemonstrationsAreRefusedWithTheirName) {
   // A reward form maps a BCE discriminator's logit: wgail's critic and airl's and mgail's own
   // rewards have none to map.
   auto form_refusal = [&](const std::string& algo, RewardForm form) {
-    TrainerConfig cfg = smallConfig(algo, 1000);
-    cfg.discriminator.reward_form = form;
-    try {
-      cfg.validate();
-    } catch (const std::invalid_argument& e) {
-      return std::string(e.what());
-    }
-    return std::string();
+    return refusalOf(algo, [form](TrainerConfig& c) { c.discriminator.reward_form = form; });
   };
   for (const char* algo : {"gail", "gail_vr", "gail_gp"}) {
     EXPECT_EQ(form_refusal(algo, RewardForm::AirlLogit), "") << algo;

@@ -94,7 +94,8 @@ def test_every_topic_and_service_of_a_session_answers(tmp_path):
         wait_for(lambda: len(subscribed("/rosout") or []) == 2, "/rosout subscriber", 30)
         # To a file: a pipe nobody reads fills after some 400 progress lines and blocks the trainer.
         session_log = tmp_path / "session.log"
-        session = start(["roslaunch", "-p", str(port), str(launch)], env, open(session_log, "w"))
+        with open(session_log, "w") as log:  # the session keeps its own copy of the descriptor
+            session = start(["roslaunch", "-p", str(port), str(launch)], env, log)
         progress = out / "progress.csv"
         wait_for(lambda: progress.exists() and len(progress.read_text().splitlines()) >= 2, "iteration", 60, session,
                  session_log)

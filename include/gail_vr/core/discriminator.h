@@ -91,7 +91,8 @@ public:
   // the critic's output itself (reward(x) before the batch's shift, which the loss cannot
   // differentiate through).
   Eigen::VectorXd regularizedReward(const Eigen::MatrixXd& x) override;
-  // dr/dlogit at the given logits (of regularizedReward).
+  // regularizedReward and its slope dr/dlogit, of given logits.
+  Eigen::VectorXd regularizedRewardOfLogits(const Eigen::VectorXd& logits) const;
   Eigen::VectorXd rewardSlope(const Eigen::VectorXd& logits) const;
   Eigen::VectorXd logits(const Eigen::MatrixXd& x) { return net_.forward(x).row(0).transpose(); }
 
