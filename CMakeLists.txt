@@ -37,6 +37,7 @@ catkin_package(
 # One file per algorithm recipe, and their registry (include/gail_vr/core/algorithm.h).
 file(GLOB GAIL_VR_ALGORITHMS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/core/algorithms/*.cpp)
 add_library(gail_vr_core
+  src/core/absorbing.cpp
   src/core/airl.cpp
   src/core/bc.cpp
   src/core/checkpoint.cpp
@@ -103,6 +104,7 @@ if(CATKIN_ENABLE_TESTING)
     test/core/test_checkpoint_fuzz.cpp
     test/core/test_replay_buffer.cpp
     test/core/test_off_policy_trainer.cpp
+    test/core/test_dac.cpp
     test/core/test_sac.cpp
     test/core/test_td3.cpp
     test/core/test_squashed_gaussian.cpp

@@ -10,4 +10,6 @@ uint8[] has_next             # num_pairs flags: 1 where next_observations holds 
 uint32[] trajectory_starts   # index of each trajectory's first pair
 uint32[] trajectory_lengths
 float64[] trajectory_returns # whole-episode true returns (NaN when the source has no reward)
+uint8[] trajectory_ends      # per trajectory: 0 unknown (joint_state bags), 1 terminated, 2 truncated by the time limit
+uint32 subsample             # each pair stands for this many recorded steps (every subsample-th pair was kept)
 string source                # the bag files (or "live") it came from

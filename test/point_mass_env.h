@@ -8,6 +8,9 @@
 #include <sstream>
 #include <string>
 
+#include <vector>
+
+#include "gail_vr/core/demonstrations.h"
 #include "gail_vr/core/rng.h"
 #include "gail_vr/core/vec_env.h"
 
@@ -97,5 +100,36 @@ private:
   Eigen::MatrixXd state_;
   std::vector<int> steps_;
 };
+
+// Demonstrations of the scripted PD expert: whole episodes, with their true returns and ends.
+inline Demonstrations expertDemos(int episodes, uint64_t seed, int max_steps = 50) {
+  PointMassEnv env(1, seed, max_steps);
+  Demonstrations demos;
+  Eigen::MatrixXd obs;
+  env.reset(obs);
+  StepResult step;
+  std::vector<Eigen::VectorXd> o, a;
+  double ret = 0;
+  while (int(demos.trajectories.size()) < episodes) {
+    const Eigen::MatrixXd act = PointMassEnv::expertAction(obs);
+    o.push_back(obs.col(0));
+    a.push_back(act.col(0));
+    env.step(act, step);
+    ret += step.reward[0];
+    if (step.terminated[0] || step.truncated[0]) {
+      Eigen::MatrixXd O(2, Eigen::Index(o.size())), A(1, Eigen::Index(a.size()));
+      for (size_t k = 0; k < o.size(); ++k) {
+        O.col(Eigen::Index(k)) = o[k];
+        A.col(Eigen::Index(k)) = a[k];
+      }
+      demos.add(O, A, ret, step.terminated[0] ? EpisodeEnd::Terminated : EpisodeEnd::Truncated);
+      o.clear();
+      a.clear();
+      ret = 0;
+    }
+    obs = step.obs;
+  }
+  return demos;
+}
 
 }  // namespace gail_vr::testing

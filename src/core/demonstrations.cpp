@@ -17,7 +17,8 @@ Eigen::Index Demonstrations::numWithNext() const {
   return n;
 }
 
-void Demonstrations::add(const Eigen::MatrixXd& traj_obs, const Eigen::MatrixXd& traj_actions, double true_return) {
+void Demonstrations::add(const Eigen::MatrixXd& traj_obs, const Eigen::MatrixXd& traj_actions, double true_return,
+                         EpisodeEnd end) {
   const Eigen::Index L = traj_obs.cols();
   Eigen::MatrixXd next(traj_obs.rows(), L);
   std::vector<uint8_t> flags(size_t(L), 1);
@@ -26,11 +27,12 @@ void Demonstrations::add(const Eigen::MatrixXd& traj_obs, const Eigen::MatrixXd&
     next.col(L - 1).setZero();
     flags.back() = 0;
   }
-  add(traj_obs, traj_actions, next, flags, true_return);
+  add(traj_obs, traj_actions, next, flags, true_return, end);
 }
 
 void Demonstrations::add(const Eigen::MatrixXd& traj_obs, const Eigen::MatrixXd& traj_actions,
-                         const Eigen::MatrixXd& traj_next, const std::vector<uint8_t>& next_flags, double true_return) {
+                         const Eigen::MatrixXd& traj_next, const std::vector<uint8_t>& next_flags, double true_return,
+                         EpisodeEnd end) {
   if (traj_obs.cols() != traj_actions.cols() || traj_obs.cols() == 0)
     throw std::invalid_argument("Demonstrations::add: observation and action counts differ or are zero");
   if (size() > 0 && (traj_obs.rows() != obsDim() || traj_actions.rows() != actDim()))
@@ -46,7 +48,7 @@ void Demonstrations::add(const Eigen::MatrixXd& traj_obs, const Eigen::MatrixXd&
   next_obs.conservativeResize(traj_obs.rows(), start + traj_obs.cols());
   next_obs.rightCols(traj_obs.cols()) = traj_next;
   has_next.insert(has_next.end(), next_flags.begin(), next_flags.end());
-  trajectories.push_back({start, traj_obs.cols(), true_return});
+  trajectories.push_back({start, traj_obs.cols(), true_return, end});
 }
 
 void Demonstrations::deriveSuccessors() {
@@ -67,6 +69,7 @@ Demonstrations Demonstrations::select(int num_trajectories, int subsample, Rng& 
   // A set assembled without successors (has_next empty) selects to one without them.
   const bool known = Eigen::Index(has_next.size()) == size() && next_obs.cols() == size();
   Demonstrations out;
+  out.subsample = this->subsample * subsample;
   for (int k = 0; k < num_trajectories; ++k) {
     const Trajectory& t = trajectories[k];
     const Eigen::Index offset = Eigen::Index(rng.below(uint64_t(std::min<Eigen::Index>(subsample, t.length))));
@@ -80,7 +83,7 @@ Demonstrations Demonstrations::select(int num_trajectories, int subsample, Rng& 
       next.col(j) = known ? Eigen::VectorXd(next_obs.col(c)) : Eigen::VectorXd::Zero(obsDim());
       flags[size_t(j)] = known ? has_next[size_t(c)] : 0;
     }
-    out.add(o, a, next, flags, t.true_return);
+    out.add(o, a, next, flags, t.true_return, t.end);
   }
   return out;
 }

@@ -9,18 +9,19 @@
 
 namespace gail_vr {
 
-GaussianPolicy squashedPolicy(const MlpF& actor, int act_dim, const Eigen::VectorXd& low, const Eigen::VectorXd& high,
-                              double log_std) {
+GaussianPolicy squashedPolicy(const MlpF& actor, int obs_dim, int act_dim, const Eigen::VectorXd& low,
+                              const Eigen::VectorXd& high, double log_std) {
   const std::vector<int>& sizes = actor.sizes();
   const std::vector<int> hidden(sizes.begin() + 1, sizes.end() - 1);
-  GaussianPolicy policy(actor.inputDim(), act_dim, hidden, actor.activation(), log_std);
+  GaussianPolicy policy(obs_dim, act_dim, hidden, actor.activation(), log_std);
   Mlp& net = policy.net();
   // Parameters are laid out layer by layer, weights (column-major) then biases, as in every MlpT.
   Eigen::Index at = 0;
   for (int l = 0; l < actor.numLayers(); ++l) {
     const bool last = l + 1 == actor.numLayers();
     const int rows = last ? act_dim : sizes[size_t(l) + 1];
-    const Eigen::MatrixXd w = actor.weights(l).topRows(rows).cast<double>();
+    const int cols = l == 0 ? obs_dim : sizes[size_t(l)];
+    const Eigen::MatrixXd w = actor.weights(l).topLeftCorner(rows, cols).cast<double>();
     const Eigen::VectorXd b = actor.biases(l).head(rows).cast<double>();
     net.params().segment(at, w.size()) = Eigen::Map<const Eigen::VectorXd>(w.data(), w.size());
     at += w.size();
@@ -29,6 +30,18 @@ GaussianPolicy squashedPolicy(const MlpF& actor, int act_dim, const Eigen::Vecto
   }
   policy.squashTo(low, high);
   return policy;
+}
+
+double advantageVariance(TwinCriticT<float>& critics, const ReplayBatch& batch, const Eigen::MatrixXf& mean_actions) {
+  const Eigen::VectorXf v = critics.q(0, batch.obs, mean_actions).cwiseMin(critics.q(1, batch.obs, mean_actions));
+  const Eigen::ArrayXd adv = (critics.q(0, batch.obs, batch.actions) - v).cast<double>().array();
+  return (adv - adv.mean()).square().mean();
+}
+
+Eigen::MatrixXf tdErrors(TwinCriticT<float>& critics, const ReplayBatch& batch, const Eigen::VectorXf& y) {
+  Eigen::MatrixXf delta(y.size(), 2);
+  for (int j = 0; j < 2; ++j) delta.col(j) = y - critics.q(j, batch.obs, batch.actions);
+  return delta;
 }
 
 AlgorithmRecipe offPolicyRecipe(const std::string& name, const std::string& summary) {
@@ -60,14 +73,22 @@ void validateReplayLoop(const TrainerConfig& c) {
   require(c.replay.updates_per_step >= 1, "replay.updates_per_step must be >= 1");
 }
 
-OffPolicyTrainer::OffPolicyTrainer(const TrainerConfig& config, VecEnv& env, uint64_t seed)
+OffPolicyTrainer::OffPolicyTrainer(const TrainerConfig& config, VecEnv& env, const Demonstrations* demos,
+                                   uint64_t seed)
     : config_(config), recipe_(findAlgorithm(config.algorithm)), env_(env), rng_(seed) {
   config_.validate();
   if (!recipe_.offPolicy()) throw std::invalid_argument(config_.algorithm + " is not an off-policy algorithm");
+  if (recipe_.needs_demonstrations && (!demos || demos->size() == 0))
+    throw std::invalid_argument(config_.algorithm + " needs demonstrations");
+  if (demos && demos->size() > 0 && (demos->obsDim() != env.obsDim() || demos->actDim() != env.actDim()))
+    throw std::invalid_argument("demonstrations have obs/act dims " + std::to_string(demos->obsDim()) + "/" +
+                                std::to_string(demos->actDim()) + ", the environment " + std::to_string(env.obsDim()) +
+                                "/" + std::to_string(env.actDim()));
   const int N = env.numEnvs(), od = env.obsDim(), ad = env.actDim();
-  learner_ = recipe_.learner(config_, env_, rng_);
+  const int learner_od = od + (config_.absorbing ? 1 : 0);
+  learner_ = recipe_.learner({config_, learner_od, od, env.actionLow(), env.actionHigh(), demos, rng_});
   try {
-    replay_ = ReplayBuffer(config_.replay.size, od, ad);
+    replay_ = ReplayBuffer(config_.replay.size, learner_od, ad);
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(std::string("replay.size: ") + e.what());
   }
@@ -87,7 +108,7 @@ void OffPolicyTrainer::chooseActions(Eigen::MatrixXd& actions) {
       for (Eigen::Index i = 0; i < actions.rows(); ++i) actions(i, e) = rng_.uniform(low[i], high[i]);
     return;
   }
-  obs_f_ = obs_.cast<float>();
+  obs_f_ = learnerObs(obs_).cast<float>();
   learner_->explore(obs_f_, rng_, actions_f_);
   actions = actions_f_.cast<double>().cwiseMax(low.replicate(1, obs_.cols())).cwiseMin(high.replicate(1, obs_.cols()));
 }
@@ -103,15 +124,25 @@ IterationStats OffPolicyTrainer::iterate() {
   Eigen::VectorXd rewards(int64_t(N) * config_.num_steps);
   std::vector<uint8_t> truncated(static_cast<size_t>(N));
   OffPolicyStats& off = stats.off;
+  const int od = env_.obsDim();
+  const Eigen::VectorXd absorbing = absorbingState(od);
   for (int t = 0; t < config_.num_steps; ++t) {
     chooseActions(actions);
     env_.step(actions, step_);
     next_obs = obs_norm_.normalize(step_.obs);
-    Eigen::MatrixXd stored_next = next_obs;
+    Eigen::MatrixXd stored_next = learnerObs(next_obs);
+    std::vector<uint8_t> stored_terminated = step_.terminated;
+    int absorbed = 0;  // episodes that entered the absorbing state at this step
     for (int e = 0; e < N; ++e) {
-      const bool ended = step_.terminated[size_t(e)] || step_.truncated[size_t(e)];
-      truncated[size_t(e)] = step_.truncated[size_t(e)] && !step_.terminated[size_t(e)];
-      if (ended) stored_next.col(e) = obs_norm_.normalize(step_.final_obs.col(e));
+      const bool terminated = step_.terminated[size_t(e)];
+      const bool ended = terminated || step_.truncated[size_t(e)];
+      truncated[size_t(e)] = step_.truncated[size_t(e)] && !terminated;
+      if (ended) stored_next.col(e).head(od) = obs_norm_.normalize(step_.final_obs.col(e));
+      if (terminated && config_.absorbing) {
+        stored_next.col(e) = absorbing;  // the episode goes on, into the absorbing state
+        stored_terminated[size_t(e)] = 0;
+        ++absorbed;
+      }
       episode_return_[e] += step_.reward[e];
       if (ended) {
         finished_returns_.push_back(episode_return_[e]);
@@ -119,7 +150,13 @@ IterationStats OffPolicyTrainer::iterate() {
         ++stats.episodes;
       }
     }
-    replay_.add(obs_, actions, step_.reward, stored_next, step_.terminated, truncated);
+    replay_.add(learnerObs(obs_), actions, step_.reward, stored_next, stored_terminated, truncated);
+    if (absorbed > 0) {  // the absorbing state's own transitions: zero action and reward, into itself
+      const Eigen::MatrixXd loop = absorbing.replicate(1, absorbed);
+      const std::vector<uint8_t> no(static_cast<size_t>(absorbed), 0);
+      replay_.add(loop, Eigen::MatrixXd::Zero(actions.rows(), absorbed), Eigen::VectorXd::Zero(absorbed), loop, no,
+                  no);
+    }
     rewards.segment(int64_t(t) * N, N) = step_.reward;
     stats.diverged_envs += int(step_.diverged.size());
     obs_ = next_obs;
@@ -131,6 +168,7 @@ IterationStats OffPolicyTrainer::iterate() {
       learner_->update(batch_, rng_, off);
     }
     off.updates += updates;
+    sampled_ = true;
   }
   if (off.updates > 0) {
     const double n = double(off.updates);
@@ -138,12 +176,14 @@ IterationStats OffPolicyTrainer::iterate() {
   }
   off.update_to_data = double(off.updates) / double(env_steps_ - start_steps);
   off.replay_size = replay_.size();
+  if (sampled_) stats.advantage_variance = learner_->advantageVariance(batch_);
   if (!learner_->finite())
     throw TrainingDiverged("iteration " + std::to_string(iteration_) +
                            " made the learner's weights non-finite (a learning rate too high?); training stops");
   policy_ = learner_->exportPolicy();
 
   fillRewardStats(rewards, config_.reward_histogram_bins, stats);
+  learner_->report(stats);
   stats.env_steps = env_steps_;
   stats.true_return = windowMean(finished_returns_, config_.return_window);
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -169,7 +209,7 @@ void OffPolicyTrainer::save(Checkpoint& ck) const {
 
 void OffPolicyTrainer::load(const Checkpoint& ck) {
   const LoopFrame frame = readLoopFrame(ck, config_.algorithm, env_);
-  ReplayBuffer replay(replay_.capacity(), env_.obsDim(), env_.actDim());
+  ReplayBuffer replay(replay_.capacity(), env_.obsDim() + (config_.absorbing ? 1 : 0), env_.actDim());
   replay_restarted_ = !ck.has("replay.capacity");
   if (!replay_restarted_) replay.load(ck);
   learner_->load(ck);

@@ -4,15 +4,14 @@
 
 namespace gail_vr {
 
-namespace {
-
-// The demonstrations' observation statistics, frozen: disc_obs_normalizer expert.
 RunningNormalizer frozenStatistics(const Demonstrations& demos, double clip) {
   RunningNormalizer n(demos.obsDim(), clip);
   n.update(demos.obs);
   n.setFrozen(true);
   return n;
 }
+
+namespace {
 
 DiscriminatorConfig withLoss(DiscriminatorConfig d, DiscriminatorLoss loss) {
   d.loss = loss;

@@ -65,7 +65,7 @@ double windowMean(std::vector<double>& finished_returns, int window) {
 
 std::unique_ptr<TrainingLoop> makeTrainingLoop(const TrainerConfig& config, VecEnv& env, const Demonstrations* demos,
                                                uint64_t seed, ExpertPolicy* expert) {
-  if (findAlgorithm(config.algorithm).offPolicy()) return std::make_unique<OffPolicyTrainer>(config, env, seed);
+  if (findAlgorithm(config.algorithm).offPolicy()) return std::make_unique<OffPolicyTrainer>(config, env, demos, seed);
   return std::make_unique<Trainer>(config, env, demos, seed, expert);
 }
 

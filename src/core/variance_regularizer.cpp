@@ -44,4 +44,9 @@ double vrTermSlope(VrScale s, double gamma, double f) {
   return 0.0;
 }
 
+OffPolicyVrTerm offPolicyVrTerm(const Eigen::MatrixXd& delta, double lambda) {
+  const double B = double(delta.rows());
+  return {delta.squaredNorm() / (2.0 * B), lambda / B * delta.rowwise().sum()};
+}
+
 }  // namespace gail_vr

@@ -1,5 +1,6 @@
 #include "gail_vr/demo/conversions.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -39,11 +40,14 @@ void demonstrationsToMsg(const Demonstrations& set, const std::string& task, con
   msg.trajectory_starts.clear();
   msg.trajectory_lengths.clear();
   msg.trajectory_returns.clear();
+  msg.trajectory_ends.clear();
   for (const Trajectory& t : set.trajectories) {
     msg.trajectory_starts.push_back(uint32_t(t.start));
     msg.trajectory_lengths.push_back(uint32_t(t.length));
     msg.trajectory_returns.push_back(t.true_return);
+    msg.trajectory_ends.push_back(uint8_t(t.end));
   }
+  msg.subsample = uint32_t(set.subsample);
 }
 
 Demonstrations demonstrationsFromMsg(const gail_vr::DemonstrationSet& msg, const std::string& topic) {
@@ -75,6 +79,11 @@ Demonstrations demonstrationsFromMsg(const gail_vr::DemonstrationSet& msg, const
     fail("trajectory_starts, trajectory_lengths and trajectory_returns have " + std::to_string(k) + ", " +
          std::to_string(msg.trajectory_lengths.size()) + " and " + std::to_string(msg.trajectory_returns.size()) +
          " entries, expected the same number");
+  if (!msg.trajectory_ends.empty() && msg.trajectory_ends.size() != k)
+    fail("trajectory_ends has " + std::to_string(msg.trajectory_ends.size()) + " entries, expected one per trajectory (" +
+         std::to_string(k) + ") or none");
+  if (msg.subsample > uint32_t(1) << 20)
+    fail("subsample is " + std::to_string(msg.subsample) + ", expected 0 (not stated) to 2^20");
   size_t next = 0;
   for (size_t i = 0; i < k; ++i) {
     const std::string t = "trajectory " + std::to_string(i) + ": ";
@@ -82,6 +91,8 @@ Demonstrations demonstrationsFromMsg(const gail_vr::DemonstrationSet& msg, const
       fail(t + "starts at pair " + std::to_string(msg.trajectory_starts[i]) + ", expected " + std::to_string(next) +
            " (contiguous trajectories)");
     if (msg.trajectory_lengths[i] == 0) fail(t + "length 0, expected > 0");
+    if (!msg.trajectory_ends.empty() && msg.trajectory_ends[i] > 2)
+      fail(t + "end is " + std::to_string(msg.trajectory_ends[i]) + ", expected 0 (unknown), 1 (terminated) or 2 (truncated)");
     if (std::isinf(msg.trajectory_returns[i]))
       fail(t + "return is " + demoNumber(msg.trajectory_returns[i]) + ", expected a finite value or NaN (no reward)");
     next += msg.trajectory_lengths[i];
@@ -119,7 +130,9 @@ Demonstrations demonstrationsFromMsg(const gail_vr::DemonstrationSet& msg, const
   }
   for (size_t i = 0; i < k; ++i)
     set.trajectories.push_back(
-        {Eigen::Index(msg.trajectory_starts[i]), Eigen::Index(msg.trajectory_lengths[i]), msg.trajectory_returns[i]});
+        {Eigen::Index(msg.trajectory_starts[i]), Eigen::Index(msg.trajectory_lengths[i]), msg.trajectory_returns[i],
+         msg.trajectory_ends.empty() ? EpisodeEnd::Unknown : EpisodeEnd(msg.trajectory_ends[i])});
+  set.subsample = std::max<int>(1, int(msg.subsample));
   return set;
 }
 

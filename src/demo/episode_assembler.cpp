@@ -226,7 +226,10 @@ LoadedDemonstrations toDemonstrations(const std::vector<AssembledEpisode>& episo
     // Column-major (dim x M) storage is pair after pair, as the episode's flat vectors.
     std::memcpy(set.obs.data() + start * od, ep.obs.data(), sizeof(double) * ep.obs.size());
     std::memcpy(set.actions.data() + start * ad, ep.act.data(), sizeof(double) * ep.act.size());
-    set.trajectories.push_back({start, len, ep.ret});
+    const EpisodeEnd end = summary.format != BagFormat::kNative ? EpisodeEnd::Unknown
+                           : ep.terminated                    ? EpisodeEnd::Terminated
+                                                              : EpisodeEnd::Truncated;
+    set.trajectories.push_back({start, len, ep.ret, end});
     summary.returns.push_back(ep.ret);
     summary.lengths.push_back(int64_t(len));
     if (summary.format == BagFormat::kNative) ++(ep.terminated ? summary.num_terminated : summary.num_truncated);

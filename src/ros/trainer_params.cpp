@@ -41,8 +41,10 @@ TrainerRosConfig readTrainerTable(ParamTable& t, const ros::NodeHandle* pnh) {
     throw ConfigError(paramLabel("algorithm") + ": " + e.what());
   }
   // Sections of the other algorithms are not this session's.
+  const std::vector<std::string>& borrowed = findAlgorithm(c.algorithm).borrowed_sections;
   for (const AlgorithmRecipe& r : algorithms())
-    if (!r.section.empty() && r.name != c.algorithm)
+    if (!r.section.empty() && r.name != c.algorithm &&
+        std::find(borrowed.begin(), borrowed.end(), r.section) == borrowed.end())
       t.reserveSection(r.section, "is " + r.name + "'s, and this session runs " + c.algorithm);
 
   t.add("total_env_steps", c.total_env_steps, 1, int64_t(1) << 40, P, "env steps of the whole run");
@@ -112,12 +114,14 @@ TrainerRosConfig readTrainerTable(ParamTable& t, const ros::NodeHandle* pnh) {
   t.add("dagger/beta_decay", c.dagger.beta_decay, 0, 1, L, "dagger: the expert acts at beta_decay^(i-1) of the steps");
   t.add("dagger/updates", c.dagger.updates, 1, 1 << 24, L, "dagger: behaviour-cloning steps per iteration");
   t.add("dagger/keep_every", c.dagger.keep_every, 1, 1 << 20, L, "dagger: every k-th visited step joins the data");
-  t.add("replay/size", c.replay.size, 1, int64_t(1) << 32, L, "sac, td3: transitions the replay buffer keeps");
+  t.add("replay/size", c.replay.size, 1, int64_t(1) << 32, L, "sac, td3, dac: transitions the replay buffer keeps");
   t.add("replay/learning_starts", c.replay.learning_starts, 0, int64_t(1) << 40, L,
-        "sac, td3: env steps of uniform random actions before the first update");
-  t.add("replay/batch_size", c.replay.batch_size, 1, 1 << 20, L, "sac, td3: transitions per update");
-  t.add("replay/updates_per_step", c.replay.updates_per_step, 1, 1000, L, "sac, td3: updates per env step");
-  t.add("replay/save", c.replay.save, L, "sac, td3: checkpoints hold the buffer (false: a resume restarts it empty)");
+        "sac, td3, dac: env steps of uniform random actions before the first update");
+  t.add("replay/batch_size", c.replay.batch_size, 1, 1 << 20, L, "sac, td3, dac: transitions per update");
+  t.add("replay/updates_per_step", c.replay.updates_per_step, 1, 1000, L, "sac, td3, dac: updates per env step");
+  t.add("replay/save", c.replay.save, L, "sac, td3, dac: checkpoints hold the buffer (false: a resume restarts it empty)");
+  t.add("dac/learner", c.dac.learner, L, "dac: the off-policy learner under the discriminator, sac | td3");
+  t.add("absorbing", c.absorbing, L, "dac: terminated episodes go on in an absorbing state the discriminator judges");
   t.add("sac/hidden", c.sac.hidden, 1, kMaxLayer, L, "sac: actor's and critics' hidden layer sizes");
   t.addChoice("sac/activation", c.sac.activation, parseActivation, activationName, "tanh | relu", L,
               "sac: the networks' activation");

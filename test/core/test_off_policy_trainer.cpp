@@ -93,7 +93,7 @@ TEST(OffPolicyTrainer, UpdatesStartAfterLearningStartsAndScaleWithUpdatesPerStep
   c.replay.learning_starts = 1000;
   c.replay.updates_per_step = 3;
   PointMassEnv env(2, 1);
-  OffPolicyTrainer t(c, env, 5);
+  OffPolicyTrainer t(c, env, nullptr, 5);
   std::vector<int64_t> updates;
   t.train([&](const IterationStats& s) { updates.push_back(s.off.updates); });
   // The 1000th env step ends iteration 2: its 2 envs x 3 updates are the first.
@@ -105,7 +105,7 @@ TEST(OffPolicyTrainer, SameSeedGivesTheSameCheckpointBytes) {
     std::string bytes[2];
     for (int run = 0; run < 2; ++run) {
       PointMassEnv env(2, 3);
-      OffPolicyTrainer t(smallConfig(algo, 2000), env, 42);
+      OffPolicyTrainer t(smallConfig(algo, 2000), env, nullptr, 42);
       t.train(nullptr);
       bytes[run] = savedBytes(t, algo + std::to_string(run));
     }
@@ -120,7 +120,7 @@ TEST(OffPolicyTrainer, ResumeContinuesBitForBit) {
   for (const std::string algo : {"sac", "td3"}) {
     const TrainerConfig c = smallConfig(algo, 4000);
     PointMassEnv env_a(2, 3);
-    OffPolicyTrainer straight(c, env_a, 9);
+    OffPolicyTrainer straight(c, env_a, nullptr, 9);
     for (int i = 0; i < 6; ++i) straight.iterate();
     Checkpoint ck;
     straight.save(ck);
@@ -129,7 +129,7 @@ TEST(OffPolicyTrainer, ResumeContinuesBitForBit) {
     straight.train(nullptr);
 
     PointMassEnv env_b(2, 777);
-    OffPolicyTrainer resumed(c, env_b, 1234);
+    OffPolicyTrainer resumed(c, env_b, nullptr, 1234);
     resumed.load(Checkpoint::read(path));
     EXPECT_EQ(resumed.iteration(), 6);
     EXPECT_EQ(resumed.replay().size(), 3000);
@@ -146,7 +146,7 @@ TEST(OffPolicyTrainer, WithoutTheBufferAResumeSaysItRestartsEmpty) {
   TrainerConfig c = smallConfig("sac", 3000);
   c.replay.save = false;
   PointMassEnv env(2, 3);
-  OffPolicyTrainer t(c, env, 9);
+  OffPolicyTrainer t(c, env, nullptr, 9);
   t.iterate();
   t.iterate();
   EXPECT_NE(t.resumeCaveat().find("replay/save is false"), std::string::npos);
@@ -157,7 +157,7 @@ TEST(OffPolicyTrainer, WithoutTheBufferAResumeSaysItRestartsEmpty) {
   ck.write(path);
   c.replay.save = true;  // resumed by a run that keeps the buffer from now on
   PointMassEnv env_b(2, 3);
-  OffPolicyTrainer resumed(c, env_b, 9);
+  OffPolicyTrainer resumed(c, env_b, nullptr, 9);
   resumed.load(Checkpoint::read(path));
   EXPECT_EQ(resumed.replay().size(), 0);
   EXPECT_NE(resumed.resumeCaveat().find("holds no replay buffer"), std::string::npos);
@@ -166,14 +166,14 @@ TEST(OffPolicyTrainer, WithoutTheBufferAResumeSaysItRestartsEmpty) {
 
 TEST(OffPolicyTrainer, ATruncatedBufferInTheCheckpointIsRefusedByName) {
   PointMassEnv env(2, 3);
-  OffPolicyTrainer t(smallConfig("td3", 2000), env, 9);
+  OffPolicyTrainer t(smallConfig("td3", 2000), env, nullptr, 9);
   t.iterate();
   Checkpoint ck;
   t.save(ck);
   const Eigen::VectorXd obs = ck.get("replay.obs", -1);
   ck.put("replay.obs", obs.head(obs.size() - 3));
   PointMassEnv env_b(2, 3);
-  OffPolicyTrainer resumed(smallConfig("td3", 2000), env_b, 9);
+  OffPolicyTrainer resumed(smallConfig("td3", 2000), env_b, nullptr, 9);
   try {
     resumed.load(ck);
     ADD_FAILURE() << "a truncated replay.obs was loaded";
@@ -191,7 +191,7 @@ TEST(OffPolicyTrainer, TheExportedPolicyActsAsTheActor) {
   Rng rng(3);
   actor.net().initOrthogonal(rng, std::sqrt(2.0), 1.0);
   actor.net().params().tail(4).setRandom();
-  const GaussianPolicy exported = squashedPolicy(actor.net(), 2, low, high, std::log(0.3));
+  const GaussianPolicy exported = squashedPolicy(actor.net(), actor.net().inputDim(), 2, low, high, std::log(0.3));
   Checkpoint ck;
   writePolicy(ck, exported, RunningNormalizer(3, 1e6));
   const std::string path = tempPath("exported");
@@ -227,7 +227,7 @@ TEST(OffPolicyTrainer, BadSettingsAreRefusedWithTheirName) {
   PointMassEnv env(2, 3);
   auto refused = [&](TrainerConfig c, const std::string& words) {
     try {
-      OffPolicyTrainer t(c, env, 1);
+      OffPolicyTrainer t(c, env, nullptr, 1);
       ADD_FAILURE() << "accepted; expected: " << words;
     } catch (const std::invalid_argument& e) {
       EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
@@ -248,5 +248,5 @@ TEST(OffPolicyTrainer, BadSettingsAreRefusedWithTheirName) {
   c = smallConfig("sac", 1000);
   c.env_groups = 2;
   refused(c, "env_groups must be 1");
-  EXPECT_THROW(OffPolicyTrainer(defaultConfig("ppo"), env, 1), std::invalid_argument);
+  EXPECT_THROW(OffPolicyTrainer(defaultConfig("ppo"), env, nullptr, 1), std::invalid_argument);
 }

@@ -12,39 +12,9 @@
 
 using namespace gail_vr;
 using gail_vr::testing::PointMassEnv;
+using gail_vr::testing::expertDemos;
 
 namespace {
-
-// Demonstrations of the scripted PD expert: whole episodes, with their true returns.
-Demonstrations expertDemos(int episodes, uint64_t seed) {
-  PointMassEnv env(1, seed);
-  Demonstrations demos;
-  Eigen::MatrixXd obs;
-  env.reset(obs);
-  StepResult step;
-  std::vector<Eigen::VectorXd> o, a;
-  double ret = 0;
-  while (int(demos.trajectories.size()) < episodes) {
-    const Eigen::MatrixXd act = PointMassEnv::expertAction(obs);
-    o.push_back(obs.col(0));
-    a.push_back(act.col(0));
-    env.step(act, step);
-    ret += step.reward[0];
-    if (step.terminated[0] || step.truncated[0]) {
-      Eigen::MatrixXd O(2, Eigen::Index(o.size())), A(1, Eigen::Index(a.size()));
-      for (size_t k = 0; k < o.size(); ++k) {
-        O.col(Eigen::Index(k)) = o[k];
-        A.col(Eigen::Index(k)) = a[k];
-      }
-      demos.add(O, A, ret);
-      o.clear();
-      a.clear();
-      ret = 0;
-    }
-    obs = step.obs;
-  }
-  return demos;
-}
 
 // The scripted PD expert as DAgger's oracle.
 class PdExpert : public ExpertPolicy {

@@ -1,7 +1,7 @@
-"""sac and td3 through train.launch (scripts/train): without demonstrations or a demo_node, in-process
-and through a sim_node, with the off-policy statistics in progress.csv and the result's
-evaluation; a resumed td3 session continues the straight session's rows bit for bit; a bad replay
-setting stops the trainer naming the key."""
+"""sac, td3 and dac through train.launch (scripts/train): sac and td3 without demonstrations or a
+demo_node, dac with them from a demo_node, in-process and through a sim_node, with the off-policy
+statistics in progress.csv and the result's evaluation; resumed td3 and dac sessions continue the
+straight session's rows bit for bit; a bad replay setting stops the trainer naming the key."""
 
 import csv
 import os
@@ -16,13 +16,15 @@ from gail_vr_study.runner import free_port, ros_env
 
 TRAIN = os.path.join(package_dir, "scripts", "train")
 # Small networks and short iterations: 250 env steps each, updates from the 500th step.
-# (The other algorithm's section would be refused: sac/ is sac's alone.)
+# (The other algorithm's section would be refused: sac/ is sac's and dac's alone.)
 SMALL = "num_steps: 250\nreplay: {{learning_starts: 500, batch_size: 64}}\n{algo}: {{hidden: [32, 32]}}\n"
+SMALL_DAC = ("num_steps: 250\nreplay: {learning_starts: 500, batch_size: 64}\nsac: {hidden: [32, 32]}\n"
+             "discriminator: {hidden: [16, 16]}\n")
 
 
 def run(tmp_path, name, algo, steps, *args):
     params = tmp_path / "small.yaml"
-    params.write_text(SMALL.format(algo=algo))
+    params.write_text(SMALL_DAC if algo == "dac" else SMALL.format(algo=algo))
     port = free_port()
     cmd = [TRAIN, "-p", str(port), "task:=inverted_pendulum", f"algo:={algo}", "seed:=2", "num_envs:=1",
            "num_threads:=1", f"total_env_steps:={steps}", f"output_dir:={tmp_path / name}", f"params:={params}", *args]
@@ -58,12 +60,30 @@ def test_an_off_policy_session_trains_without_demonstrations(tmp_path, algo, sim
     assert "critic loss" in out  # the progress line's off-policy part
 
 
-def test_a_resumed_session_continues_the_straight_rows_bit_for_bit(tmp_path):
-    code, out, err = run(tmp_path, "straight", "td3", 1500, "sim_mode:=in_process")
+@pytest.mark.parametrize("sim_mode", ["ros", "in_process"])
+def test_a_dac_session_imitates_through_the_demo_node(tmp_path, sim_mode):
+    code, out, err = run(tmp_path, "run", "dac", 1500, f"sim_mode:={sim_mode}", "num_trajectories:=4")
     assert code == 0, (out + err)[-3000:]
-    code, out, err = run(tmp_path, "resumed", "td3", 750, "sim_mode:=in_process")
+    assert "process[demo" in out  # the demonstrations come from a demo_node, as for the on-policy algorithms
+    result = (tmp_path / "run" / "result.txt").read_text()
+    assert "task inverted_pendulum, algorithm dac, seed 2, 1500 env steps, 6 iterations" in result
+    r = rows(tmp_path / "run" / "progress.csv")
+    assert [int(x["updates"]) for x in r] == [0, 1, 250, 250, 250, 250]
+    # inverted_pendulum terminates: each terminated episode adds its absorbing loop to the buffer
+    assert all(int(x["replay_size"]) > 250 * (i + 1) for i, x in enumerate(r))
+    assert all(float(x["d_loss"]) > 0 and 0 <= float(x["disc_expert_accuracy"]) <= 1 for x in r[1:])
+    assert all(float(x["advantage_variance"]) > 0 for x in r[1:])
+    assert float(r[-1]["reward_std"]) > 0  # the discriminator's rewards of the last batch, not the env's 1s
+    assert "d_loss" in out  # the progress line's adversarial off-policy part
+
+
+@pytest.mark.parametrize("algo", ["td3", "dac"])
+def test_a_resumed_session_continues_the_straight_rows_bit_for_bit(tmp_path, algo):
+    code, out, err = run(tmp_path, "straight", algo, 1500, "sim_mode:=in_process")
     assert code == 0, (out + err)[-3000:]
-    code, out, err = run(tmp_path, "resumed", "td3", 1500, "sim_mode:=in_process", "resume:=true")
+    code, out, err = run(tmp_path, "resumed", algo, 750, "sim_mode:=in_process")
+    assert code == 0, (out + err)[-3000:]
+    code, out, err = run(tmp_path, "resumed", algo, 1500, "sim_mode:=in_process", "resume:=true")
     assert code == 0, (out + err)[-3000:]
     assert "resumed from" in out + err
 

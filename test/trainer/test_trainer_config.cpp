@@ -339,6 +339,11 @@ TEST(TrainerConfig, BadParameterIsRefusedNamingIt) {
       {{"_algorithm:=dagger", "_bc/epochs:=3"}, "bc.epochs must be 0 for dagger"},
       {{"_algorithm:=gail", "_airl/state_only:=true"}, "~airl/state_only is airl's, and this session runs gail"},
       {{"_algorithm:=bc", "_dagger/updates:=5"}, "~dagger/updates is dagger's, and this session runs bc"},
+      // dac reads sac/ and td3/ for the learner under it; its own dac/ is refused elsewhere.
+      {{"_algorithm:=sac", "_dac/learner:=td3"}, "~dac/learner is dac's, and this session runs sac"},
+      {{"_algorithm:=gail", "_sac/tau:=0.01"}, "~sac/tau is sac's, and this session runs gail"},
+      {{"_algorithm:=dac", "_dac/learner:=ddpg"}, "dac.learner must be sac or td3 (it is 'ddpg')"},
+      {{"_algorithm:=sac", "_absorbing:=true"}, "absorbing must be false for sac"},
       // Unknown keys at any depth, before anything is trained or written.
       {{"_ppo/epochz:=3"}, "unknown parameter ~ppo/epochz (a typo?"},
       {{"_discriminator/hiden:=[8]"}, "unknown parameter ~discriminator/hiden"},
@@ -402,7 +407,7 @@ TEST(TrainerConfig, DescribeListsEveryParameterWithTheAlgorithmsDefaults) {
   EXPECT_EQ(help.status(), 0);
   EXPECT_NE(entry(help.log(), "vr_lambda").find("double, default 0.1, [0, 1e+06], learning"), std::string::npos)
       << help.log();
-  EXPECT_NE(help.log().find("the algorithm: ppo, gail_vr, gail, gail_gp, wgail, bc, airl, dagger, mgail, sac or td3"),
+  EXPECT_NE(help.log().find("the algorithm: ppo, gail_vr, gail, gail_gp, wgail, bc, airl, dagger, mgail, sac, td3 or dac"),
             std::string::npos);
 }
 

@@ -51,6 +51,8 @@ struct AlgorithmRecipe {
   bool freezes_obs_norm = false;    // learns from the demonstrations alone: rollouts must not move the statistics
   // The parameter section that belongs to this algorithm alone ("airl" for ~airl/...), or empty.
   std::string section;
+  // Other algorithms' sections it reads too (dac: sac/ and td3/, for the learner under it).
+  std::vector<std::string> borrowed_sections;
   // Its defaults over TrainerConfig's, applied before any parameter is read.
   std::function<void(TrainerConfig&)> defaults = [](TrainerConfig&) {};
   // Its own cross-field rules (TrainerConfig::validate checks the shared ones first); throws
@@ -61,9 +63,9 @@ struct AlgorithmRecipe {
   std::function<std::unique_ptr<PolicyUpdater>(TrainerParts&)> updater;
   // How the rollout chooses its actions; null: the policy's samples.
   std::function<std::unique_ptr<ActionSource>(TrainerParts&)> actions;
-  // Off-policy (sac, td3): the learner the replay loop drives (off_policy_trainer.h), set instead
-  // of reward and updater; it draws its initial weights from rng.
-  std::function<std::unique_ptr<OffPolicyLearner>(const TrainerConfig&, const VecEnv&, Rng& rng)> learner;
+  // Off-policy (sac, td3, dac): the learner the replay loop drives (off_policy_trainer.h), set
+  // instead of reward and updater; it draws its initial weights from parts.rng.
+  std::function<std::unique_ptr<OffPolicyLearner>(const LearnerParts&)> learner;
   bool offPolicy() const { return bool(learner); }
 };
 
@@ -74,13 +76,16 @@ const AlgorithmRecipe& findAlgorithm(const std::string& name);
 // "ppo, gail_vr, ... or mgail", for messages.
 std::string algorithmList();
 
-// The start of an off-policy recipe (sac, td3): no demonstrations, its own parameter section
+// The start of an off-policy recipe (sac, td3, dac): no demonstrations, its own parameter section
 // (the name), and the replay loop's defaults: raw observations (normalize_obs false, no clip),
 // iterations of 1000 vector steps.
 AlgorithmRecipe offPolicyRecipe(const std::string& name, const std::string& summary);
 // The replay loop's rules over TrainerConfig (replay.*, and the on-policy options it cannot
 // honour); throws std::invalid_argument naming the field.
 void validateReplayLoop(const TrainerConfig& c);
+// The learners of sac and td3, for dac to wrap.
+std::unique_ptr<OffPolicyLearner> makeSacLearner(const LearnerParts& parts);
+std::unique_ptr<OffPolicyLearner> makeTd3Learner(const LearnerParts& parts);
 
 // A TrainerConfig with the algorithm's defaults applied.
 TrainerConfig defaultConfig(const std::string& algorithm);

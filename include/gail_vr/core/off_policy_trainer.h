@@ -8,9 +8,13 @@
 // (the identity, clipped at obs_clip): stored entries never go stale. One Rng drives the random
 // actions, the exploration, the batches and the learner, so the same seed gives the same numbers
 // bit for bit, and a resumed run (the buffer is in the checkpoint) continues them.
+// With config.absorbing (dac), the buffer and the learner see the observations with the absorbing
+// indicator (absorbing.h): a terminated episode's last transition leads, not terminated, into the
+// absorbing state, which is stored looping into itself under a zero action with reward 0.
 #include <memory>
 #include <vector>
 
+#include "gail_vr/core/absorbing.h"
 #include "gail_vr/core/algorithm.h"
 #include "gail_vr/core/off_policy_learner.h"
 #include "gail_vr/core/replay_buffer.h"
@@ -21,8 +25,9 @@ namespace gail_vr {
 class OffPolicyTrainer : public TrainingLoop {
 public:
   // Throws std::invalid_argument for a config the loop cannot run (the recipe's rules, a replay
-  // buffer larger than memory, action bounds that are not finite).
-  OffPolicyTrainer(const TrainerConfig& config, VecEnv& env, uint64_t seed);
+  // buffer larger than memory, action bounds that are not finite, demonstrations missing when the
+  // recipe needs them). demos must outlive this.
+  OffPolicyTrainer(const TrainerConfig& config, VecEnv& env, const Demonstrations* demos, uint64_t seed);
 
   IterationStats iterate() override;
   bool done() const override { return env_steps_ >= config_.total_env_steps; }
@@ -40,6 +45,10 @@ public:
 
 private:
   void chooseActions(Eigen::MatrixXd& actions);
+  // The learner's view of observations: with the indicator row when absorbing.
+  Eigen::MatrixXd learnerObs(const Eigen::MatrixXd& obs) const {
+    return config_.absorbing ? withIndicator(obs) : obs;
+  }
 
   TrainerConfig config_;
   const AlgorithmRecipe& recipe_;
@@ -56,7 +65,8 @@ private:
   Eigen::VectorXd episode_return_;  // (N) true return of the running episodes
   std::vector<double> finished_returns_;
   StepResult step_;
-  ReplayBatch batch_;
+  ReplayBatch batch_;  // the last update's
+  bool sampled_ = false;
   Eigen::MatrixXf obs_f_, actions_f_;
 };
 

@@ -24,6 +24,9 @@
 
 namespace gail_vr {
 
+// The demonstrations' observation statistics, frozen (disc_obs_normalizer expert), clipping at clip.
+RunningNormalizer frozenStatistics(const Demonstrations& demos, double clip);
+
 class RewardModel {
 public:
   virtual ~RewardModel() = default;

@@ -65,6 +65,7 @@ public:
   MlpT<Scalar>& critic(int j) { return critics_.net(j); }
   const MlpT<Scalar>& critic(int j) const { return critics_.net(j); }
   MlpT<Scalar>& target(int j) { return critics_.target(j); }
+  TwinCriticT<Scalar>& critics() { return critics_; }
   double alpha() const { return std::exp(double(log_alpha_[0])); }
 
   void save(Checkpoint& ck, const std::string& prefix) const;

@@ -68,6 +68,11 @@ struct ReplayConfig {
   bool save = true;
 };
 
+// dac (Kostrikov et al. 2019): the off-policy learner its discriminator's reward trains.
+struct DacConfig {
+  std::string learner = "sac";  // sac | td3 (as DAC published it), with the sac/ or td3/ settings
+};
+
 struct TrainerConfig {
   std::string algorithm = "gail_vr";  // a registered recipe's name (algorithm.h); its defaults: defaultConfig()
   int64_t total_env_steps = 1000000;
@@ -123,6 +128,11 @@ struct TrainerConfig {
   SacConfig sac;
   Td3Config td3;
   ReplayConfig replay;
+  DacConfig dac;
+  // Absorbing states (absorbing.h, DAC's §4.2), adversarial off-policy algorithms: an episode that
+  // terminates goes on in an absorbing state whose transitions the discriminator judges, so the
+  // learned reward, not its sign, decides what ending an episode is worth.
+  bool absorbing = false;
   int reward_histogram_bins = 20;
   int return_window = 10;  // episodes in the running mean of the true return
 

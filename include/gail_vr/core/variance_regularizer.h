@@ -25,6 +25,16 @@ std::string vrScaleName(VrScale s);
 double vrTerm(VrScale s, double gamma, double f);       // term(f)
 double vrTermSlope(VrScale s, double gamma, double f);  // d term / d f
 
+// GAIL-VR's term on an off-policy critic (dac; docs/OFF_POLICY_VR.md): f = (1 / 2B) sum_ij
+// delta_ij^2 of the twin critics' TD errors delta (B x 2) on a replay batch, the critics held, in
+// per-step reward units; the discriminator's loss less lambda * f has the reward gradient
+// -sum_i weights_i grad r_w(s_i, a_i), weights_i = lambda g_i / B, g_i = sum_j delta_ij.
+struct OffPolicyVrTerm {
+  double f = 0;
+  Eigen::VectorXd weights;  // MinibatchDiscriminator::step's vr_weights
+};
+OffPolicyVrTerm offPolicyVrTerm(const Eigen::MatrixXd& delta, double lambda);
+
 class VarianceRegularizer {
 public:
   // The regularizer of one rollout (its values, bootstrap values and episode ends; the critic is

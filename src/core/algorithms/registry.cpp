@@ -7,7 +7,7 @@
 namespace gail_vr {
 
 AlgorithmRecipe ppoRecipe(), gailVrRecipe(), gailRecipe(), gailGpRecipe(), wgailRecipe(), bcRecipe(), airlRecipe(),
-    daggerRecipe(), mgailRecipe(), sacRecipe(), td3Recipe();
+    daggerRecipe(), mgailRecipe(), sacRecipe(), td3Recipe(), dacRecipe();
 
 const std::vector<AlgorithmRecipe>& algorithms() {
   static const std::vector<AlgorithmRecipe> all{
@@ -22,6 +22,7 @@ const std::vector<AlgorithmRecipe>& algorithms() {
       mgailRecipe(),   // mgail.cpp
       sacRecipe(),     // sac.cpp
       td3Recipe(),     // td3.cpp
+      dacRecipe(),     // dac.cpp
   };
   return all;
 }

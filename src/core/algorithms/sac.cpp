@@ -10,11 +10,12 @@ namespace gail_vr {
 namespace {
 class SacLearner : public OffPolicyLearner {
 public:
-  SacLearner(const TrainerConfig& c, const VecEnv& env, Rng& rng)
-      : low_(env.actionLow()),
-        high_(env.actionHigh()),
-        lr_(c.sac.actor_optimizer.learning_rate),
-        sac_(env.obsDim(), low_, high_, withGamma(c), rng) {}
+  explicit SacLearner(const LearnerParts& p)
+      : low_(p.low),
+        high_(p.high),
+        policy_obs_dim_(p.policy_obs_dim),
+        lr_(p.config.sac.actor_optimizer.learning_rate),
+        sac_(p.obs_dim, low_, high_, withGamma(p.config), p.rng) {}
 
   void explore(const Eigen::MatrixXf& obs, Rng& rng, Eigen::MatrixXf& actions) override {
     sac_.actor().sample(obs, rng, actions, log_probs_);
@@ -24,10 +25,16 @@ public:
     sums.q1 += s.q1, sums.q2 += s.q2, sums.critic_loss += s.critic_loss, sums.actor_loss += s.actor_loss;
     sums.alpha += s.alpha, sums.entropy += s.entropy;
   }
+  Eigen::MatrixXf tdErrors(const ReplayBatch& batch, Rng& rng) override {
+    return gail_vr::tdErrors(sac_.critics(), batch, sac_.tdTargets(batch, rng));
+  }
+  double advantageVariance(const ReplayBatch& batch) override {
+    return gail_vr::advantageVariance(sac_.critics(), batch, sac_.actor().mean(batch.obs));
+  }
   // Sampled actions of the saved policy draw around the mean with std 0.1 (before the squashing):
   // SAC's spread depends on the state, the file's is one per action.
   GaussianPolicy exportPolicy() const override {
-    return squashedPolicy(sac_.actor().net(), int(low_.size()), low_, high_, std::log(0.1));
+    return squashedPolicy(sac_.actor().net(), policy_obs_dim_, int(low_.size()), low_, high_, std::log(0.1));
   }
   bool finite() const override {
     return sac_.actor().net().params().allFinite() && sac_.critic(0).params().allFinite() &&
@@ -44,6 +51,7 @@ private:
     return s;
   }
   Eigen::VectorXd low_, high_;
+  int policy_obs_dim_;
   double lr_;
   Sac sac_;
   Eigen::VectorXf log_probs_;
@@ -56,10 +64,10 @@ AlgorithmRecipe sacRecipe() {
     validateReplayLoop(c);
     c.sac.validate();
   };
-  r.learner = [](const TrainerConfig& c, const VecEnv& env, Rng& rng) {
-    return std::make_unique<SacLearner>(c, env, rng);
-  };
+  r.learner = [](const LearnerParts& p) { return std::make_unique<SacLearner>(p); };
   return r;
 }
+
+std::unique_ptr<OffPolicyLearner> makeSacLearner(const LearnerParts& p) { return std::make_unique<SacLearner>(p); }
 
 }  // namespace gail_vr

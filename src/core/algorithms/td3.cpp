@@ -12,12 +12,13 @@ namespace gail_vr {
 namespace {
 class Td3Learner : public OffPolicyLearner {
 public:
-  Td3Learner(const TrainerConfig& c, const VecEnv& env, Rng& rng)
-      : low_(env.actionLow()),
-        high_(env.actionHigh()),
-        noise_(c.td3.exploration_noise),
-        lr_(c.td3.actor_optimizer.learning_rate),
-        td3_(env.obsDim(), low_, high_, withGamma(c), rng),
+  explicit Td3Learner(const LearnerParts& p)
+      : low_(p.low),
+        high_(p.high),
+        policy_obs_dim_(p.policy_obs_dim),
+        noise_(p.config.td3.exploration_noise),
+        lr_(p.config.td3.actor_optimizer.learning_rate),
+        td3_(p.obs_dim, low_, high_, withGamma(p.config), p.rng),
         scale_(low_, high_, "td3") {}
 
   void explore(const Eigen::MatrixXf& obs, Rng& rng, Eigen::MatrixXf& actions) override {
@@ -31,9 +32,15 @@ public:
     const Td3Stats s = td3_.update(batch, rng);
     sums.q1 += s.q1, sums.q2 += s.q2, sums.critic_loss += s.critic_loss, sums.actor_loss += s.actor_loss;
   }
+  Eigen::MatrixXf tdErrors(const ReplayBatch& batch, Rng& rng) override {
+    return gail_vr::tdErrors(td3_.critics(), batch, td3_.tdTargets(batch, rng));
+  }
+  double advantageVariance(const ReplayBatch& batch) override {
+    return gail_vr::advantageVariance(td3_.critics(), batch, td3_.act(batch.obs));
+  }
   // Sampled actions of the saved policy: the exploration noise's std, before the squashing.
   GaussianPolicy exportPolicy() const override {
-    return squashedPolicy(td3_.actor(), int(low_.size()), low_, high_, std::log(std::max(noise_, 1e-6)));
+    return squashedPolicy(td3_.actor(), policy_obs_dim_, int(low_.size()), low_, high_, std::log(std::max(noise_, 1e-6)));
   }
   bool finite() const override {
     return td3_.actor().params().allFinite() && td3_.critics().net(0).params().allFinite() &&
@@ -50,6 +57,7 @@ private:
     return t;
   }
   Eigen::VectorXd low_, high_;
+  int policy_obs_dim_;
   double noise_, lr_;
   Td3 td3_;
   ActionScaleT<float> scale_;
@@ -62,10 +70,10 @@ AlgorithmRecipe td3Recipe() {
     validateReplayLoop(c);
     c.td3.validate();
   };
-  r.learner = [](const TrainerConfig& c, const VecEnv& env, Rng& rng) {
-    return std::make_unique<Td3Learner>(c, env, rng);
-  };
+  r.learner = [](const LearnerParts& p) { return std::make_unique<Td3Learner>(p); };
   return r;
 }
+
+std::unique_ptr<OffPolicyLearner> makeTd3Learner(const LearnerParts& p) { return std::make_unique<Td3Learner>(p); }
 
 }  // namespace gail_vr

@@ -1,0 +1,34 @@
+# DAC (Kostrikov et al. 2019) in the replay loop: a BCE discriminator with a gradient penalty
+# judges the expert's pairs against every update's replay batch and relabels that batch with its
+# reward, DAC's logit log D - log(1 - D); the learner under it is SAC (dac/learner: td3 is the
+# published one), with sac.yaml's settings. Terminated episodes go on in an absorbing state that
+# the discriminator judges too (absorbing). vr_lambda > 0 adds GAIL-VR's term on the critics
+# (docs/OFF_POLICY_VR.md).
+algorithm: dac
+num_steps: 1000            # vector steps per iteration (a progress line, CSV row and stats message each)
+absorbing: true
+reward_form: airl_logit
+disc_obs_normalizer: expert
+vr_lambda: 0.0
+dac:
+  learner: sac
+discriminator:
+  hidden: [100, 100]
+  activation: tanh
+  learning_rate: 1.0e-3
+  gp_coef: 10.0
+replay:
+  size: 1000000
+  learning_starts: 10000
+  batch_size: 256
+  updates_per_step: 1
+  save: true
+sac:
+  hidden: [256, 256]
+  activation: relu
+  actor_learning_rate: 3.0e-4
+  critic_learning_rate: 1.0e-3
+  alpha_learning_rate: 1.0e-3
+  tau: 0.005
+  init_alpha: 1.0
+  learn_alpha: true

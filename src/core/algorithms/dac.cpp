@@ -1,0 +1,166 @@
+// dac: Discriminator-Actor-Critic (Kostrikov et al. 2019) in the replay loop. A BCE discriminator
+// with a gradient penalty judges expert pairs against the replay batch's pairs, one step per
+// update; its reward (reward_form, DAC's logit log D - log(1 - D) by default) relabels that batch,
+// and the learner under it (sac, or td3 as DAC published it) takes its update on it: the reward
+// is always the current discriminator's, never a stored one. With absorbing (absorbing.h) the
+// expert's terminated episodes add their absorbing pair. With vr_lambda > 0, GAIL-VR's term on
+// the critics (docs/OFF_POLICY_VR.md): the discriminator's loss less vr_lambda * f, f the twin
+// critics' squared Bellman error on the batch, the critics held, so each policy pair's reward is
+// pushed by vr_lambda * g_i / B, g_i = sum_j delta_ij.
+#include <cmath>
+#include <stdexcept>
+
+#include "gail_vr/core/absorbing.h"
+#include "gail_vr/core/algorithm.h"
+#include "gail_vr/core/policy_io.h"
+#include "gail_vr/core/training_loop.h"
+
+namespace gail_vr {
+
+namespace {
+// The discriminator's observations are the demonstrations' standardized units, clipped as the
+// on-policy default obs_clip: the replay loop's own observations are raw.
+constexpr double kDiscObsClip = 10.0;
+
+class DacLearner : public OffPolicyLearner {
+public:
+  explicit DacLearner(const LearnerParts& p)
+      : absorbing_(p.config.absorbing),
+        od_(p.policy_obs_dim),
+        vr_lambda_(p.config.vr_lambda),
+        histogram_bins_(p.config.reward_histogram_bins),
+        expert_(*p.demos, absorbing_),
+        norm_(frozenStatistics(*p.demos, kDiscObsClip)),
+        inner_(p.config.dac.learner == "td3" ? makeTd3Learner(p) : makeSacLearner(p)),
+        disc_(p.obs_dim + int(p.low.size()), p.config.discriminator, p.rng) {
+    expert_x_ = inputs(expert_.obs, expert_.actions);
+  }
+
+  void explore(const Eigen::MatrixXf& obs, Rng& rng, Eigen::MatrixXf& actions) override {
+    inner_->explore(obs, rng, actions);
+  }
+
+  void update(const ReplayBatch& batch, Rng& rng, OffPolicyStats& sums) override {
+    const Eigen::Index B = batch.rewards.size();
+    policy_x_ = inputs(batch.obs.cast<double>(), batch.actions.cast<double>());
+    const std::vector<Eigen::Index> picks = expert_.sample(int(B), rng);
+    expert_batch_.resize(expert_x_.rows(), B);
+    for (Eigen::Index b = 0; b < B; ++b) expert_batch_.col(b) = expert_x_.col(picks[size_t(b)]);
+    relabeled_ = batch;
+    const bool regularized = vr_lambda_ > 0;
+    if (regularized) {  // the critics' errors about the current rewards, the critics held
+      relabeled_.rewards = disc_.reward(policy_x_).cast<float>();
+      OffPolicyVrTerm term = offPolicyVrTerm(inner_->tdErrors(relabeled_, rng).cast<double>(), vr_lambda_);
+      vr_weights_ = std::move(term.weights);
+      sum_vr_term_ += term.f;
+    }
+    const DiscriminatorStepStats s = disc_.step(expert_batch_, policy_x_, regularized ? &vr_weights_ : nullptr, rng);
+    relabeled_.rewards = disc_.reward(policy_x_).cast<float>();
+    inner_->update(relabeled_, rng, sums);
+    sum_.loss += s.loss, sum_.gp += s.gp, sum_.expert_accuracy += s.expert_accuracy;
+    sum_.policy_accuracy += s.policy_accuracy;
+    ++updates_;
+  }
+
+  Eigen::MatrixXf tdErrors(const ReplayBatch& batch, Rng& rng) override { return inner_->tdErrors(batch, rng); }
+  double advantageVariance(const ReplayBatch& batch) override { return inner_->advantageVariance(batch); }
+
+  // The discriminator's means over the iteration's updates; the training rewards' statistics are
+  // those of the last batch as relabeled (the environment's rewards are only monitored).
+  void report(IterationStats& stats) override {
+    if (updates_ == 0) return;
+    const double n = double(updates_);
+    stats.d_loss = sum_.loss / n;
+    stats.disc_gp = sum_.gp / n;
+    stats.disc_expert_accuracy = sum_.expert_accuracy / n;
+    stats.disc_policy_accuracy = sum_.policy_accuracy / n;
+    stats.vr_term = sum_vr_term_ / n;
+    fillRewardStats(relabeled_.rewards.cast<double>(), histogram_bins_, stats);
+    sum_ = {};
+    sum_vr_term_ = 0;
+    updates_ = 0;
+  }
+
+  GaussianPolicy exportPolicy() const override { return inner_->exportPolicy(); }
+  bool finite() const override { return inner_->finite() && disc_.net().params().allFinite(); }
+  double actorLearningRate() const override { return inner_->actorLearningRate(); }
+  void save(Checkpoint& ck) const override {
+    inner_->save(ck);
+    ck.put("disc", disc_.net().params());
+    putOptimizer(ck, "disc_opt", disc_.optimizer());
+  }
+  void load(const Checkpoint& ck) override {
+    inner_->load(ck);
+    disc_.net().params() = ck.get("disc", disc_.net().numParams());
+    getOptimizer(ck, "disc_opt", disc_.optimizer());
+  }
+
+private:
+  // [standardized obs; indicator; action] per column. The absorbing state's observation is the raw
+  // zero, as DAC's, standardized like any other: far from the expert's states wherever those are
+  // far from zero (a hopper's height), so the gradient penalty leaves the discriminator room to
+  // tell it apart. A zero in standardized units would sit at the expert's mean state, and measured
+  // on hopper (seed 1) the policy learned to end every episode within 6 steps.
+  Eigen::MatrixXd inputs(const Eigen::MatrixXd& obs, const Eigen::MatrixXd& actions) const {
+    Eigen::MatrixXd x(obs.rows() + actions.rows(), obs.cols());
+    x.topRows(od_) = norm_.normalize(obs.topRows(od_));
+    if (absorbing_) x.row(od_) = obs.row(od_);
+    x.bottomRows(actions.rows()) = actions;
+    return x;
+  }
+
+  bool absorbing_;
+  int od_;
+  double vr_lambda_;
+  int histogram_bins_;
+  ExpertPairs expert_;
+  RunningNormalizer norm_;
+  std::unique_ptr<OffPolicyLearner> inner_;  // drawn before the discriminator
+  Discriminator disc_;
+  Eigen::MatrixXd expert_x_, expert_batch_, policy_x_;
+  Eigen::VectorXd vr_weights_;
+  ReplayBatch relabeled_;
+  DiscriminatorStepStats sum_;
+  double sum_vr_term_ = 0;
+  int64_t updates_ = 0;
+};
+}  // namespace
+
+AlgorithmRecipe dacRecipe() {
+  AlgorithmRecipe r =
+      offPolicyRecipe("dac", "DAC: a discriminator's reward on every replay batch, SAC or TD3 under it (replay loop)");
+  r.needs_demonstrations = true;
+  r.adversarial = true;
+  r.bce_reward = true;
+  r.borrowed_sections = {"sac", "td3"};
+  r.defaults = [replay_loop = r.defaults](TrainerConfig& c) {
+    replay_loop(c);
+    c.discriminator.gp_coef = 10.0;
+    c.discriminator.reward_form = RewardForm::AirlLogit;
+    c.disc_obs_normalizer = DiscObsNormalizer::Expert;
+    c.absorbing = true;
+  };
+  r.validate = [](const TrainerConfig& c) {
+    validateReplayLoop(c);
+    auto require = [](bool ok, const std::string& what) {
+      if (!ok) throw std::invalid_argument("invalid trainer config: " + what + " for dac");
+    };
+    require(c.dac.learner == "sac" || c.dac.learner == "td3",
+            "dac.learner must be sac or td3 (it is '" + c.dac.learner + "')");
+    require(c.discriminator.loss == DiscriminatorLoss::Bce, "discriminator.loss must be bce");
+    require(c.vr_scale == VrScale::PerStep && !c.vr_center,
+            "vr_scale must be per_step and vr_center false (the off-policy term is the critics' one-step error, in "
+            "per-step units: docs/OFF_POLICY_VR.md)");
+    require(c.disc_obs_normalizer == DiscObsNormalizer::Expert,
+            "disc_obs_normalizer must be expert (the replay loop's observations are raw: the discriminator "
+            "standardizes them with the demonstrations' statistics)");
+    if (c.dac.learner == "td3")
+      c.td3.validate();
+    else
+      c.sac.validate();
+  };
+  r.learner = [](const LearnerParts& p) { return std::make_unique<DacLearner>(p); };
+  return r;
+}
+
+}  // namespace gail_vr

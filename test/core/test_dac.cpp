@@ -1,0 +1,362 @@
+// dac and absorbing states: the absorbing transitions sit exactly where episodes terminated
+// (replayed against the environment) and never where they were truncated; the expert's absorbing
+// pairs and their 1/subsample weight; the off-policy GAIL-VR term against finite differences,
+// with the critics held; dac learns the point mass from the PD expert, bit for bit for a seed and
+// across a resume; bad settings are refused by name.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "gail_vr/core/absorbing.h"
+#include "gail_vr/core/algorithm.h"
+#include "gail_vr/core/off_policy_trainer.h"
+#include "gail_vr/core/trainer.h"
+#include "gail_vr/core/variance_regularizer.h"
+#include "point_mass_env.h"
+
+using namespace gail_vr;
+using gail_vr::testing::expertDemos;
+using gail_vr::testing::PointMassEnv;
+
+namespace {
+TrainerConfig smallDac(int64_t steps) {
+  TrainerConfig c = defaultConfig("dac");
+  c.total_env_steps = steps;
+  c.num_steps = 250;
+  c.replay.learning_starts = 1000;
+  c.replay.batch_size = 64;
+  c.sac.hidden = c.td3.hidden = {64, 64};
+  c.discriminator.hidden = {32, 32};
+  return c;
+}
+
+// Two trajectories of 3 pairs: the first terminated, the second truncated.
+Demonstrations twoEndings(int subsample) {
+  Demonstrations d;
+  d.add(Eigen::MatrixXd::Constant(2, 3, 0.5), Eigen::MatrixXd::Constant(1, 3, 0.25), 1.0, EpisodeEnd::Terminated);
+  d.add(Eigen::MatrixXd::Constant(2, 3, -0.5), Eigen::MatrixXd::Constant(1, 3, -0.25), 2.0, EpisodeEnd::Truncated);
+  d.subsample = subsample;
+  return d;
+}
+
+Eigen::MatrixXd entry(const Checkpoint& ck, const std::string& name, Eigen::Index rows, Eigen::Index cols) {
+  const Eigen::VectorXd v = ck.get(name, rows * cols);
+  return Eigen::Map<const Eigen::MatrixXd>(v.data(), rows, cols);
+}
+}  // namespace
+
+// One env, random actions throughout (learning_starts beyond the run): the buffer, in insertion
+// order, is replayed (its actions) against a fresh env of the same seed. Every transition the env terminates
+// leads into the absorbing state, with terminated 0, and is followed by the absorbing state's own
+// loop; a truncated one keeps its real final observation and its truncated flag.
+TEST(Absorbing, TransitionsEnterItExactlyWhereEpisodesTerminate) {
+  TrainerConfig c = smallDac(6000);
+  c.replay.learning_starts = 100000;
+  const int max_steps = 150;  // random walks leave |x| <= 3 within it often, and some do not
+  PointMassEnv env(1, 11, max_steps);
+  const Demonstrations demos = expertDemos(2, 3);
+  OffPolicyTrainer t(c, env, &demos, 5);
+  t.train(nullptr);
+  Checkpoint ck;
+  t.save(ck);
+  const Eigen::Index n = ck.getInt("replay.size");
+  const Eigen::MatrixXd obs = entry(ck, "replay.obs", 3, n), next = entry(ck, "replay.next_obs", 3, n),
+                        act = entry(ck, "replay.actions", 1, n);
+  const Eigen::VectorXd rew = ck.get("replay.rewards", n), term = ck.get("replay.terminated", n),
+                        trunc = ck.get("replay.truncated", n);
+  const Eigen::Vector3d absorbing(0, 0, 1);
+  // The buffer holds float32, and the replayed env steps with the float actions: states agree to
+  // float precision, not bit for bit.
+  auto near = [](const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) { return (a - b).cwiseAbs().maxCoeff() < 1e-5; };
+
+  PointMassEnv replayed(1, 11, max_steps);
+  Eigen::MatrixXd o;
+  replayed.reset(o);
+  StepResult step;
+  int terminations = 0, truncations = 0;
+  Eigen::Index j = 0;
+  for (; j < n; ++j) {
+    ASSERT_EQ(obs(2, j), 0.0) << "transition " << j << " starts from a real state";
+    EXPECT_TRUE(near(obs.col(j).head(2), o.col(0))) << j;
+    EXPECT_EQ(term[j], 0.0) << j;  // with absorbing states no transition is terminal
+    replayed.step(act.col(j), step);
+    EXPECT_NEAR(rew[j], step.reward[0], 1e-5) << j;
+    if (step.terminated[0]) {
+      ++terminations;
+      EXPECT_EQ(next.col(j), absorbing) << j;
+      EXPECT_EQ(trunc[j], 0.0) << j;
+      ASSERT_LT(j + 1, n);
+      ++j;  // the absorbing state's loop: zero action and reward, into itself
+      EXPECT_EQ(obs.col(j), absorbing) << j;
+      EXPECT_EQ(next.col(j), absorbing) << j;
+      EXPECT_EQ(act(0, j), 0.0) << j;
+      EXPECT_EQ(rew[j], 0.0) << j;
+      EXPECT_EQ(term[j] + trunc[j], 0.0) << j;
+    } else {
+      EXPECT_EQ(next(2, j), 0.0) << j;
+      EXPECT_TRUE(near(next.col(j).head(2), step.final_obs.col(0))) << j;
+      EXPECT_EQ(trunc[j], double(step.truncated[0])) << j;
+      truncations += step.truncated[0];
+    }
+    o = step.obs;
+  }
+  const Eigen::Index loops = (obs.row(2).array() == 1.0).count();
+  std::printf("absorbing: %lld transitions, %d terminated, %d truncated episodes\n", (long long)n, terminations,
+              truncations);
+  EXPECT_GT(terminations, 5);
+  EXPECT_GT(truncations, 5);
+  EXPECT_EQ(loops, terminations);
+  EXPECT_EQ(n, 6000 + terminations);
+}
+
+// Without absorbing states the same loop stores a terminated transition as terminal, with its
+// real final observation, and no loop.
+TEST(Absorbing, OffStoresTerminalTransitionsAsTheEnvEndsThem) {
+  TrainerConfig c = smallDac(3000);
+  c.replay.learning_starts = 100000;
+  c.absorbing = false;
+  PointMassEnv env(1, 11, 150);
+  const Demonstrations demos = expertDemos(2, 3);
+  OffPolicyTrainer t(c, env, &demos, 5);
+  t.train(nullptr);
+  Checkpoint ck;
+  t.save(ck);
+  EXPECT_EQ(ck.getInt("replay.size"), 3000);
+  EXPECT_GT(ck.get("replay.terminated", 3000).sum(), 5.0);
+}
+
+// The expert's side: one absorbing pair per terminated trajectory, after the real pairs, with
+// zero action and weight 1/subsample; none for the truncated one; sampled in proportion.
+TEST(Absorbing, ExpertPairsAddOneWeightedAbsorbingPairPerTerminatedTrajectory) {
+  const Demonstrations d = twoEndings(20);
+  const ExpertPairs plain(d, false);
+  EXPECT_EQ(plain.obs.rows(), 2);
+  EXPECT_EQ(plain.obs.cols(), 6);
+  EXPECT_EQ(plain.absorbing_pairs, 0);
+  EXPECT_EQ(plain.weights, Eigen::VectorXd::Ones(6));
+
+  const ExpertPairs pairs(d, true);
+  ASSERT_EQ(pairs.obs.rows(), 3);
+  ASSERT_EQ(pairs.obs.cols(), 7);
+  EXPECT_EQ(pairs.absorbing_pairs, 1);
+  EXPECT_EQ(pairs.obs.topLeftCorner(2, 6), d.obs);
+  EXPECT_EQ(pairs.obs.row(2).head(6), Eigen::RowVectorXd::Zero(6));
+  EXPECT_EQ(pairs.obs.col(6), Eigen::Vector3d(0, 0, 1));
+  EXPECT_EQ(pairs.actions.col(6), Eigen::VectorXd::Zero(1));
+  EXPECT_EQ(pairs.weights.head(6), Eigen::VectorXd::Ones(6));
+  EXPECT_DOUBLE_EQ(pairs.weights[6], 1.0 / 20.0);
+
+  Rng rng(3);
+  const int draws = 400000;
+  int hits = 0;
+  for (Eigen::Index i : pairs.sample(draws, rng)) hits += i == 6;
+  const double p = (1.0 / 20.0) / (6.0 + 1.0 / 20.0);
+  EXPECT_NEAR(double(hits) / draws, p, 4.0 * std::sqrt(p * (1 - p) / draws));
+
+  Demonstrations unknown = twoEndings(20);
+  unknown.trajectories[1].end = EpisodeEnd::Unknown;
+  try {
+    ExpertPairs(unknown, true);
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("trajectory 1 does not say whether it terminated"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_NO_THROW(ExpertPairs(unknown, false));
+}
+
+// select keeps each trajectory's end and multiplies the subsample.
+TEST(Absorbing, SelectKeepsEpisodeEndsAndTheSubsample) {
+  Rng rng(1);
+  const Demonstrations s = twoEndings(1).select(2, 2, rng);
+  EXPECT_EQ(s.subsample, 2);
+  EXPECT_EQ(s.trajectories[0].end, EpisodeEnd::Terminated);
+  EXPECT_EQ(s.trajectories[1].end, EpisodeEnd::Truncated);
+  EXPECT_EQ(s.select(1, 3, rng).subsample, 6);
+}
+
+// f(w) = (1/2B) sum_ij (r_w(x_i) + b_i - Q_ij)^2 with the bootstrap b and the critics' Q held:
+// the discriminator's step weights give -lambda * grad_w f, checked by central differences of f
+// through the discriminator's weights, at moderate and saturated logits.
+TEST(OffPolicyVr, TheTermsGradientMatchesFiniteDifferencesOfTheBellmanError) {
+  for (const RewardForm form : {RewardForm::Gail, RewardForm::AirlLogit, RewardForm::PositiveLog})
+    for (const double logit_scale : {1.0, 8.0}) {
+      Rng rng(7);
+      DiscriminatorConfig dc;
+      dc.hidden = {6};
+      dc.reward_form = form;
+      Discriminator disc(3, dc, rng);
+      disc.net().params() *= logit_scale;
+      const int B = 5;
+      Eigen::MatrixXd policy(3, B), expert(3, B), q(B, 2);
+      Eigen::VectorXd boot(B);
+      for (int i = 0; i < B; ++i) {
+        for (int r = 0; r < 3; ++r) policy(r, i) = rng.normal(), expert(r, i) = rng.normal();
+        boot[i] = rng.normal();
+        q(i, 0) = rng.normal(), q(i, 1) = rng.normal();
+      }
+      auto deltas = [&](Discriminator& d) {
+        const Eigen::VectorXd r = d.reward(policy) + boot;
+        Eigen::MatrixXd delta(B, 2);
+        for (int j = 0; j < 2; ++j) delta.col(j) = r - q.col(j);
+        return delta;
+      };
+      const double lambda = 0.7;
+      const OffPolicyVrTerm term = offPolicyVrTerm(deltas(disc), lambda);
+      EXPECT_NEAR(term.f, deltas(disc).squaredNorm() / (2.0 * B), 1e-15);
+      const Eigen::VectorXd none;
+      disc.lossAndGradient(expert, policy, nullptr, none);
+      const Eigen::VectorXd plain = disc.net().grad();
+      disc.lossAndGradient(expert, policy, &term.weights, none);
+      const Eigen::VectorXd push = disc.net().grad() - plain;  // -lambda * grad f
+      Discriminator probe = disc;
+      const double h = 1e-6;
+      double worst = 0, scale = 0;
+      for (Eigen::Index k = 0; k < disc.net().numParams(); ++k) {
+        probe.net().params() = disc.net().params();
+        probe.net().params()[k] += h;
+        const double up = offPolicyVrTerm(deltas(probe), lambda).f;
+        probe.net().params()[k] -= 2 * h;
+        const double down = offPolicyVrTerm(deltas(probe), lambda).f;
+        const double fd = -lambda * (up - down) / (2 * h);
+        worst = std::max(worst, std::abs(fd - push[k]));
+        scale = std::max(scale, std::abs(fd));
+      }
+      EXPECT_GT(scale, 1e-6) << rewardFormName(form);
+      EXPECT_LT(worst, 1e-6 * std::max(1.0, scale)) << rewardFormName(form) << " x" << logit_scale;
+    }
+}
+
+// The held critics: the learners' TD errors move with the batch's rewards one for one, whatever
+// the rewards (the dropped sum of docs/OFF_POLICY_VR.md is zero by construction).
+TEST(OffPolicyVr, TdErrorsDependOnTheRewardsOnlyOneForOne) {
+  for (const std::string learner : {"sac", "td3"}) {
+    TrainerConfig c = smallDac(1000);
+    Rng init(2);
+    const LearnerParts parts{c, 3, 2, Eigen::VectorXd::Constant(1, -1), Eigen::VectorXd::Constant(1, 1), nullptr, init};
+    std::unique_ptr<OffPolicyLearner> l = learner == "sac" ? makeSacLearner(parts) : makeTd3Learner(parts);
+    ReplayBatch b;
+    Rng data(4);
+    const int B = 16;
+    b.obs = Eigen::MatrixXf::Random(3, B);
+    b.next_obs = Eigen::MatrixXf::Random(3, B);
+    b.actions = Eigen::MatrixXf::Random(1, B);
+    b.rewards = Eigen::VectorXf::Random(B);
+    b.terminated = Eigen::VectorXf::Zero(B);
+    b.truncated = Eigen::VectorXf::Zero(B);
+    b.terminated[3] = 1;
+    Rng r1(9), r2(9);
+    const Eigen::MatrixXf d1 = l->tdErrors(b, r1);
+    ReplayBatch shifted = b;
+    shifted.rewards = Eigen::VectorXf::Random(B) * 5.0f;
+    const Eigen::MatrixXf d2 = l->tdErrors(shifted, r2);
+    for (int j = 0; j < 2; ++j)
+      EXPECT_LT(((d2.col(j) - d1.col(j)) - (shifted.rewards - b.rewards)).cwiseAbs().maxCoeff(), 1e-5) << learner;
+  }
+}
+
+// DAC learns the point mass from 10 PD-expert episodes (expert about 47, random about 14), with
+// sac and with td3 under it, with and without GAIL-VR's term.
+TEST(Dac, LearnsThePointMassFromTheExpert) {
+  const Demonstrations demos = expertDemos(10, 5);
+  struct Case {
+    std::string learner;
+    double vr_lambda;
+  };
+  for (const Case& k : {Case{"sac", 0.0}, Case{"td3", 0.0}, Case{"sac", 0.1}}) {
+    TrainerConfig c = smallDac(10000);
+    c.dac.learner = k.learner;
+    c.vr_lambda = k.vr_lambda;
+    PointMassEnv env(2, 1);
+    OffPolicyTrainer t(c, env, &demos, 1);
+    IterationStats last;
+    t.train([&](const IterationStats& s) { last = s; });
+    PointMassEnv eval_env(8, 97);
+    Rng rng(97);
+    const std::vector<double> r = evaluatePolicy(t.policy(), t.obsNormalizer(), eval_env, 16, true, rng);
+    double ret = 0;
+    for (double v : r) ret += v / double(r.size());
+    std::printf("dac/%s vr %.1f point mass: return %.2f (expert %.2f), d_loss %.3f, accuracies %.2f %.2f, "
+                "vr_term %.4f, adv var %.4f\n",
+                k.learner.c_str(), k.vr_lambda, ret, demos.meanReturn(), last.d_loss, last.disc_expert_accuracy,
+                last.disc_policy_accuracy, last.vr_term, last.advantage_variance);
+    EXPECT_GT(ret, 40.0) << k.learner;
+    EXPECT_GT(last.d_loss, 0.0);
+    EXPECT_TRUE(std::isfinite(last.advantage_variance) && last.advantage_variance > 0);
+    EXPECT_EQ(last.vr_term > 0, k.vr_lambda > 0);
+  }
+}
+
+// The same seed gives the same checkpoint bytes; a resumed run continues them bit for bit
+// (the discriminator and its optimizer are in the checkpoint).
+TEST(Dac, ResumeContinuesBitForBit) {
+  const Demonstrations demos = expertDemos(4, 5);
+  TrainerConfig c = smallDac(3000);
+  c.vr_lambda = 0.1;
+  PointMassEnv env_a(2, 3);
+  OffPolicyTrainer straight(c, env_a, &demos, 9);
+  straight.train(nullptr);
+  Checkpoint at_end;
+  straight.save(at_end);
+
+  c.total_env_steps = 2000;
+  PointMassEnv env_b(2, 3);
+  OffPolicyTrainer first(c, env_b, &demos, 9);
+  first.train(nullptr);
+  Checkpoint half;
+  first.save(half);
+  c.total_env_steps = 3000;
+  PointMassEnv env_c(2, 77);
+  OffPolicyTrainer resumed(c, env_c, &demos, 1234);
+  resumed.load(half);
+  resumed.train(nullptr);
+  Checkpoint resumed_end;
+  resumed.save(resumed_end);
+  for (const std::string name : {"disc", "disc_opt.m", "sac.actor", "sac.critic1", "replay.obs", "replay.rewards"}) {
+    ASSERT_TRUE(at_end.has(name)) << name;
+    EXPECT_EQ(at_end.get(name, -1), resumed_end.get(name, -1)) << name;
+  }
+}
+
+TEST(Dac, BadSettingsAreRefusedByName) {
+  const Demonstrations demos = expertDemos(2, 5);
+  auto refusal = [&](TrainerConfig c, const Demonstrations* d) -> std::string {
+    PointMassEnv env(1, 1);
+    try {
+      OffPolicyTrainer t(c, env, d, 1);
+    } catch (const std::invalid_argument& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  auto expectRefusal = [&](const TrainerConfig& c, const Demonstrations* d, const std::string& words) {
+    const std::string what = refusal(c, d);
+    EXPECT_NE(what.find(words), std::string::npos) << what;
+  };
+  expectRefusal(smallDac(1000), nullptr, "dac needs demonstrations");
+  TrainerConfig c = smallDac(1000);
+  c.dac.learner = "ddpg";
+  expectRefusal(c, &demos, "dac.learner must be sac or td3 (it is 'ddpg')");
+  c = smallDac(1000);
+  c.vr_lambda = -0.1;
+  expectRefusal(c, &demos, "vr_lambda must be >= 0");
+  c = smallDac(1000);
+  c.disc_obs_normalizer = DiscObsNormalizer::Shared;
+  expectRefusal(c, &demos, "disc_obs_normalizer must be expert");
+  c = smallDac(1000);
+  c.vr_scale = VrScale::Log;
+  expectRefusal(c, &demos, "vr_scale must be per_step");
+  TrainerConfig sac = defaultConfig("sac");
+  sac.absorbing = true;
+  expectRefusal(sac, nullptr, "absorbing must be false for sac");
+  TrainerConfig gail = defaultConfig("gail");
+  gail.absorbing = true;
+  EXPECT_THROW(gail.validate(), std::invalid_argument);
+  Demonstrations unknown = expertDemos(2, 5);
+  unknown.trajectories[0].end = EpisodeEnd::Unknown;
+  expectRefusal(smallDac(1000), &unknown, "trajectory 0 does not say whether it terminated");
+  c = smallDac(1000);
+  c.absorbing = false;
+  EXPECT_EQ(refusal(c, &unknown), "no error");
+}
