@@ -559,6 +559,12 @@ TEST(DemoBadInput, DemonstrationSetMessage) {
   m = good;
   m.next_observations[9] = std::nan("");
   expectError(m, "next_observations[9] (pair 2, component 1) is nan");
+  m = good;
+  m.trajectory_ends.pop_back();
+  expectError(m, "trajectory_ends has 1 entries, expected one per trajectory (2) or none");
+  m = good;
+  m.trajectory_ends[1] = 5;
+  expectError(m, "trajectory 1: end is 5, expected 0 (unknown), 1 (terminated) or 2 (truncated)");
   // Without successors at all (both empty) the set is valid: airl refuses it, the others use it.
   m = good;
   m.has_next.clear();

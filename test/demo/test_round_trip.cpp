@@ -77,6 +77,10 @@ TEST(DemoRoundTrip, NativeIsBitExactForEveryCompression) {
     expectSameData(hopperEpisodes(), d, true);
     EXPECT_EQ(d.summary.num_terminated, 1);
     EXPECT_EQ(d.summary.num_truncated, 2);
+    ASSERT_EQ(d.set.trajectories.size(), 3u);  // each episode's end, for absorbing states
+    EXPECT_EQ(d.set.trajectories[0].end, EpisodeEnd::Truncated);
+    EXPECT_EQ(d.set.trajectories[1].end, EpisodeEnd::Terminated);
+    EXPECT_EQ(d.set.trajectories[2].end, EpisodeEnd::Truncated);
     EXPECT_TRUE(d.summary.has_info);
     EXPECT_EQ(d.summary.task, "hopper");
     EXPECT_EQ(d.summary.policy, "scripted");
@@ -99,6 +103,7 @@ TEST(DemoRoundTrip, JointStateIsBitExactAndHasNoReturns) {
     EXPECT_EQ(d.summary.task, "hopper");  // from the info message
     EXPECT_EQ(d.summary.num_messages, 2 * d.summary.num_pairs + 1);
     EXPECT_NE(formatSummary(d.summary).find("n/a (the joint_state format has no reward)"), std::string::npos);
+    for (const Trajectory& t : d.set.trajectories) EXPECT_EQ(t.end, EpisodeEnd::Unknown);  // no episode ends
   }
 }
 
@@ -321,7 +326,20 @@ TEST(DemoRoundTrip, DemonstrationSetMessageIsBitExact) {
     EXPECT_EQ(back.trajectories[k].start, d.set.trajectories[k].start);
     EXPECT_EQ(back.trajectories[k].length, d.set.trajectories[k].length);
     EXPECT_EQ(back.trajectories[k].true_return, d.set.trajectories[k].true_return);
+    EXPECT_EQ(back.trajectories[k].end, d.set.trajectories[k].end);
   }
+  EXPECT_EQ(msg.trajectory_ends, (std::vector<uint8_t>{2, 1, 2}));  // truncated, terminated, truncated
+  // A selection's subsample travels with it; a message that states none (0) means whole episodes.
+  Rng rng(1);
+  gail_vr::DemonstrationSet selected;
+  demonstrationsToMsg(d.set.select(2, 20, rng), "hopper", path, selected);
+  EXPECT_EQ(selected.subsample, 20u);
+  EXPECT_EQ(demonstrationsFromMsg(selected, "").subsample, 20);
+  selected.subsample = 0;
+  EXPECT_EQ(demonstrationsFromMsg(selected, "").subsample, 1);
+  // A source that cannot tell the ends (no trajectory_ends) gives unknown ends.
+  msg.trajectory_ends.clear();
+  EXPECT_EQ(demonstrationsFromMsg(msg, "").trajectories[1].end, EpisodeEnd::Unknown);
   // NaN returns (joint_state data) pass through.
   msg.trajectory_returns[1] = std::nan("");
   EXPECT_TRUE(std::isnan(demonstrationsFromMsg(msg, "").trajectories[1].true_return));

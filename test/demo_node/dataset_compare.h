@@ -68,6 +68,8 @@ inline ::testing::AssertionResult sameDataset(const gail_vr::DemonstrationSet& a
   if (a.has_next != b.has_next) return ::testing::AssertionFailure() << "has_next differs";
   if (a.trajectory_starts != b.trajectory_starts) return ::testing::AssertionFailure() << "trajectory_starts differ";
   if (a.trajectory_lengths != b.trajectory_lengths) return ::testing::AssertionFailure() << "trajectory_lengths differ";
+  if (a.trajectory_ends != b.trajectory_ends) return ::testing::AssertionFailure() << "trajectory_ends differ";
+  if (a.subsample != b.subsample) return ::testing::AssertionFailure() << "subsample differs";
   if (auto r = sameBits(a.trajectory_returns, b.trajectory_returns); !r)
     return ::testing::AssertionFailure() << "trajectory_returns: " << r.message();
   return ::testing::AssertionSuccess();
