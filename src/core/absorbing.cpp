@@ -19,6 +19,16 @@ Eigen::VectorXd absorbingState(int obs_dim) {
   return s;
 }
 
+Eigen::MatrixXd absorbingInputs(const Eigen::MatrixXd& obs, const Eigen::MatrixXd& actions,
+                                const RunningNormalizer& norm) {
+  const Eigen::Index d = obs.rows() - 1;
+  Eigen::MatrixXd x(obs.rows() + actions.rows(), obs.cols());
+  x.topRows(d) = norm.normalize(obs.topRows(d));
+  x.row(d) = obs.row(d);
+  x.bottomRows(actions.rows()) = actions;
+  return x;
+}
+
 ExpertPairs::ExpertPairs(const Demonstrations& demos, bool absorbing) {
   const Eigen::Index M = demos.size();
   if (M == 0) throw std::invalid_argument("the demonstrations hold no pair");
@@ -47,15 +57,15 @@ ExpertPairs::ExpertPairs(const Demonstrations& demos, bool absorbing) {
   for (Eigen::Index j = 0; j < n; ++j) cumulative_[size_t(j)] = sum += weights[j];
 }
 
+Eigen::Index ExpertPairs::sampleOne(Rng& rng) const {
+  const double u = rng.uniform(0.0, cumulative_.back());
+  const auto at = std::upper_bound(cumulative_.begin(), cumulative_.end(), u) - cumulative_.begin();
+  return std::min<Eigen::Index>(Eigen::Index(at), Eigen::Index(cumulative_.size()) - 1);
+}
+
 std::vector<Eigen::Index> ExpertPairs::sample(int batch, Rng& rng) const {
   std::vector<Eigen::Index> out(static_cast<size_t>(batch));
-  const double total = cumulative_.back();
-  for (Eigen::Index& i : out) {
-    const double u = rng.uniform(0.0, total);
-    i = std::min<Eigen::Index>(Eigen::Index(std::upper_bound(cumulative_.begin(), cumulative_.end(), u) -
-                                            cumulative_.begin()),
-                               Eigen::Index(cumulative_.size()) - 1);
-  }
+  for (Eigen::Index& i : out) i = sampleOne(rng);
   return out;
 }
 

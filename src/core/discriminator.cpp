@@ -159,7 +159,8 @@ double Discriminator::lossAndGradient(const Eigen::MatrixXd& expert, const Eigen
 
 DiscriminatorStepStats MinibatchDiscriminator::update(const Eigen::MatrixXd& expert, const Eigen::MatrixXd& policy,
                                                       int epochs, int minibatches, Rng& rng,
-                                                      VarianceRegularizer* regularizer) {
+                                                      VarianceRegularizer* regularizer,
+                                                      const ExpertPairs* expert_pairs) {
   const Eigen::Index n = policy.cols(), M = expert.cols();
   const Eigen::Index mb = n / minibatches;
   if (mb < 1) throw std::invalid_argument("disc_minibatches exceeds the rollout size");
@@ -169,15 +170,16 @@ DiscriminatorStepStats MinibatchDiscriminator::update(const Eigen::MatrixXd& exp
   Eigen::VectorXd weights(mb);
   DiscriminatorStepStats mean;
   for (int epoch = 0; epoch < epochs; ++epoch) {
-    if (regularizer) regularizer->prepare(regularizedReward(policy));
+    if (regularizer) regularizer->prepare(regularizedReward(policy).head(regularizer->size()));
     rng.shuffle(order);
     mean = DiscriminatorStepStats();
     for (int m = 0; m < minibatches; ++m) {
       for (Eigen::Index k = 0; k < mb; ++k) {
         const Eigen::Index i = order[size_t(m * mb + k)];
         mb_policy.col(k) = policy.col(i);
-        mb_expert.col(k) = expert.col(Eigen::Index(rng.below(uint64_t(M))));
-        if (regularizer) weights[k] = regularizer->weight(i, mb);
+        mb_expert.col(k) =
+            expert.col(expert_pairs ? expert_pairs->sampleOne(rng) : Eigen::Index(rng.below(uint64_t(M))));
+        if (regularizer) weights[k] = i < regularizer->size() ? regularizer->weight(i, mb) : 0.0;
       }
       const DiscriminatorStepStats s = step(mb_expert, mb_policy, regularizer ? &weights : nullptr, rng);
       mean.loss += s.loss;

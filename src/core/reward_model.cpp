@@ -25,33 +25,65 @@ AdversarialReward::AdversarialReward(const TrainerConfig& config, const Demonstr
     : config_(config),
       demos_(demos),
       policy_norm_(policy_norm),
-      disc_(demos.obsDim() + demos.actDim(), withLoss(config.discriminator, loss), rng) {
+      expert_pairs_(demos, config.absorbing),
+      disc_(demos.obsDim() + (config.absorbing ? 1 : 0) + demos.actDim(), withLoss(config.discriminator, loss), rng) {
   if (config_.disc_obs_normalizer == DiscObsNormalizer::Expert) {
     expert_norm_ = frozenStatistics(demos, config_.obs_clip);
     stackRows(expert_norm_.normalize(demos.obs), demos.actions, expert_x_);  // fixed for the run
   }
 }
 
+void AdversarialReward::absorbingInputsOf(const RolloutBuffer& rollout, const RunningNormalizer& norm) {
+  const Eigen::Index n = rollout.size();
+  const int od = demos_.obsDim();
+  Eigen::Index k = 0;
+  for (uint8_t t : rollout.terminated) k += t;
+  // At least one absorbing column: its reward prices every termination, when there is one.
+  Eigen::MatrixXd obs = Eigen::MatrixXd::Zero(od + 1, n + std::max<Eigen::Index>(k, 1));
+  Eigen::MatrixXd actions = Eigen::MatrixXd::Zero(rollout.env_actions.rows(), obs.cols());
+  obs.topLeftCorner(od, n) = rollout.raw_obs;
+  obs.row(od).tail(obs.cols() - n).setOnes();
+  actions.leftCols(n) = rollout.env_actions;
+  policy_x_ = absorbingInputs(obs, actions, norm);
+  expert_x_ = absorbingInputs(expert_pairs_.obs, expert_pairs_.actions, norm);
+}
+
 void AdversarialReward::label(RolloutBuffer& rollout, Rng& rng, IterationStats& stats) {
-  if (config_.disc_obs_normalizer == DiscObsNormalizer::Expert) {
+  const bool expert_norm = config_.disc_obs_normalizer == DiscObsNormalizer::Expert;
+  if (config_.absorbing) {
+    absorbingInputsOf(rollout, expert_norm ? expert_norm_ : policy_norm_);
+  } else if (expert_norm) {
     stackRows(expert_norm_.normalize(rollout.raw_obs), rollout.env_actions, policy_x_);
   } else {
     stackRows(policy_norm_.normalize(demos_.obs), demos_.actions, expert_x_);
     stackRows(rollout.obs, rollout.env_actions, policy_x_);
   }
+  const Eigen::Index n = rollout.size();
+  bool terminations = false;
+  for (uint8_t t : rollout.terminated) terminations |= t != 0;
+  // The absorbing states the discriminator learns from: one per terminated episode, none else.
+  const Eigen::Index learn_cols = config_.absorbing && !terminations ? n : policy_x_.cols();
   // f and g_t of the regularizer come from the critic's values of this rollout, held fixed.
   VarianceRegularizer regularizer(rollout, config_.vr_lambda, config_.vr_scale, config_.gamma, config_.vr_center);
   const bool regularized = config_.vr_lambda > 0;
-  const DiscriminatorStepStats s = disc_.update(expert_x_, policy_x_, config_.disc_epochs, config_.disc_minibatches,
-                                                rng, regularized ? &regularizer : nullptr);
+  const DiscriminatorStepStats s =
+      disc_.update(expert_x_, policy_x_.leftCols(learn_cols), config_.disc_epochs, config_.disc_minibatches, rng,
+                   regularized ? &regularizer : nullptr, config_.absorbing ? &expert_pairs_ : nullptr);
   stats.d_loss = s.loss;
   stats.disc_gp = s.gp;
   stats.disc_expert_accuracy = s.expert_accuracy;
   stats.disc_policy_accuracy = s.policy_accuracy;
-  rollout.rewards = disc_.reward(policy_x_);
+  const Eigen::VectorXd rewards = disc_.reward(policy_x_);
+  rollout.rewards = rewards.head(n);
+  if (config_.absorbing) {
+    const double absorbing_value = config_.gamma * rewards[n] / (1.0 - config_.gamma);
+    for (Eigen::Index i = 0; i < n; ++i)
+      if (rollout.terminated[size_t(i)]) rollout.rewards[i] += absorbing_value;
+  }
   // Reported for every adversarial algorithm, of the rewards the regularizer acts on.
-  regularizer.prepare(disc_.config().loss == DiscriminatorLoss::Wasserstein ? disc_.regularizedReward(policy_x_)
-                                                                            : rollout.rewards);
+  regularizer.prepare(disc_.config().loss == DiscriminatorLoss::Wasserstein
+                          ? Eigen::VectorXd(disc_.regularizedReward(policy_x_).head(n))
+                          : rollout.rewards);
   stats.vr_term = regularizer.scaledTerm();
 }
 

@@ -52,10 +52,10 @@ void TrainerConfig::validate() const {
   require(recipe.bce_reward || discriminator.reward_form == RewardForm::Gail,
           "reward_form must be gail for " + algorithm +
               " (the other forms map a BCE discriminator's logit: gail, gail_vr and gail_gp)");
-  require(!absorbing || (recipe.adversarial && recipe.offPolicy()),
+  require(!absorbing || recipe.absorbing_states,
           "absorbing must be false for " + algorithm +
-              " (absorbing states are judged by a discriminator in the replay loop: dac; the on-policy "
-              "algorithms do not have them yet)");
+              " (absorbing states are judged by a discriminator of pairs: gail, gail_vr, gail_gp, wgail and dac)");
+  require(!absorbing || gamma < 1, "gamma must be < 1 with absorbing (the absorbing state's value is r / (1 - gamma))");
   require(algorithm == "dac" || dac.learner == "sac", "dac.learner is dac's");
   require(reward_histogram_bins > 0, "reward_histogram_bins must be > 0");
   require(return_window > 0, "return_window must be > 0");

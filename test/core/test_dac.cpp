@@ -11,6 +11,7 @@
 #include "gail_vr/core/absorbing.h"
 #include "gail_vr/core/algorithm.h"
 #include "gail_vr/core/off_policy_trainer.h"
+#include "gail_vr/core/reward_model.h"
 #include "gail_vr/core/trainer.h"
 #include "gail_vr/core/variance_regularizer.h"
 #include "point_mass_env.h"
@@ -174,6 +175,80 @@ TEST(Absorbing, SelectKeepsEpisodeEndsAndTheSubsample) {
   EXPECT_EQ(s.trajectories[0].end, EpisodeEnd::Terminated);
   EXPECT_EQ(s.trajectories[1].end, EpisodeEnd::Truncated);
   EXPECT_EQ(s.select(1, 3, rng).subsample, 6);
+}
+
+// On policy (gail and its kin): a terminated step's reward is the discriminator's plus the
+// absorbing state's discounted value gamma r_abs / (1 - gamma); every other step's is the
+// discriminator's alone, with the indicator 0 in its input. With vr_lambda the absorbing columns
+// weigh nothing in the regularizer, and the rewards keep the same form.
+TEST(Absorbing, OnPolicyATerminatedStepGainsTheAbsorbingStatesValue) {
+  for (const double vr_lambda : {0.0, 0.1}) {
+    TrainerConfig c = defaultConfig("gail");
+    c.absorbing = true;
+    c.disc_obs_normalizer = DiscObsNormalizer::Expert;  // fixed statistics: the test recomputes the inputs
+    c.discriminator.hidden = {8};
+    c.disc_minibatches = 2;
+    c.vr_lambda = vr_lambda;
+    const Demonstrations demos = twoEndings(20);
+    RunningNormalizer shared(2);
+    Rng rng(3);
+    AdversarialReward reward(c, demos, shared, DiscriminatorLoss::Bce, rng);
+    RolloutBuffer rollout(1, 8, 2, 1);
+    for (Eigen::Index i = 0; i < 8; ++i) {
+      rollout.raw_obs.col(i) << 0.1 * double(i), -0.2 * double(i);
+      rollout.env_actions(0, i) = 0.05 * double(i);
+    }
+    rollout.terminated[3] = 1;
+    rollout.truncated[7] = 1;
+    IterationStats stats;
+    reward.label(rollout, rng, stats);
+    const RunningNormalizer norm = frozenStatistics(demos, c.obs_clip);
+    Eigen::MatrixXd x(4, 9);
+    x.setZero();
+    x.topLeftCorner(2, 8) = norm.normalize(rollout.raw_obs);
+    x.topRightCorner(2, 1) = norm.normalize(Eigen::Vector2d::Zero());
+    x(2, 8) = 1;
+    x.block(3, 0, 1, 8) = rollout.env_actions;
+    const Eigen::VectorXd r = reward.discriminator().reward(x);
+    for (Eigen::Index i = 0; i < 8; ++i) {
+      const double expected = r[i] + (i == 3 ? c.gamma * r[8] / (1 - c.gamma) : 0.0);
+      EXPECT_NEAR(rollout.rewards[i], expected, 1e-12 * std::max(1.0, std::abs(expected))) << i;
+    }
+    EXPECT_GT(r[8], 0.0);  // gail's reward -log(1 - D) is positive: ending pays, unless D learns it is not expert
+    EXPECT_TRUE(std::isfinite(stats.d_loss) && stats.d_loss > 0);
+  }
+}
+
+// A gail session with absorbing states on the point mass (whose random episodes terminate)
+// trains, and a resumed one continues it bit for bit.
+TEST(Absorbing, AnOnPolicySessionResumesBitForBit) {
+  const Demonstrations demos = expertDemos(4, 5);
+  TrainerConfig c = defaultConfig("gail_gp");
+  c.absorbing = true;
+  c.num_steps = 64;
+  c.total_env_steps = 1024;
+  c.policy_hidden = c.value_hidden = {16};
+  c.discriminator.hidden = {16};
+  PointMassEnv env_a(4, 3);
+  Trainer straight(c, env_a, &demos, 9);
+  straight.iterate();
+  straight.iterate();
+  Checkpoint half;
+  straight.save(half);
+  const IterationStats s_straight = straight.iterate();
+  Checkpoint at_end;
+  straight.save(at_end);
+  PointMassEnv env_b(4, 77);
+  Trainer resumed(c, env_b, &demos, 1234);
+  resumed.load(half);
+  const IterationStats s_resumed = resumed.iterate();
+  Checkpoint resumed_end;
+  resumed.save(resumed_end);
+  EXPECT_GT(s_straight.episodes, 0);
+  EXPECT_EQ(s_straight.d_loss, s_resumed.d_loss);
+  EXPECT_EQ(at_end.get("disc", -1).size(), (2 + 1 + 1) * 16 + 16 + 16 + 1);  // the indicator is an input
+  for (const std::string name : {"disc", "policy", "value"})
+    EXPECT_EQ(at_end.get(name, -1), resumed_end.get(name, -1)) << name;
 }
 
 // f(w) = (1/2B) sum_ij (r_w(x_i) + b_i - Q_ij)^2 with the bootstrap b and the critics' Q held:
@@ -350,9 +425,14 @@ TEST(Dac, BadSettingsAreRefusedByName) {
   TrainerConfig sac = defaultConfig("sac");
   sac.absorbing = true;
   expectRefusal(sac, nullptr, "absorbing must be false for sac");
-  TrainerConfig gail = defaultConfig("gail");
-  gail.absorbing = true;
-  EXPECT_THROW(gail.validate(), std::invalid_argument);
+  for (const std::string algo : {"airl", "mgail", "ppo", "bc"}) {
+    TrainerConfig other = defaultConfig(algo);
+    other.absorbing = true;
+    EXPECT_THROW(other.validate(), std::invalid_argument) << algo;
+  }
+  c = smallDac(1000);
+  c.gamma = 1.0;
+  expectRefusal(c, &demos, "gamma must be < 1 with absorbing");
   Demonstrations unknown = expertDemos(2, 5);
   unknown.trajectories[0].end = EpisodeEnd::Unknown;
   expectRefusal(smallDac(1000), &unknown, "trajectory 0 does not say whether it terminated");

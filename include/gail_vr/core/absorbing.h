@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "gail_vr/core/demonstrations.h"
+#include "gail_vr/core/normalizer.h"
 #include "gail_vr/core/rng.h"
 
 namespace gail_vr {
@@ -19,6 +20,14 @@ namespace gail_vr {
 Eigen::MatrixXd withIndicator(const Eigen::MatrixXd& obs);
 // The absorbing state of d-dimensional observations: d + 1 values, zeros and the indicator 1.
 Eigen::VectorXd absorbingState(int obs_dim);
+// A discriminator's inputs [norm(obs); indicator; actions] of raw observations that carry the
+// indicator row ((d + 1) x n). The absorbing state's observation is the raw zero, as DAC's,
+// normalized like any other: far from the expert's states wherever those are far from zero (a
+// hopper's height), so a gradient penalty leaves the discriminator room to tell it apart. (A
+// zero in normalized units sits at the expert's mean state: measured on hopper, dac's policy then
+// learned to end every episode within 6 steps.)
+Eigen::MatrixXd absorbingInputs(const Eigen::MatrixXd& obs, const Eigen::MatrixXd& actions,
+                                const RunningNormalizer& norm);
 
 // The expert's pairs as a discriminator samples them: columns of observations (with the
 // indicator row when absorbing), actions and a sampling weight each.
@@ -32,7 +41,8 @@ struct ExpertPairs {
   // std::invalid_argument when absorbing and a trajectory's end is unknown (a joint_state bag
   // holds no episode ends), naming it.
   ExpertPairs(const Demonstrations& demos, bool absorbing);
-  // B column indices drawn with replacement, each with probability weight / (sum of weights).
+  // A column index drawn with probability weight / (sum of weights); `batch` of them.
+  Eigen::Index sampleOne(Rng& rng) const;
   std::vector<Eigen::Index> sample(int batch, Rng& rng) const;
 
 private:

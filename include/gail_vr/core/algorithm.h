@@ -47,6 +47,7 @@ struct AlgorithmRecipe {
   bool needs_expert = false;        // an expert policy labels the visited states (dagger)
   bool adversarial = false;         // a discriminator's reward, which the variance regularizer may regularize
   bool bce_reward = false;          // the reward is a BCE discriminator's logit mapped by discriminator.reward_form
+  bool absorbing_states = false;    // its discriminator can judge absorbing states (absorbing.h): `absorbing` allowed
   bool learns_from_rewards = true;  // the rollout's rewards drive the update (reward_normalization scales them)
   bool freezes_obs_norm = false;    // learns from the demonstrations alone: rollouts must not move the statistics
   // The parameter section that belongs to this algorithm alone ("airl" for ~airl/...), or empty.

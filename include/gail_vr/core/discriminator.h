@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "gail_vr/core/absorbing.h"
 #include "gail_vr/core/mlp.h"
 #include "gail_vr/core/optimizer.h"
 #include "gail_vr/core/variance_regularizer.h"
@@ -72,12 +73,15 @@ public:
 
   // One update on a rollout's columns: `epochs` passes over `policy` (input x n) in `minibatches`
   // shuffled minibatches of n / minibatches columns, each paired with as many `expert` columns
-  // drawn uniformly with replacement, one step each. With a regularizer, its f and g_t are
-  // recomputed from the current rewards at every epoch's start and weight the policy columns.
-  // Returns the last epoch's means over its minibatches; throws std::invalid_argument when a
-  // minibatch would be empty.
+  // drawn uniformly with replacement (with expert_pairs, by its weights: absorbing states), one
+  // step each. With a regularizer, its f and g_t are recomputed from the current rewards of the
+  // rollout's columns (the first regularizer->size() of policy; any after them, absorbing
+  // states', weigh 0) at every epoch's start and weight the policy columns. Returns the last
+  // epoch's means over its minibatches; throws std::invalid_argument when a minibatch would be
+  // empty.
   DiscriminatorStepStats update(const Eigen::MatrixXd& expert, const Eigen::MatrixXd& policy, int epochs,
-                                int minibatches, Rng& rng, VarianceRegularizer* regularizer = nullptr);
+                                int minibatches, Rng& rng, VarianceRegularizer* regularizer = nullptr,
+                                const ExpertPairs* expert_pairs = nullptr);
 };
 
 class Discriminator : public MinibatchDiscriminator {

@@ -13,6 +13,7 @@
 #include <memory>
 #include <string>
 
+#include "gail_vr/core/absorbing.h"
 #include "gail_vr/core/airl.h"
 #include "gail_vr/core/checkpoint.h"
 #include "gail_vr/core/demonstrations.h"
@@ -50,7 +51,11 @@ public:
   // The discriminator's inputs are [normalized obs; action]; with disc_obs_normalizer shared they
   // are normalized with policy_norm (the running statistics of policy and critic, which must
   // outlive this), with expert by the demonstrations' own, fixed. demos must outlive this too.
-  // loss: BCE (gail and its kin) or Wasserstein (wgail).
+  // loss: BCE (gail and its kin) or Wasserstein (wgail). With config.absorbing (absorbing.h) the
+  // inputs carry the indicator, the discriminator also judges the absorbing state of every
+  // terminated episode, and a terminated step's reward gains the absorbing state's discounted
+  // value gamma r_abs / (1 - gamma): the episode goes on there forever, under the current
+  // discriminator, at r_abs per step.
   AdversarialReward(const TrainerConfig& config, const Demonstrations& demos, const RunningNormalizer& policy_norm,
                     DiscriminatorLoss loss, Rng& rng);
   void label(RolloutBuffer& rollout, Rng& rng, IterationStats& stats) override;
@@ -63,10 +68,15 @@ public:
   }
 
 private:
+  // With absorbing: the inputs of the rollout's pairs and of one absorbing state per terminated
+  // episode (policy_x_), and of the expert's pairs with theirs (expert_x_), under norm.
+  void absorbingInputsOf(const RolloutBuffer& rollout, const RunningNormalizer& norm);
+
   TrainerConfig config_;
   const Demonstrations& demos_;
   const RunningNormalizer& policy_norm_;
   RunningNormalizer expert_norm_;  // disc_obs_normalizer expert: the demonstrations' statistics, frozen
+  ExpertPairs expert_pairs_;       // with absorbing: the expert's absorbing pairs and the weights
   Discriminator disc_;
   Eigen::MatrixXd expert_x_, policy_x_;
 };

@@ -129,9 +129,9 @@ struct TrainerConfig {
   Td3Config td3;
   ReplayConfig replay;
   DacConfig dac;
-  // Absorbing states (absorbing.h, DAC's §4.2), adversarial off-policy algorithms: an episode that
-  // terminates goes on in an absorbing state whose transitions the discriminator judges, so the
-  // learned reward, not its sign, decides what ending an episode is worth.
+  // Absorbing states (absorbing.h, DAC's §4.2) for gail, gail_vr, gail_gp, wgail and dac: an
+  // episode that terminates goes on in an absorbing state whose transitions the discriminator
+  // judges, so the learned reward, not its sign, decides what ending an episode is worth.
   bool absorbing = false;
   int reward_histogram_bins = 20;
   int return_window = 10;  // episodes in the running mean of the true return

@@ -56,6 +56,7 @@ public:
   }
   // term(f) of the rewards last prepared: what lambda multiplies in the loss.
   double scaledTerm() const { return vrTerm(scale_, gamma_, term_.f); }
+  Eigen::Index size() const { return rollout_.size(); }  // the rollout's columns, the first of a discriminator's
 
 private:
   const RolloutBuffer& rollout_;

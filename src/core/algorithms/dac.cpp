@@ -26,7 +26,6 @@ class DacLearner : public OffPolicyLearner {
 public:
   explicit DacLearner(const LearnerParts& p)
       : absorbing_(p.config.absorbing),
-        od_(p.policy_obs_dim),
         vr_lambda_(p.config.vr_lambda),
         histogram_bins_(p.config.reward_histogram_bins),
         expert_(*p.demos, absorbing_),
@@ -96,21 +95,15 @@ public:
   }
 
 private:
-  // [standardized obs; indicator; action] per column. The absorbing state's observation is the raw
-  // zero, as DAC's, standardized like any other: far from the expert's states wherever those are
-  // far from zero (a hopper's height), so the gradient penalty leaves the discriminator room to
-  // tell it apart. A zero in standardized units would sit at the expert's mean state, and measured
-  // on hopper (seed 1) the policy learned to end every episode within 6 steps.
+  // [standardized obs; indicator; action] per column (absorbing.h).
   Eigen::MatrixXd inputs(const Eigen::MatrixXd& obs, const Eigen::MatrixXd& actions) const {
-    Eigen::MatrixXd x(obs.rows() + actions.rows(), obs.cols());
-    x.topRows(od_) = norm_.normalize(obs.topRows(od_));
-    if (absorbing_) x.row(od_) = obs.row(od_);
-    x.bottomRows(actions.rows()) = actions;
+    if (absorbing_) return absorbingInputs(obs, actions, norm_);
+    Eigen::MatrixXd x;
+    stackRows(norm_.normalize(obs), actions, x);
     return x;
   }
 
   bool absorbing_;
-  int od_;
   double vr_lambda_;
   int histogram_bins_;
   ExpertPairs expert_;
@@ -132,6 +125,7 @@ AlgorithmRecipe dacRecipe() {
   r.needs_demonstrations = true;
   r.adversarial = true;
   r.bce_reward = true;
+  r.absorbing_states = true;
   r.borrowed_sections = {"sac", "td3"};
   r.defaults = [replay_loop = r.defaults](TrainerConfig& c) {
     replay_loop(c);

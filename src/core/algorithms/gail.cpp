@@ -15,6 +15,7 @@ AlgorithmRecipe adversarialOnPpo(const std::string& name, const std::string& sum
   r.summary = summary;
   r.adversarial = true;
   r.bce_reward = loss == DiscriminatorLoss::Bce;
+  r.absorbing_states = true;
   r.reward = [loss](TrainerParts& p) {
     return std::make_unique<AdversarialReward>(p.config, *p.demos, p.obs_norm, loss, p.rng);
   };

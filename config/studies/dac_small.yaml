@@ -1,0 +1,18 @@
+# The DAC issue's small study: dac with and without absorbing states on hopper, walker2d and ant,
+# 4 demonstration episodes (every 20th pair), 3 seeds, one env per run (DAC's setting: one update
+# per env step), 500k env steps on hopper and walker2d, 1M on ant.
+#   rosrun gail_vr study $(rospack find gail_vr)/config/studies/dac_small.yaml --jobs 2
+# Machine time, from the measured cost of a dac env step (about 10 ms, one update of SAC 256x256
+# and the discriminator's step): about 83 minutes a 500k run, 3 hours a 1M run, 35 hours in all,
+# 18 hours on 2 cores.
+tasks: [hopper, walker2d]
+algorithms: [dac]
+seeds: [1, 2, 3]
+demos: 4
+num_envs: 1
+steps: 500000
+variants:
+  absorbing: {}
+  no_absorbing: {params: {absorbing: false}}
+  absorbing_ant: {tasks: [ant], steps: 1000000}
+  no_absorbing_ant: {tasks: [ant], steps: 1000000, params: {absorbing: false}}
