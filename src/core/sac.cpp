@@ -34,6 +34,11 @@ SacT<Scalar>::SacT(int obs_dim, const Eigen::VectorXd& low, const Eigen::VectorX
 template <typename Scalar>
 typename SacT<Scalar>::Vector SacT<Scalar>::tdTargets(const Batch& batch, Rng& rng) {
   actor_.sample(batch.next_obs, rng, next_actions_, next_log_probs_);
+  if (config_.absorbing_row >= 0) {  // the absorbing state's one action, zero, and no entropy
+    const Vector real = realStates(batch.next_obs, config_.absorbing_row);
+    for (Eigen::Index j = 0; j < real.size(); ++j)
+      if (real[j] == Scalar(0)) next_actions_.col(j).setZero(), next_log_probs_[j] = Scalar(0);
+  }
   const Scalar alpha = Scalar(this->alpha()), gamma = Scalar(config_.gamma);
   const Vector soft = critics_.targetMin(batch.next_obs, next_actions_) - alpha * next_log_probs_;
   return batch.rewards + (gamma * (Scalar(1) - batch.terminated.array()) * soft.array()).matrix();
@@ -48,14 +53,21 @@ template <typename Scalar>
 double SacT<Scalar>::actorLossAndGrad(const Batch& batch, Rng& rng, Vector& log_probs) {
   actor_.sample(batch.obs, rng, actions_, log_probs);
   const Eigen::Index B = log_probs.size();
+  real_ = realStates(batch.obs, config_.absorbing_row);
+  const Scalar n = std::max(real_.sum(), Scalar(1));
   const Vector q1 = critics_.q(0, batch.obs, actions_), q2 = critics_.q(1, batch.obs, actions_);
   // The loss's Q is the smaller twin's, per sample: the gradient reaches the action through it.
   Matrix weights = Matrix::Zero(2, B);
-  for (Eigen::Index b = 0; b < B; ++b) weights(q1[b] <= q2[b] ? 0 : 1, b) = Scalar(-1) / Scalar(B);
+  for (Eigen::Index b = 0; b < B; ++b) weights(q1[b] <= q2[b] ? 0 : 1, b) = -real_[b] / n;
   const Scalar alpha = Scalar(this->alpha());
   actor_.net().zeroGrad();
-  actor_.backward(critics_.actionGradient(batch.obs, actions_, weights), Vector::Constant(B, alpha / Scalar(B)));
-  return double((alpha * log_probs - q1.cwiseMin(q2)).mean());
+  actor_.backward(critics_.actionGradient(batch.obs, actions_, weights), real_ * (alpha / n));
+  return realMean(alpha * log_probs - q1.cwiseMin(q2));
+}
+
+template <typename Scalar>
+double SacT<Scalar>::realMean(const Vector& v) const {
+  return config_.absorbing_row < 0 ? double(v.mean()) : double(v.cwiseProduct(real_).sum() / std::max(real_.sum(), Scalar(1)));
 }
 
 template <typename Scalar>
@@ -65,9 +77,9 @@ SacStats SacT<Scalar>::update(const Batch& batch, Rng& rng) {
   Vector log_probs;
   s.actor_loss = actorLossAndGrad(batch, rng, log_probs);
   actor_opt_.step(actor_.net().params(), actor_.net().grad());
-  s.entropy = -double(log_probs.mean());
+  s.entropy = -realMean(log_probs);
   if (config_.learn_alpha) {  // d/d log alpha of mean(-log alpha (log pi + target entropy))
-    const Vector grad = Vector::Constant(1, Scalar(-(double(log_probs.mean()) + target_entropy_)));
+    const Vector grad = Vector::Constant(1, Scalar(-(realMean(log_probs) + target_entropy_)));
     alpha_opt_.step(log_alpha_, grad);
   }
   s.alpha = alpha();

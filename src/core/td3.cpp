@@ -42,7 +42,13 @@ typename Td3T<Scalar>::Vector Td3T<Scalar>::tdTargets(const Batch& batch, Rng& r
       const double noise = std::min(c, std::max(-c, config_.policy_noise * rng.normal()));
       squashed(i, j) = Scalar(std::min(1.0, std::max(-1.0, double(squashed(i, j)) + noise)));
     }
-  const Vector q = critics_.targetMin(batch.next_obs, scale_.toEnv(squashed));
+  Matrix next_actions = scale_.toEnv(squashed);
+  if (config_.absorbing_row >= 0) {  // the absorbing state's one action is zero
+    const Vector real = realStates(batch.next_obs, config_.absorbing_row);
+    for (Eigen::Index j = 0; j < real.size(); ++j)
+      if (real[j] == Scalar(0)) next_actions.col(j).setZero();
+  }
+  const Vector q = critics_.targetMin(batch.next_obs, next_actions);
   return batch.rewards + (Scalar(config_.gamma) * (Scalar(1) - batch.terminated.array()) * q.array()).matrix();
 }
 
@@ -52,15 +58,17 @@ double Td3T<Scalar>::actorLossAndGrad(const Batch& batch) {
   const Matrix actions = scale_.toEnv(squashed);
   const Eigen::Index B = actions.cols();
   const Vector q1 = critics_.q(0, batch.obs, actions);
+  const Vector real = realStates(batch.obs, config_.absorbing_row);
+  const Scalar n = std::max(real.sum(), Scalar(1));
   Matrix weights = Matrix::Zero(2, B);
-  weights.row(0).setConstant(Scalar(-1) / Scalar(B));
+  weights.row(0) = -real.transpose() / n;
   const Matrix d_actions = critics_.actionGradient(batch.obs, actions, weights);
   // a = centre + half_range tanh(out): d a / d out = half_range (1 - tanh(out)^2)
   const Matrix d_out =
       ((d_actions.array().colwise() * scale_.halfRange().array()) * (Scalar(1) - squashed.array().square())).matrix();
   actor_.zeroGrad();
   actor_.backward(d_out);
-  return -double(q1.mean());
+  return config_.absorbing_row < 0 ? -double(q1.mean()) : -double(q1.cwiseProduct(real).sum() / n);
 }
 
 template <typename Scalar>

@@ -12,6 +12,8 @@
 #include "gail_vr/core/algorithm.h"
 #include "gail_vr/core/off_policy_trainer.h"
 #include "gail_vr/core/reward_model.h"
+#include "gail_vr/core/sac.h"
+#include "gail_vr/core/td3.h"
 #include "gail_vr/core/trainer.h"
 #include "gail_vr/core/variance_regularizer.h"
 #include "point_mass_env.h"
@@ -249,6 +251,66 @@ TEST(Absorbing, AnOnPolicySessionResumesBitForBit) {
   EXPECT_EQ(at_end.get("disc", -1).size(), (2 + 1 + 1) * 16 + 16 + 16 + 1);  // the indicator is an input
   for (const std::string name : {"disc", "policy", "value"})
     EXPECT_EQ(at_end.get(name, -1), resumed_end.get(name, -1)) << name;
+}
+
+// At the absorbing state the only action is zero and nothing is decided: SAC's and TD3's targets
+// into it bootstrap from min_j Qbar_j(s_abs, 0), with no entropy and no smoothing noise, and
+// their actors learn nothing there (an absorbing column added to the batch leaves the actor's
+// gradient as it was).
+TEST(Absorbing, LearnersBootstrapTheAbsorbingStateAtItsZeroActionAndDoNotActThere) {
+  const Eigen::VectorXd low = Eigen::VectorXd::Constant(1, -2), high = Eigen::VectorXd::Constant(1, 2);
+  ReplayBatchT<double> b;
+  const int B = 6;
+  Rng data(5);
+  b.obs = Eigen::MatrixXd::Zero(3, B);
+  b.next_obs = Eigen::MatrixXd::Zero(3, B);
+  b.actions.resize(1, B);
+  b.rewards.resize(B);
+  for (int j = 0; j < B; ++j) {
+    b.obs(0, j) = data.normal(), b.obs(1, j) = data.normal();
+    b.next_obs(0, j) = data.normal(), b.next_obs(1, j) = data.normal();
+    b.actions(0, j) = data.uniform(-2, 2), b.rewards[j] = data.normal();
+  }
+  b.terminated = b.truncated = Eigen::VectorXd::Zero(B);
+  b.next_obs.col(2) = absorbingState(2);  // a terminated transition, into the absorbing state
+  b.obs.col(5) = b.next_obs.col(5) = absorbingState(2);  // the absorbing state's loop
+  b.actions(0, 5) = 0;
+  const Eigen::MatrixXd zero = Eigen::MatrixXd::Zero(1, 1);
+  auto expectAbsorbingTargets = [&](auto& learner, TwinCriticT<double>& critics, double gamma, const char* name) {
+    Rng rng(3);
+    const Eigen::VectorXd y = learner.tdTargets(b, rng);
+    for (const int j : {2, 5}) {
+      const double q = critics.targetMin(Eigen::MatrixXd(b.next_obs.col(j)), zero)[0];
+      EXPECT_NEAR(y[j], b.rewards[j] + gamma * q, 1e-12) << name << " column " << j;
+    }
+  };
+  SacConfig sc;
+  sc.hidden = {8};
+  sc.absorbing_row = 2;
+  Rng init(1);
+  SacT<double> sac(3, low, high, sc, init);
+  expectAbsorbingTargets(sac, sac.critics(), sc.gamma, "sac");
+  Td3Config tc;
+  tc.hidden = {8};
+  tc.absorbing_row = 2;
+  Td3T<double> td3(3, low, high, tc, init);
+  expectAbsorbingTargets(td3, td3.critics(), tc.gamma, "td3");
+
+  // The actors: the batch without its absorbing column (the last) gives the same gradient.
+  ReplayBatchT<double> real = b;
+  real.obs = b.obs.leftCols(5);
+  real.actions = b.actions.leftCols(5);
+  Eigen::VectorXd log_probs;
+  Rng r1(8), r2(8);
+  sac.actorLossAndGrad(b, r1, log_probs);
+  const Eigen::VectorXd with = sac.actor().net().grad();
+  sac.actorLossAndGrad(real, r2, log_probs);
+  EXPECT_LT((with - sac.actor().net().grad()).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_GT(with.cwiseAbs().maxCoeff(), 1e-6);
+  td3.actorLossAndGrad(b);
+  const Eigen::VectorXd with_td3 = td3.actor().grad();
+  td3.actorLossAndGrad(real);
+  EXPECT_LT((with_td3 - td3.actor().grad()).cwiseAbs().maxCoeff(), 1e-12);
 }
 
 // f(w) = (1/2B) sum_ij (r_w(x_i) + b_i - Q_ij)^2 with the bootstrap b and the critics' Q held:

@@ -1,5 +1,5 @@
 #pragma once
-// The off-policy loop (sac, td3): step the N envs, store every transition in a replay buffer with
+// The off-policy loop (sac, td3, dac): step the N envs, store every transition in a replay buffer with
 // its terminated and truncated flags apart (a truncated one bootstraps from its true final
 // observation), act uniformly at random for the first replay.learning_starts env steps and with
 // the learner's exploration after them, and after every vector step take

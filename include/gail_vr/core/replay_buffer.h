@@ -24,6 +24,20 @@ struct ReplayBatchT {
 };
 using ReplayBatch = ReplayBatchT<float>;
 
+// With absorbing states (absorbing.h) the observations carry the indicator in row `row` (-1: they
+// do not): 1 for each column that is a real state, 0 for the absorbing state. There the only
+// action is zero and nothing is decided, so a target bootstraps from Q(s_abs, 0) without entropy,
+// and the actor does not learn there (its action at s_abs would only feed the critics' guesses).
+template <typename Matrix>
+Eigen::Matrix<typename Matrix::Scalar, Eigen::Dynamic, 1> realStates(const Matrix& obs, int row) {
+  using Scalar = typename Matrix::Scalar;
+  Eigen::Matrix<Scalar, Eigen::Dynamic, 1> keep = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>::Ones(obs.cols());
+  if (row >= 0)
+    for (Eigen::Index j = 0; j < obs.cols(); ++j)
+      if (obs(row, j) > Scalar(0.5)) keep[j] = Scalar(0);
+  return keep;
+}
+
 class ReplayBuffer {
 public:
   ReplayBuffer() = default;

@@ -31,6 +31,9 @@ struct SacConfig {
   bool learn_alpha = true;
   // The entropy alpha is tuned to keep; NaN: -act_dim.
   double target_entropy = std::numeric_limits<double>::quiet_NaN();
+  // The observations' absorbing indicator row (replay_buffer.h's realStates), or -1: set by the
+  // learner when the loop runs with absorbing states.
+  int absorbing_row = -1;
   void validate() const;  // throws std::invalid_argument naming the field
 };
 
@@ -78,8 +81,10 @@ private:
   TwinCriticT<Scalar> critics_;
   Vector log_alpha_;
   OptimizerT<Scalar> actor_opt_, alpha_opt_;
+  // The mean over the last actorLossAndGrad's real states (all, without absorbing states).
+  double realMean(const Vector& v) const;
   Matrix next_actions_, actions_;
-  Vector next_log_probs_;
+  Vector next_log_probs_, real_;
 };
 
 extern template class SacT<double>;

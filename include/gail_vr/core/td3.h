@@ -26,6 +26,9 @@ struct Td3Config {
   // The loop's exploration (off_policy_trainer.h): Gaussian noise of this std on the actor's
   // squashed action, in [-1, 1] units, clipped to the bounds.
   double exploration_noise = 0.1;
+  // The observations' absorbing indicator row (replay_buffer.h's realStates), or -1: set by the
+  // learner when the loop runs with absorbing states.
+  int absorbing_row = -1;
   void validate() const;  // throws std::invalid_argument naming the field
 };
 

@@ -15,7 +15,7 @@ public:
         high_(p.high),
         policy_obs_dim_(p.policy_obs_dim),
         lr_(p.config.sac.actor_optimizer.learning_rate),
-        sac_(p.obs_dim, low_, high_, withGamma(p.config), p.rng) {}
+        sac_(p.obs_dim, low_, high_, configured(p), p.rng) {}
 
   void explore(const Eigen::MatrixXf& obs, Rng& rng, Eigen::MatrixXf& actions) override {
     sac_.actor().sample(obs, rng, actions, log_probs_);
@@ -45,9 +45,11 @@ public:
   void load(const Checkpoint& ck) override { sac_.load(ck, "sac"); }
 
 private:
-  static SacConfig withGamma(const TrainerConfig& c) {
-    SacConfig s = c.sac;
-    s.gamma = c.gamma;
+  // The run's gamma, and the absorbing indicator's row when the observations carry it.
+  static SacConfig configured(const LearnerParts& p) {
+    SacConfig s = p.config.sac;
+    s.gamma = p.config.gamma;
+    s.absorbing_row = p.obs_dim > p.policy_obs_dim ? p.policy_obs_dim : -1;
     return s;
   }
   Eigen::VectorXd low_, high_;

@@ -18,7 +18,7 @@ public:
         policy_obs_dim_(p.policy_obs_dim),
         noise_(p.config.td3.exploration_noise),
         lr_(p.config.td3.actor_optimizer.learning_rate),
-        td3_(p.obs_dim, low_, high_, withGamma(p.config), p.rng),
+        td3_(p.obs_dim, low_, high_, configured(p), p.rng),
         scale_(low_, high_, "td3") {}
 
   void explore(const Eigen::MatrixXf& obs, Rng& rng, Eigen::MatrixXf& actions) override {
@@ -51,9 +51,11 @@ public:
   void load(const Checkpoint& ck) override { td3_.load(ck, "td3"); }
 
 private:
-  static Td3Config withGamma(const TrainerConfig& c) {
-    Td3Config t = c.td3;
-    t.gamma = c.gamma;
+  // The run's gamma, and the absorbing indicator's row when the observations carry it.
+  static Td3Config configured(const LearnerParts& p) {
+    Td3Config t = p.config.td3;
+    t.gamma = p.config.gamma;
+    t.absorbing_row = p.obs_dim > p.policy_obs_dim ? p.policy_obs_dim : -1;
     return t;
   }
   Eigen::VectorXd low_, high_;
