@@ -13,5 +13,6 @@ steps: 300000
 variants:
   absorbing: {tasks: [hopper]}
   no_absorbing: {tasks: [hopper], steps: 100000, params: {absorbing: false}}
-  vr: {tasks: [hopper], steps: 200000, params: {vr_lambda: 0.1}}
-  absorbing_200k: {tasks: [walker2d], steps: 200000}
+  absorbing_180k: {tasks: [walker2d], steps: 180000}
+  absorbing_150k: {tasks: [hopper], steps: 150000}
+  vr_100k: {tasks: [hopper], steps: 100000, params: {vr_lambda: 0.1}}

@@ -73,8 +73,7 @@ void validateReplayLoop(const TrainerConfig& c) {
   require(c.replay.updates_per_step >= 1, "replay.updates_per_step must be >= 1");
 }
 
-OffPolicyTrainer::OffPolicyTrainer(const TrainerConfig& config, VecEnv& env, const Demonstrations* demos,
-                                   uint64_t seed)
+OffPolicyTrainer::OffPolicyTrainer(const TrainerConfig& config, VecEnv& env, const Demonstrations* demos, uint64_t seed)
     : config_(config), recipe_(findAlgorithm(config.algorithm)), env_(env), rng_(seed) {
   config_.validate();
   if (!recipe_.offPolicy()) throw std::invalid_argument(config_.algorithm + " is not an off-policy algorithm");
@@ -154,8 +153,7 @@ IterationStats OffPolicyTrainer::iterate() {
     if (absorbed > 0) {  // the absorbing state's own transitions: zero action and reward, into itself
       const Eigen::MatrixXd loop = absorbing.replicate(1, absorbed);
       const std::vector<uint8_t> no(static_cast<size_t>(absorbed), 0);
-      replay_.add(loop, Eigen::MatrixXd::Zero(actions.rows(), absorbed), Eigen::VectorXd::Zero(absorbed), loop, no,
-                  no);
+      replay_.add(loop, Eigen::MatrixXd::Zero(actions.rows(), absorbed), Eigen::VectorXd::Zero(absorbed), loop, no, no);
     }
     rewards.segment(int64_t(t) * N, N) = step_.reward;
     stats.diverged_envs += int(step_.diverged.size());

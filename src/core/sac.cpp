@@ -67,7 +67,8 @@ double SacT<Scalar>::actorLossAndGrad(const Batch& batch, Rng& rng, Vector& log_
 
 template <typename Scalar>
 double SacT<Scalar>::realMean(const Vector& v) const {
-  return config_.absorbing_row < 0 ? double(v.mean()) : double(v.cwiseProduct(real_).sum() / std::max(real_.sum(), Scalar(1)));
+  return config_.absorbing_row < 0 ? double(v.mean())
+                                   : double(v.cwiseProduct(real_).sum() / std::max(real_.sum(), Scalar(1)));
 }
 
 template <typename Scalar>

@@ -80,8 +80,8 @@ Demonstrations demonstrationsFromMsg(const gail_vr::DemonstrationSet& msg, const
          std::to_string(msg.trajectory_lengths.size()) + " and " + std::to_string(msg.trajectory_returns.size()) +
          " entries, expected the same number");
   if (!msg.trajectory_ends.empty() && msg.trajectory_ends.size() != k)
-    fail("trajectory_ends has " + std::to_string(msg.trajectory_ends.size()) + " entries, expected one per trajectory (" +
-         std::to_string(k) + ") or none");
+    fail("trajectory_ends has " + std::to_string(msg.trajectory_ends.size()) +
+         " entries, expected one per trajectory (" + std::to_string(k) + ") or none");
   if (msg.subsample > uint32_t(1) << 20)
     fail("subsample is " + std::to_string(msg.subsample) + ", expected 0 (not stated) to 2^20");
   size_t next = 0;
@@ -92,7 +92,8 @@ Demonstrations demonstrationsFromMsg(const gail_vr::DemonstrationSet& msg, const
            " (contiguous trajectories)");
     if (msg.trajectory_lengths[i] == 0) fail(t + "length 0, expected > 0");
     if (!msg.trajectory_ends.empty() && msg.trajectory_ends[i] > 2)
-      fail(t + "end is " + std::to_string(msg.trajectory_ends[i]) + ", expected 0 (unknown), 1 (terminated) or 2 (truncated)");
+      fail(t + "end is " + std::to_string(msg.trajectory_ends[i]) +
+           ", expected 0 (unknown), 1 (terminated) or 2 (truncated)");
     if (std::isinf(msg.trajectory_returns[i]))
       fail(t + "return is " + demoNumber(msg.trajectory_returns[i]) + ", expected a finite value or NaN (no reward)");
     next += msg.trajectory_lengths[i];

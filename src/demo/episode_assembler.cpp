@@ -227,8 +227,8 @@ LoadedDemonstrations toDemonstrations(const std::vector<AssembledEpisode>& episo
     std::memcpy(set.obs.data() + start * od, ep.obs.data(), sizeof(double) * ep.obs.size());
     std::memcpy(set.actions.data() + start * ad, ep.act.data(), sizeof(double) * ep.act.size());
     const EpisodeEnd end = summary.format != BagFormat::kNative ? EpisodeEnd::Unknown
-                           : ep.terminated                    ? EpisodeEnd::Terminated
-                                                              : EpisodeEnd::Truncated;
+                           : ep.terminated                      ? EpisodeEnd::Terminated
+                                                                : EpisodeEnd::Truncated;
     set.trajectories.push_back({start, len, ep.ret, end});
     summary.returns.push_back(ep.ret);
     summary.lengths.push_back(int64_t(len));

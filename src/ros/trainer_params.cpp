@@ -119,9 +119,11 @@ TrainerRosConfig readTrainerTable(ParamTable& t, const ros::NodeHandle* pnh) {
         "sac, td3, dac: env steps of uniform random actions before the first update");
   t.add("replay/batch_size", c.replay.batch_size, 1, 1 << 20, L, "sac, td3, dac: transitions per update");
   t.add("replay/updates_per_step", c.replay.updates_per_step, 1, 1000, L, "sac, td3, dac: updates per env step");
-  t.add("replay/save", c.replay.save, L, "sac, td3, dac: checkpoints hold the buffer (false: a resume restarts it empty)");
+  t.add("replay/save", c.replay.save, L,
+        "sac, td3, dac: checkpoints hold the buffer (false: a resume restarts it empty)");
   t.add("dac/learner", c.dac.learner, L, "dac: the off-policy learner under the discriminator, sac | td3");
-  t.add("absorbing", c.absorbing, L, "gail, gail_vr, gail_gp, wgail, dac: terminated episodes go on in an absorbing state the discriminator judges");
+  t.add("absorbing", c.absorbing, L,
+        "gail, gail_vr, gail_gp, wgail, dac: terminated episodes go on in an absorbing state the discriminator judges");
   t.add("sac/hidden", c.sac.hidden, 1, kMaxLayer, L, "sac: actor's and critics' hidden layer sizes");
   t.addChoice("sac/activation", c.sac.activation, parseActivation, activationName, "tanh | relu", L,
               "sac: the networks' activation");

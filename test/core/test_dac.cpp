@@ -272,7 +272,7 @@ TEST(Absorbing, LearnersBootstrapTheAbsorbingStateAtItsZeroActionAndDoNotActTher
     b.actions(0, j) = data.uniform(-2, 2), b.rewards[j] = data.normal();
   }
   b.terminated = b.truncated = Eigen::VectorXd::Zero(B);
-  b.next_obs.col(2) = absorbingState(2);  // a terminated transition, into the absorbing state
+  b.next_obs.col(2) = absorbingState(2);                 // a terminated transition, into the absorbing state
   b.obs.col(5) = b.next_obs.col(5) = absorbingState(2);  // the absorbing state's loop
   b.actions(0, 5) = 0;
   const Eigen::MatrixXd zero = Eigen::MatrixXd::Zero(1, 1);
@@ -414,10 +414,11 @@ TEST(Dac, LearnsThePointMassFromTheExpert) {
     const std::vector<double> r = evaluatePolicy(t.policy(), t.obsNormalizer(), eval_env, 16, true, rng);
     double ret = 0;
     for (double v : r) ret += v / double(r.size());
-    std::printf("dac/%s vr %.1f point mass: return %.2f (expert %.2f), d_loss %.3f, accuracies %.2f %.2f, "
-                "vr_term %.4f, adv var %.4f\n",
-                k.learner.c_str(), k.vr_lambda, ret, demos.meanReturn(), last.d_loss, last.disc_expert_accuracy,
-                last.disc_policy_accuracy, last.vr_term, last.advantage_variance);
+    std::printf(
+        "dac/%s vr %.1f point mass: return %.2f (expert %.2f), d_loss %.3f, accuracies %.2f %.2f, "
+        "vr_term %.4f, adv var %.4f\n",
+        k.learner.c_str(), k.vr_lambda, ret, demos.meanReturn(), last.d_loss, last.disc_expert_accuracy,
+        last.disc_policy_accuracy, last.vr_term, last.advantage_variance);
     EXPECT_GT(ret, 40.0) << k.learner;
     EXPECT_GT(last.d_loss, 0.0);
     EXPECT_TRUE(std::isfinite(last.advantage_variance) && last.advantage_variance > 0);

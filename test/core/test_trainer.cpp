@@ -11,8 +11,8 @@
 #include "point_mass_env.h"
 
 using namespace gail_vr;
-using gail_vr::testing::PointMassEnv;
 using gail_vr::testing::expertDemos;
+using gail_vr::testing::PointMassEnv;
 
 namespace {
 

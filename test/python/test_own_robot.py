@@ -3,6 +3,7 @@ a fixed joint, a joint without an effort limit, a mimic joint): record a robot's
 bag from a scripted controller, inspect it, look at the simulator's layout and its robot at
 rest, train with train.launch, and measure how well the policy tracks the demonstrations."""
 
+import concurrent.futures
 import os
 import re
 import signal
@@ -132,20 +133,23 @@ def test_a_robot_bag_played_live_trains_on_the_file_modes_demonstrations(tmp_pat
          f"sim_params:={SIM_PARAMS}", f"demos:={bag}", "demo_format:=joint_state", "demo_mode:=live",
          "play_rate:=0.25", "pair_tolerance:=0.012", "num_trajectories:=2", "subsample:=1", "seed:=1",
          # Long enough for the polls below to reach the live demo_node before the session, and its
-         # master, end (a rosservice call of the dataset takes about a second).
-         "total_env_steps:=16384", f"params:={os.path.join(package_dir, 'test', 'trainer', 'tiny.yaml')}",
+         # master, end (a rosservice call of the dataset takes about a second; the session trains at
+         # ~30k env steps/s once the dataset is served).
+         "total_env_steps:=65536", f"params:={os.path.join(package_dir, 'test', 'trainer', 'tiny.yaml')}",
          f"output_dir:={run_dir}"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
         env=env, text=True, start_new_session=True)
     try:
-        # The same bag read by a file-mode demo_node beside the session's live one (asked first:
-        # the session, and its master, end soon after the live one serves).
+        # The same bag read by a file-mode demo_node beside the session's live one (the session, and
+        # its master, end soon after the live one serves).
         file_node = subprocess.Popen(["rosrun", "gail_vr", "demo_node", "__name:=file_demo", f"_bags:={bag}",
                                       "_format:=joint_state", "_num_trajectories:=2", "_subsample:=1", "_seed:=1",
                                       "_task:=urdf"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                                      stdin=subprocess.DEVNULL, env=env, text=True, start_new_session=True)
-        try:
-            from_file = dataset(env, "/file_demo/get_demonstrations")
-            live = dataset(env, "/demo/get_demonstrations")
+        try:  # both polled at once: the live one from the session's start, not after the file one
+            with concurrent.futures.ThreadPoolExecutor(2) as pool:
+                polls = [pool.submit(dataset, env, s) for s in ("/file_demo/get_demonstrations",
+                                                                 "/demo/get_demonstrations")]
+                from_file, live = (p.result() for p in polls)
         finally:
             os.killpg(file_node.pid, signal.SIGINT)
             file_node.communicate(timeout=30)

@@ -407,8 +407,9 @@ TEST(TrainerConfig, DescribeListsEveryParameterWithTheAlgorithmsDefaults) {
   EXPECT_EQ(help.status(), 0);
   EXPECT_NE(entry(help.log(), "vr_lambda").find("double, default 0.1, [0, 1e+06], learning"), std::string::npos)
       << help.log();
-  EXPECT_NE(help.log().find("the algorithm: ppo, gail_vr, gail, gail_gp, wgail, bc, airl, dagger, mgail, sac, td3 or dac"),
-            std::string::npos);
+  EXPECT_NE(
+      help.log().find("the algorithm: ppo, gail_vr, gail, gail_gp, wgail, bc, airl, dagger, mgail, sac, td3 or dac"),
+      std::string::npos);
 }
 
 namespace {

@@ -23,8 +23,8 @@ struct IterationStats;
 // What a learner is made from.
 struct LearnerParts {
   const TrainerConfig& config;
-  int obs_dim;         // the learner's observations: the env's, plus the indicator with absorbing states
-  int policy_obs_dim;  // the env's: the exported policy's inputs (the indicator, always 0 there, dropped)
+  int obs_dim;                  // the learner's observations: the env's, plus the indicator with absorbing states
+  int policy_obs_dim;           // the env's: the exported policy's inputs (the indicator, always 0 there, dropped)
   Eigen::VectorXd low, high;    // the env's action bounds
   const Demonstrations* demos;  // set when the recipe needs demonstrations
   Rng& rng;                     // initial weights are drawn from it

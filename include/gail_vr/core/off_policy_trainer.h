@@ -46,9 +46,7 @@ public:
 private:
   void chooseActions(Eigen::MatrixXd& actions);
   // The learner's view of observations: with the indicator row when absorbing.
-  Eigen::MatrixXd learnerObs(const Eigen::MatrixXd& obs) const {
-    return config_.absorbing ? withIndicator(obs) : obs;
-  }
+  Eigen::MatrixXd learnerObs(const Eigen::MatrixXd& obs) const { return config_.absorbing ? withIndicator(obs) : obs; }
 
   TrainerConfig config_;
   const AlgorithmRecipe& recipe_;

@@ -40,7 +40,8 @@ public:
   }
   // Sampled actions of the saved policy: the exploration noise's std, before the squashing.
   GaussianPolicy exportPolicy() const override {
-    return squashedPolicy(td3_.actor(), policy_obs_dim_, int(low_.size()), low_, high_, std::log(std::max(noise_, 1e-6)));
+    return squashedPolicy(td3_.actor(), policy_obs_dim_, int(low_.size()), low_, high_,
+                          std::log(std::max(noise_, 1e-6)));
   }
   bool finite() const override {
     return td3_.actor().params().allFinite() && td3_.critics().net(0).params().allFinite() &&
