@@ -84,7 +84,7 @@ OffPolicyTrainer::OffPolicyTrainer(const TrainerConfig& config, VecEnv& env, con
                                 std::to_string(demos->actDim()) + ", the environment " + std::to_string(env.obsDim()) +
                                 "/" + std::to_string(env.actDim()));
   const int N = env.numEnvs(), od = env.obsDim(), ad = env.actDim();
-  const int learner_od = od + (config_.absorbing ? 1 : 0);
+  const int learner_od = learnerObsDim();
   learner_ = recipe_.learner({config_, learner_od, od, env.actionLow(), env.actionHigh(), demos, rng_});
   try {
     replay_ = ReplayBuffer(config_.replay.size, learner_od, ad);
@@ -166,7 +166,6 @@ IterationStats OffPolicyTrainer::iterate() {
       learner_->update(batch_, rng_, off);
     }
     off.updates += updates;
-    sampled_ = true;
   }
   if (off.updates > 0) {
     const double n = double(off.updates);
@@ -174,7 +173,7 @@ IterationStats OffPolicyTrainer::iterate() {
   }
   off.update_to_data = double(off.updates) / double(env_steps_ - start_steps);
   off.replay_size = replay_.size();
-  if (sampled_) stats.advantage_variance = learner_->advantageVariance(batch_);
+  if (batch_.rewards.size() > 0) stats.advantage_variance = learner_->advantageVariance(batch_);
   if (!learner_->finite())
     throw TrainingDiverged("iteration " + std::to_string(iteration_) +
                            " made the learner's weights non-finite (a learning rate too high?); training stops");
@@ -207,7 +206,7 @@ void OffPolicyTrainer::save(Checkpoint& ck) const {
 
 void OffPolicyTrainer::load(const Checkpoint& ck) {
   const LoopFrame frame = readLoopFrame(ck, config_.algorithm, env_);
-  ReplayBuffer replay(replay_.capacity(), env_.obsDim() + (config_.absorbing ? 1 : 0), env_.actDim());
+  ReplayBuffer replay(replay_.capacity(), learnerObsDim(), env_.actDim());
   replay_restarted_ = !ck.has("replay.capacity");
   if (!replay_restarted_) replay.load(ck);
   learner_->load(ck);

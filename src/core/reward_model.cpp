@@ -33,7 +33,7 @@ AdversarialReward::AdversarialReward(const TrainerConfig& config, const Demonstr
   }
 }
 
-void AdversarialReward::absorbingInputsOf(const RolloutBuffer& rollout, const RunningNormalizer& norm) {
+Eigen::Index AdversarialReward::absorbingInputsOf(const RolloutBuffer& rollout, const RunningNormalizer& norm) {
   const Eigen::Index n = rollout.size();
   const int od = demos_.obsDim();
   Eigen::Index k = 0;
@@ -46,23 +46,23 @@ void AdversarialReward::absorbingInputsOf(const RolloutBuffer& rollout, const Ru
   actions.leftCols(n) = rollout.env_actions;
   policy_x_ = absorbingInputs(obs, actions, norm);
   expert_x_ = absorbingInputs(expert_pairs_.obs, expert_pairs_.actions, norm);
+  return k;
 }
 
 void AdversarialReward::label(RolloutBuffer& rollout, Rng& rng, IterationStats& stats) {
   const bool expert_norm = config_.disc_obs_normalizer == DiscObsNormalizer::Expert;
+  const Eigen::Index n = rollout.size();
+  // The columns the discriminator learns from: the rollout's, and one absorbing state per
+  // terminated episode (none else: the column kept when there is none only prices terminations).
+  Eigen::Index learn_cols = n;
   if (config_.absorbing) {
-    absorbingInputsOf(rollout, expert_norm ? expert_norm_ : policy_norm_);
+    learn_cols += absorbingInputsOf(rollout, expert_norm ? expert_norm_ : policy_norm_);
   } else if (expert_norm) {
     stackRows(expert_norm_.normalize(rollout.raw_obs), rollout.env_actions, policy_x_);
   } else {
     stackRows(policy_norm_.normalize(demos_.obs), demos_.actions, expert_x_);
     stackRows(rollout.obs, rollout.env_actions, policy_x_);
   }
-  const Eigen::Index n = rollout.size();
-  bool terminations = false;
-  for (uint8_t t : rollout.terminated) terminations |= t != 0;
-  // The absorbing states the discriminator learns from: one per terminated episode, none else.
-  const Eigen::Index learn_cols = config_.absorbing && !terminations ? n : policy_x_.cols();
   // f and g_t of the regularizer come from the critic's values of this rollout, held fixed.
   VarianceRegularizer regularizer(rollout, config_.vr_lambda, config_.vr_scale, config_.gamma, config_.vr_center);
   const bool regularized = config_.vr_lambda > 0;

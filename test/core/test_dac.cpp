@@ -432,25 +432,20 @@ TEST(Dac, ResumeContinuesBitForBit) {
   const Demonstrations demos = expertDemos(4, 5);
   TrainerConfig c = smallDac(3000);
   c.vr_lambda = 0.1;
-  PointMassEnv env_a(2, 3);
-  OffPolicyTrainer straight(c, env_a, &demos, 9);
-  straight.train(nullptr);
-  Checkpoint at_end;
-  straight.save(at_end);
-
-  c.total_env_steps = 2000;
-  PointMassEnv env_b(2, 3);
-  OffPolicyTrainer first(c, env_b, &demos, 9);
-  first.train(nullptr);
-  Checkpoint half;
-  first.save(half);
-  c.total_env_steps = 3000;
-  PointMassEnv env_c(2, 77);
-  OffPolicyTrainer resumed(c, env_c, &demos, 1234);
-  resumed.load(half);
-  resumed.train(nullptr);
-  Checkpoint resumed_end;
-  resumed.save(resumed_end);
+  // A run of `steps` on a fresh env and trainer, from `from` when given; its final checkpoint.
+  auto trained = [&](int64_t steps, uint64_t env_seed, uint64_t seed, const Checkpoint* from) {
+    c.total_env_steps = steps;
+    PointMassEnv env(2, env_seed);
+    OffPolicyTrainer t(c, env, &demos, seed);
+    if (from) t.load(*from);
+    t.train(nullptr);
+    Checkpoint ck;
+    t.save(ck);
+    return ck;
+  };
+  const Checkpoint at_end = trained(3000, 3, 9, nullptr);
+  const Checkpoint half = trained(2000, 3, 9, nullptr);
+  const Checkpoint resumed_end = trained(3000, 77, 1234, &half);  // env and seeds from the checkpoint
   for (const std::string name : {"disc", "disc_opt.m", "sac.actor", "sac.critic1", "replay.obs", "replay.rewards"}) {
     ASSERT_TRUE(at_end.has(name)) << name;
     EXPECT_EQ(at_end.get(name, -1), resumed_end.get(name, -1)) << name;

@@ -46,6 +46,7 @@ public:
 private:
   void chooseActions(Eigen::MatrixXd& actions);
   // The learner's view of observations: with the indicator row when absorbing.
+  int learnerObsDim() const { return env_.obsDim() + (config_.absorbing ? 1 : 0); }
   Eigen::MatrixXd learnerObs(const Eigen::MatrixXd& obs) const { return config_.absorbing ? withIndicator(obs) : obs; }
 
   TrainerConfig config_;
@@ -63,8 +64,7 @@ private:
   Eigen::VectorXd episode_return_;  // (N) true return of the running episodes
   std::vector<double> finished_returns_;
   StepResult step_;
-  ReplayBatch batch_;  // the last update's
-  bool sampled_ = false;
+  ReplayBatch batch_;  // the last update's (empty before the first)
   Eigen::MatrixXf obs_f_, actions_f_;
 };
 

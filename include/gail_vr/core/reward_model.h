@@ -69,8 +69,9 @@ public:
 
 private:
   // With absorbing: the inputs of the rollout's pairs and of one absorbing state per terminated
-  // episode (policy_x_), and of the expert's pairs with theirs (expert_x_), under norm.
-  void absorbingInputsOf(const RolloutBuffer& rollout, const RunningNormalizer& norm);
+  // episode, at least one (policy_x_), and of the expert's pairs with theirs (expert_x_), under
+  // norm. Returns the number of terminated episodes.
+  Eigen::Index absorbingInputsOf(const RolloutBuffer& rollout, const RunningNormalizer& norm);
 
   TrainerConfig config_;
   const Demonstrations& demos_;
