@@ -110,6 +110,7 @@ public:
   int actDim() const override { return env_.actDim(); }
   Eigen::VectorXd actionLow() const override { return env_.actionLow(); }
   Eigen::VectorXd actionHigh() const override { return env_.actionHigh(); }
+  bool canTerminate() const override { return env_.canTerminate(); }
   void reset(Eigen::MatrixXd& obs) override { env_.reset(obs); }
   void stepRange(int first, const Eigen::MatrixXd& actions, StepResult& out) override {
     timed([&] { env_.stepRange(first, actions, out); });

@@ -184,6 +184,10 @@ int TrainingSession::run(TrainingLoop& trainer, VecEnv& env, const Demonstration
          std::to_string(trainer.envSteps()) + " env steps)");
   }
   if (!trainer.resumeCaveat().empty()) warn(trainer.resumeCaveat());
+  if (trainer.config().absorbing && !env.canTerminate())
+    warn("absorbing: the episodes of task " + task +
+         " never terminate (they end only at the time limit), so no absorbing state is ever entered: absorbing "
+         "changes nothing here but the networks' input size");
   const std::string csv_path = dir + "/progress.csv";
   const bool append = options_.resume && fileExists(csv_path);
   if (append) keepCsvRows(csv_path, trainer.iteration(), info, warn);

@@ -68,6 +68,7 @@ RosVecEnv::RosVecEnv(ros::NodeHandle nh, const RosVecEnvConfig& config) : config
                                   nodes_[0]->ns + " runs '" + task_ + "' (obs " + std::to_string(obs_dim_) + ", act " +
                                   std::to_string(act_dim_) + ")");
     }
+    can_terminate_ = can_terminate_ || r.can_terminate;
     node->first_env = num_envs_;
     node->num_envs = int(r.num_envs);
     num_envs_ += node->num_envs;

@@ -106,6 +106,7 @@ void taskInfoToMsg(const TaskInfo& info, gail_vr::GetTaskInfo::Response& res) {
   res.act_dim = uint32_t(info.act_dim);
   res.max_episode_steps = uint32_t(info.max_episode_steps);
   res.dt = info.dt;
+  res.can_terminate = info.can_terminate;
   res.action_low.assign(info.action_low.data(), info.action_low.data() + info.action_low.size());
   res.action_high.assign(info.action_high.data(), info.action_high.data() + info.action_high.size());
   res.joint_names = info.joint_names;

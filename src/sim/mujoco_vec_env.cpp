@@ -65,6 +65,7 @@ MujocoVecEnv::MujocoVecEnv(const SimConfig& config) : config_(config) {
   info_.num_envs = config_.num_envs;
   info_.max_episode_steps = config_.max_episode_steps > 0 ? config_.max_episode_steps : task->defaultMaxEpisodeSteps();
   info_.dt = m->opt.timestep * task->frameSkip();
+  info_.can_terminate = task->canTerminate();
   info_.action_low.resize(m->nu);
   info_.action_high.resize(m->nu);
   for (int i = 0; i < m->nu; ++i) {

@@ -144,6 +144,7 @@ public:
 // Reset: qpos = qpos0 + U(±5e-3), qvel = U(±5e-3).
 class HopperTask : public Task {
 public:
+  bool canTerminate() const override { return true; }
   std::string name() const override { return "hopper"; }
   int frameSkip() const override { return 4; }
   int obsDim(const mjModel* m) const override {
@@ -196,6 +197,7 @@ private:
 // Reset: qpos = qpos0 + U(±5e-3), qvel = U(±5e-3).
 class Walker2dTask : public Task {
 public:
+  bool canTerminate() const override { return true; }
   std::string name() const override { return "walker2d"; }
   int frameSkip() const override { return 4; }
   int obsDim(const mjModel* m) const override {
@@ -240,6 +242,7 @@ public:
 // Reset: qpos = qpos0 + U(±0.1) (the quaternion too, as in the reference), qvel = 0.1·N(0, 1).
 class AntTask : public Task {
 public:
+  bool canTerminate() const override { return true; }
   std::string name() const override { return "ant"; }
   int frameSkip() const override { return 5; }
   int obsDim(const mjModel* m) const override {
@@ -384,6 +387,7 @@ public:
 // Reset: qpos = qpos0 + U(±0.01), qvel = U(±0.01).
 class InvertedPendulumTask : public Task {
 public:
+  bool canTerminate() const override { return true; }
   std::string name() const override { return "inverted_pendulum"; }
   int frameSkip() const override { return 2; }
   int obsDim(const mjModel* m) const override {
@@ -424,6 +428,7 @@ public:
 // Reset: qpos = qpos0 + U(±0.1), qvel = 0.1·N(0, 1).
 class InvertedDoublePendulumTask : public Task {
 public:
+  bool canTerminate() const override { return true; }
   std::string name() const override { return "inverted_double_pendulum"; }
   int frameSkip() const override { return 5; }
   int obsDim(const mjModel* m) const override {

@@ -3,16 +3,20 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <memory>
 #include <sstream>
 #include <vector>
 
+#include "gail_vr/core/algorithm.h"
 #include "gail_vr/core/session.h"
 #include "point_mass_env.h"
 
 using namespace gail_vr;
+using gail_vr::testing::expertDemos;
 using gail_vr::testing::PointMassEnv;
 
 namespace {
@@ -76,6 +80,39 @@ TEST(Session, RunsToTheEndAndLeavesCsvCheckpointAndResult) {
       << result;
   EXPECT_NE(result.find("over 4 episodes (mean actions)"), std::string::npos) << result;
   EXPECT_EQ(result.find("normalized score"), std::string::npos) << "no demonstrations, no score";
+}
+
+// A point mass that declares its episodes end only at the time limit, as half_cheetah's do.
+class NeverTerminatingEnv : public PointMassEnv {
+public:
+  using PointMassEnv::PointMassEnv;
+  bool canTerminate() const override { return false; }
+};
+
+// absorbing on a task that cannot terminate is said once, at the start, and the session runs.
+TEST(Session, AbsorbingOnATaskThatNeverTerminatesIsSaidOnce) {
+  const Demonstrations demos = expertDemos(4, 5);
+  TrainerConfig c = defaultConfig("gail");
+  c.absorbing = true;
+  c.num_steps = 64;
+  c.total_env_steps = 4 * 64 * 3;
+  c.policy_hidden = c.value_hidden = c.discriminator.hidden = {16};
+  const std::string said =
+      "absorbing: the episodes of task point_mass never terminate (they end only at the time limit), so no absorbing "
+      "state is ever entered: absorbing changes nothing here but the networks' input size";
+  for (const bool can_terminate : {false, true}) {
+    std::unique_ptr<PointMassEnv> env =
+        can_terminate ? std::make_unique<PointMassEnv>(4, 5) : std::make_unique<NeverTerminatingEnv>(4, 5);
+    Trainer trainer(c, *env, &demos, 5);
+    std::vector<std::string> warnings;
+    int iterations = 0;
+    SessionHooks h = hooks(0, &iterations);
+    h.warn = [&](const std::string& l) { warnings.push_back(l); };
+    TrainingSession session(options(tempDir()), h);
+    EXPECT_EQ(session.run(trainer, *env, demos, "point_mass"), 0);
+    EXPECT_EQ(iterations, 3);
+    EXPECT_EQ(std::count(warnings.begin(), warnings.end(), said), can_terminate ? 0 : 1) << can_terminate;
+  }
 }
 
 // A directory holds one run: a new session (no resume) refuses an earlier run's directory before

@@ -78,6 +78,7 @@ def test_a_urdf_robot_from_joint_states_to_a_tracking_policy(tmp_path):
         assert info["actuator_names"] == joints[:3]
         assert info["action_high"] == [8.0, 4.0, 1.0]  # URDF effort, ~default_effort, ~actuators
         assert info["max_episode_steps"] == 200
+        assert info["can_terminate"] is False  # a robot's episodes end at the time limit only
         code, state = run(["rostopic", "echo", "-n", "1", "/joint_states"], env, timeout=30)
         assert code == 0, state
         assert yaml.safe_load(state.split("---")[0])["name"] == joints, state

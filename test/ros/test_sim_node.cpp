@@ -123,6 +123,7 @@ TEST(SimNode, TaskInfo) {
   EXPECT_EQ(info.num_envs, 4u);
   EXPECT_EQ(info.max_episode_steps, uint32_t(c.max_episode_steps));
   EXPECT_NEAR(info.dt, 0.008, 1e-15);
+  EXPECT_TRUE(info.can_terminate);  // hopper falls
   EXPECT_EQ(info.joint_names,
             (std::vector<std::string>{"rootx", "rootz", "rooty", "thigh_joint", "leg_joint", "foot_joint"}));
   EXPECT_EQ(info.body_names, (std::vector<std::string>{"world", "torso", "thigh", "leg", "foot"}));

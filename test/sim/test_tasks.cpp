@@ -172,11 +172,13 @@ TEST(TaskRegistry, NamesDimensionsFrameSkipsAndEpisodeLengths) {
     const char* name;
     int obs_dim, frame_skip, max_steps;
     double dt;
+    bool can_terminate;
   };
-  const Row rows[] = {{"half_cheetah", 17, 5, 1000, 0.05},     {"hopper", 11, 4, 1000, 0.008},
-                      {"walker2d", 17, 4, 1000, 0.008},        {"ant", 27, 5, 1000, 0.05},
-                      {"swimmer", 8, 4, 1000, 0.04},           {"reacher", 11, 2, 50, 0.02},
-                      {"inverted_pendulum", 4, 2, 1000, 0.04}, {"inverted_double_pendulum", 11, 5, 1000, 0.05}};
+  const Row rows[] = {
+      {"half_cheetah", 17, 5, 1000, 0.05, false},    {"hopper", 11, 4, 1000, 0.008, true},
+      {"walker2d", 17, 4, 1000, 0.008, true},        {"ant", 27, 5, 1000, 0.05, true},
+      {"swimmer", 8, 4, 1000, 0.04, false},          {"reacher", 11, 2, 50, 0.02, false},
+      {"inverted_pendulum", 4, 2, 1000, 0.04, true}, {"inverted_double_pendulum", 11, 5, 1000, 0.05, true}};
   for (const Row& r : rows) {
     Sim s(r.name);
     EXPECT_EQ(s.task->name(), r.name);
@@ -184,6 +186,23 @@ TEST(TaskRegistry, NamesDimensionsFrameSkipsAndEpisodeLengths) {
     EXPECT_EQ(s.task->frameSkip(), r.frame_skip) << r.name;
     EXPECT_EQ(s.task->defaultMaxEpisodeSteps(), r.max_steps) << r.name;
     EXPECT_NEAR(s.dt(), r.dt, 1e-15) << r.name;
+    EXPECT_EQ(s.task->canTerminate(), r.can_terminate) << r.name;
+  }
+}
+
+// A task that says it cannot terminate does not, under 2000 steps of full-range random actions
+// (which end hopper's, walker2d's and both pendulums' episodes within tens of steps).
+TEST(TaskRegistry, TasksThatCannotTerminateDoNotUnderRandomActions) {
+  Rng rng(3);
+  for (const std::string& name : kAll) {
+    Sim s(name);
+    if (s.task->canTerminate()) continue;
+    s.reset(rng);
+    std::vector<double> a(size_t(s.nu()));
+    for (int t = 0; t < 2000; ++t) {
+      for (double& x : a) x = rng.uniform(-1.0, 1.0);
+      ASSERT_FALSE(s.step(a).terminated) << name << " step " << t;
+    }
   }
 }
 

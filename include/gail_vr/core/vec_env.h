@@ -28,6 +28,8 @@ public:
   virtual int actDim() const = 0;
   virtual Eigen::VectorXd actionLow() const = 0;
   virtual Eigen::VectorXd actionHigh() const = 0;
+  // False when no episode can ever terminate (they end only at the time limit).
+  virtual bool canTerminate() const { return true; }
   // Resets every env; obs: (obs_dim x N).
   virtual void reset(Eigen::MatrixXd& obs) = 0;
   // Steps envs [first, first + n) with actions (act_dim x n); the others keep their state. out

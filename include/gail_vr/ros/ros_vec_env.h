@@ -50,6 +50,7 @@ public:
 
   const std::string& task() const { return task_; }
   double dt() const { return dt_; }
+  bool canTerminate() const override { return can_terminate_; }
 
 private:
   struct InFlight {  // one ActionBatch sent to a node
@@ -80,6 +81,7 @@ private:
   std::vector<Range> started_;  // ranges between startStep and finishStep
   int num_envs_ = 0, obs_dim_ = 0, act_dim_ = 0;
   double dt_ = 0;
+  bool can_terminate_ = false;  // any simulator's task can
   std::string task_;
   Eigen::VectorXd low_, high_;
   StepResult part_;

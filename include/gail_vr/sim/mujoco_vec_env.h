@@ -30,7 +30,8 @@ struct SimConfig {
 struct TaskInfo {
   std::string task, model_path;
   int obs_dim = 0, act_dim = 0, num_envs = 0, max_episode_steps = 0;
-  double dt = 0;  // seconds per env step
+  double dt = 0;               // seconds per env step
+  bool can_terminate = false;  // Task::canTerminate
   Eigen::VectorXd action_low, action_high;
   std::vector<std::string> joint_names, body_names, actuator_names;
   std::vector<std::string> observation_names;  // urdf task: urdfObservationNames; else empty
@@ -46,6 +47,7 @@ public:
   int actDim() const override { return info_.act_dim; }
   Eigen::VectorXd actionLow() const override { return info_.action_low; }
   Eigen::VectorXd actionHigh() const override { return info_.action_high; }
+  bool canTerminate() const override { return info_.can_terminate; }
   void reset(Eigen::MatrixXd& obs) override;
   // Throws std::invalid_argument (nothing stepped) for a wrong shape or range or a non-finite
   // value, naming the env and component. out.diverged holds indices within the range.

@@ -22,6 +22,8 @@ public:
   virtual std::string name() const = 0;
   virtual int frameSkip() const = 0;
   virtual int defaultMaxEpisodeSteps() const { return 1000; }
+  // Whether step() can ever report terminated (else episodes end only at the time limit).
+  virtual bool canTerminate() const { return false; }
   // Observation size; also checks that the model fits the task (sizes, named bodies/sites) and
   // throws std::invalid_argument if not.
   virtual int obsDim(const mjModel* m) const = 0;
