@@ -1,6 +1,7 @@
 // The off-policy loop (sac, td3): both learn the point mass; the same seed gives the same bytes;
 // a resumed run continues bit for bit (and without the buffer says it cannot); the exported
-// policy acts as the actor; bad settings and a truncated buffer are refused by name.
+// policy acts as the actor; bad settings and a truncated buffer are refused by name; a diverging
+// learner stops naming the last finite checkpoint.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -11,6 +12,7 @@
 
 #include "gail_vr/core/off_policy_trainer.h"
 #include "gail_vr/core/policy_io.h"
+#include "gail_vr/core/session.h"
 #include "gail_vr/core/squashed_gaussian.h"
 #include "gail_vr/core/trainer.h"
 #include "point_mass_env.h"
@@ -59,6 +61,50 @@ std::string savedBytes(const TrainingLoop& t, const std::string& name) {
   return bytes;
 }
 }  // namespace
+
+// A point mass whose rewards become `bad` (NaN, or 1e19, whose square is float's largest) from
+// env step `bad_after` on.
+class DivergingPointMass : public PointMassEnv {
+public:
+  DivergingPointMass(int64_t bad_after, double bad) : PointMassEnv(1, 3), bad_after_(bad_after), bad_(bad) {}
+  void stepRange(int first, const Eigen::MatrixXd& actions, StepResult& out) override {
+    PointMassEnv::stepRange(first, actions, out);
+    steps_ += actions.cols();
+    if (steps_ > bad_after_) out.reward.setConstant(bad_);
+  }
+
+private:
+  int64_t bad_after_, steps_ = 0;
+  double bad_;
+};
+
+// A diverging learner (NaN rewards, or critics' errors that overflow float) stops the session
+// in the iteration that diverged, with an error naming the last finite checkpoint.
+TEST(OffPolicyTrainer, ADivergingLearnerStopsNamingTheLastFiniteCheckpoint) {
+  for (const std::string algo : {"sac", "td3"})
+    for (const double bad : {std::nan(""), 1e19}) {
+      TrainerConfig c = smallConfig(algo, 4000);
+      DivergingPointMass env(1500, bad);
+      OffPolicyTrainer trainer(c, env, nullptr, 4);
+      SessionOptions o;
+      o.output_dir = ::testing::TempDir() + "/gail_vr_diverging_" + algo + std::to_string(::getpid()) +
+                     (std::isnan(bad) ? "_nan" : "_big");
+      o.checkpoint_every = 1;
+      std::vector<std::string> errors;
+      SessionHooks h;
+      h.info = h.warn = [](const std::string&) {};
+      h.error = [&](const std::string& l) { errors.push_back(l); };
+      TrainingSession session(o, h);
+      EXPECT_EQ(session.run(trainer, env, Demonstrations(), "point_mass"), 1) << algo << " " << bad;
+      ASSERT_EQ(errors.size(), 1u) << algo << " " << bad;
+      const int64_t kept = Checkpoint::read(o.output_dir + "/checkpoint.ck").getInt("iteration");
+      EXPECT_EQ(kept, 6) << "iteration 7 holds the first bad rewards: " << errors[0];
+      EXPECT_NE(errors[0].find("iteration 7 made the learner's weights non-finite"), std::string::npos) << errors[0];
+      EXPECT_NE(errors[0].find(o.output_dir + "/checkpoint.ck (iteration 6) is the last finite state"),
+                std::string::npos)
+          << errors[0];
+    }
+}
 
 // A uniform random policy returns about 14 on the point mass, the PD expert about 47
 // (test_trainer); PPO needs 150k steps for > 40, the off-policy learners 8k.
