@@ -6,7 +6,11 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
-option(GAIL_VR_NATIVE "Tune for this machine's CPU (-march=native)" ON)
+# Off by default: a -march=native binary can crash on an older CPU and round differently on
+# another. scripts/setup.sh turns both on (its build is this machine's, and the studies' numbers
+# were made with it).
+option(GAIL_VR_NATIVE "Tune for this machine's CPU (-march=native)" OFF)
+option(GAIL_VR_BENCHMARKS "Build the benchmarks of bench/ (not tests)" OFF)
 add_compile_options(-Wall -Wextra -Wno-maybe-uninitialized)
 if(GAIL_VR_NATIVE)
   add_compile_options(-march=native)
@@ -124,16 +128,16 @@ if(CATKIN_ENABLE_TESTING)
                                               GAIL_VR_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 endif()
 
-# --- benchmarks (not tests) -------------------------------------------------------------------
-find_package(benchmark QUIET)
-if(benchmark_FOUND)
+# --- benchmarks (not tests; GAIL_VR_BENCHMARKS) --------------------------------------------------
+if(GAIL_VR_BENCHMARKS)
+  find_package(benchmark REQUIRED)
   add_executable(bench_core bench/bench_core.cpp)
   target_link_libraries(bench_core gail_vr_core benchmark::benchmark)
   add_executable(bench_offpolicy bench/bench_offpolicy.cpp)
   target_link_libraries(bench_offpolicy gail_vr_core benchmark::benchmark)
+  add_executable(bench_vec_env bench/bench_vec_env.cpp)
+  target_link_libraries(bench_vec_env gail_vr_sim)
 endif()
-add_executable(bench_vec_env bench/bench_vec_env.cpp)
-target_link_libraries(bench_vec_env gail_vr_sim)
 
 # --- gail_vr_demo: demonstration bags (see cmake/demo.cmake) ---
 include(cmake/demo.cmake)
@@ -180,11 +184,13 @@ if(CATKIN_ENABLE_TESTING)
 endif()
 
 # Lock-step through sim_node vs. in-process (bench/run_sim_bench.sh); not a test.
-add_executable(bench_sim_node bench/bench_sim_node.cpp)
-target_link_libraries(bench_sim_node gail_vr_ros)
-target_compile_definitions(bench_sim_node PRIVATE GAIL_VR_MODEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models"
-                                                  GAIL_VR_SIM_NODE="$<TARGET_FILE:sim_node>")
-add_dependencies(bench_sim_node sim_node)
+if(GAIL_VR_BENCHMARKS)
+  add_executable(bench_sim_node bench/bench_sim_node.cpp)
+  target_link_libraries(bench_sim_node gail_vr_ros)
+  target_compile_definitions(bench_sim_node PRIVATE GAIL_VR_MODEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models"
+                                                    GAIL_VR_SIM_NODE="$<TARGET_FILE:sim_node>")
+  add_dependencies(bench_sim_node sim_node)
+endif()
 
 # --- node tests (see the files) ---
 include(cmake/demo_node_tests.cmake)

@@ -29,12 +29,14 @@ endif()
 
 # End-to-end env-steps/s of a GAIL-VR session: in-process, one sim node, two sim nodes, beside a
 # bare env loop (bench/run_e2e_bench.sh); not a test.
-add_executable(bench_e2e bench/bench_e2e.cpp)
-target_link_libraries(bench_e2e gail_vr_ros)
-target_compile_definitions(bench_e2e PRIVATE GAIL_VR_MODEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models"
-                                             GAIL_VR_SIM_NODE="$<TARGET_FILE:sim_node>"
-                                             GAIL_VR_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
-add_dependencies(bench_e2e sim_node)
+if(GAIL_VR_BENCHMARKS)
+  add_executable(bench_e2e bench/bench_e2e.cpp)
+  target_link_libraries(bench_e2e gail_vr_ros)
+  target_compile_definitions(bench_e2e PRIVATE GAIL_VR_MODEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models"
+                                               GAIL_VR_SIM_NODE="$<TARGET_FILE:sim_node>"
+                                               GAIL_VR_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  add_dependencies(bench_e2e sim_node)
+endif()
 
 # Python tests (test/python/): the study runner's statistics and a tiny real study through
 # train.launch, and the workspace's rosrun.

@@ -52,4 +52,5 @@ set +u
 source /opt/ros/*/setup.bash 2>/dev/null || true
 set -u
 cd "$ws"
-catkin_make -DCMAKE_BUILD_TYPE=Release -j"$(nproc)" "$@"
+# This machine's build: tuned for its CPU (the studies' numbers were made so) and with the benchmarks.
+catkin_make -DCMAKE_BUILD_TYPE=Release -DGAIL_VR_NATIVE=ON -DGAIL_VR_BENCHMARKS=ON -j"$(nproc)" "$@"
