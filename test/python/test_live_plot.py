@@ -1,5 +1,6 @@
-"""live_plot under Xvfb against a short session: a screenshot of its window (xwd) has curves drawn
-in every axes (non-background pixels inside each axes box the tool reports)."""
+"""live_plot under Xvfb against a short session, gail's and dac's: a screenshot of its window (xwd)
+has curves drawn in every axes (non-background pixels inside each axes box the tool reports), and
+an off-policy session's fourth curve is its critics' loss."""
 
 import os
 import struct
@@ -8,6 +9,7 @@ import sys
 import time
 
 import numpy as np
+import pytest
 
 package_dir = os.path.dirname(os.path.dirname(os.path.dirname(os.path.realpath(__file__))))
 from gail_vr_study.runner import free_port, ros_env
@@ -25,7 +27,13 @@ def read_xwd(path):
     return px[:, :, [2, 1, 0]] if byte_order == 0 else px[:, :, [1, 2, 3]]  # LSBFirst: B G R x
 
 
-def test_live_plot_draws_every_curve_under_xvfb(tmp_path):
+# dac: small networks, updates from the 500th of 2000 env steps (250 per iteration).
+SMALL_DAC = ("num_steps: 250\nreplay: {learning_starts: 500, batch_size: 64}\nsac: {hidden: [32, 32]}\n"
+             "discriminator: {hidden: [16, 16]}\n")
+
+
+@pytest.mark.parametrize("algo", ["gail", "dac"])
+def test_live_plot_draws_every_curve_under_xvfb(tmp_path, algo):
     port, display = free_port(), f":{90 + free_port() % 100}"
     env = dict(ros_env(port, tmp_path / "ros_log"), DISPLAY=display)
     # catkin's run_tests environment caches the PYTHONPATH of the first configure, which on a
@@ -44,10 +52,17 @@ def test_live_plot_draws_every_curve_under_xvfb(tmp_path):
         procs.append(subprocess.Popen(["rosrun", "gail_vr", "live_plot", f"_save:={tmp_path / 'live.png'}"],
                                       env=env, stdout=plot_log, stderr=subprocess.STDOUT))
         time.sleep(3)  # subscribed before the session's first statistics
+        if algo == "dac":
+            params = tmp_path / "small_dac.yaml"
+            params.write_text(SMALL_DAC)
+            sizes = ["num_envs:=1", "total_env_steps:=2000"]
+        else:
+            params = os.path.join(package_dir, "test", "trainer", "tiny.yaml")
+            sizes = ["num_envs:=2", "total_env_steps:=8192"]
         session = subprocess.run(
-            ["roslaunch", "-p", str(port), "gail_vr", "train.launch", "task:=inverted_pendulum", "algo:=gail",
-             "seed:=1", "sim_mode:=in_process", "num_envs:=2", "num_threads:=1", "total_env_steps:=8192",
-             f"output_dir:={tmp_path / 'run'}", f"params:={os.path.join(package_dir, 'test', 'trainer', 'tiny.yaml')}"],
+            ["roslaunch", "-p", str(port), "gail_vr", "train.launch", "task:=inverted_pendulum", f"algo:={algo}",
+             "seed:=1", "sim_mode:=in_process", "num_threads:=1", *sizes, f"output_dir:={tmp_path / 'run'}",
+             f"params:={params}"],
             env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL, timeout=240, text=True)
         assert (tmp_path / "run" / "result.txt").exists(), session.stdout[-3000:]
         boxes = {}
@@ -60,6 +75,8 @@ def test_live_plot_draws_every_curve_under_xvfb(tmp_path):
             time.sleep(0.5)
         plot_log.seek(0)
         assert len(boxes) == 5, plot_log.read()
+        fourth = "critic_loss" if algo == "dac" else "policy_grad_norm"
+        assert set(boxes) == {"true_return", "d_loss", "advantage_variance", fourth, "histogram"}, boxes
         time.sleep(1.5)  # a redraw with every iteration
         shot = tmp_path / "window.xwd"
         subprocess.run(["xwd", "-display", display, "-name", "gail_vr live plot", "-silent", "-out", str(shot)],
