@@ -195,3 +195,28 @@ endif()
 # --- node tests (see the files) ---
 include(cmake/demo_node_tests.cmake)
 include(cmake/trainer_tests.cmake)
+
+# --- install space (catkin_make install): the nodes and tools, the libraries and headers, the
+# user-facing scripts and everything they and the launch files read from the package directory
+# (share/gail_vr; the tools find models/ and data/ there, beside lib/gail_vr). The study runner's
+# Python package is installed by catkin_python_setup(); messages by generate_messages().
+install(TARGETS gail_vr_core gail_vr_sim gail_vr_demo gail_vr_ros
+        ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+        LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+        RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
+install(TARGETS sim_node trainer_node demo_node policy_node train_expert lqr_expert inspect_demonstrations
+                record_demonstrations evaluate_policy
+        RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+# scripts/setup.sh's package directory holds one symlink per entry of the repository, and install()
+# keeps a symlink a symlink: everything is installed from its real path, and catkin's own link to
+# package.xml is replaced by a copy.
+get_filename_component(GAIL_VR_REPOSITORY ${CMAKE_CURRENT_SOURCE_DIR}/package.xml REALPATH)
+get_filename_component(GAIL_VR_REPOSITORY ${GAIL_VR_REPOSITORY} DIRECTORY)
+install(DIRECTORY ${GAIL_VR_REPOSITORY}/include/gail_vr/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(DIRECTORY ${GAIL_VR_REPOSITORY}/launch ${GAIL_VR_REPOSITORY}/config ${GAIL_VR_REPOSITORY}/models
+                  ${GAIL_VR_REPOSITORY}/data DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+# In share/gail_vr/scripts, where the launch files and each other find them (as in the source tree).
+install(PROGRAMS scripts/train scripts/study scripts/live_plot scripts/compare_bags scripts/plot_run.sh
+        DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/scripts)
+install(CODE "file(REMOVE \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${CATKIN_PACKAGE_SHARE_DESTINATION}/package.xml\")")
+install(FILES ${GAIL_VR_REPOSITORY}/LICENSE ${GAIL_VR_REPOSITORY}/package.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

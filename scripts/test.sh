@@ -32,6 +32,8 @@ fi
 source "$devel/setup.bash"
 set -u
 source "$root/scripts/loopback.sh"
+# The install space (build/.ws/install), which test/python/test_install.py runs a session from.
+catkin_make install "${args[@]}" -j"$(nproc)" > "$ws/install.log" || { tail -50 "$ws/install.log"; exit 1; }
 status=0
 catkin_make run_tests "${args[@]}" -j"$(nproc)" || status=$?
 python3 - "$results" <<'PY' || status=1

@@ -9,9 +9,8 @@ import socket
 import subprocess
 import time
 
+import rospkg
 import yaml
-
-TRAIN = os.path.join(os.path.dirname(os.path.dirname(os.path.realpath(__file__))), "train")  # scripts/train
 
 
 def free_port():
@@ -42,9 +41,15 @@ def is_done(run, root):
         and int(m.group(4)) >= run.steps
 
 
+def train_script():
+    """scripts/train of the gail_vr package on the ROS package path: the source tree from a devel
+    space, share/gail_vr from an install space (where this module is a copy, away from the scripts)."""
+    return os.path.join(rospkg.RosPack().get_path("gail_vr"), "scripts", "train")
+
+
 def launch_command(run, out, threads, port):
     # scripts/train: train.launch, exiting with the trainer's status (roslaunch's own is 0 either way).
-    return [TRAIN, "-p", str(port),
+    return [train_script(), "-p", str(port),
             f"task:={run.task}", f"algo:={run.algo}", f"seed:={run.seed}", "sim_mode:=in_process",
             f"num_trajectories:={run.demos}", f"subsample:={run.subsample}", f"num_envs:={run.num_envs}",
             f"num_threads:={threads}", f"total_env_steps:={run.steps}", f"output_dir:={out}",
