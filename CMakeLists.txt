@@ -205,7 +205,7 @@ install(TARGETS gail_vr_core gail_vr_sim gail_vr_demo gail_vr_ros
         LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
         RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
 install(TARGETS sim_node trainer_node demo_node policy_node train_expert lqr_expert inspect_demonstrations
-                record_demonstrations evaluate_policy
+                record_demonstrations evaluate_policy export_policy
         RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 # scripts/setup.sh's package directory holds one symlink per entry of the repository, and install()
 # keeps a symlink a symlink: everything is installed from its real path, and catkin's own link to

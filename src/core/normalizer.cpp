@@ -39,7 +39,7 @@ void RunningNormalizer::normalize(const Eigen::MatrixXd& X, Eigen::MatrixXd& out
   if (X.rows() != dim())
     throw std::invalid_argument("RunningNormalizer::normalize: " + std::to_string(X.rows()) + " rows, expected " +
                                 std::to_string(dim()));
-  const Eigen::ArrayXd inv_std = (variance().array() + eps_).rsqrt();
+  const Eigen::ArrayXd inv_std = invStd();
   out = ((X.colwise() - mean_).array().colwise() * inv_std).cwiseMax(-clip_).cwiseMin(clip_).matrix();
 }
 

@@ -30,6 +30,8 @@ public:
   const Eigen::VectorXd& mean() const { return mean_; }
   // Population variance; 1 before any data, so normalize() starts as the identity.
   Eigen::VectorXd variance() const;
+  // 1 / sqrt(var + eps): what normalize() multiplies by.
+  Eigen::VectorXd invStd() const { return (variance().array() + eps_).rsqrt(); }
   double clip() const { return clip_; }
 
   // Raw state for checkpoints.

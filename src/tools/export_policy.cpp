@@ -1,0 +1,90 @@
+// export_policy: writes a policy checkpoint's mean-action network, with its observation
+// normalization, squashing and the task's control range, as a NumPy .npz archive that numpy alone
+// can run (docs/DEPLOY.md has the forward pass), with the task's layout as metadata.
+//   rosrun gail_vr export_policy --policy data/experts/hopper.ck --output hopper_policy.npz
+//   rosrun gail_vr export_policy --policy run/checkpoint.ck --model robot.urdf --output robot_policy.npz
+// Arrays: obs_mean, obs_inv_std, obs_clip; layers; w<k> (out x in) and b<k> for each layer k;
+// squash_low and squash_high (empty unless the actor is squashed, sac/td3/dac); action_low and
+// action_high; metadata (UTF-8 JSON bytes: task, activation, dims, dt, names).
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "gail_vr/core/policy_io.h"
+#include "gail_vr/sim/mujoco_vec_env.h"
+#include "gail_vr/tools/cli.h"
+#include "gail_vr/tools/npz.h"
+#include "gail_vr/tools/policy_task.h"
+
+using namespace gail_vr;
+
+namespace {
+
+std::string quoted(const std::string& s) {
+  std::string q = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') q += '\\';
+    q += c;
+  }
+  return q + "\"";
+}
+
+std::string list(const std::vector<std::string>& names) {
+  std::string out = "[";
+  for (size_t i = 0; i < names.size(); ++i) out += (i ? ", " : "") + quoted(names[i]);
+  return out + "]";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Cli cli("export_policy", "Writes a policy checkpoint's mean-action network as a NumPy .npz archive.");
+  const std::string& path = cli.required("policy", "policy or trainer checkpoint");
+  const std::string& output = cli.required("output", "the .npz file to write");
+  const std::string& format = cli.option("format", "npz", "npz");
+  const std::string& task_opt = cli.option("task", "", "task", "the checkpoint's");
+  const std::string& model_dir =
+      cli.option("model-dir", defaultModelDir(), "directory of the task models", "the package's models/");
+  const std::string& model =
+      cli.option("model", "", "urdf task: the URDF file (package:// meshes need ROS_PACKAGE_PATH)");
+  const double& default_effort = cli.real("default-effort", 0, 0, 1e9, "urdf task: effort of joints without a limit");
+  if (!cli.parse(argc, argv)) return cli.exitCode();
+  try {
+    if (format != "npz") throw std::invalid_argument("--format '" + format + "' is not known (npz)");
+    const PolicySnapshot snap = readPolicy(Checkpoint::read(path));
+    const PolicyTask task = makePolicyTask(snap, path, toolSimConfig(task_opt, model, model_dir, 0, default_effort));
+    const TaskInfo& info = task.env->info();
+    const Mlp& net = snap.policy.net();
+    NpzWriter npz;
+    npz.add("obs_mean", snap.obs_norm.mean());
+    npz.add("obs_inv_std", snap.obs_norm.invStd());
+    npz.addScalar("obs_clip", snap.obs_norm.clip());
+    npz.addScalar("layers", net.numLayers());
+    for (int l = 0; l < net.numLayers(); ++l) {
+      npz.add("w" + std::to_string(l), Eigen::MatrixXd(net.weights(l)));
+      npz.add("b" + std::to_string(l), Eigen::VectorXd(net.biases(l)));
+    }
+    npz.add("squash_low", snap.policy.squashLow());
+    npz.add("squash_high", snap.policy.squashHigh());
+    npz.add("action_low", info.action_low);
+    npz.add("action_high", info.action_high);
+    char dt[32];
+    std::snprintf(dt, sizeof dt, "%.17g", info.dt);
+    const std::string metadata = "{\"task\": " + quoted(info.task) + ", \"checkpoint\": " + quoted(path) +
+                                 ", \"activation\": " + quoted(activationName(net.activation())) +
+                                 ", \"obs_dim\": " + std::to_string(info.obs_dim) +
+                                 ", \"act_dim\": " + std::to_string(info.act_dim) + ", \"dt\": " + dt +
+                                 ", \"joint_names\": " + list(info.joint_names) +
+                                 ", \"actuator_names\": " + list(info.actuator_names) +
+                                 ", \"observation_names\": " + list(info.observation_names) + "}";
+    npz.addBytes("metadata", metadata);
+    npz.write(output);
+    std::printf("wrote %s: %s policy of task %s, obs %d -> act %d, %d layers (%s)\n", output.c_str(),
+                snap.policy.squashed() ? "a squashed" : "a Gaussian", info.task.c_str(), info.obs_dim, info.act_dim,
+                net.numLayers(), activationName(net.activation()).c_str());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "export_policy: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
