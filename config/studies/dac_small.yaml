@@ -2,9 +2,9 @@
 # 4 demonstration episodes (every 20th pair), 3 seeds, one env per run (DAC's setting: one update
 # per env step), 500k env steps on hopper and walker2d, 1M on ant.
 #   rosrun gail_vr study $(rospack find gail_vr)/config/studies/dac_small.yaml --jobs 2
-# Machine time, from the measured cost of a dac env step (about 10 ms, one update of SAC 256x256
-# and the discriminator's step): about 83 minutes a 500k run, 3 hours a 1M run, 35 hours in all,
-# 18 hours on 2 cores.
+# Machine time, measured: hopper seed 1's 500k env steps took 3615 s with a second run beside it
+# (7.2 ms a step: one update of SAC 256x256 and the discriminator's step). So about an hour a 500k
+# run, two a 1M run: 24 hours in all, 12 on 2 cores.
 tasks: [hopper, walker2d]
 algorithms: [dac]
 seeds: [1, 2, 3]
