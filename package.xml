@@ -40,5 +40,8 @@
 
   <test_depend>rostest</test_depend>
   <test_depend>gtest</test_depend>
+  <!-- test_export_policy.py checks the ONNX export with onnx's checker and runs it in OpenCV's DNN module. -->
+  <test_depend>python3-onnx</test_depend>
+  <test_depend>python3-opencv</test_depend>
   <!-- The rviz rostest also needs Debian's xvfb and x11-apps (xwd); scripts/setup.sh installs them. -->
 </package>

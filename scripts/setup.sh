@@ -18,7 +18,7 @@ packages=(
   libmujoco-dev libmujoco-samples libqhull-dev
   liburdfdom-dev liburdfdom-headers-dev libeigen3-dev
   googletest libgtest-dev libbenchmark-dev
-  clang-format python3-setuptools python3-torch gnuplot-nox python3-numpy python3-matplotlib python3-tk python3-rospy python3-yaml python3-pytest
+  clang-format python3-setuptools python3-torch python3-onnx python3-opencv gnuplot-nox python3-numpy python3-matplotlib python3-tk python3-rospy python3-yaml python3-pytest
   rviz xvfb x11-apps
 )
 missing=()

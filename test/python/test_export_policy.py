@@ -1,7 +1,9 @@
 """export_policy: the numpy forward pass of docs/DEPLOY.md, run as written on the exported .npz,
 gives policy_node's mean actions (~get_actions, clipped to the control range) to 1e-9 on 1000
-observations of the shipped demonstration bags, for a PPO policy (the shipped hopper expert) and
-a squashed SAC actor (trained here on inverted_pendulum); bad options are refused by name."""
+observations of the shipped demonstration bags, and the exported ONNX model, checked by the onnx
+package and run by an independent runtime (OpenCV's DNN module), gives them to 1e-5 (float32),
+for a PPO policy (the shipped hopper expert) and a squashed SAC actor (trained here on
+inverted_pendulum); bad options are refused by name."""
 
 import os
 import re
@@ -9,7 +11,9 @@ import signal
 import subprocess
 import time
 
+import cv2
 import numpy as np
+import onnx
 import pytest
 import rosbag
 import yaml
@@ -106,11 +110,22 @@ def test_the_documented_numpy_forward_pass_gives_the_packages_actions(tmp_path, 
     assert np.abs(ours).max() > 0.1  # the actions are not all zero
     assert np.allclose(scope["act"](obs[0]), theirs[0], rtol=0, atol=1e-12)  # one observation as a vector
 
+    model = tmp_path / "policy.onnx"
+    r = export(checkpoint, model, "--format", "onnx")
+    assert r.returncode == 0, r.stderr
+    assert f"wrote {model}: {kind} policy of task {task}" in r.stdout and "ONNX opset 11" in r.stdout, r.stdout
+    onnx.checker.check_model(onnx.load(str(model)))
+    net = cv2.dnn.readNetFromONNX(str(model))
+    net.setInput(obs.astype(np.float32))
+    runtime = net.forward()
+    assert runtime.shape == ours.shape
+    assert np.abs(runtime - ours).max() <= 1e-5, np.abs(runtime - ours).max()
+
 
 def test_bad_options_are_refused_by_name(tmp_path):
     expert = os.path.join(package_dir, "data", "experts", "hopper.ck")
-    r = export(expert, tmp_path / "p.onnx", "--format", "onnx")
-    assert r.returncode == 1 and "export_policy: --format 'onnx' is not known (npz)" in r.stderr, r.stderr
+    r = export(expert, tmp_path / "p.pt", "--format", "torchscript")
+    assert r.returncode == 1 and "export_policy: --format 'torchscript' is not known (npz | onnx)" in r.stderr, r.stderr
     r = export(expert, tmp_path / "missing" / "p.npz")
     assert r.returncode == 1 and f"cannot write {tmp_path / 'missing' / 'p.npz'}" in r.stderr, r.stderr
     r = export(expert, tmp_path / "p.npz", "--task", "walker2d")
