@@ -41,6 +41,34 @@ std::string list(const std::vector<std::string>& names) {
   return out + "]";
 }
 
+// The npz archive of the header's list.
+void writeNpz(const PolicySnapshot& snap, const TaskInfo& info, const std::string& checkpoint,
+              const std::string& output) {
+  const Mlp& net = snap.policy.net();
+  NpzWriter npz;
+  npz.add("obs_mean", snap.obs_norm.mean());
+  npz.add("obs_inv_std", snap.obs_norm.invStd());
+  npz.addScalar("obs_clip", snap.obs_norm.clip());
+  npz.addScalar("layers", net.numLayers());
+  for (int l = 0; l < net.numLayers(); ++l) {
+    npz.add("w" + std::to_string(l), Eigen::MatrixXd(net.weights(l)));
+    npz.add("b" + std::to_string(l), Eigen::VectorXd(net.biases(l)));
+  }
+  npz.add("squash_low", snap.policy.squashLow());
+  npz.add("squash_high", snap.policy.squashHigh());
+  npz.add("action_low", info.action_low);
+  npz.add("action_high", info.action_high);
+  char dt[32];
+  std::snprintf(dt, sizeof dt, "%.17g", info.dt);
+  npz.addBytes("metadata", "{\"task\": " + quoted(info.task) + ", \"checkpoint\": " + quoted(checkpoint) +
+                               ", \"activation\": " + quoted(activationName(net.activation())) + ", \"obs_dim\": " +
+                               std::to_string(info.obs_dim) + ", \"act_dim\": " + std::to_string(info.act_dim) +
+                               ", \"dt\": " + dt + ", \"joint_names\": " + list(info.joint_names) +
+                               ", \"actuator_names\": " + list(info.actuator_names) +
+                               ", \"observation_names\": " + list(info.observation_names) + "}");
+  npz.write(output);
+}
+
 // The policy's computation as ONNX nodes, from "observation" to "action".
 void writeOnnx(const PolicySnapshot& snap, const TaskInfo& info, const std::string& output) {
   const Mlp& net = snap.policy.net();
@@ -103,9 +131,10 @@ void writeOnnx(const PolicySnapshot& snap, const TaskInfo& info, const std::stri
 }  // namespace
 
 int main(int argc, char** argv) {
-  Cli cli("export_policy", "Writes a policy checkpoint's mean-action network as a NumPy .npz archive.");
+  Cli cli("export_policy",
+          "Writes a policy checkpoint's mean-action network as a NumPy .npz archive or an ONNX model.");
   const std::string& path = cli.required("policy", "policy or trainer checkpoint");
-  const std::string& output = cli.required("output", "the .npz file to write");
+  const std::string& output = cli.required("output", "the file to write (.npz or .onnx)");
   const std::string& format = cli.option("format", "npz", "npz | onnx");
   const std::string& task_opt = cli.option("task", "", "task", "the checkpoint's");
   const std::string& model_dir =
@@ -126,38 +155,12 @@ int main(int argc, char** argv) {
         throw std::invalid_argument("task " + info.task +
                                     " has an unlimited actuator: ONNX needs a finite control range");
       writeOnnx(snap, info, output);
-      std::printf("wrote %s: %s policy of task %s, obs %d -> act %d, %d layers (%s), ONNX opset 11\n", output.c_str(),
-                  snap.policy.squashed() ? "a squashed" : "a Gaussian", info.task.c_str(), info.obs_dim, info.act_dim,
-                  net.numLayers(), activationName(net.activation()).c_str());
-      return 0;
+    } else {
+      writeNpz(snap, info, path, output);
     }
-    NpzWriter npz;
-    npz.add("obs_mean", snap.obs_norm.mean());
-    npz.add("obs_inv_std", snap.obs_norm.invStd());
-    npz.addScalar("obs_clip", snap.obs_norm.clip());
-    npz.addScalar("layers", net.numLayers());
-    for (int l = 0; l < net.numLayers(); ++l) {
-      npz.add("w" + std::to_string(l), Eigen::MatrixXd(net.weights(l)));
-      npz.add("b" + std::to_string(l), Eigen::VectorXd(net.biases(l)));
-    }
-    npz.add("squash_low", snap.policy.squashLow());
-    npz.add("squash_high", snap.policy.squashHigh());
-    npz.add("action_low", info.action_low);
-    npz.add("action_high", info.action_high);
-    char dt[32];
-    std::snprintf(dt, sizeof dt, "%.17g", info.dt);
-    const std::string metadata = "{\"task\": " + quoted(info.task) + ", \"checkpoint\": " + quoted(path) +
-                                 ", \"activation\": " + quoted(activationName(net.activation())) +
-                                 ", \"obs_dim\": " + std::to_string(info.obs_dim) +
-                                 ", \"act_dim\": " + std::to_string(info.act_dim) + ", \"dt\": " + dt +
-                                 ", \"joint_names\": " + list(info.joint_names) +
-                                 ", \"actuator_names\": " + list(info.actuator_names) +
-                                 ", \"observation_names\": " + list(info.observation_names) + "}";
-    npz.addBytes("metadata", metadata);
-    npz.write(output);
-    std::printf("wrote %s: %s policy of task %s, obs %d -> act %d, %d layers (%s)\n", output.c_str(),
+    std::printf("wrote %s: %s policy of task %s, obs %d -> act %d, %d layers (%s)%s\n", output.c_str(),
                 snap.policy.squashed() ? "a squashed" : "a Gaussian", info.task.c_str(), info.obs_dim, info.act_dim,
-                net.numLayers(), activationName(net.activation()).c_str());
+                net.numLayers(), activationName(net.activation()).c_str(), format == "onnx" ? ", ONNX opset 11" : "");
   } catch (const std::exception& e) {
     std::fprintf(stderr, "export_policy: %s\n", e.what());
     return 1;
