@@ -102,6 +102,23 @@ private:
 };
 
 // Demonstrations of the scripted PD expert: whole episodes, with their true returns and ends.
+// A point mass whose rewards become `bad` (NaN, or a huge value) from env step `bad_after` on,
+// counted over all its envs: a learner trained on them diverges.
+class BadRewardPointMass : public PointMassEnv {
+public:
+  BadRewardPointMass(int num_envs, uint64_t seed, int64_t bad_after, double bad)
+      : PointMassEnv(num_envs, seed), bad_after_(bad_after), bad_(bad) {}
+  void stepRange(int first, const Eigen::MatrixXd& actions, StepResult& out) override {
+    PointMassEnv::stepRange(first, actions, out);
+    steps_ += actions.cols();
+    if (steps_ > bad_after_) out.reward.setConstant(bad_);
+  }
+
+private:
+  int64_t bad_after_, steps_ = 0;
+  double bad_;
+};
+
 inline Demonstrations expertDemos(int episodes, uint64_t seed, int max_steps = 50) {
   PointMassEnv env(1, seed, max_steps);
   Demonstrations demos;

@@ -18,6 +18,7 @@
 #include "point_mass_env.h"
 
 using namespace gail_vr;
+using gail_vr::testing::BadRewardPointMass;
 using gail_vr::testing::PointMassEnv;
 
 namespace {
@@ -62,29 +63,14 @@ std::string savedBytes(const TrainingLoop& t, const std::string& name) {
 }
 }  // namespace
 
-// A point mass whose rewards become `bad` (NaN, or 1e19, whose square is float's largest) from
-// env step `bad_after` on.
-class DivergingPointMass : public PointMassEnv {
-public:
-  DivergingPointMass(int64_t bad_after, double bad) : PointMassEnv(1, 3), bad_after_(bad_after), bad_(bad) {}
-  void stepRange(int first, const Eigen::MatrixXd& actions, StepResult& out) override {
-    PointMassEnv::stepRange(first, actions, out);
-    steps_ += actions.cols();
-    if (steps_ > bad_after_) out.reward.setConstant(bad_);
-  }
-
-private:
-  int64_t bad_after_, steps_ = 0;
-  double bad_;
-};
-
-// A diverging learner (NaN rewards, or critics' errors that overflow float) stops the session
-// in the iteration that diverged, with an error naming the last finite checkpoint.
+// A diverging learner (NaN rewards, or 1e19, whose square is float's largest, so that the critics'
+// errors overflow float) stops the session in the iteration that diverged, with an error naming
+// the last finite checkpoint.
 TEST(OffPolicyTrainer, ADivergingLearnerStopsNamingTheLastFiniteCheckpoint) {
   for (const std::string algo : {"sac", "td3"})
     for (const double bad : {std::nan(""), 1e19}) {
       TrainerConfig c = smallConfig(algo, 4000);
-      DivergingPointMass env(1500, bad);
+      BadRewardPointMass env(1, 3, 1500, bad);
       OffPolicyTrainer trainer(c, env, nullptr, 4);
       SessionOptions o;
       o.output_dir = ::testing::TempDir() + "/gail_vr_diverging_" + algo + std::to_string(::getpid()) +

@@ -399,20 +399,15 @@ TEST(Trainer, ResumeWithoutEnvStateRestartsTheRunningReturn) {
 
 // A point mass whose env 1 reports its physics diverged at every step, and whose rewards turn
 // NaN from env step `nan_after` on.
-class FaultyPointMass : public PointMassEnv {
+class FaultyPointMass : public gail_vr::testing::BadRewardPointMass {
 public:
-  FaultyPointMass(int n, uint64_t seed, int64_t nan_after) : PointMassEnv(n, seed), nan_after_(nan_after) {}
+  FaultyPointMass(int n, uint64_t seed, int64_t nan_after) : BadRewardPointMass(n, seed, nan_after, std::nan("")) {}
   void stepRange(int first, const Eigen::MatrixXd& actions, StepResult& out) override {
-    PointMassEnv::stepRange(first, actions, out);
+    BadRewardPointMass::stepRange(first, actions, out);
     out.diverged.clear();
     for (int j = 0; j < int(actions.cols()); ++j)
       if (first + j == 1) out.diverged.push_back(j);
-    steps_ += actions.cols();
-    if (steps_ > nan_after_) out.reward.setConstant(std::nan(""));
   }
-
-private:
-  int64_t nan_after_, steps_ = 0;
 };
 
 // Diverged env steps are counted per iteration; weights made non-finite stop the training
