@@ -152,6 +152,7 @@ add_library(gail_vr_ros
   src/ros/ros_vec_env.cpp
   src/ros/sim_conversions.cpp
   src/ros/sim_params.cpp
+  src/ros/sim_robot_ros.cpp
   src/ros/sim_visualizer.cpp
   src/ros/simulator_ros.cpp
   src/ros/trainer_params.cpp
@@ -167,6 +168,8 @@ add_executable(trainer_node src/nodes/trainer_node.cpp)
 target_link_libraries(trainer_node gail_vr_ros)
 add_executable(demo_node src/nodes/demo_node.cpp)
 target_link_libraries(demo_node gail_vr_ros)
+add_executable(controller_node src/nodes/controller_node.cpp src/ros/controller_ros.cpp)
+target_link_libraries(controller_node gail_vr_ros)
 
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
@@ -204,7 +207,7 @@ install(TARGETS gail_vr_core gail_vr_sim gail_vr_demo gail_vr_ros
         ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
         LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
         RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
-install(TARGETS sim_node trainer_node demo_node policy_node train_expert lqr_expert inspect_demonstrations
+install(TARGETS sim_node trainer_node demo_node policy_node controller_node train_expert lqr_expert inspect_demonstrations
                 record_demonstrations evaluate_policy export_policy
         RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 # scripts/setup.sh's package directory holds one symlink per entry of the repository, and install()

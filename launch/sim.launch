@@ -1,7 +1,10 @@
 <launch>
   <!-- One simulator node (/sim): N MuJoCo environments behind ~action / ~step / ~reset /
        ~get_task_info, env 0 shown in rviz through tf and /sim/markers.
-         roslaunch gail_vr sim.launch task:=walker2d num_envs:=16 rviz:=true -->
+         roslaunch gail_vr sim.launch task:=walker2d num_envs:=16 rviz:=true
+       With command_topic, a robot instead (task urdf): one env stepped in real time with the
+       efforts on that topic, its joint states on /joint_states (include/gail_vr/ros/sim_robot_ros.h).
+         roslaunch gail_vr sim.launch task:=urdf model:=robot.urdf command_topic:=/joint_group_effort_controller/command -->
   <arg name="task" default="hopper"/>
   <arg name="num_envs" default="1"/>
   <arg name="seed" default="0"/>
@@ -12,6 +15,8 @@
   <arg name="visualize_every" default="1"/>
   <arg name="publish_clock" default="false"/> <!-- true: /clock from the simulation, /use_sim_time for everyone -->
   <arg name="rviz" default="false"/>
+  <arg name="command_topic" default=""/>       <!-- robot mode: std_msgs/Float64MultiArray efforts -->
+  <arg name="real_time_factor" default="1"/>   <!-- robot mode: simulated seconds per wall second -->
   <arg name="sim_params" default=""/>         <!-- a YAML of further sim_node parameters (urdf: default_effort, actuators) -->
   <!-- The file arguments as the nodes read them: a relative path from the directory roslaunch was
        started in ($PWD; the nodes themselves run in ~/.ros), ~/ from $HOME. An empty one becomes
@@ -31,6 +36,8 @@
     <param name="visualize" value="$(arg visualize)"/>
     <param name="visualize_every" value="$(arg visualize_every)"/>
     <param name="publish_clock" value="$(arg publish_clock)"/>
+    <param if="$(eval command_topic != '')" name="command_topic" value="$(arg command_topic)"/>
+    <param name="real_time_factor" value="$(arg real_time_factor)"/>
     <rosparam if="$(eval sim_params != '')" command="load" file="$(arg sim_params_path)"/>
   </node>
 

@@ -51,6 +51,9 @@ SimulatorRosConfig readSimulatorTable(ParamTable& t, const ros::NodeHandle* pnh,
   t.add("max_rate", n.max_rate, 0, 1e6, P, "[Hz] visualizations per second at most while stepping (0: no cap)");
   t.add("idle_rate", n.idle_rate, 0, 10, P, "[Hz] visualizations while idle");
   t.add("frame_prefix", n.frame_prefix, P, "prefix of the tf frames");
+  t.addName("command_topic", n.command_topic, P,
+            "robot mode: step one env in real time with the efforts on this topic (std_msgs/Float64MultiArray)");
+  t.add("real_time_factor", n.real_time_factor, 1e-3, 1e3, P, "robot mode: simulated seconds per wall second");
   t.finish();
   return c;
 }

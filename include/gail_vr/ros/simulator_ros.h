@@ -48,6 +48,8 @@ struct SimNodeOptions {
   double idle_rate = 10;       // [Hz, <= 10] env 0's state again while no client steps (0: off; not with publish_clock)
   bool publish_clock = false;  // /clock from the simulated time; stamps then use it too
   std::string frame_prefix;    // prepended to every tf frame (several simulator nodes in one rviz)
+  std::string command_topic;   // robot mode (SimRobotRos) when set: efforts in, real-time steps
+  double real_time_factor = 1;  // robot mode: simulated seconds per wall second
 };
 
 struct SimulatorRosConfig {
