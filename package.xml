@@ -9,11 +9,17 @@
   <maintainer email="developers@gail-vr.org">gail_vr developers</maintainer>
   <license>BSD-3-Clause</license>
 
+  <!-- Every key resolves on Debian 12 through rosdep.yaml beside this file (test/python/test_rosdep.py). -->
   <buildtool_depend>catkin</buildtool_depend>
+  <buildtool_depend>python3-setuptools</buildtool_depend>  <!-- catkin_python_setup -->
 
   <build_depend>message_generation</build_depend>
   <exec_depend>message_runtime</exec_depend>
   <exec_depend>rviz</exec_depend>  <!-- rviz:=true in the launch files -->
+  <exec_depend>roslaunch</exec_depend>
+  <exec_depend>rosbash</exec_depend>     <!-- rosrun -->
+  <exec_depend>rostopic</exec_depend>    <!-- the README's commands -->
+  <exec_depend>rosservice</exec_depend>
   <!-- The Python tools (study, live_plot, compare_bags) and the run plots (plot_run.sh). -->
   <exec_depend>rospy</exec_depend>
   <exec_depend>rosgraph</exec_depend>
@@ -36,12 +42,16 @@
   <depend>rosgraph_msgs</depend>
   <depend>eigen</depend>
   <depend>urdfdom</depend>
-  <!-- MuJoCo 2.2 comes from Debian's libmujoco-dev (no rosdep key). -->
+  <depend>mujoco</depend>  <!-- MuJoCo 2.2: Debian's libmujoco-dev (a key of rosdep.yaml) -->
 
   <test_depend>rostest</test_depend>
   <test_depend>gtest</test_depend>
+  <test_depend>python3-pytest</test_depend>
+  <test_depend>rosnode</test_depend>
   <!-- test_export_policy.py checks the ONNX export with onnx's checker and runs it in OpenCV's DNN module. -->
   <test_depend>python3-onnx</test_depend>
   <test_depend>python3-opencv</test_depend>
-  <!-- The rviz rostest also needs Debian's xvfb and x11-apps (xwd); scripts/setup.sh installs them. -->
+  <test_depend>xvfb</test_depend>          <!-- the rviz rostest: a virtual display and xwd -->
+  <test_depend>slurm</test_depend>         <!-- test_scheduler.py: a one-node Slurm with munge -->
+  <test_depend>gnu-parallel</test_depend>
 </package>

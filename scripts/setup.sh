@@ -7,9 +7,9 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 
 packages=(
   build-essential cmake git
-  catkin ros-core-dev rosbash ros-message-generation ros-message-runtime
+  catkin python3-catkin-pkg ros-core-dev rosbash ros-message-generation ros-message-runtime
   libroscpp-dev librosbag-dev librostest-dev python3-rostest python3-roslaunch python3-rostopic python3-rosbag
-  python3-rosmaster python3-rosnode python3-rosservice
+  python3-rosmaster python3-rosnode python3-rosservice python3-rosgraph
   # Python message classes of every type the nodes publish or serve, for rostopic echo / rosservice call
   python3-std-msgs python3-std-srvs python3-sensor-msgs python3-geometry-msgs python3-visualization-msgs
   python3-diagnostic-msgs python3-tf2-msgs python3-rosgraph-msgs python3-roscpp-msg
@@ -20,6 +20,8 @@ packages=(
   googletest libgtest-dev libbenchmark-dev
   clang-format python3-setuptools python3-torch python3-onnx python3-opencv gnuplot-nox python3-numpy python3-matplotlib python3-tk python3-rospy python3-yaml python3-pytest
   rviz xvfb x11-apps
+  # the scheduler tests (test/python/test_scheduler.py): a one-node Slurm with munge, GNU parallel
+  slurmctld slurmd slurm-client munge parallel
 )
 missing=()
 for p in "${packages[@]}"; do
