@@ -29,6 +29,14 @@ if [ "$build" != build ]; then
   mkdir -p "$ws/$devel/lib/python3/dist-packages"
   catkin_make "${args[@]}" --force-cmake -j"$(nproc)"
 fi
+# The install space of catkin_make_isolated (build/.ws_isolated/install_isolated), the second one
+# test/python/test_install.py runs from: a workspace of its own on the same package directory,
+# built before the devel space is sourced, as on a machine without it.
+iso="$root/build/.ws_isolated"
+mkdir -p "$iso/src"
+ln -sfn "$ws/src/gail_vr" "$iso/src/gail_vr"
+(cd "$iso" && catkin_make_isolated --install -DCMAKE_BUILD_TYPE=Release -DCATKIN_ENABLE_TESTING=OFF -j"$(nproc)") \
+  > "$iso/build.log" 2>&1 || { tail -50 "$iso/build.log"; exit 1; }
 source "$devel/setup.bash"
 set -u
 source "$root/scripts/loopback.sh"

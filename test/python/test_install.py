@@ -1,4 +1,5 @@
-"""The install space (`catkin_make install`, which scripts/test.sh runs before the tests): copied
+"""The install spaces of `catkin_make install` and of `catkin_make_isolated --install` (scripts/test.sh
+makes both before the tests, the second in the workspace build/.ws_isolated): each copied
 away and used with the checkout hidden under an empty tmpfs in a mount namespace of its own (so
 neither the source tree nor its devel space can be read), a training session runs through
 train.launch with its three nodes, evaluate_policy scores its checkpoint on the installed models,
@@ -20,18 +21,21 @@ TINY = ("num_steps: 64\npolicy_hidden: [16, 16]\nvalue_hidden: [16, 16]\nppo: {e
         "discriminator: {hidden: [16, 16]}\ndisc_minibatches: 2\neval_episodes: 2\nconnect_timeout: 30\n")
 
 
-def install_space():
+def install_space(kind):
+    """build/.ws/install (catkin_make install) or build/.ws_isolated/install_isolated."""
     devel = os.environ.get("CMAKE_PREFIX_PATH", "").split(os.pathsep)[0]
-    install = os.path.join(os.path.dirname(devel), "install")
+    ws = os.path.dirname(devel)
+    install = os.path.join(ws, "install") if kind == "catkin_make" else os.path.join(ws + "_isolated",
+                                                                                    "install_isolated")
     if not os.path.isfile(os.path.join(install, "setup.bash")):
-        pytest.fail(f"no install space at {install}: run `catkin_make install` in {os.path.dirname(devel)} "
-                    "(scripts/test.sh does)")
+        pytest.fail(f"no install space at {install}: scripts/test.sh makes it ({kind})")
     return install
 
 
-def test_a_session_runs_from_the_install_space_with_the_checkout_hidden(tmp_path):
+@pytest.mark.parametrize("kind", ["catkin_make", "catkin_make_isolated"])
+def test_a_session_runs_from_the_install_space_with_the_checkout_hidden(tmp_path, kind):
     prefix = tmp_path / "opt" / "gail_vr"
-    shutil.copytree(install_space(), prefix, symlinks=True)
+    shutil.copytree(install_space(kind), prefix, symlinks=True)
     (tmp_path / "tiny.yaml").write_text(TINY)
     port = free_port()
     run = tmp_path / "run"
