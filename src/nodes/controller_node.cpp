@@ -26,21 +26,14 @@ int main(int argc, char** argv) {
   signal(SIGINT, onSignal);
   signal(SIGTERM, onSignal);
   ros::NodeHandle nh, pnh("~");
-  try {
+  const int status = gail_vr::runNode([&] {
     gail_vr::ControllerRos node(nh, pnh);
     ros::AsyncSpinner spinner(1);
     spinner.start();
     node.run([] { return !g_stop.load(); });
     ros::Duration(0.1).sleep();  // the zero command reaches the subscribers
-  } catch (const gail_vr::ParamListing& listing) {
-    return gail_vr::printListing(listing);
-  } catch (const gail_vr::ConfigError& e) {
-    ROS_FATAL("%s: %s", ros::this_node::getName().c_str(), e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    ROS_FATAL("%s: %s", ros::this_node::getName().c_str(), e.what());
-    return 1;
-  }
+    return 0;
+  });
   ros::shutdown();
-  return 0;
+  return status;
 }

@@ -10,19 +10,11 @@ int main(int argc, char** argv) {
     return 0;
   ros::init(argc, argv, "demo_node");
   ros::NodeHandle nh, pnh("~");
-  int status = 0;
-  try {
+  const int status = gail_vr::runNode([&] {
     gail_vr::DemoRos demo(nh, pnh);
     demo.run();
-  } catch (const gail_vr::ParamListing& listing) {
-    status = gail_vr::printListing(listing);
-  } catch (const gail_vr::ConfigError& e) {
-    ROS_FATAL("%s: %s", ros::this_node::getName().c_str(), e.what());
-    status = 2;
-  } catch (const std::exception& e) {  // e.g. ros::InvalidNameException for a malformed topic name
-    ROS_FATAL("%s: %s", ros::this_node::getName().c_str(), e.what());
-    status = 1;
-  }
+    return 0;
+  });
   // Before the exit's static destructors: ends a service call abandoned at its deadline
   // (call_deadline.h) while roscpp is whole.
   ros::shutdown();

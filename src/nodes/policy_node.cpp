@@ -36,20 +36,12 @@ int main(int argc, char** argv) {
   sigemptyset(&sa.sa_mask);
   sigaction(SIGINT, &sa, nullptr);
   ros::NodeHandle nh, pnh("~");
-  int status = 0;
-  try {
+  const int status = gail_vr::runNode([&] {
     gail_vr::PolicyRos node(nh, pnh);
     g_running = true;
     node.run([] { return !g_stop.load(); });
-  } catch (const gail_vr::ParamListing& listing) {
-    return gail_vr::printListing(listing);
-  } catch (const gail_vr::ConfigError& e) {
-    ROS_FATAL("%s: %s", ros::this_node::getName().c_str(), e.what());
-    status = 2;
-  } catch (const std::exception& e) {
-    ROS_FATAL("%s: %s", ros::this_node::getName().c_str(), e.what());
-    status = 1;
-  }
+    return 0;
+  });
   ros::shutdown();
   return status;
 }

@@ -14,7 +14,7 @@ int main(int argc, char** argv) {
     return 0;
   ros::init(argc, argv, "sim_node");
   ros::NodeHandle nh, pnh("~");
-  try {
+  return gail_vr::runNode([&] {
     const gail_vr::SimulatorRosConfig config =
         gail_vr::loadSimulatorRosConfig(pnh, gail_vr::SimulatorRos::defaultModelDir());
     if (!config.node.command_topic.empty()) {
@@ -23,14 +23,6 @@ int main(int argc, char** argv) {
       gail_vr::SimulatorRos sim(nh, pnh);
       sim.run();
     }
-  } catch (const gail_vr::ParamListing& listing) {
-    return gail_vr::printListing(listing);
-  } catch (const gail_vr::ConfigError& e) {
-    ROS_FATAL("%s: %s", ros::this_node::getName().c_str(), e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    ROS_FATAL("%s: %s", ros::this_node::getName().c_str(), e.what());
-    return 1;
-  }
-  return 0;
+    return 0;
+  });
 }

@@ -15,19 +15,10 @@ int main(int argc, char** argv) {
     return 0;
   ros::init(argc, argv, "trainer");
   ros::NodeHandle nh, pnh("~");
-  int status = 0;
-  try {
+  const int status = gail_vr::runNode([&] {
     gail_vr::TrainerRos trainer(nh, pnh);
-    status = trainer.run();
-  } catch (const gail_vr::ParamListing& listing) {
-    status = gail_vr::printListing(listing);
-  } catch (const gail_vr::ConfigError& e) {
-    ROS_FATAL("%s: %s", ros::this_node::getName().c_str(), e.what());
-    status = 2;
-  } catch (const std::exception& e) {
-    ROS_FATAL("%s: %s", ros::this_node::getName().c_str(), e.what());
-    status = 1;
-  }
+    return trainer.run();
+  });
   // Before the exit's static destructors: ends a service call abandoned at its deadline
   // (call_deadline.h) while roscpp is whole.
   ros::shutdown();

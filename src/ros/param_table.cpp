@@ -113,6 +113,20 @@ int printListing(const ParamListing& listing) {
   return 0;
 }
 
+int runNode(const std::function<int()>& body) {
+  try {
+    return body();
+  } catch (const ParamListing& listing) {
+    return printListing(listing);
+  } catch (const ConfigError& e) {
+    ROS_FATAL("%s: %s", ros::this_node::getName().c_str(), e.what());
+    return 2;
+  } catch (const std::exception& e) {  // e.g. ros::InvalidNameException for a malformed topic name
+    ROS_FATAL("%s: %s", ros::this_node::getName().c_str(), e.what());
+    return 1;
+  }
+}
+
 void ParamTable::finish() {
   bool allow_unknown = false, list = false;
   add("allow_unknown", allow_unknown, ParamRole::Plumbing, "warn of unknown parameters instead of refusing to start");

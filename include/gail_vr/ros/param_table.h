@@ -31,6 +31,9 @@ struct ParamListing {
 bool printNodeHelp(int argc, char** argv, const std::string& usage, const std::function<std::string()>& listing);
 // Prints a ~describe listing under the node's name; returns the node's exit code, 0.
 int printListing(const ParamListing& listing);
+// Every node's exit status (docs/ARCHITECTURE.md §6): body's own status; 0 after a ~describe
+// listing; 2 for a ConfigError (a bad parameter) and 1 for another exception, each logged as fatal.
+int runNode(const std::function<int()>& body);
 
 class ParamTable {
 public:
