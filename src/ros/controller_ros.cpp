@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <sstream>
 #include <stdexcept>
 #include <thread>
 
@@ -116,13 +117,13 @@ ControllerRos::ControllerRos(ros::NodeHandle nh, ros::NodeHandle pnh)
       nh_.subscribe(config_.state_topic, 10, &ControllerRos::onState, this, ros::TransportHints().tcpNoDelay());
   enable_srv_ = pnh_.advertiseService("enable", &ControllerRos::onEnable, this);
 
-  std::string range;
+  std::ostringstream range;
   for (size_t a = 0; a < actuated_.size(); ++a)
-    range += (a ? ", " : "") + actuated_[a] + " [" + std::to_string(low_[a]) + ", " + std::to_string(high_[a]) + "]";
+    range << (a ? ", " : "") << actuated_[a] << " [" << low_[Eigen::Index(a)] << ", " << high_[Eigen::Index(a)] << "]";
   ROS_INFO("%s: policy %s on %s: states %s (joints %s), commands %s (%s: %s) at %.1f Hz, watchdog %.3f s (%s), %s",
            ros::this_node::getName().c_str(), config_.policy.c_str(), config_.model.c_str(),
            config_.state_topic.c_str(), joinNames(joints_).c_str(), config_.command_topic.c_str(),
-           commandFormatName(config_.command_format).c_str(), range.c_str(), config_.rate, config_.state_timeout,
+           commandFormatName(config_.command_format).c_str(), range.str().c_str(), config_.rate, config_.state_timeout,
            timeoutActionName(config_.on_timeout).c_str(),
            enabled_ ? "enabled" : "disabled: zero effort until ~enable is called with true");
 }
@@ -239,7 +240,7 @@ void ControllerRos::publishDiagnostics(double seconds, const std::string& mode) 
   diagnostic_msgs::DiagnosticStatus st;
   st.name = "gail_vr controller " + ros::this_node::getName();
   st.hardware_id = config_.model;
-  st.level = mode == "policy" ? st.OK : mode == "disabled" ? st.OK : st.WARN;
+  st.level = mode == "policy" || mode == "disabled" ? st.OK : st.WARN;  // the watchdog, or no state yet
   st.message = mode;
   auto kv = [&st](const std::string& k, const std::string& v) {
     diagnostic_msgs::KeyValue p;
