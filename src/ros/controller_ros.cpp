@@ -7,12 +7,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <map>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
 
 #include "gail_vr/ros/param_table.h"
+#include "gail_vr/sim/urdf_task.h"
 #include "gail_vr/tools/policy_task.h"
 
 namespace gail_vr {
@@ -98,11 +98,7 @@ ControllerRos::ControllerRos(ros::NodeHandle nh, ros::NodeHandle pnh)
   high_ = info.action_high;
   dt_ = info.dt;
   actuated_ = info.actuator_names;
-  // observation_names: every joint's "<joint>/position", then the same joints' "<joint>/velocity".
-  for (size_t i = 0; i < info.observation_names.size() / 2; ++i) {
-    const std::string& n = info.observation_names[i];
-    joints_.push_back(n.substr(0, n.rfind('/')));
-  }
+  joints_ = urdfObservationJoints(info.observation_names);
   if (config_.rate == 0) config_.rate = 1.0 / dt_;
   if (config_.state_timeout == 0) config_.state_timeout = 3 * dt_;
   enabled_ = config_.start_enabled;
@@ -146,30 +142,41 @@ std::string ControllerRos::readState(const sensor_msgs::JointState& msg, Eigen::
   if (msg.position.size() != n || msg.velocity.size() != n)
     return std::to_string(n) + " names but " + std::to_string(msg.position.size()) + " positions and " +
            std::to_string(msg.velocity.size()) + " velocities (the policy needs a position and a velocity per joint)";
-  std::map<std::string, size_t> index;
-  for (size_t i = 0; i < n; ++i) index[msg.name[i]] = i;
-  std::vector<std::string> missing, extra;
-  for (const std::string& j : joints_)
-    if (!index.count(j)) missing.push_back(j);
-  for (const std::string& name : msg.name)
-    if (std::find(joints_.begin(), joints_.end(), name) == joints_.end()) extra.push_back(name);
-  if (!missing.empty())
+  // Each policy joint's place in the message: a linear search, a robot has a few dozen joints.
+  const size_t nj = joints_.size();
+  std::vector<std::string> missing;
+  index_.resize(nj);
+  for (size_t j = 0; j < nj; ++j) {
+    index_[j] = size_t(std::find(msg.name.begin(), msg.name.end(), joints_[j]) - msg.name.begin());
+    if (index_[j] == n) missing.push_back(joints_[j]);
+  }
+  // The message's other joints: named when a joint is missing, and once when the state is accepted.
+  auto others = [&] {
+    std::vector<std::string> extra;
+    for (const std::string& name : msg.name)
+      if (std::find(joints_.begin(), joints_.end(), name) == joints_.end()) extra.push_back(name);
+    return extra;
+  };
+  if (!missing.empty()) {
+    const std::vector<std::string> extra = others();
     return "joint" + std::string(missing.size() > 1 ? "s " : " ") + joinNames(missing) +
            " of the policy missing (the state has " +
            (extra.empty() ? "no other joints" : joinNames(extra) + " instead") + ": a policy of another robot?)";
-  const size_t nj = joints_.size();
+  }
   obs.resize(Eigen::Index(2 * nj));
   for (size_t j = 0; j < nj; ++j) {
-    const size_t i = index[joints_[j]];
+    const size_t i = index_[j];
     obs[Eigen::Index(j)] = msg.position[i];
     obs[Eigen::Index(nj + j)] = msg.velocity[i];
     if (!std::isfinite(msg.position[i]) || !std::isfinite(msg.velocity[i]))
       return "joint " + joints_[j] + " has " + (std::isfinite(msg.position[i]) ? "velocity " : "position ") +
              std::to_string(std::isfinite(msg.position[i]) ? msg.velocity[i] : msg.position[i]);
   }
-  if (!extra.empty() && !extra_reported_) {
-    ROS_INFO("%s: the states' joints %s are not the policy's: ignored", ros::this_node::getName().c_str(),
-             joinNames(extra).c_str());
+  if (!extra_reported_) {
+    const std::vector<std::string> extra = others();
+    if (!extra.empty())
+      ROS_INFO("%s: the states' joints %s are not the policy's: ignored", ros::this_node::getName().c_str(),
+               joinNames(extra).c_str());
     extra_reported_ = true;
   }
   return "";

@@ -49,6 +49,23 @@ void stepBatchToMsg(const StepResult& batch, uint64_t session, uint64_t seq, int
   msg.diverged.assign(batch.diverged.begin(), batch.diverged.end());
 }
 
+void resetToMsg(const Eigen::MatrixXd& obs, uint64_t session, gail_vr::StepBatch& msg) {
+  const size_t n = size_t(obs.cols());
+  msg.session = session;
+  msg.seq = 0;
+  msg.first_env = 0;
+  msg.error = false;
+  msg.error_message.clear();
+  msg.num_envs = uint32_t(n);
+  msg.obs_dim = uint32_t(obs.rows());
+  msg.obs.assign(obs.data(), obs.data() + obs.size());
+  msg.reward.assign(n, 0.0);
+  msg.terminated.assign(n, false);
+  msg.truncated.assign(n, false);
+  msg.final_obs = msg.obs;
+  msg.diverged.clear();
+}
+
 void errorToMsg(uint64_t session, uint64_t seq, const std::string& reason, int first_env, int num_envs, int obs_dim,
                 gail_vr::StepBatch& msg) {
   msg.session = session;

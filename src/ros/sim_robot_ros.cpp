@@ -5,6 +5,7 @@
 #include <thread>
 
 #include "gail_vr/ros/sim_conversions.h"
+#include "gail_vr/sim/urdf_task.h"
 
 namespace gail_vr {
 
@@ -29,11 +30,7 @@ SimRobotRos::SimRobotRos(ros::NodeHandle nh, ros::NodeHandle pnh, const Simulato
   if (info.observation_names.empty())
     throw ConfigError(paramLabel("command_topic") + " (robot mode) needs a robot whose observation is its joints' " +
                       "positions and velocities (task urdf); task " + info.task + "'s is not");
-  // observation_names: every joint's "<joint>/position", then the same joints' "<joint>/velocity".
-  for (int i = 0; i < info.obs_dim / 2; ++i) {
-    const std::string& n = info.observation_names[size_t(i)];
-    state_msg_.name.push_back(n.substr(0, n.rfind('/')));
-  }
+  state_msg_.name = urdfObservationJoints(info.observation_names);
   state_pub_ = nh_.advertise<sensor_msgs::JointState>("joint_states", 100);
   command_sub_ =
       nh_.subscribe(config_.node.command_topic, 10, &SimRobotRos::onCommand, this, ros::TransportHints().tcpNoDelay());
@@ -78,13 +75,7 @@ bool SimRobotRos::onReset(gail_vr::Reset::Request& req, gail_vr::Reset::Response
     reply = reset_->reply.get_future();
   }
   if (reply.wait_for(std::chrono::duration<double>(kResetTimeout)) != std::future_status::ready) return false;
-  StepResult batch;
-  batch.obs = reply.get();
-  batch.final_obs = batch.obs;
-  batch.reward.setZero(1);
-  batch.terminated.assign(1, 0);
-  batch.truncated.assign(1, 0);
-  stepBatchToMsg(batch, 0, 0, 0, res.batch);
+  resetToMsg(reply.get(), 0, res.batch);
   res.batch.header.stamp = ros::Time::now();
   return true;
 }

@@ -274,15 +274,8 @@ void SimulatorRos::doReset(Request& r) {
   const uint64_t previous = session_;
   do session_ = (uint64_t(session_rng_()) << 32) ^ session_rng_();
   while (session_ == 0 || session_ == previous);
-  const int n = env_->numEnvs();
-  batch_.obs = obs_;
-  batch_.final_obs = obs_;
-  batch_.reward.setZero(n);
-  batch_.terminated.assign(size_t(n), 0);
-  batch_.truncated.assign(size_t(n), 0);
-  batch_.diverged.clear();
   ++ticks_;
-  stepBatchToMsg(batch_, session_, 0, 0, msg_);
+  resetToMsg(obs_, session_, msg_);
   msg_.header.stamp = stamp();
   r.reply->set_value(msg_);
   publishSideOutputs(true);

@@ -298,4 +298,11 @@ std::vector<std::string> urdfObservationNames(const mjModel* m) {
   return names;
 }
 
+std::vector<std::string> urdfObservationJoints(const std::vector<std::string>& observation_names) {
+  std::vector<std::string> joints;
+  for (size_t i = 0; i < observation_names.size() / 2; ++i)
+    joints.push_back(observation_names[i].substr(0, observation_names[i].rfind('/')));
+  return joints;
+}
+
 }  // namespace gail_vr

@@ -32,10 +32,11 @@ from std_srvs.srv import SetBool
 COMMAND = "/joint_group_effort_controller/command"
 
 
-def bag_states(path):
-    """The first episode's JointStates of a joint_state demonstration bag, in the bag's order."""
+def bag_states(path, count=200):
+    """The first `count` JointStates of a joint_state demonstration bag (200: its first episode), in
+    the bag's order."""
     with rosbag.Bag(path) as bag:
-        return [m for _, m, _ in bag.read_messages(topics=["/joint_states"])][:200]
+        return [m for _, m, _ in bag.read_messages(topics=["/joint_states"])][:count]
 
 
 def observation(state):

@@ -16,6 +16,7 @@ import pytest
 
 package_dir = os.path.dirname(os.path.dirname(os.path.dirname(os.path.realpath(__file__))))
 from gail_vr_study.runner import free_port, ros_env
+from controller_probe import bag_states  # the fake robot's own reading of the bag
 
 ARM = os.path.join(package_dir, "test", "urdf", "gripper_arm.urdf")
 PROBE = os.path.join(package_dir, "test", "python", "controller_probe.py")
@@ -246,7 +247,7 @@ def test_the_simulator_as_the_robot_closes_the_loop_and_reproduces_the_tracking_
         logs = [p.communicate(timeout=30)[0] for p in (node, sim)]
     assert code == 0, out[-3000:] + "".join(log[-2000:] for log in logs)
     closed = np.array(json.loads(out.strip().splitlines()[-1])["episodes"])  # (2, 200, 4)
-    reference = np.array([s.position for s in bag_positions(robot["bag"])]).reshape(2, 200, -1)
+    reference = np.array([s.position for s in bag_states(robot["bag"], 400)]).reshape(2, 200, -1)
     error = float(np.sqrt(((closed - reference) ** 2).mean()))
     print(f"closed loop {error:.4f} rad, lock-step {lockstep:.4f} rad, zero torque {zero:.4f} rad")
     assert error < 0.08 and error / zero < 0.15, (error, lockstep, zero)
@@ -289,9 +290,3 @@ def test_deploy_md_commands_run_the_policy_on_the_simulated_robot(robot):
         logs = [p.communicate(timeout=60)[0] for p in launches]
     assert "robot mode: task urdf" in logs[0], logs[0][-3000:]
     assert "enabled: policy commands" in logs[1], logs[1][-3000:]
-
-
-def bag_positions(bag):
-    import rosbag
-    with rosbag.Bag(bag) as b:
-        return [m for _, m, _ in b.read_messages(topics=["/joint_states"])]

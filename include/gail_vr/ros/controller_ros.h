@@ -41,6 +41,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -120,6 +121,7 @@ private:
   ros::Time last_stamp_;
   int64_t refused_ = 0;
   std::string last_refusal_;
+  std::vector<size_t> index_;  // readState's: each policy joint's place in the message
   bool extra_reported_ = false;
   std::atomic<bool> enabled_{false};
 

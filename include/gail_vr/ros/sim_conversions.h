@@ -28,6 +28,10 @@ void actionsToMsg(const Eigen::MatrixXd& actions, uint64_t session, uint64_t seq
 // capacity; header untouched).
 void stepBatchToMsg(const StepResult& batch, uint64_t session, uint64_t seq, int first_env, gail_vr::StepBatch& msg);
 
+// The observations (obs_dim x n) of envs [0, n) just reset -> msg: seq 0, reward 0, no episode
+// ended, final_obs = obs (reuses the message's capacity; header untouched).
+void resetToMsg(const Eigen::MatrixXd& obs, uint64_t session, gail_vr::StepBatch& msg);
+
 // A rejected batch: error = true, the seq, the reason, the range and dimensions, empty arrays.
 void errorToMsg(uint64_t session, uint64_t seq, const std::string& reason, int first_env, int num_envs, int obs_dim,
                 gail_vr::StepBatch& msg);

@@ -85,5 +85,7 @@ private:
 // "<joint>/position" for qpos, then "<joint>/velocity" for qvel (hinge and slide joints only,
 // which is all a URDF yields).
 std::vector<std::string> urdfObservationNames(const mjModel* m);
+// The joints of that observation, in its order: the joint of each "<joint>/position" name.
+std::vector<std::string> urdfObservationJoints(const std::vector<std::string>& observation_names);
 
 }  // namespace gail_vr
