@@ -56,33 +56,86 @@ def launch_command(run, out, threads, port):
             f"params:={os.path.join(out, 'params.yaml')}"] + ([f"demos:={run.demos_bag}"] if run.demos_bag else [])
 
 
+def identity(run):
+    """What makes a run this run: a directory whose interrupted session recorded the same may be
+    resumed; any other is cleared."""
+    return {"task": run.task, "variant": run.variant, "algorithm": run.algo, "seed": run.seed, "demos": run.demos,
+            "demos_bag": run.demos_bag, "subsample": run.subsample, "num_envs": run.num_envs,
+            "total_env_steps": run.steps, "params": run.params}
+
+
+ATTEMPTS = "attempts.json"  # the run's identity and each session's wall seconds, written as they start and end
+
+
+def resumable_attempts(run, out):
+    """The earlier sessions of an interrupted run of this identity that left a checkpoint to go on
+    from, or None (no directory, a finished run whose result is gone, another run, no checkpoint)."""
+    try:
+        with open(os.path.join(out, ATTEMPTS)) as f:
+            record = json.load(f)
+    except (OSError, ValueError):
+        return None
+    if record.get("identity") != identity(run) or os.path.exists(os.path.join(out, "run.json")) \
+            or not os.path.isfile(os.path.join(out, "checkpoint.ck")):
+        return None
+    return record["attempts"]
+
+
+def write_attempts(run, out, attempts):
+    tmp = os.path.join(out, ATTEMPTS + ".tmp")
+    with open(tmp, "w") as f:
+        json.dump({"identity": identity(run), "attempts": attempts}, f, indent=1)
+    os.replace(tmp, os.path.join(out, ATTEMPTS))
+
+
 def execute(run, root, threads):
-    """Trains the run from scratch (a half-finished directory is cleared) and returns its wall
-    seconds; raises RuntimeError naming the log when no result was written."""
+    """Trains the run and returns its wall seconds (over every session it took). A run interrupted
+    after a checkpoint (a killed study, a machine gone) resumes from it, bit for bit the run it
+    would have been; any other directory of the run is cleared and the run starts afresh. Raises
+    RuntimeError naming the log when no result was written."""
     out = run.directory(root)
     if run.demos_bag and not os.path.isfile(run.demos_bag):
         raise RuntimeError(f"run {run.key}: its demonstrations {run.demos_bag} do not exist")
-    if os.path.isdir(out):
-        shutil.rmtree(out)
-    os.makedirs(out)
-    params = dict(run.params)
-    params.setdefault("plots", False)  # the study draws its own figures
-    with open(os.path.join(out, "params.yaml"), "w") as f:
-        yaml.safe_dump(params, f)
+    attempts = resumable_attempts(run, out)
+    resume = attempts is not None
+    if resume:
+        # The session that was interrupted recorded no end: its time counts to its last checkpoint
+        # (what it ran past it is run again).
+        last = attempts[-1]
+        if last["wall_seconds"] is None:
+            last["wall_seconds"] = max(0.0, os.path.getmtime(os.path.join(out, "checkpoint.ck")) - last["started"])
+            last["interrupted"] = True
+    else:
+        attempts = []
+        if os.path.isdir(out):
+            shutil.rmtree(out)
+        os.makedirs(out)
+        params = dict(run.params)
+        params.setdefault("plots", False)  # the study draws its own figures
+        with open(os.path.join(out, "params.yaml"), "w") as f:
+            yaml.safe_dump(params, f)
     port = free_port()
     env = ros_env(port, os.path.join(out, "ros_log"))
-    cmd = launch_command(run, out, threads, port)
+    cmd = launch_command(run, out, threads, port) + (["resume:=true"] if resume else [])
+    attempts.append({"resumed": resume, "started": time.time(), "wall_seconds": None})
+    write_attempts(run, out, attempts)
     start = time.monotonic()
     log_path = os.path.join(out, "train.log")
-    with open(log_path, "w") as log:
+    with open(log_path, "a" if resume else "w") as log:
+        if resume:
+            log.write(f"\n==== study: session {len(attempts)} of this run, resumed from its checkpoint ====\n")
+            log.flush()
         code = subprocess.run(cmd, stdout=log, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL, env=env).returncode
-    seconds = time.monotonic() - start
+    attempts[-1]["wall_seconds"] = time.monotonic() - start
+    write_attempts(run, out, attempts)
     if code != 0:
-        raise RuntimeError(f"run {run.key} failed: the session exited with status {code} (see {log_path})")
+        hint = f"; delete {out} to start the run afresh" if resume else ""
+        raise RuntimeError(f"run {run.key} failed: the session exited with status {code} (see {log_path}{hint})")
     if not os.path.exists(os.path.join(out, "result.txt")):
         raise RuntimeError(f"run {run.key} ended without a result (see {log_path})")
+    seconds = sum(a["wall_seconds"] or 0.0 for a in attempts)
     with open(os.path.join(out, "run.json"), "w") as f:
         json.dump({"task": run.task, "variant": run.variant, "algorithm": run.algo, "seed": run.seed,
                    "demos": run.demos, "demos_bag": run.demos_bag, "total_env_steps": run.steps, "params": run.params,
-                   "threads": threads, "wall_seconds": seconds, "command": cmd}, f, indent=1)
+                   "threads": threads, "wall_seconds": seconds, "sessions": len(attempts), "command": cmd}, f, indent=1)
     return seconds

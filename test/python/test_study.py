@@ -3,12 +3,14 @@
 also with a run known only from an earlier aggregate's runs.csv."""
 
 import csv
+import json
 import math
 import os
 import shutil
 import statistics
 import subprocess
 import sys
+import time
 
 import numpy as np
 import pytest
@@ -216,3 +218,62 @@ def test_tiny_study_runs_resumes_prints_commands_aggregates_and_merges(tmp_path)
     refused = run_study(tmp_path, "--aggregate", "--merge", str(bad))
     assert refused.returncode == 2
     assert "bad.csv: not a study's runs.csv, it has no column variant" in refused.stderr
+
+
+def test_only_an_interrupted_run_of_the_same_identity_with_a_checkpoint_is_resumable(tmp_path):
+    study = tmp_path / "one.yaml"
+    study.write_text("tasks: [hopper]\nalgorithms: [dac]\nseeds: [1]\nsteps: 4096\n")
+    _, (run,), _ = spec.load(str(study), package_dir)
+    out = str(tmp_path / "run")
+    assert runner.resumable_attempts(run, out) is None  # no directory
+    os.makedirs(out)
+    interrupted = [{"resumed": False, "started": 0.0, "wall_seconds": None}]
+    runner.write_attempts(run, out, interrupted)
+    assert runner.resumable_attempts(run, out) is None  # killed before its first checkpoint
+    open(os.path.join(out, "checkpoint.ck"), "w").close()
+    assert runner.resumable_attempts(run, out) == interrupted
+    other = spec.Run(run.study, run.task, run.variant, run.algo, run.seed, run.demos, 8192, run.params,
+                     run.subsample, run.num_envs)
+    assert runner.resumable_attempts(other, out) is None  # the study file now asks for another budget
+    open(os.path.join(out, "run.json"), "w").close()
+    assert runner.resumable_attempts(run, out) is None  # a finished run whose result was deleted
+
+
+def test_a_killed_run_resumes_from_its_checkpoint_bit_for_bit(tmp_path):
+    # 8 iterations of 2048 env steps, a checkpoint after each; the study is killed (SIGKILL, every
+    # process of it, as when a machine goes) after its third, and run again.
+    study = tmp_path / "resume.yaml"
+    study.write_text("tasks: [inverted_pendulum]\nalgorithms: [gail]\nseeds: [1]\ndemos: 2\nsteps: 16384\n"
+                     "params: {eval_episodes: 4, checkpoint_every: 1}\n")
+    straight, killed = tmp_path / "straight", tmp_path / "killed"
+
+    def study_cmd(root):
+        return [sys.executable, STUDY, str(study), "--root", str(root)]
+
+    done = subprocess.run(study_cmd(straight), capture_output=True, text=True, timeout=600)
+    assert done.returncode == 0, done.stdout + done.stderr
+    run_dir = lambda root: root / "resume" / "inverted_pendulum" / "default" / "gail" / "1"
+    proc = subprocess.Popen(study_cmd(killed), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    progress = run_dir(killed) / "progress.csv"
+    deadline = time.monotonic() + 300
+    while not (progress.exists() and len(progress.read_text().splitlines()) >= 4):  # the header and 3 rows
+        assert proc.poll() is None and time.monotonic() < deadline, "the run ended before it could be killed"
+        time.sleep(0.05)
+    subprocess.run(["pkill", "-KILL", "-f", str(killed)])  # the study, roslaunch, the master and the trainer
+    proc.wait(timeout=30)
+    rows_at_kill = len(progress.read_text().splitlines()) - 1
+    assert 3 <= rows_at_kill < 8 and not (run_dir(killed) / "result.txt").exists()
+
+    again = subprocess.run(study_cmd(killed), capture_output=True, text=True, timeout=600)
+    assert again.returncode == 0, again.stdout + again.stderr
+    assert "1 runs, 0 done, 1 to run (1 resumed from a checkpoint)" in again.stdout
+    log = (run_dir(killed) / "train.log").read_text()
+    assert "session 2 of this run, resumed from its checkpoint" in log and "resumed from" in log.split("session 2")[1]
+    assert without_wall_clock(progress) == without_wall_clock(run_dir(straight) / "progress.csv")
+    result = lambda root: (run_dir(root) / "result.txt").read_text().splitlines()[:2]
+    assert result(killed) == result(straight)
+    attempts = json.load(open(run_dir(killed) / "attempts.json"))["attempts"]
+    assert [(a["resumed"], a.get("interrupted", False)) for a in attempts] == [(False, True), (True, False)]
+    assert all(a["wall_seconds"] > 0 for a in attempts)
+    record = json.load(open(run_dir(killed) / "run.json"))
+    assert record["sessions"] == 2 and record["wall_seconds"] == pytest.approx(sum(a["wall_seconds"] for a in attempts))
