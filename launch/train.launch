@@ -7,7 +7,7 @@
   <!-- roslaunch's ros-args listing of these arguments calls those with an empty default "required":
        they are optional. -->
   <arg name="task" default="hopper" doc="MuJoCo task (config/tasks/TASK.yaml), or urdf with urdf:="/>
-  <arg name="algo" default="gail_vr" doc="gail_vr | gail | gail_gp | wgail | mgail | airl | dagger | bc | ppo | sac | td3 | dac"/>
+  <arg name="algo" default="gail_vr" doc="gail_vr | gail | gail_gp | wgail | mgail | mgail_replay | airl | dagger | bc | ppo | sac | td3 | dac"/>
   <arg name="seed" default="0" doc="seed of the trainer, the simulator and the demonstrations' selection"/>
   <arg name="demos" default="$(find gail_vr)/data/demos/$(arg task).bag" doc="the demonstration bag (file and live modes)"/>
   <!-- Where the demonstrations come from:

@@ -24,7 +24,7 @@
        one each), so a node steps its group while the trainer computes another group's actions:
        the round trip hides behind the physics (docs/BENCHMARKS.md). -->
   <arg name="task" default="hopper"/>
-  <arg name="algo" default="gail_vr"/>          <!-- gail_vr | gail | gail_gp | wgail | mgail | airl | dagger | bc | ppo | sac | td3 | dac -->
+  <arg name="algo" default="gail_vr"/>          <!-- gail_vr | gail | gail_gp | wgail | mgail | mgail_replay | airl | dagger | bc | ppo | sac | td3 | dac -->
   <arg name="seed" default="0"/>                <!-- trainer seed; simulator k gets seed + 1000 k -->
   <arg name="demos" default="$(find gail_vr)/data/demos/$(arg task).bag"/>
   <arg name="num_trajectories" default="0"/>   <!-- 0: every episode of the bag -->

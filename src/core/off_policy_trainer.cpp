@@ -91,6 +91,7 @@ OffPolicyTrainer::OffPolicyTrainer(const TrainerConfig& config, VecEnv& env, con
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(std::string("replay.size: ") + e.what());
   }
+  learner_->attach(replay_, N);
   obs_norm_ = RunningNormalizer(od, config_.obs_clip);
   obs_norm_.setFrozen(true);
   policy_ = learner_->exportPolicy();

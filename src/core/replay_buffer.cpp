@@ -81,6 +81,40 @@ void ReplayBuffer::sample(int batch, Rng& rng, ReplayBatch& out) const {
   }
 }
 
+void ReplayBuffer::sampleChunks(int chunks, int horizon, int stride, Rng& rng, std::vector<ReplayBatch>& steps,
+                                std::vector<Eigen::VectorXf>& valid) const {
+  if (size_ == 0) throw std::logic_error("ReplayBuffer::sampleChunks: the buffer is empty");
+  steps.resize(size_t(horizon));
+  valid.resize(size_t(horizon));
+  for (int k = 0; k < horizon; ++k) {
+    ReplayBatch& b = steps[size_t(k)];
+    b.obs.setZero(obs_.rows(), chunks);
+    b.next_obs.setZero(obs_.rows(), chunks);
+    b.actions.setZero(actions_.rows(), chunks);
+    b.rewards.setZero(chunks);
+    b.terminated.setZero(chunks);
+    b.truncated.setZero(chunks);
+    valid[size_t(k)].setZero(chunks);
+  }
+  const int64_t oldest = size_ < capacity_ ? 0 : next_;  // where the ring's order starts
+  for (int c = 0; c < chunks; ++c) {
+    const int64_t start = int64_t(rng.below(uint64_t(size_)));
+    const int64_t age = (start - oldest + capacity_) % capacity_;  // 0: the oldest stored
+    for (int k = 0; k < horizon && age + int64_t(k) * stride < size_; ++k) {
+      const Eigen::Index i = Eigen::Index((start + int64_t(k) * stride) % capacity_);
+      ReplayBatch& b = steps[size_t(k)];
+      b.obs.col(c) = obs_.col(i);
+      b.next_obs.col(c) = next_obs_.col(i);
+      b.actions.col(c) = actions_.col(i);
+      b.rewards[c] = rewards_[i];
+      b.terminated[c] = terminated_[i];
+      b.truncated[c] = truncated_[i];
+      valid[size_t(k)][c] = 1.0f;
+      if (terminated_[i] > 0.5f || truncated_[i] > 0.5f) break;
+    }
+  }
+}
+
 void ReplayBuffer::save(Checkpoint& ck) const {
   ck.putInt("replay.capacity", capacity_);
   ck.putInt("replay.size", size_);

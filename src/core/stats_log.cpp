@@ -75,7 +75,9 @@ std::string progressLine(const IterationStats& s, int64_t total_env_steps, doubl
   char* rest = buf + n;
   const size_t room = sizeof buf - size_t(n);
   const AlgorithmRecipe& recipe = findAlgorithm(algorithm);
-  if (recipe.offPolicy() && recipe.adversarial)
+  if (recipe.offPolicy() && recipe.adversarial && !recipe.learns_from_rewards)  // mgail_replay: no critic
+    std::snprintf(rest, room, "d_loss %7.4f | model loss %8.4g", s.d_loss, s.model_loss);
+  else if (recipe.offPolicy() && recipe.adversarial)
     std::snprintf(rest, room, "q %8.2f | d_loss %7.4f | adv var %9.4g", 0.5 * (s.off.q1 + s.off.q2), s.d_loss,
                   s.advantage_variance);
   else if (recipe.offPolicy())

@@ -66,8 +66,8 @@ void TrainerConfig::validate() const {
   require(algorithm == "ppo" || reward_checkpoint.empty(),
           "reward_checkpoint is ppo's (it trains on a learned reward instead of the environment's)");
   require(mgail.horizon > 0 && mgail.epochs > 0 && mgail.minibatches > 0 && mgail.model_epochs > 0 &&
-              mgail.model_minibatches > 0,
-          "mgail.horizon, epochs, minibatches, model_epochs and model_minibatches must be > 0");
+              mgail.model_minibatches > 0 && mgail.chunks > 0,
+          "mgail.horizon, epochs, minibatches, model_epochs, model_minibatches and chunks must be > 0");
   for (int h : mgail.model_hidden) require(h > 0, "mgail.model_hidden sizes must be > 0");
   require(dagger.beta_decay >= 0 && dagger.beta_decay <= 1, "dagger.beta_decay must be in [0, 1]");
   require(dagger.updates > 0, "dagger.updates must be > 0");

@@ -111,16 +111,20 @@ TrainerRosConfig readTrainerTable(ParamTable& t, const ros::NodeHandle* pnh) {
   t.add("mgail/horizon", c.mgail.horizon, 1, 1 << 20, L, "mgail: steps backpropagated through the model");
   t.add("mgail/epochs", c.mgail.epochs, 1, 1000, L, "mgail: policy epochs per iteration");
   t.add("mgail/minibatches", c.mgail.minibatches, 1, 1 << 20, L, "mgail: policy minibatches per epoch");
+  t.add("mgail/chunks", c.mgail.chunks, 1, 1 << 20, L,
+        "mgail_replay: runs of mgail/horizon replayed steps in each update's policy step");
   t.add("dagger/beta_decay", c.dagger.beta_decay, 0, 1, L, "dagger: the expert acts at beta_decay^(i-1) of the steps");
   t.add("dagger/updates", c.dagger.updates, 1, 1 << 24, L, "dagger: behaviour-cloning steps per iteration");
   t.add("dagger/keep_every", c.dagger.keep_every, 1, 1 << 20, L, "dagger: every k-th visited step joins the data");
-  t.add("replay/size", c.replay.size, 1, int64_t(1) << 32, L, "sac, td3, dac: transitions the replay buffer keeps");
+  t.add("replay/size", c.replay.size, 1, int64_t(1) << 32, L,
+        "sac, td3, dac, mgail_replay: transitions the replay buffer keeps");
   t.add("replay/learning_starts", c.replay.learning_starts, 0, int64_t(1) << 40, L,
-        "sac, td3, dac: env steps of uniform random actions before the first update");
-  t.add("replay/batch_size", c.replay.batch_size, 1, 1 << 20, L, "sac, td3, dac: transitions per update");
-  t.add("replay/updates_per_step", c.replay.updates_per_step, 1, 1000, L, "sac, td3, dac: updates per env step");
+        "sac, td3, dac, mgail_replay: env steps of uniform random actions before the first update");
+  t.add("replay/batch_size", c.replay.batch_size, 1, 1 << 20, L, "sac, td3, dac, mgail_replay: transitions per update");
+  t.add("replay/updates_per_step", c.replay.updates_per_step, 1, 1000, L,
+        "sac, td3, dac, mgail_replay: updates per env step");
   t.add("replay/save", c.replay.save, L,
-        "sac, td3, dac: checkpoints hold the buffer (false: a resume restarts it empty)");
+        "sac, td3, dac, mgail_replay: checkpoints hold the buffer (false: a resume restarts it empty)");
   t.add("dac/learner", c.dac.learner, L, "dac: the off-policy learner under the discriminator, sac | td3");
   t.add("absorbing", c.absorbing, L,
         "gail, gail_vr, gail_gp, wgail, dac: terminated episodes go on in an absorbing state the discriminator judges");

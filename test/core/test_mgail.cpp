@@ -3,11 +3,17 @@
 #include <cmath>
 #include <limits>
 
+#include "gail_vr/core/algorithm.h"
 #include "gail_vr/core/mgail.h"
+#include "gail_vr/core/off_policy_trainer.h"
+#include "gail_vr/core/trainer.h"
 #include "gradient_check.h"
+#include "point_mass_env.h"
 
 using namespace gail_vr;
+using gail_vr::testing::expertDemos;
 using gail_vr::testing::numericalGradient;
+using gail_vr::testing::PointMassEnv;
 using gail_vr::testing::randomMatrix;
 using gail_vr::testing::relativeError;
 
@@ -126,6 +132,94 @@ TEST(Mgail, BackpropagationThroughTheModelMatchesFiniteDifferences) {
   // The discriminator's and the model's gradients are left clean for their own updates.
   EXPECT_EQ(disc.net().grad().norm(), 0.0);
   EXPECT_EQ(model.net().grad().norm(), 0.0);
+}
+
+TrainerConfig smallMgailReplay(int64_t steps) {
+  TrainerConfig c = defaultConfig("mgail_replay");
+  c.total_env_steps = steps;
+  c.num_steps = 250;
+  c.replay.learning_starts = 1000;
+  c.replay.batch_size = 64;
+  c.mgail.model_hidden = {32, 32};
+  c.mgail.horizon = 8;
+  c.mgail.chunks = 8;
+  c.discriminator.hidden = {32, 32};
+  return c;
+}
+
+// MGAIL in the replay loop learns the point mass from 10 PD-expert episodes (expert about 47,
+// random about 14).
+TEST(MgailReplay, LearnsThePointMassFromTheExpert) {
+  const Demonstrations demos = expertDemos(10, 5);
+  TrainerConfig c = smallMgailReplay(10000);
+  PointMassEnv env(2, 1);
+  OffPolicyTrainer t(c, env, &demos, 1);
+  IterationStats last;
+  t.train([&](const IterationStats& s) { last = s; });
+  PointMassEnv eval_env(8, 97);
+  Rng rng(97);
+  const std::vector<double> r = evaluatePolicy(t.policy(), t.obsNormalizer(), eval_env, 16, true, rng);
+  double ret = 0;
+  for (double v : r) ret += v / double(r.size());
+  std::printf(
+      "mgail_replay point mass: return %.2f (expert %.2f), d_loss %.3f, accuracies %.2f %.2f, model loss %.2e\n", ret,
+      demos.meanReturn(), last.d_loss, last.disc_expert_accuracy, last.disc_policy_accuracy, last.model_loss);
+  EXPECT_GT(ret, 40.0);
+  EXPECT_GT(last.d_loss, 0.0);
+  EXPECT_LT(last.model_loss, 0.05);
+}
+
+// The same seed gives the same checkpoint; a resumed run continues it bit for bit (policy, model
+// and discriminator with their optimizers, and the buffer, are in the checkpoint).
+TEST(MgailReplay, ResumeContinuesBitForBit) {
+  const Demonstrations demos = expertDemos(4, 5);
+  TrainerConfig c = smallMgailReplay(3000);
+  auto trained = [&](int64_t steps, uint64_t env_seed, uint64_t seed, const Checkpoint* from) {
+    c.total_env_steps = steps;
+    PointMassEnv env(2, env_seed);
+    OffPolicyTrainer t(c, env, &demos, seed);
+    if (from) t.load(*from);
+    t.train(nullptr);
+    Checkpoint ck;
+    t.save(ck);
+    return ck;
+  };
+  const Checkpoint at_end = trained(3000, 3, 9, nullptr);
+  const Checkpoint half = trained(2000, 3, 9, nullptr);
+  const Checkpoint resumed_end = trained(3000, 77, 1234, &half);
+  for (const std::string name : {"mgail.policy", "mgail.policy_opt.m", "mgail.model", "mgail.model_opt.v", "disc",
+                                 "disc_opt.m", "replay.obs", "policy"}) {
+    ASSERT_TRUE(at_end.has(name)) << name;
+    EXPECT_EQ(at_end.get(name, -1), resumed_end.get(name, -1)) << name;
+  }
+  EXPECT_NE(half.get("mgail.policy", -1), at_end.get("mgail.policy", -1));
+}
+
+TEST(MgailReplay, BadSettingsAreRefusedByName) {
+  const Demonstrations demos = expertDemos(2, 5);
+  auto refusal = [&](const TrainerConfig& c, const Demonstrations* d) -> std::string {
+    PointMassEnv env(1, 1);
+    try {
+      OffPolicyTrainer t(c, env, d, 1);
+    } catch (const std::invalid_argument& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  auto expectRefusal = [&](const TrainerConfig& c, const Demonstrations* d, const std::string& words) {
+    const std::string what = refusal(c, d);
+    EXPECT_NE(what.find(words), std::string::npos) << what;
+  };
+  expectRefusal(smallMgailReplay(1000), nullptr, "mgail_replay needs demonstrations");
+  TrainerConfig c = smallMgailReplay(1000);
+  c.vr_lambda = 0.1;
+  expectRefusal(c, &demos, "vr_lambda must be 0");
+  c = smallMgailReplay(1000);
+  c.absorbing = true;
+  expectRefusal(c, &demos, "absorbing must be false for mgail_replay");
+  c = smallMgailReplay(1000);
+  c.mgail.chunks = 0;
+  expectRefusal(c, &demos, "chunks must be > 0");
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
-// The replay buffer: ring order, separate terminated/truncated flags, seeded sampling, memory
-// refusal, and a checkpoint round trip that resumes bit for bit.
+// The replay buffer: ring order, separate terminated/truncated flags, seeded sampling, chunks of
+// one env's consecutive steps, memory refusal, and a checkpoint round trip that resumes bit for bit.
 #include <gtest/gtest.h>
 
 #include <functional>
@@ -52,6 +52,44 @@ TEST(ReplayBuffer, KeepsTheLastCapacityTransitionsWithTheirFlags) {
     EXPECT_EQ(b.truncated[i], k % 5 == 0 && k % 3 != 0 ? 1.0f : 0.0f) << "terminated wins over truncated";
   }
   for (int k = 5; k < 15; ++k) EXPECT_GT(seen[size_t(k)], 140) << "uniform: ~200 each";
+}
+
+// Two envs interleaved (stride 2): a chunk from transition k holds k, k + 2, k + 4, ... and ends
+// after a terminated (k % 3 == 0) or truncated (k % 5 == 0) one and at the newest stored (14).
+TEST(ReplayBuffer, ChunksFollowOneEnvAndEndWithItsEpisodeOrTheNewestTransition) {
+  ReplayBuffer rb(10, 2, 1);
+  addNumbered(rb, 0, 15);  // 5..14 kept, the ring wrapped
+  Rng rng(3);
+  std::vector<ReplayBatch> steps;
+  std::vector<Eigen::VectorXf> valid;
+  const int C = 500, H = 4;
+  rb.sampleChunks(C, H, 2, rng, steps, valid);
+  ASSERT_EQ(steps.size(), size_t(H));
+  std::vector<int> lengths(H + 1, 0);
+  for (int c = 0; c < C; ++c) {
+    const int first = int(steps[0].rewards[c]);
+    ASSERT_GE(first, 5);
+    ASSERT_LE(first, 14);
+    int expected = 1;  // the chunk's length, by the rule above
+    for (int k = first; expected < H && k % 3 != 0 && k % 5 != 0 && k + 2 <= 14; k += 2) ++expected;
+    for (int j = 0; j < H; ++j) {
+      const bool in = j < expected;
+      ASSERT_EQ(valid[size_t(j)][c], in ? 1.0f : 0.0f) << "chunk from " << first << ", step " << j;
+      const int k = first + 2 * j;
+      EXPECT_EQ(steps[size_t(j)].rewards[c], in ? float(k) : 0.0f);
+      EXPECT_EQ(steps[size_t(j)].obs(1, c), in ? float(-k) : 0.0f);
+      EXPECT_EQ(steps[size_t(j)].next_obs(0, c), in ? float(k + 1) : 0.0f);
+      EXPECT_EQ(steps[size_t(j)].actions(0, c), in ? float(k / 10.0) : 0.0f);
+    }
+    ++lengths[size_t(expected)];
+  }
+  // Length 2: 7 -> 9 (terminated), 8 -> 10 across the ring's wrap (truncated), 11 -> 13 (the
+  // newest is 14); the others are cut at once. No chunk from these flags is longer.
+  EXPECT_GT(lengths[1], 0);
+  EXPECT_GT(lengths[2], 0);
+  EXPECT_EQ(lengths[1] + lengths[2], C);
+  ReplayBuffer empty(4, 2, 1);
+  EXPECT_THROW(empty.sampleChunks(1, 2, 1, rng, steps, valid), std::logic_error);
 }
 
 TEST(ReplayBuffer, SamplingIsSeededAndACheckpointResumesBitForBit) {

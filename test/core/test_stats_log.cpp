@@ -81,4 +81,7 @@ TEST(StatsLog, ProgressLineShowsProgressReturnAndTheDiscriminator) {
   EXPECT_NE(progressLine(s, 100000, 5000, "dagger").find("| bc nll  -1.2500"), std::string::npos);
   EXPECT_NE(progressLine(s, 100000, 5000, "ppo").find("| value loss     0.75 | adv var       2.5"), std::string::npos);
   EXPECT_NE(progressLine(s, 100000, 5000, "sac").find("| q    11.00 | critic loss      0.5"), std::string::npos);
+  s.model_loss = 0.0025;
+  EXPECT_NE(progressLine(s, 100000, 5000, "mgail_replay").find("| d_loss  0.5000 | model loss   0.0025"),
+            std::string::npos);
 }

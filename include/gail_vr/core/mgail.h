@@ -9,6 +9,7 @@
 //                       s_{k+1} = f(s_k, a_k) + [s_{k+1} - f(s_k, a_k)]_held: the values are the
 //                       real states, the derivatives the model's (the paper's correction)
 //   MgailUpdater        both each iteration, on the GAIL discriminator of the AdversarialReward
+// mgail_replay (src/core/algorithms/mgail_replay.cpp) takes the model and the loss to the replay loop.
 // log D = -softplus(-logit), the non-saturating score: gail's reward -log(1 - D) has slope D, which
 // vanishes where the discriminator is sure a pair is the policy's, and a pathwise gradient needs
 // the slope (inverted_pendulum seed 1: 0.009 with -log(1 - D), 0.035 with log D; the point mass

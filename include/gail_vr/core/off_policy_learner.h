@@ -46,6 +46,9 @@ public:
   // Adds the figures the learner keeps itself (dac: its discriminator's means over the
   // iteration's updates) to the iteration's stats, and starts the next iteration's sums.
   virtual void report(IterationStats&) {}
+  // The loop's replay buffer, whose N envs' transitions are interleaved `stride` (N) columns apart,
+  // for a learner that samples more than the loop's single-step batches (mgail_replay's chunks).
+  virtual void attach(const ReplayBuffer&, int /*stride*/) {}
   // The deterministic actor as a squashed policy (policy_io.h's file format).
   virtual GaussianPolicy exportPolicy() const = 0;
   virtual bool finite() const = 0;               // every weight is finite

@@ -53,6 +53,15 @@ public:
   // when the buffer is empty.
   void sample(int batch, Rng& rng, ReplayBatch& out) const;
 
+  // `chunks` runs of up to `horizon` consecutive transitions of one env, each from a uniform
+  // stored start. The loop stores its N envs' transitions interleaved, an env's next one `stride`
+  // (N) columns on, which holds without absorbing states (their extra columns break the stride).
+  // Step k of chunk c is steps[k].col(c); valid[k][c] is 1 where it exists: a chunk ends after
+  // a terminated or truncated step and at the newest transition stored (the columns past it are
+  // zero). Throws std::logic_error when the buffer is empty.
+  void sampleChunks(int chunks, int horizon, int stride, Rng& rng, std::vector<ReplayBatch>& steps,
+                    std::vector<Eigen::VectorXf>& valid) const;
+
   int64_t size() const { return size_; }
   int64_t capacity() const { return capacity_; }
   int64_t added() const { return added_; }  // transitions ever added

@@ -7,22 +7,23 @@
 namespace gail_vr {
 
 AlgorithmRecipe ppoRecipe(), gailVrRecipe(), gailRecipe(), gailGpRecipe(), wgailRecipe(), bcRecipe(), airlRecipe(),
-    daggerRecipe(), mgailRecipe(), sacRecipe(), td3Recipe(), dacRecipe();
+    daggerRecipe(), mgailRecipe(), sacRecipe(), td3Recipe(), dacRecipe(), mgailReplayRecipe();
 
 const std::vector<AlgorithmRecipe>& algorithms() {
   static const std::vector<AlgorithmRecipe> all{
-      ppoRecipe(),     // ppo.cpp
-      gailVrRecipe(),  // gail.cpp
-      gailRecipe(),    // gail.cpp
-      gailGpRecipe(),  // gail.cpp
-      wgailRecipe(),   // gail.cpp
-      bcRecipe(),      // bc.cpp
-      airlRecipe(),    // airl.cpp
-      daggerRecipe(),  // dagger.cpp
-      mgailRecipe(),   // mgail.cpp
-      sacRecipe(),     // sac.cpp
-      td3Recipe(),     // td3.cpp
-      dacRecipe(),     // dac.cpp
+      ppoRecipe(),          // ppo.cpp
+      gailVrRecipe(),       // gail.cpp
+      gailRecipe(),         // gail.cpp
+      gailGpRecipe(),       // gail.cpp
+      wgailRecipe(),        // gail.cpp
+      bcRecipe(),           // bc.cpp
+      airlRecipe(),         // airl.cpp
+      daggerRecipe(),       // dagger.cpp
+      mgailRecipe(),        // mgail.cpp
+      sacRecipe(),          // sac.cpp
+      td3Recipe(),          // td3.cpp
+      dacRecipe(),          // dac.cpp
+      mgailReplayRecipe(),  // mgail_replay.cpp
   };
   return all;
 }

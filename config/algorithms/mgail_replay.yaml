@@ -1,0 +1,29 @@
+# MGAIL (Baram et al. 2017) as published, in the replay loop: every env step's transition joins a
+# replay buffer, and each update takes one step of the forward model s' = s + m([s; a]) and one
+# of gail's BCE discriminator on a replay batch, and one step of the policy: its score log D at
+# `mgail/chunks` runs of `mgail/horizon` real replayed states, carried back through the model
+# (core/mgail.h). The policy's learning rate is policy/learning_rate (the task's), constant;
+# ppo/max_grad_norm clips its gradient. Not the paper's: the discriminator's gradient penalty
+# (gp_coef 10; 0 is the paper's). Without it, the discriminator saturates within 2k updates, the
+# policy's gradient through it grows to 1e8-1e9 before clipping, and on inverted_pendulum the pole
+# falls in 3 steps (random: 6); with it, the same seed's return climbs past 240 in 28k steps.
+# No critic, so vr_lambda stays 0; no absorbing states (a chunk's chain cannot pass through a
+# termination). mgail/model_epochs, model_minibatches, epochs and minibatches are the on-policy
+# mgail's.
+algorithm: mgail_replay
+num_steps: 1000            # vector steps per iteration (a progress line, CSV row and stats message each)
+discriminator:
+  hidden: [100, 100]
+  learning_rate: 3.0e-4
+  gp_coef: 10.0
+mgail:
+  model_hidden: [200, 200]
+  model_learning_rate: 1.0e-3
+  horizon: 16
+  chunks: 16
+replay:
+  size: 1000000
+  learning_starts: 10000
+  batch_size: 256
+  updates_per_step: 1
+  save: true

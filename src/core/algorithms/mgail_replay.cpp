@@ -1,0 +1,184 @@
+// mgail_replay: MGAIL (Baram et al. 2017) as published, in the replay loop. Every env step's
+// transition joins the replay buffer; each update then takes, from the buffer,
+//   - one step of the forward model s' = f(s, a) (core/mgail.h) on a uniform batch,
+//   - one step of the BCE discriminator on that batch's pairs against the expert's,
+//   - one step of the policy by mgailPolicyLoss on `mgail.chunks` runs of `mgail.horizon` real
+//     consecutive states: the policy's reparameterized action at each (fresh noise), judged by
+//     log D, the gradient carried back through the model from step to step.
+// Observations are the replay loop's raw ones throughout: the model, the discriminator and the
+// policy share them (standardized by the demonstrations' statistics, whose spread is small, the
+// states the policy visits lie far out, and the model did not fit them: loss 8-63 against 2e-5
+// raw, inverted_pendulum). The discriminator has a gradient penalty (gp_coef 10), which the paper's
+// has not: without it the discriminator saturates within 2k updates and the policy's gradient
+// through it grows to 1e8-1e9 (before clipping), and the pole falls in 3 steps (random: 6).
+// There is no critic: a chunk's end is not bootstrapped, as in the paper.
+#include <cmath>
+#include <stdexcept>
+
+#include "gail_vr/core/absorbing.h"
+#include "gail_vr/core/algorithm.h"
+#include "gail_vr/core/mgail.h"
+#include "gail_vr/core/policy_io.h"
+#include "gail_vr/core/training_loop.h"
+
+namespace gail_vr {
+
+namespace {
+class MgailReplayLearner : public OffPolicyLearner {
+public:
+  explicit MgailReplayLearner(const LearnerParts& p)
+      : config_(p.config),
+        low_(p.low),
+        high_(p.high),
+        expert_(*p.demos, false),
+        policy_(p.obs_dim, int(p.low.size()), p.config.policy_hidden, p.config.activation, p.config.init_log_std) {
+    policy_.init(p.rng);
+    policy_opt_ = Optimizer(config_.policy_optimizer, policy_.net().numParams());
+    model_ = ForwardModel(p.obs_dim, int(p.low.size()), config_.mgail.model_hidden, config_.activation,
+                          config_.mgail.model_optimizer, p.rng);
+    disc_ = Discriminator(p.obs_dim + int(p.low.size()), config_.discriminator, p.rng);
+    stackRows(expert_.obs, expert_.actions, expert_x_);
+  }
+
+  void explore(const Eigen::MatrixXf& obs, Rng& rng, Eigen::MatrixXf& actions) override {
+    policy_.sample(obs.cast<double>(), rng, sampled_, log_probs_);
+    actions = sampled_.cast<float>();
+  }
+
+  void update(const ReplayBatch& batch, Rng& rng, OffPolicyStats& sums) override {
+    const Eigen::Index B = batch.rewards.size();
+    const Eigen::MatrixXd obs = batch.obs.cast<double>(), next = batch.next_obs.cast<double>();
+    const Eigen::MatrixXd actions = batch.actions.cast<double>();
+    model_loss_ += model_.lossAndGradient(obs, actions, next);
+    model_.optimizer().step(model_.net().params(), model_.net().grad());
+
+    stackRows(obs, actions, policy_x_);
+    const std::vector<Eigen::Index> picks = expert_.sample(int(B), rng);
+    expert_batch_.resize(expert_x_.rows(), B);
+    for (Eigen::Index b = 0; b < B; ++b) expert_batch_.col(b) = expert_x_.col(picks[size_t(b)]);
+    const DiscriminatorStepStats s = disc_.step(expert_batch_, policy_x_, nullptr, rng);
+    disc_sum_.loss += s.loss, disc_sum_.gp += s.gp, disc_sum_.expert_accuracy += s.expert_accuracy;
+    disc_sum_.policy_accuracy += s.policy_accuracy;
+
+    sampleChunks(rng);
+    sums.actor_loss += mgailPolicyLoss(policy_, disc_, model_, chunks_, config_.gamma, low_, high_);
+    grad_norm_ += clipGradNorm(policy_.net().grad(), config_.ppo.max_grad_norm);
+    policy_opt_.step(policy_.net().params(), policy_.net().grad());
+    sums.entropy += policy_.entropy();
+    ++updates_;
+  }
+
+  // No critic: no TD errors (vr_lambda is refused) and no advantages (their variance is reported as 0).
+  Eigen::MatrixXf tdErrors(const ReplayBatch& batch, Rng&) override {
+    return Eigen::MatrixXf::Zero(batch.rewards.size(), 2);
+  }
+  double advantageVariance(const ReplayBatch&) override { return 0.0; }
+
+  void report(IterationStats& stats) override {
+    if (updates_ == 0) return;
+    const double n = double(updates_);
+    stats.d_loss = disc_sum_.loss / n;
+    stats.disc_gp = disc_sum_.gp / n;
+    stats.disc_expert_accuracy = disc_sum_.expert_accuracy / n;
+    stats.disc_policy_accuracy = disc_sum_.policy_accuracy / n;
+    stats.model_loss = model_loss_ / n;
+    stats.ppo.policy_grad_norm = grad_norm_ / n;
+    disc_sum_ = {};
+    model_loss_ = grad_norm_ = 0;
+    updates_ = 0;
+  }
+
+  GaussianPolicy exportPolicy() const override { return policy_; }
+  bool finite() const override {
+    return policy_.net().params().allFinite() && model_.net().params().allFinite() && disc_.net().params().allFinite();
+  }
+  double actorLearningRate() const override { return config_.policy_optimizer.learning_rate; }
+  void save(Checkpoint& ck) const override {
+    ck.put("mgail.policy", policy_.net().params());
+    putOptimizer(ck, "mgail.policy_opt", policy_opt_);
+    ck.put("mgail.model", model_.net().params());
+    putOptimizer(ck, "mgail.model_opt", model_.optimizer());
+    ck.put("disc", disc_.net().params());
+    putOptimizer(ck, "disc_opt", disc_.optimizer());
+  }
+  void load(const Checkpoint& ck) override {
+    policy_.net().params() = ck.get("mgail.policy", policy_.net().numParams());
+    getOptimizer(ck, "mgail.policy_opt", policy_opt_);
+    model_.net().params() = ck.get("mgail.model", model_.net().numParams());
+    getOptimizer(ck, "mgail.model_opt", model_.optimizer());
+    disc_.net().params() = ck.get("disc", disc_.net().numParams());
+    getOptimizer(ck, "disc_opt", disc_.optimizer());
+  }
+
+  void attach(const ReplayBuffer& replay, int stride) override {
+    replay_ = &replay;
+    stride_ = stride;
+  }
+
+private:
+  // mgailPolicyLoss's chunks from the buffer: real states, fresh noise; a chunk goes on from step
+  // k to k + 1 where its episode does.
+  void sampleChunks(Rng& rng) {
+    const int H = config_.mgail.horizon, C = config_.mgail.chunks;
+    replay_->sampleChunks(C, H, stride_, rng, steps_, valid_);
+    chunks_.obs.resize(size_t(H));
+    chunks_.noise.resize(size_t(H));
+    chunks_.valid.resize(size_t(H));
+    chunks_.cont.resize(size_t(H));
+    for (int k = 0; k < H; ++k) {
+      const ReplayBatch& b = steps_[size_t(k)];
+      chunks_.obs[size_t(k)] = b.obs.cast<double>();
+      Eigen::MatrixXd& noise = chunks_.noise[size_t(k)];
+      noise.resize(low_.size(), C);
+      for (Eigen::Index j = 0; j < noise.size(); ++j) noise.data()[j] = rng.normal();
+      chunks_.valid[size_t(k)] = valid_[size_t(k)].cast<double>();
+      chunks_.cont[size_t(k)] =
+          (valid_[size_t(k)].array() * (1.0f - b.terminated.array()) * (1.0f - b.truncated.array())).cast<double>();
+    }
+  }
+
+  const TrainerConfig& config_;
+  const ReplayBuffer* replay_ = nullptr;
+  int stride_ = 1;
+  Eigen::VectorXd low_, high_;
+  ExpertPairs expert_;
+  GaussianPolicy policy_;
+  Optimizer policy_opt_;
+  ForwardModel model_;
+  Discriminator disc_;
+  Eigen::MatrixXd expert_x_, expert_batch_, policy_x_, sampled_;
+  Eigen::VectorXd log_probs_;
+  std::vector<ReplayBatch> steps_;
+  std::vector<Eigen::VectorXf> valid_;
+  MgailChunks chunks_;
+  DiscriminatorStepStats disc_sum_;
+  double model_loss_ = 0, grad_norm_ = 0;
+  int64_t updates_ = 0;
+};
+}  // namespace
+
+AlgorithmRecipe mgailReplayRecipe() {
+  AlgorithmRecipe r = offPolicyRecipe(
+      "mgail_replay", "MGAIL as published: model, discriminator and policy from a replay buffer (replay loop)");
+  r.needs_demonstrations = true;
+  r.adversarial = true;
+  r.learns_from_rewards = false;  // the policy follows the discriminator's gradient
+  r.section = "";
+  r.borrowed_sections = {"mgail"};
+  r.defaults = [replay_loop = r.defaults](TrainerConfig& c) {
+    replay_loop(c);
+    c.discriminator.gp_coef = 10.0;  // not the paper's: without it the pathwise gradient explodes (mgail_replay.yaml)
+  };
+  r.validate = [](const TrainerConfig& c) {
+    validateReplayLoop(c);
+    auto require = [](bool ok, const std::string& what) {
+      if (!ok) throw std::invalid_argument("invalid trainer config: " + what + " for mgail_replay");
+    };
+    require(c.discriminator.loss == DiscriminatorLoss::Bce, "discriminator.loss must be bce");
+    require(c.vr_lambda == 0, "vr_lambda must be 0 (the regularizer acts on a critic's errors; mgail has no critic)");
+  };
+  r.learner = [](const LearnerParts& p) { return std::make_unique<MgailReplayLearner>(p); };
+  return r;
+}
+
+}  // namespace gail_vr
