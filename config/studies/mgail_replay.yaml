@@ -14,3 +14,7 @@ steps: 100000
 variants:
   default: {}
   hopper: {tasks: [hopper], steps: 300000}
+  # The two measured departures' counterparts: the paper's discriminator without the penalty, and
+  # a shorter chain through the model (the same 256 states an update).
+  no_penalty: {params: {discriminator: {gp_coef: 0.0}}}
+  horizon_8: {params: {mgail: {horizon: 8, chunks: 32}}}

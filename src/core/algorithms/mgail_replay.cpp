@@ -8,10 +8,11 @@
 // Observations are the replay loop's raw ones throughout: the model, the discriminator and the
 // policy share them (standardized by the demonstrations' statistics, whose spread is small, the
 // states the policy visits lie far out, and the model did not fit them: loss 8-63 against 2e-5
-// raw, inverted_pendulum). The discriminator has a gradient penalty (gp_coef 10), which the paper's
-// has not: without it the discriminator saturates within 2k updates and the policy's gradient
-// through it grows to 1e8-1e9 (before clipping), and the pole falls in 3 steps (random: 6).
-// There is no critic: a chunk's end is not bootstrapped, as in the paper.
+// raw, inverted_pendulum; and a discriminator on inputs so standardized, as dac's, saturated even
+// with the penalty: accuracies 0.99, return 3). The discriminator has a gradient penalty (gp_coef 10), which the
+// paper's has not: without it the discriminator saturates within 2k updates and the policy's gradient through it grows
+// to 1e8-1e9 (before clipping), and the pole falls in 3 steps (random: 6). There is no critic: a chunk's end is not
+// bootstrapped, as in the paper.
 #include <cmath>
 #include <stdexcept>
 
