@@ -69,4 +69,10 @@ std::vector<Eigen::Index> ExpertPairs::sample(int batch, Rng& rng) const {
   return out;
 }
 
+void ExpertPairs::sampleColumns(const Eigen::MatrixXd& inputs, int batch, Rng& rng, Eigen::MatrixXd& out) const {
+  const std::vector<Eigen::Index> picks = sample(batch, rng);
+  out.resize(inputs.rows(), batch);
+  for (int b = 0; b < batch; ++b) out.col(b) = inputs.col(picks[size_t(b)]);
+}
+
 }  // namespace gail_vr

@@ -64,21 +64,26 @@ void ReplayBuffer::add(const Eigen::MatrixXd& obs, const Eigen::MatrixXd& action
 
 void ReplayBuffer::sample(int batch, Rng& rng, ReplayBatch& out) const {
   if (size_ == 0) throw std::logic_error("ReplayBuffer::sample: the buffer is empty");
-  out.obs.resize(obs_.rows(), batch);
-  out.next_obs.resize(obs_.rows(), batch);
-  out.actions.resize(actions_.rows(), batch);
-  out.rewards.resize(batch);
-  out.terminated.resize(batch);
-  out.truncated.resize(batch);
-  for (int b = 0; b < batch; ++b) {
-    const Eigen::Index i = Eigen::Index(rng.below(uint64_t(size_)));
-    out.obs.col(b) = obs_.col(i);
-    out.next_obs.col(b) = next_obs_.col(i);
-    out.actions.col(b) = actions_.col(i);
-    out.rewards[b] = rewards_[i];
-    out.terminated[b] = terminated_[i];
-    out.truncated[b] = truncated_[i];
-  }
+  zeroBatch(out, batch);
+  for (int b = 0; b < batch; ++b) copyTransition(Eigen::Index(rng.below(uint64_t(size_))), out, b);
+}
+
+void ReplayBuffer::zeroBatch(ReplayBatch& out, int n) const {
+  out.obs.setZero(obs_.rows(), n);
+  out.next_obs.setZero(obs_.rows(), n);
+  out.actions.setZero(actions_.rows(), n);
+  out.rewards.setZero(n);
+  out.terminated.setZero(n);
+  out.truncated.setZero(n);
+}
+
+void ReplayBuffer::copyTransition(Eigen::Index i, ReplayBatch& out, Eigen::Index column) const {
+  out.obs.col(column) = obs_.col(i);
+  out.next_obs.col(column) = next_obs_.col(i);
+  out.actions.col(column) = actions_.col(i);
+  out.rewards[column] = rewards_[i];
+  out.terminated[column] = terminated_[i];
+  out.truncated[column] = truncated_[i];
 }
 
 void ReplayBuffer::sampleChunks(int chunks, int horizon, int stride, Rng& rng, std::vector<ReplayBatch>& steps,
@@ -87,13 +92,7 @@ void ReplayBuffer::sampleChunks(int chunks, int horizon, int stride, Rng& rng, s
   steps.resize(size_t(horizon));
   valid.resize(size_t(horizon));
   for (int k = 0; k < horizon; ++k) {
-    ReplayBatch& b = steps[size_t(k)];
-    b.obs.setZero(obs_.rows(), chunks);
-    b.next_obs.setZero(obs_.rows(), chunks);
-    b.actions.setZero(actions_.rows(), chunks);
-    b.rewards.setZero(chunks);
-    b.terminated.setZero(chunks);
-    b.truncated.setZero(chunks);
+    zeroBatch(steps[size_t(k)], chunks);
     valid[size_t(k)].setZero(chunks);
   }
   const int64_t oldest = size_ < capacity_ ? 0 : next_;  // where the ring's order starts
@@ -102,13 +101,7 @@ void ReplayBuffer::sampleChunks(int chunks, int horizon, int stride, Rng& rng, s
     const int64_t age = (start - oldest + capacity_) % capacity_;  // 0: the oldest stored
     for (int k = 0; k < horizon && age + int64_t(k) * stride < size_; ++k) {
       const Eigen::Index i = Eigen::Index((start + int64_t(k) * stride) % capacity_);
-      ReplayBatch& b = steps[size_t(k)];
-      b.obs.col(c) = obs_.col(i);
-      b.next_obs.col(c) = next_obs_.col(i);
-      b.actions.col(c) = actions_.col(i);
-      b.rewards[c] = rewards_[i];
-      b.terminated[c] = terminated_[i];
-      b.truncated[c] = truncated_[i];
+      copyTransition(i, steps[size_t(k)], c);
       valid[size_t(k)][c] = 1.0f;
       if (terminated_[i] > 0.5f || truncated_[i] > 0.5f) break;
     }

@@ -16,10 +16,12 @@
 #include "gail_vr/core/td3.h"
 #include "gail_vr/core/trainer.h"
 #include "gail_vr/core/variance_regularizer.h"
+#include "off_policy_refusal.h"
 #include "point_mass_env.h"
 
 using namespace gail_vr;
 using gail_vr::testing::expertDemos;
+using gail_vr::testing::offPolicyRefusal;
 using gail_vr::testing::PointMassEnv;
 
 namespace {
@@ -454,17 +456,8 @@ TEST(Dac, ResumeContinuesBitForBit) {
 
 TEST(Dac, BadSettingsAreRefusedByName) {
   const Demonstrations demos = expertDemos(2, 5);
-  auto refusal = [&](TrainerConfig c, const Demonstrations* d) -> std::string {
-    PointMassEnv env(1, 1);
-    try {
-      OffPolicyTrainer t(c, env, d, 1);
-    } catch (const std::invalid_argument& e) {
-      return e.what();
-    }
-    return "no error";
-  };
   auto expectRefusal = [&](const TrainerConfig& c, const Demonstrations* d, const std::string& words) {
-    const std::string what = refusal(c, d);
+    const std::string what = offPolicyRefusal(c, d);
     EXPECT_NE(what.find(words), std::string::npos) << what;
   };
   expectRefusal(smallDac(1000), nullptr, "dac needs demonstrations");
@@ -496,5 +489,5 @@ TEST(Dac, BadSettingsAreRefusedByName) {
   expectRefusal(smallDac(1000), &unknown, "trajectory 0 does not say whether it terminated");
   c = smallDac(1000);
   c.absorbing = false;
-  EXPECT_EQ(refusal(c, &unknown), "no error");
+  EXPECT_EQ(offPolicyRefusal(c, &unknown), "no error");
 }

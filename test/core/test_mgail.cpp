@@ -8,11 +8,13 @@
 #include "gail_vr/core/off_policy_trainer.h"
 #include "gail_vr/core/trainer.h"
 #include "gradient_check.h"
+#include "off_policy_refusal.h"
 #include "point_mass_env.h"
 
 using namespace gail_vr;
 using gail_vr::testing::expertDemos;
 using gail_vr::testing::numericalGradient;
+using gail_vr::testing::offPolicyRefusal;
 using gail_vr::testing::PointMassEnv;
 using gail_vr::testing::randomMatrix;
 using gail_vr::testing::relativeError;
@@ -197,17 +199,8 @@ TEST(MgailReplay, ResumeContinuesBitForBit) {
 
 TEST(MgailReplay, BadSettingsAreRefusedByName) {
   const Demonstrations demos = expertDemos(2, 5);
-  auto refusal = [&](const TrainerConfig& c, const Demonstrations* d) -> std::string {
-    PointMassEnv env(1, 1);
-    try {
-      OffPolicyTrainer t(c, env, d, 1);
-    } catch (const std::invalid_argument& e) {
-      return e.what();
-    }
-    return "no error";
-  };
   auto expectRefusal = [&](const TrainerConfig& c, const Demonstrations* d, const std::string& words) {
-    const std::string what = refusal(c, d);
+    const std::string what = offPolicyRefusal(c, d);
     EXPECT_NE(what.find(words), std::string::npos) << what;
   };
   expectRefusal(smallMgailReplay(1000), nullptr, "mgail_replay needs demonstrations");

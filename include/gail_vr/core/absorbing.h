@@ -44,6 +44,8 @@ struct ExpertPairs {
   // A column index drawn with probability weight / (sum of weights); `batch` of them.
   Eigen::Index sampleOne(Rng& rng) const;
   std::vector<Eigen::Index> sample(int batch, Rng& rng) const;
+  // `batch` columns of `inputs` (the pairs as a discriminator sees them, one column each) drawn so.
+  void sampleColumns(const Eigen::MatrixXd& inputs, int batch, Rng& rng, Eigen::MatrixXd& out) const;
 
 private:
   std::vector<double> cumulative_;

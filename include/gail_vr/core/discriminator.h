@@ -44,6 +44,10 @@ struct DiscriminatorStepStats {
   double loss = 0;                                  // BCE (or Wasserstein) part
   double gp = 0;                                    // gradient penalty, before kappa
   double expert_accuracy = 0, policy_accuracy = 0;  // logit > 0 on expert, < 0 on policy
+  DiscriminatorStepStats& operator+=(const DiscriminatorStepStats& o) {
+    loss += o.loss, gp += o.gp, expert_accuracy += o.expert_accuracy, policy_accuracy += o.policy_accuracy;
+    return *this;
+  }
 };
 
 // A scalar-output network of config's hidden layers and activation over input_dim inputs, with

@@ -74,6 +74,8 @@ public:
   void load(const Checkpoint& ck);
 
 private:
+  void zeroBatch(ReplayBatch& out, int n) const;                                     // n zero columns
+  void copyTransition(Eigen::Index i, ReplayBatch& out, Eigen::Index column) const;  // stored i into out's column
   int64_t capacity_ = 0, size_ = 0, next_ = 0, added_ = 0;
   Eigen::MatrixXf obs_, actions_, next_obs_;
   Eigen::VectorXf rewards_, terminated_, truncated_;

@@ -42,9 +42,7 @@ public:
   void update(const ReplayBatch& batch, Rng& rng, OffPolicyStats& sums) override {
     const Eigen::Index B = batch.rewards.size();
     policy_x_ = inputs(batch.obs.cast<double>(), batch.actions.cast<double>());
-    const std::vector<Eigen::Index> picks = expert_.sample(int(B), rng);
-    expert_batch_.resize(expert_x_.rows(), B);
-    for (Eigen::Index b = 0; b < B; ++b) expert_batch_.col(b) = expert_x_.col(picks[size_t(b)]);
+    expert_.sampleColumns(expert_x_, int(B), rng, expert_batch_);
     relabeled_ = batch;
     const bool regularized = vr_lambda_ > 0;
     if (regularized) {  // the critics' errors about the current rewards, the critics held
@@ -56,8 +54,7 @@ public:
     const DiscriminatorStepStats s = disc_.step(expert_batch_, policy_x_, regularized ? &vr_weights_ : nullptr, rng);
     relabeled_.rewards = disc_.reward(policy_x_).cast<float>();
     inner_->update(relabeled_, rng, sums);
-    sum_.loss += s.loss, sum_.gp += s.gp, sum_.expert_accuracy += s.expert_accuracy;
-    sum_.policy_accuracy += s.policy_accuracy;
+    sum_ += s;
     ++updates_;
   }
 

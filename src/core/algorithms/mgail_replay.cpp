@@ -54,12 +54,8 @@ public:
     model_.optimizer().step(model_.net().params(), model_.net().grad());
 
     stackRows(obs, actions, policy_x_);
-    const std::vector<Eigen::Index> picks = expert_.sample(int(B), rng);
-    expert_batch_.resize(expert_x_.rows(), B);
-    for (Eigen::Index b = 0; b < B; ++b) expert_batch_.col(b) = expert_x_.col(picks[size_t(b)]);
-    const DiscriminatorStepStats s = disc_.step(expert_batch_, policy_x_, nullptr, rng);
-    disc_sum_.loss += s.loss, disc_sum_.gp += s.gp, disc_sum_.expert_accuracy += s.expert_accuracy;
-    disc_sum_.policy_accuracy += s.policy_accuracy;
+    expert_.sampleColumns(expert_x_, int(B), rng, expert_batch_);
+    disc_sum_ += disc_.step(expert_batch_, policy_x_, nullptr, rng);
 
     sampleChunks(rng);
     sums.actor_loss += mgailPolicyLoss(policy_, disc_, model_, chunks_, config_.gamma, low_, high_);
