@@ -9,6 +9,14 @@
 
 namespace gail_vr {
 
+void reportDiscriminatorMeans(const DiscriminatorStepStats& sum, int64_t updates, IterationStats& stats) {
+  const double n = double(updates);
+  stats.d_loss = sum.loss / n;
+  stats.disc_gp = sum.gp / n;
+  stats.disc_expert_accuracy = sum.expert_accuracy / n;
+  stats.disc_policy_accuracy = sum.policy_accuracy / n;
+}
+
 GaussianPolicy squashedPolicy(const MlpF& actor, int obs_dim, int act_dim, const Eigen::VectorXd& low,
                               const Eigen::VectorXd& high, double log_std) {
   const std::vector<int>& sizes = actor.sizes();

@@ -16,13 +16,16 @@
 #include "gail_vr/core/td3.h"
 #include "gail_vr/core/trainer.h"
 #include "gail_vr/core/variance_regularizer.h"
-#include "off_policy_refusal.h"
+#include "off_policy_test_util.h"
 #include "point_mass_env.h"
 
 using namespace gail_vr;
+using gail_vr::testing::expectRefusal;
 using gail_vr::testing::expertDemos;
 using gail_vr::testing::offPolicyRefusal;
 using gail_vr::testing::PointMassEnv;
+using gail_vr::testing::pointMassReturn;
+using gail_vr::testing::trainedCheckpoint;
 
 namespace {
 TrainerConfig smallDac(int64_t steps) {
@@ -411,11 +414,7 @@ TEST(Dac, LearnsThePointMassFromTheExpert) {
     OffPolicyTrainer t(c, env, &demos, 1);
     IterationStats last;
     t.train([&](const IterationStats& s) { last = s; });
-    PointMassEnv eval_env(8, 97);
-    Rng rng(97);
-    const std::vector<double> r = evaluatePolicy(t.policy(), t.obsNormalizer(), eval_env, 16, true, rng);
-    double ret = 0;
-    for (double v : r) ret += v / double(r.size());
+    const double ret = pointMassReturn(t, 97);
     std::printf(
         "dac/%s vr %.1f point mass: return %.2f (expert %.2f), d_loss %.3f, accuracies %.2f %.2f, "
         "vr_term %.4f, adv var %.4f\n",
@@ -434,20 +433,10 @@ TEST(Dac, ResumeContinuesBitForBit) {
   const Demonstrations demos = expertDemos(4, 5);
   TrainerConfig c = smallDac(3000);
   c.vr_lambda = 0.1;
-  // A run of `steps` on a fresh env and trainer, from `from` when given; its final checkpoint.
-  auto trained = [&](int64_t steps, uint64_t env_seed, uint64_t seed, const Checkpoint* from) {
-    c.total_env_steps = steps;
-    PointMassEnv env(2, env_seed);
-    OffPolicyTrainer t(c, env, &demos, seed);
-    if (from) t.load(*from);
-    t.train(nullptr);
-    Checkpoint ck;
-    t.save(ck);
-    return ck;
-  };
-  const Checkpoint at_end = trained(3000, 3, 9, nullptr);
-  const Checkpoint half = trained(2000, 3, 9, nullptr);
-  const Checkpoint resumed_end = trained(3000, 77, 1234, &half);  // env and seeds from the checkpoint
+  const Checkpoint at_end = trainedCheckpoint(c, demos, 3000, 3, 9, nullptr);
+  const Checkpoint half = trainedCheckpoint(c, demos, 2000, 3, 9, nullptr);
+  const Checkpoint resumed_end =
+      trainedCheckpoint(c, demos, 3000, 77, 1234, &half);  // env and seeds from the checkpoint
   for (const std::string name : {"disc", "disc_opt.m", "sac.actor", "sac.critic1", "replay.obs", "replay.rewards"}) {
     ASSERT_TRUE(at_end.has(name)) << name;
     EXPECT_EQ(at_end.get(name, -1), resumed_end.get(name, -1)) << name;
@@ -456,10 +445,6 @@ TEST(Dac, ResumeContinuesBitForBit) {
 
 TEST(Dac, BadSettingsAreRefusedByName) {
   const Demonstrations demos = expertDemos(2, 5);
-  auto expectRefusal = [&](const TrainerConfig& c, const Demonstrations* d, const std::string& words) {
-    const std::string what = offPolicyRefusal(c, d);
-    EXPECT_NE(what.find(words), std::string::npos) << what;
-  };
   expectRefusal(smallDac(1000), nullptr, "dac needs demonstrations");
   TrainerConfig c = smallDac(1000);
   c.dac.learner = "ddpg";

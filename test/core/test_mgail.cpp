@@ -8,16 +8,18 @@
 #include "gail_vr/core/off_policy_trainer.h"
 #include "gail_vr/core/trainer.h"
 #include "gradient_check.h"
-#include "off_policy_refusal.h"
+#include "off_policy_test_util.h"
 #include "point_mass_env.h"
 
 using namespace gail_vr;
+using gail_vr::testing::expectRefusal;
 using gail_vr::testing::expertDemos;
 using gail_vr::testing::numericalGradient;
-using gail_vr::testing::offPolicyRefusal;
 using gail_vr::testing::PointMassEnv;
+using gail_vr::testing::pointMassReturn;
 using gail_vr::testing::randomMatrix;
 using gail_vr::testing::relativeError;
+using gail_vr::testing::trainedCheckpoint;
 
 namespace {
 
@@ -158,11 +160,7 @@ TEST(MgailReplay, LearnsThePointMassFromTheExpert) {
   OffPolicyTrainer t(c, env, &demos, 1);
   IterationStats last;
   t.train([&](const IterationStats& s) { last = s; });
-  PointMassEnv eval_env(8, 97);
-  Rng rng(97);
-  const std::vector<double> r = evaluatePolicy(t.policy(), t.obsNormalizer(), eval_env, 16, true, rng);
-  double ret = 0;
-  for (double v : r) ret += v / double(r.size());
+  const double ret = pointMassReturn(t, 97);
   std::printf(
       "mgail_replay point mass: return %.2f (expert %.2f), d_loss %.3f, accuracies %.2f %.2f, model loss %.2e\n", ret,
       demos.meanReturn(), last.d_loss, last.disc_expert_accuracy, last.disc_policy_accuracy, last.model_loss);
@@ -176,19 +174,9 @@ TEST(MgailReplay, LearnsThePointMassFromTheExpert) {
 TEST(MgailReplay, ResumeContinuesBitForBit) {
   const Demonstrations demos = expertDemos(4, 5);
   TrainerConfig c = smallMgailReplay(3000);
-  auto trained = [&](int64_t steps, uint64_t env_seed, uint64_t seed, const Checkpoint* from) {
-    c.total_env_steps = steps;
-    PointMassEnv env(2, env_seed);
-    OffPolicyTrainer t(c, env, &demos, seed);
-    if (from) t.load(*from);
-    t.train(nullptr);
-    Checkpoint ck;
-    t.save(ck);
-    return ck;
-  };
-  const Checkpoint at_end = trained(3000, 3, 9, nullptr);
-  const Checkpoint half = trained(2000, 3, 9, nullptr);
-  const Checkpoint resumed_end = trained(3000, 77, 1234, &half);
+  const Checkpoint at_end = trainedCheckpoint(c, demos, 3000, 3, 9, nullptr);
+  const Checkpoint half = trainedCheckpoint(c, demos, 2000, 3, 9, nullptr);
+  const Checkpoint resumed_end = trainedCheckpoint(c, demos, 3000, 77, 1234, &half);
   for (const std::string name : {"mgail.policy", "mgail.policy_opt.m", "mgail.model", "mgail.model_opt.v", "disc",
                                  "disc_opt.m", "replay.obs", "policy"}) {
     ASSERT_TRUE(at_end.has(name)) << name;
@@ -199,10 +187,6 @@ TEST(MgailReplay, ResumeContinuesBitForBit) {
 
 TEST(MgailReplay, BadSettingsAreRefusedByName) {
   const Demonstrations demos = expertDemos(2, 5);
-  auto expectRefusal = [&](const TrainerConfig& c, const Demonstrations* d, const std::string& words) {
-    const std::string what = offPolicyRefusal(c, d);
-    EXPECT_NE(what.find(words), std::string::npos) << what;
-  };
   expectRefusal(smallMgailReplay(1000), nullptr, "mgail_replay needs demonstrations");
   TrainerConfig c = smallMgailReplay(1000);
   c.vr_lambda = 0.1;

@@ -15,11 +15,13 @@
 #include "gail_vr/core/session.h"
 #include "gail_vr/core/squashed_gaussian.h"
 #include "gail_vr/core/trainer.h"
+#include "off_policy_test_util.h"
 #include "point_mass_env.h"
 
 using namespace gail_vr;
 using gail_vr::testing::BadRewardPointMass;
 using gail_vr::testing::PointMassEnv;
+using gail_vr::testing::pointMassReturn;
 
 namespace {
 TrainerConfig smallConfig(const std::string& algo, int64_t steps) {
@@ -30,15 +32,6 @@ TrainerConfig smallConfig(const std::string& algo, int64_t steps) {
   c.replay.batch_size = 64;
   c.sac.hidden = c.td3.hidden = {64, 64};
   return c;
-}
-
-double meanReturn(TrainingLoop& t, uint64_t seed) {
-  PointMassEnv env(8, seed);
-  Rng rng(seed);
-  const std::vector<double> r = evaluatePolicy(t.policy(), t.obsNormalizer(), env, 16, true, rng);
-  double sum = 0;
-  for (double v : r) sum += v;
-  return sum / double(r.size());
 }
 
 std::string tempPath(const std::string& name) {
@@ -100,7 +93,7 @@ TEST(OffPolicyTrainer, SacAndTd3LearnThePointMass) {
     const std::unique_ptr<TrainingLoop> t = makeTrainingLoop(smallConfig(algo, 8000), env, nullptr, 1);
     IterationStats last;
     t->train([&](const IterationStats& s) { last = s; });
-    const double ret = meanReturn(*t, 97);
+    const double ret = pointMassReturn(*t, 97);
     std::printf("%s point mass: return %.2f after %lld steps (q %.2f, critic loss %.4f, alpha %.3f)\n", algo.c_str(),
                 ret, (long long)t->envSteps(), last.off.q1, last.off.critic_loss, last.off.alpha);
     EXPECT_GT(ret, 40.0) << algo;

@@ -7,6 +7,7 @@
 #include <Eigen/Dense>
 
 #include "gail_vr/core/checkpoint.h"
+#include "gail_vr/core/discriminator.h"
 #include "gail_vr/core/gaussian_policy.h"
 #include "gail_vr/core/mlp.h"
 #include "gail_vr/core/replay_buffer.h"
@@ -62,6 +63,9 @@ public:
 // its inputs (the others are dropped: the absorbing indicator is 0 at every state it acts in).
 GaussianPolicy squashedPolicy(const MlpF& actor, int obs_dim, int act_dim, const Eigen::VectorXd& low,
                               const Eigen::VectorXd& high, double log_std);
+
+// A discriminator's means over `updates` steps (d_loss, disc_gp, the accuracies) into stats.
+void reportDiscriminatorMeans(const DiscriminatorStepStats& sum, int64_t updates, IterationStats& stats);
 
 // Q_1 - min_j Q_j at (obs, mu(obs)) of twin critics, its variance over the batch.
 double advantageVariance(TwinCriticT<float>& critics, const ReplayBatch& batch, const Eigen::MatrixXf& mean_actions);

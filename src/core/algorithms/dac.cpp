@@ -65,12 +65,8 @@ public:
   // those of the last batch as relabeled (the environment's rewards are only monitored).
   void report(IterationStats& stats) override {
     if (updates_ == 0) return;
-    const double n = double(updates_);
-    stats.d_loss = sum_.loss / n;
-    stats.disc_gp = sum_.gp / n;
-    stats.disc_expert_accuracy = sum_.expert_accuracy / n;
-    stats.disc_policy_accuracy = sum_.policy_accuracy / n;
-    stats.vr_term = sum_vr_term_ / n;
+    reportDiscriminatorMeans(sum_, updates_, stats);
+    stats.vr_term = sum_vr_term_ / double(updates_);
     fillRewardStats(relabeled_.rewards.cast<double>(), histogram_bins_, stats);
     sum_ = {};
     sum_vr_term_ = 0;

@@ -73,11 +73,8 @@ public:
 
   void report(IterationStats& stats) override {
     if (updates_ == 0) return;
+    reportDiscriminatorMeans(disc_sum_, updates_, stats);
     const double n = double(updates_);
-    stats.d_loss = disc_sum_.loss / n;
-    stats.disc_gp = disc_sum_.gp / n;
-    stats.disc_expert_accuracy = disc_sum_.expert_accuracy / n;
-    stats.disc_policy_accuracy = disc_sum_.policy_accuracy / n;
     stats.model_loss = model_loss_ / n;
     stats.ppo.policy_grad_norm = grad_norm_ / n;
     disc_sum_ = {};

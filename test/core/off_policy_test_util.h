@@ -1,0 +1,57 @@
+#pragma once
+// The off-policy algorithms' tests: what the replay loop refuses a config with, the checkpoint of
+// a run on the point mass (for the resume tests), and a trained policy's return there.
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+#include <string>
+
+#include "gail_vr/core/off_policy_trainer.h"
+#include "gail_vr/core/trainer.h"
+#include "point_mass_env.h"
+
+namespace gail_vr::testing {
+
+// The message of the std::invalid_argument OffPolicyTrainer's constructor throws on one point
+// mass, or "no error".
+inline std::string offPolicyRefusal(const TrainerConfig& c, const Demonstrations* demos) {
+  PointMassEnv env(1, 1);
+  try {
+    OffPolicyTrainer t(c, env, demos, 1);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+// A test failure unless the refusal names `words`.
+inline void expectRefusal(const TrainerConfig& c, const Demonstrations* demos, const std::string& words) {
+  const std::string what = offPolicyRefusal(c, demos);
+  EXPECT_NE(what.find(words), std::string::npos) << what;
+}
+
+// The final checkpoint of `steps` env steps of c on a fresh 2-env point mass and trainer, from
+// `from` when given (which then sets the env's state and the seed).
+inline Checkpoint trainedCheckpoint(TrainerConfig c, const Demonstrations& demos, int64_t steps, uint64_t env_seed,
+                                    uint64_t seed, const Checkpoint* from) {
+  c.total_env_steps = steps;
+  PointMassEnv env(2, env_seed);
+  OffPolicyTrainer t(c, env, &demos, seed);
+  if (from) t.load(*from);
+  t.train(nullptr);
+  Checkpoint ck;
+  t.save(ck);
+  return ck;
+}
+
+// The mean return of the loop's policy (mean actions) over 16 episodes of 8 point masses of `seed`.
+inline double pointMassReturn(TrainingLoop& t, uint64_t seed) {
+  PointMassEnv env(8, seed);
+  Rng rng(seed);
+  const std::vector<double> r = evaluatePolicy(t.policy(), t.obsNormalizer(), env, 16, true, rng);
+  double sum = 0;
+  for (double v : r) sum += v;
+  return sum / double(r.size());
+}
+
+}  // namespace gail_vr::testing
