@@ -398,8 +398,8 @@ TEST(TrainerConfig, DescribeListsEveryParameterWithTheAlgorithmsDefaults) {
   EXPECT_NE(entry(listing, "ppo/epochs").find("int, default 10, [1, 1000], learning\n      PPO epochs per iteration"),
             std::string::npos);
   EXPECT_NE(entry(listing, "output_dir").find("string, default 'gail_vr_run', plumbing"), std::string::npos);
-  for (const char* name : {"allow_unknown", "dagger/updates", "mgail/horizon", "airl/state_only", "bc/learning_rate",
-                           "replay/updates_per_step", "sac/tau", "td3/policy_delay"})
+  for (const char* name : {"allow_unknown", "dagger/updates", "mgail/horizon", "mgail/chunks", "airl/state_only",
+                           "bc/learning_rate", "replay/updates_per_step", "sac/tau", "td3/policy_delay"})
     EXPECT_NE(entry(listing, name), "(not listed)") << name;
   EXPECT_FALSE(std::ifstream(dir.path() + "/run/progress.csv").good()) << "it trained";
   ChildProcess help({GAIL_VR_TRAINER_NODE, "--help"}, dir / "help.log");
@@ -408,7 +408,8 @@ TEST(TrainerConfig, DescribeListsEveryParameterWithTheAlgorithmsDefaults) {
   EXPECT_NE(entry(help.log(), "vr_lambda").find("double, default 0.1, [0, 1e+06], learning"), std::string::npos)
       << help.log();
   EXPECT_NE(
-      help.log().find("the algorithm: ppo, gail_vr, gail, gail_gp, wgail, bc, airl, dagger, mgail, sac, td3 or dac"),
+      help.log().find(
+          "the algorithm: ppo, gail_vr, gail, gail_gp, wgail, bc, airl, dagger, mgail, sac, td3, dac or mgail_replay"),
       std::string::npos);
 }
 
