@@ -1,4 +1,4 @@
-# MGAIL (Baram et al. 2017) as published, in the replay loop: every env step's transition joins a
+# MGAIL (Baram et al. 2017) in the replay loop: every env step's transition joins a
 # replay buffer, and each update takes one step of the forward model s' = s + m([s; a]) and one
 # of gail's BCE discriminator on a replay batch, and one step of the policy: its score log D at
 # `mgail/chunks` runs of `mgail/horizon` real replayed states, carried back through the model
@@ -6,7 +6,9 @@
 # ppo/max_grad_norm clips its gradient. Not the paper's: the discriminator's gradient penalty
 # (gp_coef 10; 0 is the paper's). Without it, the discriminator saturates within 2k updates, the
 # policy's gradient through it grows to 1e8-1e9 before clipping, and on inverted_pendulum the pole
-# falls in 3 steps (random: 6); with it, the same seed's return climbs past 240 in 28k steps.
+# falls in 3 steps (random: 6). With it, seeds 1-3 peak at 122-482 (of 1000) at 21k-43k env
+# steps; then the gradient through 16 steps of the model grows past 1e3 (to 1e23-1e28 before
+# clipping) and the pole falls in 3 steps again (study mgail_replay, docs/RESULTS.md).
 # No critic, so vr_lambda stays 0; no absorbing states (a chunk's chain cannot pass through a
 # termination). mgail/model_epochs, model_minibatches, epochs and minibatches are the on-policy
 # mgail's.

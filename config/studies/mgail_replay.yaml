@@ -3,7 +3,7 @@
 # discriminator's gradient penalty that the pathwise gradient needs (config/algorithms/mgail_replay.yaml).
 # Does it learn inverted_pendulum (target >= 0.9) and hopper (>= 0.8), where the on-policy mgail
 # scored 0.02-0.10 and 0.00 (study `field`)? 4 demonstration episodes every 20th pair, one env,
-# one update per env step, seeds 1-3.
+# one update per env step, seeds 1-3 (hopper and the no-penalty diagnosis: seed 1).
 #   rosrun gail_vr study $(rospack find gail_vr)/config/studies/mgail_replay.yaml --jobs 1
 tasks: [inverted_pendulum]
 algorithms: [mgail_replay]
@@ -13,8 +13,8 @@ num_envs: 1
 steps: 100000
 variants:
   default: {}
-  hopper: {tasks: [hopper], steps: 300000}
-  # The two measured departures' counterparts: the paper's discriminator without the penalty, and
-  # a shorter chain through the model (the same 256 states an update).
-  no_penalty: {params: {discriminator: {gp_coef: 0.0}}}
+  hopper: {tasks: [hopper], steps: 300000, seeds: [1]}
+  # The counterparts of the shipped choices: the paper's discriminator without the penalty (one
+  # seed, a diagnosis), and a shorter chain through the model (the same 256 states an update).
+  no_penalty: {params: {discriminator: {gp_coef: 0.0}}, seeds: [1]}
   horizon_8: {params: {mgail: {horizon: 8, chunks: 32}}}

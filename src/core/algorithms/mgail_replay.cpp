@@ -5,14 +5,16 @@
 //   - one step of the policy by mgailPolicyLoss on `mgail.chunks` runs of `mgail.horizon` real
 //     consecutive states: the policy's reparameterized action at each (fresh noise), judged by
 //     log D, the gradient carried back through the model from step to step.
-// Observations are the replay loop's raw ones throughout: the model, the discriminator and the
-// policy share them (standardized by the demonstrations' statistics, whose spread is small, the
-// states the policy visits lie far out, and the model did not fit them: loss 8-63 against 2e-5
-// raw, inverted_pendulum; and a discriminator on inputs so standardized, as dac's, saturated even
-// with the penalty: accuracies 0.99, return 3). The discriminator has a gradient penalty (gp_coef 10), which the
-// paper's has not: without it the discriminator saturates within 2k updates and the policy's gradient through it grows
-// to 1e8-1e9 (before clipping), and the pole falls in 3 steps (random: 6). There is no critic: a chunk's end is not
-// bootstrapped, as in the paper.
+// Two departures from the paper, both measured on inverted_pendulum seed 1:
+// - Raw observations for the model, the discriminator and the policy. Standardized by the
+//   demonstrations' narrow statistics, the visited states lie far out: the model's loss was 8-63
+//   (2e-5 raw), and a discriminator on inputs so standardized, as dac's, saturated even with the
+//   penalty (accuracies 0.99, return 3).
+// - A gradient penalty on the discriminator (gp_coef 10). Without it the discriminator saturates
+//   within 2k updates, the policy's gradient through it grows to 1e8-1e9 before clipping, and the
+//   pole falls in 3 steps (random: 6).
+// There is no critic: a chunk's end is not bootstrapped, as in the paper. The policy's loss and
+// entropy go to the replay loop's actor_loss and sac_entropy columns, the model's loss to model_loss.
 #include <cmath>
 #include <stdexcept>
 
