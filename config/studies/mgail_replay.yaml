@@ -18,3 +18,6 @@ variants:
   # seed, a diagnosis), and a shorter chain through the model (the same 256 states an update).
   no_penalty: {params: {discriminator: {gp_coef: 0.0}}, seeds: [1]}
   horizon_8: {params: {mgail: {horizon: 8, chunks: 32}}}
+  # An action clipped at the bounds passes no gradient (the clip's own derivative), instead of
+  # passing it straight through to the policy.
+  clip_derivative: {params: {mgail: {straight_through: false}}}

@@ -63,7 +63,7 @@ void ForwardModel::vjp(const Eigen::MatrixXd& obs, const Eigen::MatrixXd& action
 }
 
 double mgailPolicyLoss(GaussianPolicy& policy, Discriminator& disc, ForwardModel& model, const MgailChunks& chunks,
-                       double gamma, const Eigen::VectorXd& low, const Eigen::VectorXd& high) {
+                       double gamma, const Eigen::VectorXd& low, const Eigen::VectorXd& high, bool straight_through) {
   const int H = chunks.horizon();
   if (H == 0) return 0.0;
   const Eigen::Index C = chunks.obs[0].cols(), od = chunks.obs[0].rows();
@@ -96,6 +96,7 @@ double mgailPolicyLoss(GaussianPolicy& policy, Discriminator& disc, ForwardModel
       dobs += dmodel_obs;
       dact += dmodel_act;
     }
+    if (!straight_through) dact.array() *= (A.array() == clipped.array()).cast<double>();
     // a = mu(s) + sigma eps: into the mean net (and on to s) and the log-std.
     policy.net().extraGrad() += ((dact.array() * chunks.noise[size_t(k)].array()).rowwise().sum() * sigma).matrix();
     policy.net().backward(dact, &dpolicy_obs);

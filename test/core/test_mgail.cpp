@@ -76,13 +76,14 @@ TEST(ForwardModel, LearnsALinearSystem) {
 // corrections d_k = s_{k+1} - f(s_k, a_k) of the base parameters held: at the base it passes
 // through the real states, and its derivative is mgailPolicyLoss's backpropagated one.
 double modelRolloutLoss(GaussianPolicy& policy, Discriminator& disc, ForwardModel& model, const MgailChunks& ch,
-                        double gamma, const std::vector<Eigen::MatrixXd>& corrections) {
+                        double gamma, const std::vector<Eigen::MatrixXd>& corrections, double bound) {
   const Eigen::Index C = ch.obs[0].cols();
   const Eigen::ArrayXd sigma = policy.logStd().array().exp();
   Eigen::MatrixXd s = ch.obs[0];
   double loss = 0;
   for (int k = 0; k < ch.horizon(); ++k) {
-    const Eigen::MatrixXd a = policy.mean(s) + (ch.noise[size_t(k)].array().colwise() * sigma).matrix();
+    const Eigen::MatrixXd a =
+        (policy.mean(s) + (ch.noise[size_t(k)].array().colwise() * sigma).matrix()).cwiseMax(-bound).cwiseMin(bound);
     Eigen::MatrixXd x(s.rows() + a.rows(), C);
     x << s, a;
     const Eigen::VectorXd z = disc.logits(x);
@@ -97,45 +98,56 @@ double modelRolloutLoss(GaussianPolicy& policy, Discriminator& disc, ForwardMode
   return loss;
 }
 
+// Unbounded, and with bounds some actions cross: there the clip's own derivative (no gradient,
+// straight_through false) is the function's.
 TEST(Mgail, BackpropagationThroughTheModelMatchesFiniteDifferences) {
-  Rng rng(4);
-  const int od = 3, ad = 2, H = 4, C = 5;
-  GaussianPolicy policy(od, ad, {8}, Activation::Tanh, -0.5);
-  policy.init(rng);
-  policy.net().params() += 0.3 * randomMatrix(policy.net().numParams(), 1, rng);  // a mean layer off 0.01 gain
-  DiscriminatorConfig dc;
-  dc.hidden = {8};
-  Discriminator disc(od + ad, dc, rng);
-  ForwardModel model(od, ad, {8}, Activation::Tanh, adam(1e-3), rng);
-  MgailChunks ch;
-  for (int k = 0; k < H; ++k) {
-    ch.obs.push_back(randomMatrix(od, C, rng));
-    ch.noise.push_back(randomMatrix(ad, C, rng));
-    ch.valid.push_back(Eigen::VectorXd::Ones(C));
-    ch.cont.push_back(Eigen::VectorXd::Ones(C));
+  for (const double bound : {std::numeric_limits<double>::infinity(), 0.6}) {
+    SCOPED_TRACE(bound);
+    Rng rng(4);
+    const int od = 3, ad = 2, H = 4, C = 5;
+    GaussianPolicy policy(od, ad, {8}, Activation::Tanh, -0.5);
+    policy.init(rng);
+    policy.net().params() += 0.3 * randomMatrix(policy.net().numParams(), 1, rng);  // a mean layer off 0.01 gain
+    DiscriminatorConfig dc;
+    dc.hidden = {8};
+    Discriminator disc(od + ad, dc, rng);
+    ForwardModel model(od, ad, {8}, Activation::Tanh, adam(1e-3), rng);
+    MgailChunks ch;
+    for (int k = 0; k < H; ++k) {
+      ch.obs.push_back(randomMatrix(od, C, rng));
+      ch.noise.push_back(randomMatrix(ad, C, rng));
+      ch.valid.push_back(Eigen::VectorXd::Ones(C));
+      ch.cont.push_back(Eigen::VectorXd::Ones(C));
+    }
+    ch.cont[1][2] = 0;  // chunk 2's episode ends at step 1 ...
+    for (int k = 2; k < H; ++k) ch.valid[size_t(k)][2] = 0, ch.cont[size_t(k)][2] = 0;  // ... and so does the chunk
+    ch.cont[2][4] = 0;  // chunk 4: a new episode from step 3 (its states stay real)
+    const Eigen::VectorXd high = Eigen::VectorXd::Constant(ad, bound);
+    const double gamma = 0.9;
+    mgailPolicyLoss(policy, disc, model, ch, gamma, -high, high, false);
+    const Eigen::VectorXd analytic = policy.net().grad();
+    std::vector<Eigen::MatrixXd> corrections;
+    Eigen::Index clipped = 0;
+    const Eigen::ArrayXd sigma = policy.logStd().array().exp();
+    for (int k = 0; k + 1 < H; ++k) {
+      const Eigen::MatrixXd a =
+          (policy.mean(ch.obs[size_t(k)]) + (ch.noise[size_t(k)].array().colwise() * sigma).matrix())
+              .cwiseMax(-bound)
+              .cwiseMin(bound);
+      clipped += (a.array().abs() == bound).count();
+      corrections.push_back(ch.obs[size_t(k + 1)] - model.predict(ch.obs[size_t(k)], a));
+    }
+    EXPECT_NEAR(modelRolloutLoss(policy, disc, model, ch, gamma, corrections, bound),
+                mgailPolicyLoss(policy, disc, model, ch, gamma, -high, high, false), 1e-12);
+    const Eigen::VectorXd numeric = numericalGradient(
+        policy.net().params(), [&] { return modelRolloutLoss(policy, disc, model, ch, gamma, corrections, bound); });
+    EXPECT_LT(relativeError(analytic, numeric), 1e-6);
+    EXPECT_GT(analytic.tail(ad).norm(), 0.0);  // the log-std gets its reparameterized gradient
+    // The discriminator's and the model's gradients are left clean for their own updates.
+    EXPECT_EQ(disc.net().grad().norm(), 0.0);
+    EXPECT_EQ(model.net().grad().norm(), 0.0);
+    if (std::isfinite(bound)) EXPECT_GT(clipped, 3) << "some actions are clipped";
   }
-  ch.cont[1][2] = 0;  // chunk 2's episode ends at step 1 ...
-  for (int k = 2; k < H; ++k) ch.valid[size_t(k)][2] = 0, ch.cont[size_t(k)][2] = 0;  // ... and so does the chunk
-  ch.cont[2][4] = 0;  // chunk 4: a new episode from step 3 (its states stay real)
-  const Eigen::VectorXd unbounded = Eigen::VectorXd::Constant(ad, std::numeric_limits<double>::infinity());
-  const double gamma = 0.9;
-  mgailPolicyLoss(policy, disc, model, ch, gamma, -unbounded, unbounded);
-  const Eigen::VectorXd analytic = policy.net().grad();
-  std::vector<Eigen::MatrixXd> corrections;
-  const Eigen::ArrayXd sigma = policy.logStd().array().exp();
-  for (int k = 0; k + 1 < H; ++k) {
-    const Eigen::MatrixXd a = policy.mean(ch.obs[size_t(k)]) + (ch.noise[size_t(k)].array().colwise() * sigma).matrix();
-    corrections.push_back(ch.obs[size_t(k + 1)] - model.predict(ch.obs[size_t(k)], a));
-  }
-  EXPECT_NEAR(modelRolloutLoss(policy, disc, model, ch, gamma, corrections),
-              mgailPolicyLoss(policy, disc, model, ch, gamma, -unbounded, unbounded), 1e-12);
-  const Eigen::VectorXd numeric = numericalGradient(
-      policy.net().params(), [&] { return modelRolloutLoss(policy, disc, model, ch, gamma, corrections); });
-  EXPECT_LT(relativeError(analytic, numeric), 1e-6);
-  EXPECT_GT(analytic.tail(ad).norm(), 0.0);  // the log-std gets its reparameterized gradient
-  // The discriminator's and the model's gradients are left clean for their own updates.
-  EXPECT_EQ(disc.net().grad().norm(), 0.0);
-  EXPECT_EQ(model.net().grad().norm(), 0.0);
 }
 
 TrainerConfig smallMgailReplay(int64_t steps) {

@@ -66,9 +66,12 @@ struct MgailChunks {
 };
 
 // L and dL/dtheta (added to policy.net().grad(), after zeroGrad) of the chunks; low/high bound the
-// actions. The discriminator's and the model's own gradients are left zeroed.
+// actions, and an action clipped there passes its gradient on to the policy (straight_through)
+// or none (the clip's own derivative). The discriminator's and the model's own gradients are
+// left zeroed.
 double mgailPolicyLoss(GaussianPolicy& policy, Discriminator& disc, ForwardModel& model, const MgailChunks& chunks,
-                       double gamma, const Eigen::VectorXd& low, const Eigen::VectorXd& high);
+                       double gamma, const Eigen::VectorXd& low, const Eigen::VectorXd& high,
+                       bool straight_through = true);
 
 class MgailUpdater : public PolicyUpdater {
 public:

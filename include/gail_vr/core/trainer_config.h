@@ -47,7 +47,8 @@ struct MgailConfig {
   int model_epochs = 5, model_minibatches = 32;
   int horizon = 16;
   int epochs = 5, minibatches = 8;
-  int chunks = 16;  // mgail_replay: chunks of `horizon` steps in each update's policy step
+  int chunks = 16;               // mgail_replay: chunks of `horizon` steps in each update's policy step
+  bool straight_through = true;  // an action clipped at the bounds passes its gradient to the policy
 };
 
 struct DaggerConfig {

@@ -60,7 +60,8 @@ public:
     disc_sum_ += disc_.step(expert_batch_, policy_x_, nullptr, rng);
 
     sampleChunks(rng);
-    sums.actor_loss += mgailPolicyLoss(policy_, disc_, model_, chunks_, config_.gamma, low_, high_);
+    sums.actor_loss +=
+        mgailPolicyLoss(policy_, disc_, model_, chunks_, config_.gamma, low_, high_, config_.mgail.straight_through);
     grad_norm_ += clipGradNorm(policy_.net().grad(), config_.ppo.max_grad_norm);
     policy_opt_.step(policy_.net().params(), policy_.net().grad());
     sums.entropy += policy_.entropy();
