@@ -4,11 +4,11 @@
 # `mgail/chunks` runs of `mgail/horizon` real replayed states, carried back through the model
 # (core/mgail.h). The policy's learning rate is policy/learning_rate (the task's), constant;
 # ppo/max_grad_norm clips its gradient. Not the paper's: the discriminator's gradient penalty
-# (gp_coef 10; 0 is the paper's). Without it, the discriminator saturates within 2k updates, the
-# policy's gradient through it grows to 1e8-1e9 before clipping, and on inverted_pendulum the pole
-# falls in 3 steps (random: 6). With it, seeds 1-3 peak at 122-482 (of 1000) at 21k-43k env
-# steps; then the gradient through 16 steps of the model grows past 1e3 (to 1e23-1e28 before
-# clipping) and the pole falls in 3 steps again (study mgail_replay, docs/RESULTS.md).
+# (gp_coef 10; 0 is the paper's). Without it the discriminator saturates (D-loss 0.007) and the
+# policy keeps inverted_pendulum's pole up for 45-60 steps; with it seeds 1-3 reach 122-482 (of
+# 1000) at 21k-43k env steps, then the gradient through 16 steps of the model grows past 1e3 (to
+# 1e23-1e28 before clipping) and the pole falls in 3 steps. Neither learns the task (study
+# mgail_replay, docs/RESULTS.md).
 # No critic, so vr_lambda stays 0; no absorbing states (a chunk's chain cannot pass through a
 # termination). mgail/model_epochs, model_minibatches, epochs and minibatches are the on-policy
 # mgail's.

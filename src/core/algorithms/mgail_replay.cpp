@@ -5,14 +5,14 @@
 //   - one step of the policy by mgailPolicyLoss on `mgail.chunks` runs of `mgail.horizon` real
 //     consecutive states: the policy's reparameterized action at each (fresh noise), judged by
 //     log D, the gradient carried back through the model from step to step.
-// Two departures from the paper, both measured on inverted_pendulum seed 1:
-// - Raw observations for the model, the discriminator and the policy. Standardized by the
-//   demonstrations' narrow statistics, the visited states lie far out: the model's loss was 8-63
-//   (2e-5 raw), and a discriminator on inputs so standardized, as dac's, saturated even with the
-//   penalty (accuracies 0.99, return 3).
+// Two departures from the paper (study mgail_replay, inverted_pendulum):
+// - Raw observations for the model, the discriminator and the policy. In a development probe
+//   with them standardized by the demonstrations' narrow statistics, the visited states lay far
+//   out and the model's loss was 8-63 (2e-5 raw).
 // - A gradient penalty on the discriminator (gp_coef 10). Without it the discriminator saturates
-//   within 2k updates, the policy's gradient through it grows to 1e8-1e9 before clipping, and the
-//   pole falls in 3 steps (random: 6).
+//   (D-loss 0.007, policy accuracy 0.998) and the policy stays at 45-60 steps; with it the
+//   discriminator stays near chance on the policy's pairs and the policy gets further (122-482
+//   steps at 21k-43k) before the chain through the model explodes. Neither learns the task.
 // There is no critic: a chunk's end is not bootstrapped, as in the paper. The policy's loss and
 // entropy go to the replay loop's actor_loss and sac_entropy columns, the model's loss to model_loss.
 #include <cmath>
