@@ -1,6 +1,6 @@
 # The DAC issue's MGAIL part: MGAIL as Baram et al. (2017) published it, in the replay loop
-# (mgail_replay: forward model, discriminator and policy from the replay buffer), with the
-# discriminator's gradient penalty that the pathwise gradient needs (config/algorithms/mgail_replay.yaml).
+# (mgail_replay: forward model, discriminator and policy from the replay buffer), with a gradient
+# penalty on the discriminator, which the paper's has not (config/algorithms/mgail_replay.yaml).
 # Does it learn inverted_pendulum (target >= 0.9) and hopper (>= 0.8), where the on-policy mgail
 # scored 0.02-0.10 and 0.00 (study `field`)? 4 demonstration episodes every 20th pair, one env,
 # one update per env step, seeds 1-3 (hopper and the no-penalty diagnosis: seed 1).

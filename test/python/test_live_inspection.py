@@ -10,6 +10,7 @@ import signal
 import subprocess
 import sys
 import time
+from xmlrpc.client import ServerProxy
 
 import rosgraph
 
@@ -84,12 +85,18 @@ def test_every_topic_and_service_of_a_session_answers(tmp_path):
     def subscribed(topic):
         return api.is_online() and dict(api.getSystemState()[1]).get(topic)
 
+    def relayed_to_an_echo():  # the rosout node's connection out on /rosout_agg (getBusInfo's rows)
+        links = ServerProxy(api.lookupNode("/rosout")).getBusInfo("/test_live_inspection")[2]
+        return any(link[2] == "o" and link[4] == "/rosout_agg" and link[5] for link in links)
+
     try:
         # The nodes log at start only, so /rosout and /rosout_agg are subscribed before they start;
         # rostopic echo waits for a topic's type, which /rosout has once the first echo (a node) runs.
         wait_for(lambda: subscribed("/rosout"), "rosout node", 30)
         early["/rosout_agg"] = start(["rostopic", "echo", "-n", "1", "/rosout_agg"], env)
         wait_for(lambda: len(subscribed("/rosout_agg") or []) == 1, "/rosout_agg subscriber", 30)
+        # Registered is not yet connected: a line relayed before the echo's connection is lost.
+        wait_for(relayed_to_an_echo, "connection from the rosout node to the /rosout_agg echo", 30)
         early["/rosout"] = start(["rostopic", "echo", "-n", "1", "/rosout"], env)
         wait_for(lambda: len(subscribed("/rosout") or []) == 2, "/rosout subscriber", 30)
         # To a file: a pipe nobody reads fills after some 400 progress lines and blocks the trainer.
