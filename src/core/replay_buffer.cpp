@@ -64,17 +64,21 @@ void ReplayBuffer::add(const Eigen::MatrixXd& obs, const Eigen::MatrixXd& action
 
 void ReplayBuffer::sample(int batch, Rng& rng, ReplayBatch& out) const {
   if (size_ == 0) throw std::logic_error("ReplayBuffer::sample: the buffer is empty");
-  zeroBatch(out, batch);
+  shapeBatch(out, batch, false);  // every column is written below
   for (int b = 0; b < batch; ++b) copyTransition(Eigen::Index(rng.below(uint64_t(size_))), out, b);
 }
 
-void ReplayBuffer::zeroBatch(ReplayBatch& out, int n) const {
-  out.obs.setZero(obs_.rows(), n);
-  out.next_obs.setZero(obs_.rows(), n);
-  out.actions.setZero(actions_.rows(), n);
-  out.rewards.setZero(n);
-  out.terminated.setZero(n);
-  out.truncated.setZero(n);
+void ReplayBuffer::shapeBatch(ReplayBatch& out, int n, bool zeroed) const {
+  auto shape = [&](auto& m, Eigen::Index rows, Eigen::Index cols) {
+    m.resize(rows, cols);
+    if (zeroed) m.setZero();
+  };
+  shape(out.obs, obs_.rows(), n);
+  shape(out.next_obs, obs_.rows(), n);
+  shape(out.actions, actions_.rows(), n);
+  shape(out.rewards, n, 1);
+  shape(out.terminated, n, 1);
+  shape(out.truncated, n, 1);
 }
 
 void ReplayBuffer::copyTransition(Eigen::Index i, ReplayBatch& out, Eigen::Index column) const {
@@ -92,7 +96,7 @@ void ReplayBuffer::sampleChunks(int chunks, int horizon, int stride, Rng& rng, s
   steps.resize(size_t(horizon));
   valid.resize(size_t(horizon));
   for (int k = 0; k < horizon; ++k) {
-    zeroBatch(steps[size_t(k)], chunks);
+    shapeBatch(steps[size_t(k)], chunks, true);  // a chunk that ends early leaves its later columns zero
     valid[size_t(k)].setZero(chunks);
   }
   const int64_t oldest = size_ < capacity_ ? 0 : next_;  // where the ring's order starts

@@ -6,11 +6,24 @@
 #include <stdexcept>
 #include <string>
 
+#include "gail_vr/core/algorithm.h"
 #include "gail_vr/core/off_policy_trainer.h"
 #include "gail_vr/core/trainer.h"
 #include "point_mass_env.h"
 
 namespace gail_vr::testing {
+
+// A short replay-loop run of `algo` for the point mass: iterations of 250 vector steps, updates
+// from 1000 env steps on, batches of 64, 64x64 SAC and TD3 networks.
+inline TrainerConfig smallReplayConfig(const std::string& algo, int64_t steps) {
+  TrainerConfig c = defaultConfig(algo);
+  c.total_env_steps = steps;
+  c.num_steps = 250;
+  c.replay.learning_starts = 1000;
+  c.replay.batch_size = 64;
+  c.sac.hidden = c.td3.hidden = {64, 64};
+  return c;
+}
 
 // The message of the std::invalid_argument OffPolicyTrainer's constructor throws on one point
 // mass, or "no error".

@@ -25,16 +25,12 @@ using gail_vr::testing::expertDemos;
 using gail_vr::testing::offPolicyRefusal;
 using gail_vr::testing::PointMassEnv;
 using gail_vr::testing::pointMassReturn;
+using gail_vr::testing::smallReplayConfig;
 using gail_vr::testing::trainedCheckpoint;
 
 namespace {
 TrainerConfig smallDac(int64_t steps) {
-  TrainerConfig c = defaultConfig("dac");
-  c.total_env_steps = steps;
-  c.num_steps = 250;
-  c.replay.learning_starts = 1000;
-  c.replay.batch_size = 64;
-  c.sac.hidden = c.td3.hidden = {64, 64};
+  TrainerConfig c = smallReplayConfig("dac", steps);
   c.discriminator.hidden = {32, 32};
   return c;
 }

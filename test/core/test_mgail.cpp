@@ -19,6 +19,7 @@ using gail_vr::testing::PointMassEnv;
 using gail_vr::testing::pointMassReturn;
 using gail_vr::testing::randomMatrix;
 using gail_vr::testing::relativeError;
+using gail_vr::testing::smallReplayConfig;
 using gail_vr::testing::trainedCheckpoint;
 
 namespace {
@@ -151,11 +152,7 @@ TEST(Mgail, BackpropagationThroughTheModelMatchesFiniteDifferences) {
 }
 
 TrainerConfig smallMgailReplay(int64_t steps) {
-  TrainerConfig c = defaultConfig("mgail_replay");
-  c.total_env_steps = steps;
-  c.num_steps = 250;
-  c.replay.learning_starts = 1000;
-  c.replay.batch_size = 64;
+  TrainerConfig c = smallReplayConfig("mgail_replay", steps);  // its SAC/TD3 sizes go unused
   c.mgail.model_hidden = {32, 32};
   c.mgail.horizon = 8;
   c.mgail.chunks = 8;

@@ -22,18 +22,9 @@ using namespace gail_vr;
 using gail_vr::testing::BadRewardPointMass;
 using gail_vr::testing::PointMassEnv;
 using gail_vr::testing::pointMassReturn;
+using gail_vr::testing::smallReplayConfig;
 
 namespace {
-TrainerConfig smallConfig(const std::string& algo, int64_t steps) {
-  TrainerConfig c = defaultConfig(algo);
-  c.total_env_steps = steps;
-  c.num_steps = 250;
-  c.replay.learning_starts = 1000;
-  c.replay.batch_size = 64;
-  c.sac.hidden = c.td3.hidden = {64, 64};
-  return c;
-}
-
 std::string tempPath(const std::string& name) {
   return ::testing::TempDir() + "/gail_vr_" + name + "_" + std::to_string(::getpid()) + ".ck";
 }
@@ -62,7 +53,7 @@ std::string savedBytes(const TrainingLoop& t, const std::string& name) {
 TEST(OffPolicyTrainer, ADivergingLearnerStopsNamingTheLastFiniteCheckpoint) {
   for (const std::string algo : {"sac", "td3"})
     for (const double bad : {std::nan(""), 1e19}) {
-      TrainerConfig c = smallConfig(algo, 4000);
+      TrainerConfig c = smallReplayConfig(algo, 4000);
       BadRewardPointMass env(1, 3, 1500, bad);
       OffPolicyTrainer trainer(c, env, nullptr, 4);
       SessionOptions o;
@@ -90,7 +81,7 @@ TEST(OffPolicyTrainer, ADivergingLearnerStopsNamingTheLastFiniteCheckpoint) {
 TEST(OffPolicyTrainer, SacAndTd3LearnThePointMass) {
   for (const std::string algo : {"sac", "td3"}) {
     PointMassEnv env(2, 1);
-    const std::unique_ptr<TrainingLoop> t = makeTrainingLoop(smallConfig(algo, 8000), env, nullptr, 1);
+    const std::unique_ptr<TrainingLoop> t = makeTrainingLoop(smallReplayConfig(algo, 8000), env, nullptr, 1);
     IterationStats last;
     t->train([&](const IterationStats& s) { last = s; });
     const double ret = pointMassReturn(*t, 97);
@@ -113,7 +104,7 @@ TEST(OffPolicyTrainer, SacAndTd3LearnThePointMass) {
 // Before learning_starts the loop acts at random and takes no update; updates_per_step
 // multiplies the updates of every vector step.
 TEST(OffPolicyTrainer, UpdatesStartAfterLearningStartsAndScaleWithUpdatesPerStep) {
-  TrainerConfig c = smallConfig("td3", 3000);
+  TrainerConfig c = smallReplayConfig("td3", 3000);
   c.num_steps = 250;  // 500 env steps per iteration with 2 envs
   c.replay.learning_starts = 1000;
   c.replay.updates_per_step = 3;
@@ -130,7 +121,7 @@ TEST(OffPolicyTrainer, SameSeedGivesTheSameCheckpointBytes) {
     std::string bytes[2];
     for (int run = 0; run < 2; ++run) {
       PointMassEnv env(2, 3);
-      OffPolicyTrainer t(smallConfig(algo, 2000), env, nullptr, 42);
+      OffPolicyTrainer t(smallReplayConfig(algo, 2000), env, nullptr, 42);
       t.train(nullptr);
       bytes[run] = savedBytes(t, algo + std::to_string(run));
     }
@@ -143,7 +134,7 @@ TEST(OffPolicyTrainer, SameSeedGivesTheSameCheckpointBytes) {
 // give the same bytes as the run straight through.
 TEST(OffPolicyTrainer, ResumeContinuesBitForBit) {
   for (const std::string algo : {"sac", "td3"}) {
-    const TrainerConfig c = smallConfig(algo, 4000);
+    const TrainerConfig c = smallReplayConfig(algo, 4000);
     PointMassEnv env_a(2, 3);
     OffPolicyTrainer straight(c, env_a, nullptr, 9);
     for (int i = 0; i < 6; ++i) straight.iterate();
@@ -168,7 +159,7 @@ TEST(OffPolicyTrainer, ResumeContinuesBitForBit) {
 // replay.save false: no buffer in the checkpoint (it is a tenth of the size here), the caveat
 // says what a resume loses, and a resumed run restarts the buffer empty.
 TEST(OffPolicyTrainer, WithoutTheBufferAResumeSaysItRestartsEmpty) {
-  TrainerConfig c = smallConfig("sac", 3000);
+  TrainerConfig c = smallReplayConfig("sac", 3000);
   c.replay.save = false;
   PointMassEnv env(2, 3);
   OffPolicyTrainer t(c, env, nullptr, 9);
@@ -191,14 +182,14 @@ TEST(OffPolicyTrainer, WithoutTheBufferAResumeSaysItRestartsEmpty) {
 
 TEST(OffPolicyTrainer, ATruncatedBufferInTheCheckpointIsRefusedByName) {
   PointMassEnv env(2, 3);
-  OffPolicyTrainer t(smallConfig("td3", 2000), env, nullptr, 9);
+  OffPolicyTrainer t(smallReplayConfig("td3", 2000), env, nullptr, 9);
   t.iterate();
   Checkpoint ck;
   t.save(ck);
   const Eigen::VectorXd obs = ck.get("replay.obs", -1);
   ck.put("replay.obs", obs.head(obs.size() - 3));
   PointMassEnv env_b(2, 3);
-  OffPolicyTrainer resumed(smallConfig("td3", 2000), env_b, nullptr, 9);
+  OffPolicyTrainer resumed(smallReplayConfig("td3", 2000), env_b, nullptr, 9);
   try {
     resumed.load(ck);
     ADD_FAILURE() << "a truncated replay.obs was loaded";
@@ -258,19 +249,19 @@ TEST(OffPolicyTrainer, BadSettingsAreRefusedWithTheirName) {
       EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
     }
   };
-  TrainerConfig c = smallConfig("sac", 1000);
+  TrainerConfig c = smallReplayConfig("sac", 1000);
   c.replay.updates_per_step = 0;
   refused(c, "replay.updates_per_step must be >= 1");
-  c = smallConfig("td3", 1000);
+  c = smallReplayConfig("td3", 1000);
   c.normalize_obs = true;
   refused(c, "normalize_obs must be false");
-  c = smallConfig("sac", 1000);
+  c = smallReplayConfig("sac", 1000);
   c.replay.size = int64_t(1) << 40;  // ~ 40 TB of transitions
   refused(c, "replay.size: a replay buffer of 1099511627776 transitions");
-  c = smallConfig("td3", 1000);
+  c = smallReplayConfig("td3", 1000);
   c.td3.policy_delay = 0;
   refused(c, "policy_delay");
-  c = smallConfig("sac", 1000);
+  c = smallReplayConfig("sac", 1000);
   c.env_groups = 2;
   refused(c, "env_groups must be 1");
   EXPECT_THROW(OffPolicyTrainer(defaultConfig("ppo"), env, nullptr, 1), std::invalid_argument);

@@ -74,7 +74,7 @@ public:
   void load(const Checkpoint& ck);
 
 private:
-  void zeroBatch(ReplayBatch& out, int n) const;                                     // n zero columns
+  void shapeBatch(ReplayBatch& out, int n, bool zeroed) const;                       // n columns, zeroed or not
   void copyTransition(Eigen::Index i, ReplayBatch& out, Eigen::Index column) const;  // stored i into out's column
   int64_t capacity_ = 0, size_ = 0, next_ = 0, added_ = 0;
   Eigen::MatrixXf obs_, actions_, next_obs_;
