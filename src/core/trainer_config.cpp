@@ -20,12 +20,15 @@ std::string rewardNormalizationName(RewardNormalization n) {
                                                : "batch_return_std";
 }
 
-std::string discObsNormalizerName(DiscObsNormalizer n) { return n == DiscObsNormalizer::Shared ? "shared" : "expert"; }
+std::string discObsNormalizerName(DiscObsNormalizer n) {
+  return n == DiscObsNormalizer::Shared ? "shared" : n == DiscObsNormalizer::Expert ? "expert" : "none";
+}
 
 DiscObsNormalizer parseDiscObsNormalizer(const std::string& name) {
   if (name == "shared") return DiscObsNormalizer::Shared;
   if (name == "expert") return DiscObsNormalizer::Expert;
-  throw std::invalid_argument("unknown disc_obs_normalizer '" + name + "' (expected shared or expert)");
+  if (name == "none") return DiscObsNormalizer::None;
+  throw std::invalid_argument("unknown disc_obs_normalizer '" + name + "' (expected shared, expert or none)");
 }
 
 void TrainerConfig::validate() const {
@@ -57,6 +60,8 @@ void TrainerConfig::validate() const {
               " (absorbing states are judged by a discriminator of pairs: gail, gail_vr, gail_gp, wgail and dac)");
   require(!absorbing || gamma < 1, "gamma must be < 1 with absorbing (the absorbing state's value is r / (1 - gamma))");
   require(algorithm == "dac" || dac.learner == "sac", "dac.learner is dac's");
+  require(algorithm == "dac" || disc_obs_normalizer != DiscObsNormalizer::None,
+          "disc_obs_normalizer none is dac's (the on-policy discriminators see the policy's normalized inputs)");
   require(reward_histogram_bins > 0, "reward_histogram_bins must be > 0");
   require(return_window > 0, "return_window must be > 0");
   require(obs_clip > 0, "obs_clip must be > 0");

@@ -93,7 +93,7 @@ TrainerRosConfig readTrainerTable(ParamTable& t, const ros::NodeHandle* pnh) {
   t.add("airl/entropy_bonus", c.airl_entropy_bonus, L, "airl: the policy's reward is f - log pi (false: f)");
   t.add("reward_checkpoint", c.reward_checkpoint, L, "ppo: train on the reward of this airl checkpoint");
   t.addChoice("disc_obs_normalizer", c.disc_obs_normalizer, parseDiscObsNormalizer, discObsNormalizerName,
-              "shared | expert", L, "the statistics the discriminator's inputs are normalized with");
+              "shared | expert | none", L, "the statistics the discriminator's inputs are normalized with");
   t.add("disc_epochs", c.disc_epochs, 1, 1000, L, "discriminator epochs per iteration");
   t.add("disc_minibatches", c.disc_minibatches, 1, 1 << 20, L, "discriminator minibatches per epoch");
   t.add("vr_lambda", c.vr_lambda, 0, 1e6, L, "weight of GAIL-VR's variance regularizer (> 0 for gail_vr)");

@@ -395,27 +395,30 @@ TEST(OffPolicyVr, TdErrorsDependOnTheRewardsOnlyOneForOne) {
 }
 
 // DAC learns the point mass from 10 PD-expert episodes (expert about 47, random about 14), with
-// sac and with td3 under it, with and without GAIL-VR's term.
+// sac and with td3 under it, with and without GAIL-VR's term, and on raw observations.
 TEST(Dac, LearnsThePointMassFromTheExpert) {
   const Demonstrations demos = expertDemos(10, 5);
   struct Case {
     std::string learner;
     double vr_lambda;
+    DiscObsNormalizer obs = DiscObsNormalizer::Expert;
   };
-  for (const Case& k : {Case{"sac", 0.0}, Case{"td3", 0.0}, Case{"sac", 0.1}}) {
+  for (const Case& k :
+       {Case{"sac", 0.0}, Case{"td3", 0.0}, Case{"sac", 0.1}, Case{"sac", 0.0, DiscObsNormalizer::None}}) {
     TrainerConfig c = smallDac(10000);
     c.dac.learner = k.learner;
     c.vr_lambda = k.vr_lambda;
+    c.disc_obs_normalizer = k.obs;
     PointMassEnv env(2, 1);
     OffPolicyTrainer t(c, env, &demos, 1);
     IterationStats last;
     t.train([&](const IterationStats& s) { last = s; });
     const double ret = pointMassReturn(t, 97);
     std::printf(
-        "dac/%s vr %.1f point mass: return %.2f (expert %.2f), d_loss %.3f, accuracies %.2f %.2f, "
+        "dac/%s vr %.1f obs %s point mass: return %.2f (expert %.2f), d_loss %.3f, accuracies %.2f %.2f, "
         "vr_term %.4f, adv var %.4f\n",
-        k.learner.c_str(), k.vr_lambda, ret, demos.meanReturn(), last.d_loss, last.disc_expert_accuracy,
-        last.disc_policy_accuracy, last.vr_term, last.advantage_variance);
+        k.learner.c_str(), k.vr_lambda, discObsNormalizerName(k.obs).c_str(), ret, demos.meanReturn(), last.d_loss,
+        last.disc_expert_accuracy, last.disc_policy_accuracy, last.vr_term, last.advantage_variance);
     EXPECT_GT(ret, 40.0) << k.learner;
     EXPECT_GT(last.d_loss, 0.0);
     EXPECT_TRUE(std::isfinite(last.advantage_variance) && last.advantage_variance > 0);
@@ -450,7 +453,12 @@ TEST(Dac, BadSettingsAreRefusedByName) {
   expectRefusal(c, &demos, "vr_lambda must be >= 0");
   c = smallDac(1000);
   c.disc_obs_normalizer = DiscObsNormalizer::Shared;
-  expectRefusal(c, &demos, "disc_obs_normalizer must be expert");
+  expectRefusal(c, &demos, "disc_obs_normalizer must be expert or none");
+  TrainerConfig gail = defaultConfig("gail");
+  gail.disc_obs_normalizer = DiscObsNormalizer::None;
+  expectRefusal(gail, &demos, "disc_obs_normalizer none is dac's");
+  EXPECT_EQ(parseDiscObsNormalizer("none"), DiscObsNormalizer::None);
+  EXPECT_EQ(discObsNormalizerName(DiscObsNormalizer::None), "none");
   c = smallDac(1000);
   c.vr_scale = VrScale::Log;
   expectRefusal(c, &demos, "vr_scale must be per_step");

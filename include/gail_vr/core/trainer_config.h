@@ -25,8 +25,10 @@ std::string rewardNormalizationName(RewardNormalization n);
 // The observation statistics the discriminator's inputs are normalized with. shared: the running
 // normalizer of policy and critic (it moves whenever the policy's states shift, under the
 // discriminator's weights). expert: the demonstrations' statistics, fixed for the whole run.
-enum class DiscObsNormalizer { Shared, Expert };
-DiscObsNormalizer parseDiscObsNormalizer(const std::string& name);  // shared | expert
+// none: raw observations (the replay loop's dac only), so that the gradient penalty bounds the
+// discriminator's slope in the simulator's own units, as DAC's does.
+enum class DiscObsNormalizer { Shared, Expert, None };
+DiscObsNormalizer parseDiscObsNormalizer(const std::string& name);  // shared | expert | none
 std::string discObsNormalizerName(DiscObsNormalizer n);
 
 constexpr double kGailVrLambda = 0.1;

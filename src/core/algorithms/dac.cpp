@@ -8,6 +8,7 @@
 // critics' squared Bellman error on the batch, the critics held, so each policy pair's reward is
 // pushed by vr_lambda * g_i / B, g_i = sum_j delta_ij.
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "gail_vr/core/absorbing.h"
@@ -18,9 +19,16 @@
 namespace gail_vr {
 
 namespace {
-// The discriminator's observations are the demonstrations' standardized units, clipped as the
-// on-policy default obs_clip: the replay loop's own observations are raw.
+// The discriminator's observations: the demonstrations' standardized units, clipped as the
+// on-policy default obs_clip (expert), or the replay loop's own raw observations (none: an
+// identity, frozen before any data).
 constexpr double kDiscObsClip = 10.0;
+RunningNormalizer discObsNormalizer(const LearnerParts& p) {
+  if (p.config.disc_obs_normalizer == DiscObsNormalizer::Expert) return frozenStatistics(*p.demos, kDiscObsClip);
+  RunningNormalizer identity(p.demos->obsDim(), std::numeric_limits<double>::infinity(), 0.0);
+  identity.setFrozen(true);
+  return identity;
+}
 
 class DacLearner : public OffPolicyLearner {
 public:
@@ -29,7 +37,7 @@ public:
         vr_lambda_(p.config.vr_lambda),
         histogram_bins_(p.config.reward_histogram_bins),
         expert_(*p.demos, absorbing_),
-        norm_(frozenStatistics(*p.demos, kDiscObsClip)),
+        norm_(discObsNormalizer(p)),
         inner_(p.config.dac.learner == "td3" ? makeTd3Learner(p) : makeSacLearner(p)),
         disc_(p.obs_dim + int(p.low.size()), p.config.discriminator, p.rng) {
     expert_x_ = inputs(expert_.obs, expert_.actions);
@@ -138,9 +146,9 @@ AlgorithmRecipe dacRecipe() {
     require(c.vr_scale == VrScale::PerStep && !c.vr_center,
             "vr_scale must be per_step and vr_center false (the off-policy term is the critics' one-step error, in "
             "per-step units: docs/OFF_POLICY_VR.md)");
-    require(c.disc_obs_normalizer == DiscObsNormalizer::Expert,
-            "disc_obs_normalizer must be expert (the replay loop's observations are raw: the discriminator "
-            "standardizes them with the demonstrations' statistics)");
+    require(c.disc_obs_normalizer != DiscObsNormalizer::Shared,
+            "disc_obs_normalizer must be expert or none (the replay loop keeps no running statistics: the "
+            "discriminator standardizes with the demonstrations' or takes the raw observations)");
     if (c.dac.learner == "td3")
       c.td3.validate();
     else
