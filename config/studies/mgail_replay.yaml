@@ -21,3 +21,6 @@ variants:
   # An action clipped at the bounds passes no gradient (the clip's own derivative), instead of
   # passing it straight through to the policy.
   clip_derivative: {params: {mgail: {straight_through: false}}}
+  # The chain explodes as the policy's noise collapses (entropy 1.4 -> -1.9 to -2.8): with PPO's
+  # log-std floor at -1 (sigma 0.37 of the +-3 range), does it still? One seed, a diagnosis.
+  log_std_floor: {params: {ppo: {min_log_std: -1.0}}, seeds: [1]}

@@ -194,6 +194,24 @@ TEST(MgailReplay, ResumeContinuesBitForBit) {
   EXPECT_NE(half.get("mgail.policy", -1), at_end.get("mgail.policy", -1));
 }
 
+// PPO's log-std floor binds mgail_replay's policy too: without it the point mass's noise shrinks
+// below its start; with the floor there, no log-std goes below it.
+TEST(MgailReplay, TheLogStdFloorHolds) {
+  const Demonstrations demos = expertDemos(4, 5);
+  for (const bool floored : {false, true}) {
+    TrainerConfig c = smallMgailReplay(3000);
+    if (floored) c.ppo.min_log_std = c.init_log_std;
+    PointMassEnv env(2, 1);
+    OffPolicyTrainer t(c, env, &demos, 1);
+    t.train(nullptr);
+    const double lowest = t.policy().net().extra().minCoeff();
+    if (floored)
+      EXPECT_GE(lowest, c.init_log_std);
+    else
+      EXPECT_LT(lowest, c.init_log_std - 0.05);
+  }
+}
+
 TEST(MgailReplay, BadSettingsAreRefusedByName) {
   const Demonstrations demos = expertDemos(2, 5);
   expectRefusal(smallMgailReplay(1000), nullptr, "mgail_replay needs demonstrations");

@@ -64,6 +64,8 @@ public:
         mgailPolicyLoss(policy_, disc_, model_, chunks_, config_.gamma, low_, high_, config_.mgail.straight_through);
     grad_norm_ += clipGradNorm(policy_.net().grad(), config_.ppo.max_grad_norm);
     policy_opt_.step(policy_.net().params(), policy_.net().grad());
+    // PPO's log-std floor and ceiling (ppo.min_log_std, max_log_std; +-inf, the default, is none).
+    policy_.net().extra() = policy_.net().extra().cwiseMax(config_.ppo.min_log_std).cwiseMin(config_.ppo.max_log_std);
     sums.entropy += policy_.entropy();
     ++updates_;
   }
