@@ -24,3 +24,7 @@ variants:
   # The chain explodes as the policy's noise collapses (entropy 1.4 -> -1.9 to -2.8): with PPO's
   # log-std floor at -1 (sigma 0.37 of the +-3 range), does it still? One seed, a diagnosis.
   log_std_floor: {params: {ppo: {min_log_std: -1.0}}, seeds: [1]}
+  # Beyond the paper: twin critics of -log(1 - D) value each chain's last step (mgail/critic),
+  # with the shipped 16-step chain and with a 4-step one (the same 256 states an update).
+  critic: {params: {mgail: {critic: true}}, seeds: [1]}
+  critic_horizon_4: {params: {mgail: {critic: true, horizon: 4, chunks: 64}}, seeds: [1]}

@@ -63,7 +63,8 @@ void ForwardModel::vjp(const Eigen::MatrixXd& obs, const Eigen::MatrixXd& action
 }
 
 double mgailPolicyLoss(GaussianPolicy& policy, Discriminator& disc, ForwardModel& model, const MgailChunks& chunks,
-                       double gamma, const Eigen::VectorXd& low, const Eigen::VectorXd& high, bool straight_through) {
+                       double gamma, const Eigen::VectorXd& low, const Eigen::VectorXd& high, bool straight_through,
+                       TwinCriticT<double>* critic) {
   const int H = chunks.horizon();
   if (H == 0) return 0.0;
   const Eigen::Index C = chunks.obs[0].cols(), od = chunks.obs[0].rows();
@@ -76,19 +77,29 @@ double mgailPolicyLoss(GaussianPolicy& policy, Discriminator& disc, ForwardModel
     const Eigen::MatrixXd& S = chunks.obs[size_t(k)];
     const Eigen::MatrixXd A = policy.mean(S) + (chunks.noise[size_t(k)].array().colwise() * sigma).matrix();
     const Eigen::MatrixXd clipped = A.cwiseMax(low.replicate(1, C)).cwiseMin(high.replicate(1, C));
-    // The score log D = -softplus(-logit) and its input gradient (1 - D) dlogit/dx (mgail.h).
-    stackRows(S, clipped, x);
-    const Eigen::VectorXd z = disc.net().forward(x).row(0).transpose();
-    const Eigen::MatrixXd& G = disc.net().inputGradient();
     const double discount = std::pow(gamma, k) / double(C);
     Eigen::VectorXd coef(C);
-    for (Eigen::Index c = 0; c < C; ++c) {
-      const double w = discount * chunks.valid[size_t(k)][c];
-      loss += w * softplus(-z[c]);
-      coef[c] = -w * sigmoid(-z[c]);
+    if (critic && k == H - 1) {  // the critic's value of the last step and beyond
+      const Eigen::VectorXd q = critic->q(0, S, clipped);
+      for (Eigen::Index c = 0; c < C; ++c) {
+        coef[c] = -discount * chunks.valid[size_t(k)][c];
+        loss += coef[c] * q[c];
+      }
+      critic->net(0).backward(coef.transpose(), &x, false);  // d(-w Q_1)/d[s; a], its parameters untouched
+      dobs = x.topRows(od);
+      dact = x.bottomRows(x.rows() - od);
+    } else {  // the score log D = -softplus(-logit) and its input gradient (1 - D) dlogit/dx (mgail.h)
+      stackRows(S, clipped, x);
+      const Eigen::VectorXd z = disc.net().forward(x).row(0).transpose();
+      const Eigen::MatrixXd& G = disc.net().inputGradient();
+      for (Eigen::Index c = 0; c < C; ++c) {
+        const double w = discount * chunks.valid[size_t(k)][c];
+        loss += w * softplus(-z[c]);
+        coef[c] = -w * sigmoid(-z[c]);
+      }
+      dobs = G.topRows(od) * coef.asDiagonal();
+      dact = G.bottomRows(G.rows() - od) * coef.asDiagonal();
     }
-    dobs = G.topRows(od) * coef.asDiagonal();
-    dact = G.bottomRows(G.rows() - od) * coef.asDiagonal();
     // The chain to the next step, where the episode goes on.
     if (k + 1 < H) {
       const Eigen::MatrixXd next = lambda * chunks.cont[size_t(k)].asDiagonal();

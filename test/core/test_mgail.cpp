@@ -76,8 +76,10 @@ TEST(ForwardModel, LearnsALinearSystem) {
 // The policy's loss as the model rolls it out from each chunk's first real state, with the
 // corrections d_k = s_{k+1} - f(s_k, a_k) of the base parameters held: at the base it passes
 // through the real states, and its derivative is mgailPolicyLoss's backpropagated one.
+// With a critic, the last step's score is -Q_1(s, a) instead.
 double modelRolloutLoss(GaussianPolicy& policy, Discriminator& disc, ForwardModel& model, const MgailChunks& ch,
-                        double gamma, const std::vector<Eigen::MatrixXd>& corrections, double bound) {
+                        double gamma, const std::vector<Eigen::MatrixXd>& corrections, double bound,
+                        TwinCriticT<double>* critic = nullptr) {
   const Eigen::Index C = ch.obs[0].cols();
   const Eigen::ArrayXd sigma = policy.logStd().array().exp();
   Eigen::MatrixXd s = ch.obs[0];
@@ -87,9 +89,10 @@ double modelRolloutLoss(GaussianPolicy& policy, Discriminator& disc, ForwardMode
         (policy.mean(s) + (ch.noise[size_t(k)].array().colwise() * sigma).matrix()).cwiseMax(-bound).cwiseMin(bound);
     Eigen::MatrixXd x(s.rows() + a.rows(), C);
     x << s, a;
-    const Eigen::VectorXd z = disc.logits(x);
+    const bool valued = critic && k + 1 == ch.horizon();
+    const Eigen::VectorXd z = valued ? critic->q(0, s, a) : disc.logits(x);
     for (Eigen::Index c = 0; c < C; ++c)
-      loss += std::pow(gamma, k) / double(C) * ch.valid[size_t(k)][c] * softplus(-z[c]);
+      loss += std::pow(gamma, k) / double(C) * ch.valid[size_t(k)][c] * (valued ? -z[c] : softplus(-z[c]));
     if (k + 1 == ch.horizon()) break;
     Eigen::MatrixXd next = model.predict(s, a) + corrections[size_t(k)];
     for (Eigen::Index c = 0; c < C; ++c)
@@ -100,10 +103,16 @@ double modelRolloutLoss(GaussianPolicy& policy, Discriminator& disc, ForwardMode
 }
 
 // Unbounded, and with bounds some actions cross: there the clip's own derivative (no gradient,
-// straight_through false) is the function's.
+// straight_through false) is the function's; and with a critic valuing the last step.
 TEST(Mgail, BackpropagationThroughTheModelMatchesFiniteDifferences) {
-  for (const double bound : {std::numeric_limits<double>::infinity(), 0.6}) {
-    SCOPED_TRACE(bound);
+  struct Case {
+    double bound;
+    bool critic;
+  };
+  for (const Case& cs : {Case{std::numeric_limits<double>::infinity(), false}, Case{0.6, false},
+                         Case{std::numeric_limits<double>::infinity(), true}, Case{0.6, true}}) {
+    const double bound = cs.bound;
+    SCOPED_TRACE(::testing::Message() << bound << (cs.critic ? " critic" : ""));
     Rng rng(4);
     const int od = 3, ad = 2, H = 4, C = 5;
     GaussianPolicy policy(od, ad, {8}, Activation::Tanh, -0.5);
@@ -113,6 +122,8 @@ TEST(Mgail, BackpropagationThroughTheModelMatchesFiniteDifferences) {
     dc.hidden = {8};
     Discriminator disc(od + ad, dc, rng);
     ForwardModel model(od, ad, {8}, Activation::Tanh, adam(1e-3), rng);
+    TwinCriticT<double> twins(od, ad, {8}, Activation::Tanh, adam(1e-3), rng);
+    TwinCriticT<double>* critic = cs.critic ? &twins : nullptr;
     MgailChunks ch;
     for (int k = 0; k < H; ++k) {
       ch.obs.push_back(randomMatrix(od, C, rng));
@@ -125,7 +136,8 @@ TEST(Mgail, BackpropagationThroughTheModelMatchesFiniteDifferences) {
     ch.cont[2][4] = 0;  // chunk 4: a new episode from step 3 (its states stay real)
     const Eigen::VectorXd high = Eigen::VectorXd::Constant(ad, bound);
     const double gamma = 0.9;
-    mgailPolicyLoss(policy, disc, model, ch, gamma, -high, high, false);
+    twins.net(0).zeroGrad();
+    mgailPolicyLoss(policy, disc, model, ch, gamma, -high, high, false, critic);
     const Eigen::VectorXd analytic = policy.net().grad();
     std::vector<Eigen::MatrixXd> corrections;
     Eigen::Index clipped = 0;
@@ -138,15 +150,17 @@ TEST(Mgail, BackpropagationThroughTheModelMatchesFiniteDifferences) {
       clipped += (a.array().abs() == bound).count();
       corrections.push_back(ch.obs[size_t(k + 1)] - model.predict(ch.obs[size_t(k)], a));
     }
-    EXPECT_NEAR(modelRolloutLoss(policy, disc, model, ch, gamma, corrections, bound),
-                mgailPolicyLoss(policy, disc, model, ch, gamma, -high, high, false), 1e-12);
-    const Eigen::VectorXd numeric = numericalGradient(
-        policy.net().params(), [&] { return modelRolloutLoss(policy, disc, model, ch, gamma, corrections, bound); });
+    EXPECT_NEAR(modelRolloutLoss(policy, disc, model, ch, gamma, corrections, bound, critic),
+                mgailPolicyLoss(policy, disc, model, ch, gamma, -high, high, false, critic), 1e-12);
+    const Eigen::VectorXd numeric = numericalGradient(policy.net().params(), [&] {
+      return modelRolloutLoss(policy, disc, model, ch, gamma, corrections, bound, critic);
+    });
     EXPECT_LT(relativeError(analytic, numeric), 1e-6);
     EXPECT_GT(analytic.tail(ad).norm(), 0.0);  // the log-std gets its reparameterized gradient
     // The discriminator's and the model's gradients are left clean for their own updates.
     EXPECT_EQ(disc.net().grad().norm(), 0.0);
     EXPECT_EQ(model.net().grad().norm(), 0.0);
+    EXPECT_EQ(twins.net(0).grad().norm(), 0.0);  // the critic's too
     if (std::isfinite(bound)) EXPECT_GT(clipped, 3) << "some actions are clipped";
   }
 }
@@ -161,21 +175,32 @@ TrainerConfig smallMgailReplay(int64_t steps) {
 }
 
 // MGAIL in the replay loop learns the point mass from 10 PD-expert episodes (expert about 47,
-// random about 14).
+// random about 14), as published and with critics at the chains' ends.
 TEST(MgailReplay, LearnsThePointMassFromTheExpert) {
   const Demonstrations demos = expertDemos(10, 5);
-  TrainerConfig c = smallMgailReplay(10000);
-  PointMassEnv env(2, 1);
-  OffPolicyTrainer t(c, env, &demos, 1);
-  IterationStats last;
-  t.train([&](const IterationStats& s) { last = s; });
-  const double ret = pointMassReturn(t, 97);
-  std::printf(
-      "mgail_replay point mass: return %.2f (expert %.2f), d_loss %.3f, accuracies %.2f %.2f, model loss %.2e\n", ret,
-      demos.meanReturn(), last.d_loss, last.disc_expert_accuracy, last.disc_policy_accuracy, last.model_loss);
-  EXPECT_GT(ret, 40.0);
-  EXPECT_GT(last.d_loss, 0.0);
-  EXPECT_LT(last.model_loss, 0.05);
+  for (const bool critic : {false, true}) {
+    TrainerConfig c = smallMgailReplay(10000);
+    c.mgail.critic = critic;
+    c.sac.hidden = {32, 32};
+    PointMassEnv env(2, 1);
+    OffPolicyTrainer t(c, env, &demos, 1);
+    IterationStats last;
+    t.train([&](const IterationStats& s) { last = s; });
+    const double ret = pointMassReturn(t, 97);
+    std::printf(
+        "mgail_replay%s point mass: return %.2f (expert %.2f), d_loss %.3f, accuracies %.2f %.2f, model loss "
+        "%.2e, q1 %.2f\n",
+        critic ? " critic" : "", ret, demos.meanReturn(), last.d_loss, last.disc_expert_accuracy,
+        last.disc_policy_accuracy, last.model_loss, last.off.q1);
+    EXPECT_GT(ret, 40.0);
+    EXPECT_GT(last.d_loss, 0.0);
+    EXPECT_LT(last.model_loss, 0.05);
+    // -log(1 - D) > 0, so a critic of it is positive; without one the column stays 0
+    if (critic)
+      EXPECT_GT(last.off.q1, 0.0);
+    else
+      EXPECT_EQ(last.off.q1, 0.0);
+  }
 }
 
 // The same seed gives the same checkpoint; a resumed run continues it bit for bit (policy, model
@@ -183,11 +208,14 @@ TEST(MgailReplay, LearnsThePointMassFromTheExpert) {
 TEST(MgailReplay, ResumeContinuesBitForBit) {
   const Demonstrations demos = expertDemos(4, 5);
   TrainerConfig c = smallMgailReplay(3000);
+  c.mgail.critic = true;
+  c.sac.hidden = {16};
   const Checkpoint at_end = trainedCheckpoint(c, demos, 3000, 3, 9, nullptr);
   const Checkpoint half = trainedCheckpoint(c, demos, 2000, 3, 9, nullptr);
   const Checkpoint resumed_end = trainedCheckpoint(c, demos, 3000, 77, 1234, &half);
-  for (const std::string name : {"mgail.policy", "mgail.policy_opt.m", "mgail.model", "mgail.model_opt.v", "disc",
-                                 "disc_opt.m", "replay.obs", "policy"}) {
+  for (const std::string name :
+       {"mgail.policy", "mgail.policy_opt.m", "mgail.model", "mgail.model_opt.v", "disc", "disc_opt.m", "replay.obs",
+        "policy", "mgail.critic.critic2", "mgail.critic.target1"}) {
     ASSERT_TRUE(at_end.has(name)) << name;
     EXPECT_EQ(at_end.get(name, -1), resumed_end.get(name, -1)) << name;
   }

@@ -24,6 +24,7 @@
 #include "gail_vr/core/normalizer.h"
 #include "gail_vr/core/optimizer.h"
 #include "gail_vr/core/policy_updater.h"
+#include "gail_vr/core/twin_critic.h"
 
 namespace gail_vr {
 
@@ -68,10 +69,13 @@ struct MgailChunks {
 // L and dL/dtheta (added to policy.net().grad(), after zeroGrad) of the chunks; low/high bound the
 // actions, and an action clipped there passes its gradient on to the policy (straight_through)
 // or none (the clip's own derivative). The discriminator's and the model's own gradients are
-// left zeroed.
+// left zeroed. With a critic (mgail_replay's mgail.critic), the chain's last step is valued by
+// its first twin Q_1(s_{H-1}, a_{H-1}), the score there and all beyond, instead of log D: the
+// term -gamma^(H-1) Q_1, its gradient carried back through the chain like the scores'; the
+// critic's own gradients are not touched.
 double mgailPolicyLoss(GaussianPolicy& policy, Discriminator& disc, ForwardModel& model, const MgailChunks& chunks,
                        double gamma, const Eigen::VectorXd& low, const Eigen::VectorXd& high,
-                       bool straight_through = true);
+                       bool straight_through = true, TwinCriticT<double>* critic = nullptr);
 
 class MgailUpdater : public PolicyUpdater {
 public:

@@ -51,6 +51,10 @@ struct MgailConfig {
   int epochs = 5, minibatches = 8;
   int chunks = 16;               // mgail_replay: chunks of `horizon` steps in each update's policy step
   bool straight_through = true;  // an action clipped at the bounds passes its gradient to the policy
+  // mgail_replay, beyond the paper: twin critics (sac's sizes, critic learning rate and tau) of the
+  // reward -log(1 - D) value each chain's last step (mgailPolicyLoss), as SVG(H) and value
+  // expansion do.
+  bool critic = false;
 };
 
 struct DaggerConfig {

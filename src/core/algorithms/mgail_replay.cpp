@@ -13,9 +13,13 @@
 //   (D-loss 0.007, policy accuracy 0.998) and the policy stays at 45-60 steps; with it the
 //   discriminator stays near chance on the policy's pairs and the policy gets further (122-482
 //   steps at 21k-43k) before the chain through the model explodes. Neither learns the task.
-// There is no critic: a chunk's end is not bootstrapped, as in the paper. The policy's loss and
-// entropy go to the replay loop's actor_loss and sac_entropy columns, the model's loss to model_loss.
+// There is no critic in the paper: a chunk's end is not bootstrapped. mgail.critic (off by default)
+// goes beyond it: twin critics of the discriminator's reward -log(1 - D), trained from the buffer
+// as SAC's are (without the entropy), value each chunk's last step (mgailPolicyLoss). The policy's loss and entropy go
+// to the replay loop's actor_loss and sac_entropy columns, the model's loss to model_loss, the
+// critics' to q1, q2 and critic_loss.
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 
 #include "gail_vr/core/absorbing.h"
@@ -41,6 +45,9 @@ public:
                           config_.mgail.model_optimizer, p.rng);
     disc_ = Discriminator(p.obs_dim + int(p.low.size()), config_.discriminator, p.rng);
     stackRows(expert_.obs, expert_.actions, expert_x_);
+    if (config_.mgail.critic)  // drawn last: without it every other draw is as before
+      critic_ = std::make_unique<TwinCriticT<double>>(p.obs_dim, int(p.low.size()), config_.sac.hidden,
+                                                      config_.sac.activation, config_.sac.critic_optimizer, p.rng);
   }
 
   void explore(const Eigen::MatrixXf& obs, Rng& rng, Eigen::MatrixXf& actions) override {
@@ -58,10 +65,11 @@ public:
     stackRows(obs, actions, policy_x_);
     expert_.sampleColumns(expert_x_, int(B), rng, expert_batch_);
     disc_sum_ += disc_.step(expert_batch_, policy_x_, nullptr, rng);
+    if (critic_) trainCritic(batch, obs, actions, next, rng, sums);
 
     sampleChunks(rng);
-    sums.actor_loss +=
-        mgailPolicyLoss(policy_, disc_, model_, chunks_, config_.gamma, low_, high_, config_.mgail.straight_through);
+    sums.actor_loss += mgailPolicyLoss(policy_, disc_, model_, chunks_, config_.gamma, low_, high_,
+                                       config_.mgail.straight_through, critic_.get());
     grad_norm_ += clipGradNorm(policy_.net().grad(), config_.ppo.max_grad_norm);
     policy_opt_.step(policy_.net().params(), policy_.net().grad());
     // PPO's log-std floor and ceiling (ppo.min_log_std, max_log_std; +-inf, the default, is none).
@@ -89,7 +97,9 @@ public:
 
   GaussianPolicy exportPolicy() const override { return policy_; }
   bool finite() const override {
-    return policy_.net().params().allFinite() && model_.net().params().allFinite() && disc_.net().params().allFinite();
+    return policy_.net().params().allFinite() && model_.net().params().allFinite() &&
+           disc_.net().params().allFinite() &&
+           (!critic_ || (critic_->net(0).params().allFinite() && critic_->net(1).params().allFinite()));
   }
   double actorLearningRate() const override { return config_.policy_optimizer.learning_rate; }
   void save(Checkpoint& ck) const override {
@@ -99,6 +109,7 @@ public:
     putOptimizer(ck, "mgail.model_opt", model_.optimizer());
     ck.put("disc", disc_.net().params());
     putOptimizer(ck, "disc_opt", disc_.optimizer());
+    if (critic_) critic_->save(ck, "mgail.critic");
   }
   void load(const Checkpoint& ck) override {
     policy_.net().params() = ck.get("mgail.policy", policy_.net().numParams());
@@ -107,6 +118,7 @@ public:
     getOptimizer(ck, "mgail.model_opt", model_.optimizer());
     disc_.net().params() = ck.get("disc", disc_.net().numParams());
     getOptimizer(ck, "disc_opt", disc_.optimizer());
+    if (critic_) critic_->load(ck, "mgail.critic");
   }
 
   void attach(const ReplayBuffer& replay, int stride) override {
@@ -115,6 +127,26 @@ public:
   }
 
 private:
+  // One step of the twin critics on the batch: y = r(s, a) + gamma (1 - terminated)
+  // min_j Qbar_j(s', a'), a' the policy's clipped sample at s', r the current discriminator's
+  // reward -log(1 - D) >= 0, not the chain's score log D <= 0: a termination's value is 0, so a
+  // reward below 0 would pay for ending episodes (the point mass's return fell to -87 with it).
+  void trainCritic(const ReplayBatch& batch, const Eigen::MatrixXd& obs, const Eigen::MatrixXd& actions,
+                   const Eigen::MatrixXd& next, Rng& rng, OffPolicyStats& sums) {
+    const Eigen::VectorXd r = disc_.reward(policy_x_);
+    policy_.sample(next, rng, sampled_, log_probs_);
+    sampled_ = sampled_.cwiseMax(low_.replicate(1, next.cols())).cwiseMin(high_.replicate(1, next.cols()));
+    const Eigen::VectorXd bootstrap = critic_->targetMin(next, sampled_);
+    Eigen::VectorXd y(r.size());
+    for (Eigen::Index b = 0; b < y.size(); ++b)
+      y[b] = r[b] + config_.gamma * (1.0 - double(batch.terminated[b])) * bootstrap[b];
+    double q1 = 0, q2 = 0;
+    sums.critic_loss += critic_->train(obs, actions, y, q1, q2);
+    sums.q1 += q1;
+    sums.q2 += q2;
+    critic_->polyak(config_.sac.tau);
+  }
+
   // mgailPolicyLoss's chunks from the buffer: real states, fresh noise; a chunk goes on from step
   // k to k + 1 where its episode does.
   void sampleChunks(Rng& rng) {
@@ -145,6 +177,7 @@ private:
   Optimizer policy_opt_;
   ForwardModel model_;
   Discriminator disc_;
+  std::unique_ptr<TwinCriticT<double>> critic_;  // mgail.critic
   Eigen::MatrixXd expert_x_, expert_batch_, policy_x_, sampled_;
   Eigen::VectorXd log_probs_;
   std::vector<ReplayBatch> steps_;
@@ -163,7 +196,7 @@ AlgorithmRecipe mgailReplayRecipe() {
   r.adversarial = true;
   r.learns_from_rewards = false;  // the policy follows the discriminator's gradient
   r.section = "";
-  r.borrowed_sections = {"mgail"};
+  r.borrowed_sections = {"mgail", "sac"};  // sac: the sizes of mgail.critic
   r.defaults = [replay_loop = r.defaults](TrainerConfig& c) {
     replay_loop(c);
     c.discriminator.gp_coef = 10.0;  // not the paper's: without it the pathwise gradient explodes (mgail_replay.yaml)
@@ -175,6 +208,7 @@ AlgorithmRecipe mgailReplayRecipe() {
     };
     require(c.discriminator.loss == DiscriminatorLoss::Bce, "discriminator.loss must be bce");
     require(c.vr_lambda == 0, "vr_lambda must be 0 (the regularizer acts on a critic's errors; mgail has no critic)");
+    if (c.mgail.critic) c.sac.validate();
   };
   r.learner = [](const LearnerParts& p) { return std::make_unique<MgailReplayLearner>(p); };
   return r;
