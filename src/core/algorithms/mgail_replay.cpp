@@ -13,11 +13,11 @@
 //   (D-loss 0.007, policy accuracy 0.998) and the policy stays at 45-60 steps; with it the
 //   discriminator stays near chance on the policy's pairs and the policy gets further (122-482
 //   steps at 21k-43k) before the chain through the model explodes. Neither learns the task.
-// There is no critic in the paper: a chunk's end is not bootstrapped. mgail.critic (off by default)
-// goes beyond it: twin critics of the discriminator's reward -log(1 - D), trained from the buffer
-// as SAC's are (without the entropy), value each chunk's last step (mgailPolicyLoss). The policy's loss and entropy go
-// to the replay loop's actor_loss and sac_entropy columns, the model's loss to model_loss, the
-// critics' to q1, q2 and critic_loss.
+// There is no critic in the paper: a chunk's end is not bootstrapped. mgail.critic (off by
+// default) goes beyond it: twin critics of the discriminator's reward -log(1 - D), trained from
+// the buffer as SAC's are (without the entropy), value each chunk's last step (mgailPolicyLoss).
+// The policy's loss and entropy go to the replay loop's actor_loss and sac_entropy columns, the
+// model's loss to model_loss, the critics' to q1, q2 and critic_loss.
 #include <cmath>
 #include <memory>
 #include <stdexcept>
