@@ -21,10 +21,11 @@ variants:
   # An action clipped at the bounds passes no gradient (the clip's own derivative), instead of
   # passing it straight through to the policy.
   clip_derivative: {params: {mgail: {straight_through: false}}}
-  # The chain explodes as the policy's noise collapses (entropy 1.4 -> -1.9 to -2.8): with PPO's
+  # The chain explodes as the policy's noise collapses (entropy 1.4 -> -1.9 to -2.8): with a
   # log-std floor at -1 (sigma 0.37 of the +-3 range), does it still? One seed, a diagnosis.
-  log_std_floor: {params: {ppo: {min_log_std: -1.0}}, seeds: [1]}
+  log_std_floor: {params: {mgail: {min_log_std: -1.0}}, seeds: [1]}
   # Beyond the paper: twin critics of -log(1 - D) value each chain's last step (mgail/critic),
-  # with the shipped 16-step chain and with a 4-step one (the same 256 states an update).
-  critic: {params: {mgail: {critic: true}}, seeds: [1]}
-  critic_horizon_4: {params: {mgail: {critic: true, horizon: 4, chunks: 64}}, seeds: [1]}
+  # with the shipped 16-step chain and with a 4-step one (the same 256 states an update), the
+  # log-std floored at -2 as the policy-gradient learners' task files have it.
+  critic: {params: {mgail: {critic: true, min_log_std: -2.0}}, seeds: [1]}
+  critic_horizon_4: {params: {mgail: {critic: true, horizon: 4, chunks: 64, min_log_std: -2.0}}, seeds: [1]}

@@ -74,6 +74,7 @@ void TrainerConfig::validate() const {
               mgail.model_minibatches > 0 && mgail.chunks > 0,
           "mgail.horizon, epochs, minibatches, model_epochs, model_minibatches and chunks must be > 0");
   for (int h : mgail.model_hidden) require(h > 0, "mgail.model_hidden sizes must be > 0");
+  require(mgail.min_log_std <= 5, "mgail.min_log_std must be a number <= 5 (-inf: no floor)");
   require(dagger.beta_decay >= 0 && dagger.beta_decay <= 1, "dagger.beta_decay must be in [0, 1]");
   require(dagger.updates > 0, "dagger.updates must be > 0");
   require(dagger.keep_every > 0, "dagger.keep_every must be > 0");

@@ -115,6 +115,7 @@ TrainerRosConfig readTrainerTable(ParamTable& t, const ros::NodeHandle* pnh) {
         "mgail_replay: runs of mgail/horizon replayed steps in each update's policy step");
   t.add("mgail/straight_through", c.mgail.straight_through, L,
         "mgail_replay: an action clipped at the bounds passes its gradient to the policy (false: none)");
+  t.add("mgail/min_log_std", c.mgail.min_log_std, -20, 5, L, "mgail_replay: floor on the policy's log-std");
   t.add("mgail/critic", c.mgail.critic, L, "mgail_replay: twin critics (sac's sizes) value each chain's last step");
   t.add("dagger/beta_decay", c.dagger.beta_decay, 0, 1, L, "dagger: the expert acts at beta_decay^(i-1) of the steps");
   t.add("dagger/updates", c.dagger.updates, 1, 1 << 24, L, "dagger: behaviour-cloning steps per iteration");

@@ -222,13 +222,14 @@ TEST(MgailReplay, ResumeContinuesBitForBit) {
   EXPECT_NE(half.get("mgail.policy", -1), at_end.get("mgail.policy", -1));
 }
 
-// PPO's log-std floor binds mgail_replay's policy too: without it the point mass's noise shrinks
-// below its start; with the floor there, no log-std goes below it.
+// mgail.min_log_std floors mgail_replay's policy: without it the point mass's noise shrinks below
+// its start; with the floor there, no log-std goes below it. PPO's floor is not mgail's.
 TEST(MgailReplay, TheLogStdFloorHolds) {
   const Demonstrations demos = expertDemos(4, 5);
   for (const bool floored : {false, true}) {
     TrainerConfig c = smallMgailReplay(3000);
-    if (floored) c.ppo.min_log_std = c.init_log_std;
+    c.ppo.min_log_std = c.init_log_std;  // PPO's: no effect here
+    if (floored) c.mgail.min_log_std = c.init_log_std;
     PointMassEnv env(2, 1);
     OffPolicyTrainer t(c, env, &demos, 1);
     t.train(nullptr);
@@ -252,6 +253,9 @@ TEST(MgailReplay, BadSettingsAreRefusedByName) {
   c = smallMgailReplay(1000);
   c.mgail.chunks = 0;
   expectRefusal(c, &demos, "chunks must be > 0");
+  c = smallMgailReplay(1000);
+  c.mgail.min_log_std = 6;
+  expectRefusal(c, &demos, "mgail.min_log_std must be a number <= 5");
 }
 
 }  // namespace

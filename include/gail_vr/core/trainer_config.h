@@ -2,6 +2,7 @@
 // What a training session is told (TrainerConfig) and what each iteration reports
 // (IterationStats): shared by the trainer and its parts (reward_model.h, policy_updater.h).
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -55,6 +56,10 @@ struct MgailConfig {
   // reward -log(1 - D) value each chain's last step (mgailPolicyLoss), as SVG(H) and value
   // expansion do.
   bool critic = false;
+  // mgail_replay: floor on the policy's log-std after each step (-inf: none). Its own, not
+  // ppo.min_log_std, which every task file sets to -2 for the policy-gradient learners: mgail's
+  // runs so far had none, and keep it.
+  double min_log_std = -std::numeric_limits<double>::infinity();
 };
 
 struct DaggerConfig {

@@ -72,8 +72,7 @@ public:
                                        config_.mgail.straight_through, critic_.get());
     grad_norm_ += clipGradNorm(policy_.net().grad(), config_.ppo.max_grad_norm);
     policy_opt_.step(policy_.net().params(), policy_.net().grad());
-    // PPO's log-std floor and ceiling (ppo.min_log_std, max_log_std; +-inf, the default, is none).
-    policy_.net().extra() = policy_.net().extra().cwiseMax(config_.ppo.min_log_std).cwiseMin(config_.ppo.max_log_std);
+    policy_.net().extra() = policy_.net().extra().cwiseMax(config_.mgail.min_log_std);  // -inf: none
     sums.entropy += policy_.entropy();
     ++updates_;
   }
