@@ -28,4 +28,9 @@ variants:
   # with the shipped 16-step chain and with a 4-step one (the same 256 states an update), the
   # log-std floored at -2 as the policy-gradient learners' task files have it.
   critic: {params: {mgail: {critic: true, min_log_std: -2.0}}, seeds: [1]}
-  critic_horizon_4: {params: {mgail: {critic: true, horizon: 4, chunks: 64, min_log_std: -2.0}}, seeds: [1]}
+  critic_horizon_4: {params: {mgail: {critic: true, horizon: 4, chunks: 64, min_log_std: -2.0}}}
+  hopper_critic_horizon_4:
+    tasks: [hopper]
+    steps: 300000
+    seeds: [1]
+    params: {mgail: {critic: true, horizon: 4, chunks: 64, min_log_std: -2.0}}
