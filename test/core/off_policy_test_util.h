@@ -67,4 +67,13 @@ inline double pointMassReturn(TrainingLoop& t, uint64_t seed) {
   return sum / double(r.size());
 }
 
+// Trains c on 2 point masses (env seed 1, seed 1) from demos; `last` gets the last iteration's
+// statistics, and the result is pointMassReturn's of the trained policy.
+inline double trainedPointMassReturn(const TrainerConfig& c, const Demonstrations& demos, IterationStats& last) {
+  PointMassEnv env(2, 1);
+  OffPolicyTrainer t(c, env, &demos, 1);
+  t.train([&](const IterationStats& s) { last = s; });
+  return pointMassReturn(t, 97);
+}
+
 }  // namespace gail_vr::testing

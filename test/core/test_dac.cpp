@@ -24,9 +24,9 @@ using gail_vr::testing::expectRefusal;
 using gail_vr::testing::expertDemos;
 using gail_vr::testing::offPolicyRefusal;
 using gail_vr::testing::PointMassEnv;
-using gail_vr::testing::pointMassReturn;
 using gail_vr::testing::smallReplayConfig;
 using gail_vr::testing::trainedCheckpoint;
+using gail_vr::testing::trainedPointMassReturn;
 
 namespace {
 TrainerConfig smallDac(int64_t steps) {
@@ -409,11 +409,8 @@ TEST(Dac, LearnsThePointMassFromTheExpert) {
     c.dac.learner = k.learner;
     c.vr_lambda = k.vr_lambda;
     c.disc_obs_normalizer = k.obs;
-    PointMassEnv env(2, 1);
-    OffPolicyTrainer t(c, env, &demos, 1);
     IterationStats last;
-    t.train([&](const IterationStats& s) { last = s; });
-    const double ret = pointMassReturn(t, 97);
+    const double ret = trainedPointMassReturn(c, demos, last);
     std::printf(
         "dac/%s vr %.1f obs %s point mass: return %.2f (expert %.2f), d_loss %.3f, accuracies %.2f %.2f, "
         "vr_term %.4f, adv var %.4f\n",

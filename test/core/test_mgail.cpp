@@ -16,11 +16,11 @@ using gail_vr::testing::expectRefusal;
 using gail_vr::testing::expertDemos;
 using gail_vr::testing::numericalGradient;
 using gail_vr::testing::PointMassEnv;
-using gail_vr::testing::pointMassReturn;
 using gail_vr::testing::randomMatrix;
 using gail_vr::testing::relativeError;
 using gail_vr::testing::smallReplayConfig;
 using gail_vr::testing::trainedCheckpoint;
+using gail_vr::testing::trainedPointMassReturn;
 
 namespace {
 
@@ -182,11 +182,8 @@ TEST(MgailReplay, LearnsThePointMassFromTheExpert) {
     TrainerConfig c = smallMgailReplay(10000);
     c.mgail.critic = critic;
     c.sac.hidden = {32, 32};
-    PointMassEnv env(2, 1);
-    OffPolicyTrainer t(c, env, &demos, 1);
     IterationStats last;
-    t.train([&](const IterationStats& s) { last = s; });
-    const double ret = pointMassReturn(t, 97);
+    const double ret = trainedPointMassReturn(c, demos, last);
     std::printf(
         "mgail_replay%s point mass: return %.2f (expert %.2f), d_loss %.3f, accuracies %.2f %.2f, model loss "
         "%.2e, q1 %.2f\n",
