@@ -4,8 +4,9 @@
 # `mgail/chunks` runs of `mgail/horizon` real replayed states, carried back through the model
 # (core/mgail.h). The policy's learning rate is policy/learning_rate (the task's), constant;
 # ppo/max_grad_norm clips its gradient; mgail/min_log_std floors its log-std (none by default, and
-# not the task files' ppo/min_log_std, which is PPO's). Not the paper's: the discriminator's gradient penalty (gp_coef 10; 0 is the
-# paper's). Without it the discriminator saturates (D-loss 0.007) and the
+# not the task files' ppo/min_log_std, which is PPO's). mgail/critic (off) adds critics at the
+# chains' ends, beyond the paper. Not the paper's either: the discriminator's gradient penalty
+# (gp_coef 10; 0 is the paper's). Without it the discriminator saturates (D-loss 0.007) and the
 # policy keeps inverted_pendulum's pole up for 45-60 steps; with it seeds 1-3 reach 122-482 (of
 # 1000) at 21k-43k env steps, then the gradient through 16 steps of the model grows past 1e3 (to
 # 1e23-1e28 before clipping) and the pole falls in 3 steps. Neither learns the task (study
