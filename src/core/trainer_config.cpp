@@ -2,7 +2,6 @@
 
 #include "gail_vr/core/algorithm.h"
 
-#include <limits>
 #include <stdexcept>
 
 namespace gail_vr {
@@ -76,9 +75,9 @@ void TrainerConfig::validate() const {
           "mgail.horizon, epochs, minibatches, model_epochs, model_minibatches and chunks must be > 0");
   for (int h : mgail.model_hidden) require(h > 0, "mgail.model_hidden sizes must be > 0");
   require(mgail.min_log_std <= 5, "mgail.min_log_std must be a number <= 5 (-inf: no floor)");
-  require(
-      algorithm == "mgail_replay" || (!mgail.critic && mgail.min_log_std == -std::numeric_limits<double>::infinity()),
-      "mgail.critic and mgail.min_log_std are mgail_replay's");
+  const MgailConfig unset;  // what the on-policy mgail leaves these two at
+  require(algorithm == "mgail_replay" || (mgail.critic == unset.critic && mgail.min_log_std == unset.min_log_std),
+          "mgail.critic and mgail.min_log_std are mgail_replay's");
   require(dagger.beta_decay >= 0 && dagger.beta_decay <= 1, "dagger.beta_decay must be in [0, 1]");
   require(dagger.updates > 0, "dagger.updates must be > 0");
   require(dagger.keep_every > 0, "dagger.keep_every must be > 0");
