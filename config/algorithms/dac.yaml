@@ -8,7 +8,7 @@ algorithm: dac
 num_steps: 1000            # vector steps per iteration (a progress line, CSV row and stats message each)
 absorbing: true
 reward_form: airl_logit
-disc_obs_normalizer: expert
+disc_obs_normalizer: none  # raw, as DAC's: hopper IQM 0.945 (expert: 0.835), dac_small
 vr_lambda: 0.0
 dac:
   learner: sac

@@ -395,16 +395,16 @@ TEST(OffPolicyVr, TdErrorsDependOnTheRewardsOnlyOneForOne) {
 }
 
 // DAC learns the point mass from 10 PD-expert episodes (expert about 47, random about 14), with
-// sac and with td3 under it, with and without GAIL-VR's term, and on raw observations.
+// sac and with td3 under it, with and without GAIL-VR's term, and under the demonstrations' statistics.
 TEST(Dac, LearnsThePointMassFromTheExpert) {
   const Demonstrations demos = expertDemos(10, 5);
   struct Case {
     std::string learner;
     double vr_lambda;
-    DiscObsNormalizer obs = DiscObsNormalizer::Expert;
+    DiscObsNormalizer obs = DiscObsNormalizer::None;
   };
   for (const Case& k :
-       {Case{"sac", 0.0}, Case{"td3", 0.0}, Case{"sac", 0.1}, Case{"sac", 0.0, DiscObsNormalizer::None}}) {
+       {Case{"sac", 0.0}, Case{"td3", 0.0}, Case{"sac", 0.1}, Case{"sac", 0.0, DiscObsNormalizer::Expert}}) {
     TrainerConfig c = smallDac(10000);
     c.dac.learner = k.learner;
     c.vr_lambda = k.vr_lambda;
@@ -437,6 +437,16 @@ TEST(Dac, ResumeContinuesBitForBit) {
     ASSERT_TRUE(at_end.has(name)) << name;
     EXPECT_EQ(at_end.get(name, -1), resumed_end.get(name, -1)) << name;
   }
+}
+
+// dac's defaults are the ones docs/results/dac_small measured: absorbing states, DAC's logit reward,
+// a gradient penalty of 10 and the discriminator on raw observations.
+TEST(Dac, DefaultsAreTheMeasuredOnes) {
+  const TrainerConfig c = defaultConfig("dac");
+  EXPECT_TRUE(c.absorbing);
+  EXPECT_EQ(c.discriminator.reward_form, RewardForm::AirlLogit);
+  EXPECT_EQ(c.discriminator.gp_coef, 10.0);
+  EXPECT_EQ(c.disc_obs_normalizer, DiscObsNormalizer::None);
 }
 
 TEST(Dac, BadSettingsAreRefusedByName) {

@@ -19,9 +19,9 @@
 namespace gail_vr {
 
 namespace {
-// The discriminator's observations: the demonstrations' standardized units, clipped as the
-// on-policy default obs_clip (expert), or the replay loop's own raw observations (none: an
-// identity, frozen before any data).
+// The discriminator's observations: the replay loop's own raw observations (none, the default:
+// an identity, frozen before any data), or the demonstrations' standardized units, clipped as the
+// on-policy default obs_clip (expert).
 constexpr double kDiscObsClip = 10.0;
 RunningNormalizer discObsNormalizer(const LearnerParts& p) {
   if (p.config.disc_obs_normalizer == DiscObsNormalizer::Expert) return frozenStatistics(*p.demos, kDiscObsClip);
@@ -132,7 +132,7 @@ AlgorithmRecipe dacRecipe() {
     replay_loop(c);
     c.discriminator.gp_coef = 10.0;
     c.discriminator.reward_form = RewardForm::AirlLogit;
-    c.disc_obs_normalizer = DiscObsNormalizer::Expert;
+    c.disc_obs_normalizer = DiscObsNormalizer::None;  // measured: docs/results/dac_small, raw_obs
     c.absorbing = true;
   };
   r.validate = [](const TrainerConfig& c) {
