@@ -240,8 +240,10 @@ def _settings(runs, variants, results):
     for name, v in variants.items():
         if v:
             lines.append(f"- variant `{name}`: {v}")
-    if first.params:
-        lines.append("- parameters of every run: " + ", ".join(f"`{k}: {v}`" for k, v in first.params.items()))
+    # Only what every run shares: the variants' own parameters are listed with them above.
+    common = {k: v for k, v in first.params.items() if all(r.params.get(k, object()) == v for r in runs)}
+    if common:
+        lines.append("- parameters of every run: " + ", ".join(f"`{k}: {v}`" for k, v in common.items()))
     return lines
 
 

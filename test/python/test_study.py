@@ -81,6 +81,16 @@ def test_variants_expand_with_their_overrides():
     assert long and all(r.steps == 3 * 1000000 for r in long if r.task == "hopper")
 
 
+def test_the_settings_list_as_every_runs_only_the_parameters_all_runs_share(tmp_path):
+    study = tmp_path / "mixed.yaml"
+    study.write_text("tasks: [hopper]\nalgorithms: [dac]\nseeds: [1]\nparams: {gp_coef: 5}\n"
+                     "variants:\n  a: {params: {absorbing: false}}\n  b: {}\n")
+    _, runs, variants = spec.load(str(study), package_dir)
+    assert sorted(r.params.get("absorbing", True) for r in runs) == [False, True]
+    lines = aggregate._settings(runs, variants, [])
+    assert [l for l in lines if l.startswith("- parameters of every run")] == ["- parameters of every run: `gp_coef: 5`"]
+
+
 def test_demos_bag_names_each_tasks_bag_and_a_missing_one_fails_its_run(tmp_path):
     study = tmp_path / "bags.yaml"
     study.write_text("tasks: [hopper, reacher]\nalgorithms: [gail]\nseeds: [1]\n"
