@@ -253,12 +253,12 @@ TEST(MgailReplay, BadSettingsAreRefusedByName) {
   c = smallMgailReplay(1000);
   c.mgail.min_log_std = 6;
   expectRefusal(c, &demos, "mgail.min_log_std must be a number <= 5");
-  for (const bool critic : {false, true}) {  // the on-policy mgail has neither
-    TrainerConfig on_policy = defaultConfig("mgail");
-    on_policy.mgail.critic = critic;
-    if (!critic) on_policy.mgail.min_log_std = -2;
-    expectRefusal(on_policy, &demos, "mgail.critic and mgail.min_log_std are mgail_replay's");
-  }
+  TrainerConfig on_policy = defaultConfig("mgail");  // the on-policy mgail has neither
+  on_policy.mgail.critic = true;
+  expectRefusal(on_policy, &demos, "mgail.critic and mgail.min_log_std are mgail_replay's");
+  on_policy = defaultConfig("mgail");
+  on_policy.mgail.min_log_std = -2;
+  expectRefusal(on_policy, &demos, "mgail.critic and mgail.min_log_std are mgail_replay's");
 }
 
 }  // namespace
