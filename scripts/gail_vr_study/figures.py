@@ -1,7 +1,7 @@
 """The study's PNG figures (matplotlib, no display): learning curves with confidence bands, every
 algorithm and variant's curve on one axis per task (log-scaled env steps), the IQM curve over
-tasks, GAIL vs GAIL-VR reward distributions, D-loss and policy-gradient norm, score against
-demonstration episodes and the lambda sweep. Each is drawn only when the study
+tasks, GAIL vs GAIL-VR reward distributions, D-loss and policy-gradient norm, the off-policy
+critic's diagnostics, score against demonstration episodes and the lambda sweep. Each is drawn only when the study
 holds what it compares; draw_all returns the files written."""
 
 import math
@@ -198,6 +198,45 @@ def dloss_gradnorm(results, variant, path, written):
     _save(fig, path, written)
 
 
+def _is_offpolicy_adversarial(r):
+    """A run whose discriminator rewards a replay-batch critic (dac, with or without GAIL-VR's
+    term): its progress.csv has both a D-loss and a critic loss."""
+    return r.columns is not None and all(np.any(r.columns.get(c, [0]) != 0) for c in ("d_loss", "critic_loss"))
+
+
+def offpolicy_diagnostics(results, path, written):
+    """The regularizer's diagnostics off policy, every variant of a task on one row, mean over seeds:
+    D-loss, the discriminator's accuracy on the policy's pairs, Q - V variance on the replay batch,
+    and the critics' Bellman error f (critic_loss / 2) over the D-loss, which GAIL-VR's term is
+    vr_lambda times (docs/OFF_POLICY_VR.md)."""
+    runs = [r for r in results if _is_offpolicy_adversarial(r)]
+    if not runs:
+        return
+    groups = group_by(runs, "task", "variant", "algo")
+    tasks = list(dict.fromkeys(r.run.task for r in runs))
+    panels = [("D-loss (dotted: chance, ln 4)", lambda c: c["d_loss"], "linear"),
+              ("policy accuracy", lambda c: c["disc_policy_accuracy"], "linear"),
+              ("Q - V variance", lambda c: c["advantage_variance"], "log"),
+              ("f / D-loss (the term is vr_lambda x this)", lambda c: c["critic_loss"] / 2 / c["d_loss"], "log")]
+    fig, axes = plt.subplots(len(tasks), len(panels), figsize=(4.2 * len(panels), 3 * len(tasks)), squeeze=False)
+    for row, task in zip(axes, tasks):
+        for (t, variant, algo), rs in groups.items():
+            if t != task:
+                continue
+            n = min(len(r.steps) for r in rs)
+            for ax, (_, value, _) in zip(row, panels):
+                with np.errstate(divide="ignore", invalid="ignore"):  # before learning_starts: 0 / 0
+                        ax.plot(rs[0].steps[:n], np.mean([value(r.columns)[:n] for r in rs], axis=0),
+                            label=f"{algo}, {variant} ({len(rs)})")
+        row[0].axhline(2 * math.log(2), color="k", linestyle=":", linewidth=0.8)
+        for ax, (title, _, scale) in zip(row, panels):
+            ax.set_yscale(scale)
+            ax.set_title(f"{task}: {title}", fontsize=9)
+            ax.set_xlabel("env steps")
+            ax.legend(fontsize=6)
+    _save(fig, path, written)
+
+
 def _iqm_errorbar(ax, xs, scores, **style):
     """IQM of each x's scores with its 95% bootstrap CI as error bars."""
     mid = [stats.iqm(p) for p in scores]
@@ -277,6 +316,7 @@ def draw_all(results, variants, out):
         dloss_gradnorm(with_columns, variant, os.path.join(out, f"dloss_gradnorm_{variant}.png"), written)
     if with_curves:
         curves_by_task(with_curves, os.path.join(out, "curves_by_task.png"), written)
+    offpolicy_diagnostics(results, os.path.join(out, "offpolicy_diagnostics.png"), written)
     if len(variants) > 1:
         score_vs_demos(results, variants, os.path.join(out, "score_vs_demos.png"), written)
         lambda_sweep(results, variants, os.path.join(out, "lambda_sweep.png"), written)

@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 
 package_dir = os.path.dirname(os.path.dirname(os.path.dirname(os.path.realpath(__file__))))
-from gail_vr_study import aggregate, runner, spec, stats
+from gail_vr_study import aggregate, figures, runner, spec, stats
 
 STUDY = os.path.join(package_dir, "scripts", "study")
 TINY = os.path.join(package_dir, "test", "python", "tiny_study.yaml")
@@ -61,6 +61,26 @@ def test_curve_points_are_log_spaced_iterations_with_the_first_and_the_last():
     assert idx[0] == 0 and idx[-1] == 499 and np.all(np.diff(idx) > 0) and len(idx) <= aggregate.CURVE_POINTS
     assert np.sum(steps[idx] <= 10000) >= 10  # log-spaced: a fifth of the points in the run's first 2%
     assert list(aggregate.curve_indices(np.array([2048.0, 4096.0]))) == [0, 1]
+
+
+def test_offpolicy_diagnostics_are_drawn_for_runs_with_a_discriminator_and_a_critic_only(tmp_path):
+    steps = np.arange(1, 6) * 1000.0
+
+    def result(algo, variant, d_loss, critic_loss):
+        run = type("Run", (), {"task": "hopper", "variant": variant, "algo": algo, "seed": 1})
+        columns = {"env_steps": steps, "d_loss": np.full(5, d_loss), "critic_loss": np.full(5, critic_loss),
+                   "disc_policy_accuracy": np.full(5, 0.9), "advantage_variance": np.full(5, 10.0)}
+        columns["d_loss"][0] = columns["critic_loss"][0] = 0.0  # before learning_starts
+        return type("Result", (), {"run": run, "columns": columns, "steps": steps})
+
+    dac, dac_vr = result("dac", "default", 0.5, 8.0), result("dac", "vr", 0.4, 6.0)
+    gail, sac = result("gail", "default", 1.2, 0.0), result("sac", "default", 0.0, 3.0)
+    assert [figures._is_offpolicy_adversarial(r) for r in (dac, dac_vr, gail, sac)] == [True, True, False, False]
+    written = []
+    figures.offpolicy_diagnostics([gail, sac], str(tmp_path / "none.png"), written)
+    assert written == [] and not (tmp_path / "none.png").exists()
+    figures.offpolicy_diagnostics([gail, dac, sac, dac_vr], str(tmp_path / "d.png"), written)
+    assert written == [str(tmp_path / "d.png")] and (tmp_path / "d.png").stat().st_size > 10000
 
 
 def test_bad_study_files_are_refused_naming_the_problem(tmp_path):
