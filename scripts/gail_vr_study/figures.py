@@ -277,6 +277,8 @@ def score_vs_demos(results, variants, path, written):
 
 
 def lambda_sweep(results, variants, path, written):
+    """Paper Fig. 7: final score IQM (95% CI) against vr_lambda, per form of the term, with the
+    IQM without the term as a dashed line."""
     sel = [r for r in results if "vr_lambda" in (variants.get(r.run.variant) or {}).get("params", {})]
     if len({r.run.params["vr_lambda"] for r in sel}) < 2:
         return
@@ -290,9 +292,12 @@ def lambda_sweep(results, variants, path, written):
             xs = sorted({r.run.params["vr_lambda"] for r in sr})
             _iqm_errorbar(ax, xs, [[r.score for r in sr if r.run.params["vr_lambda"] == x] for x in xs],
                           label=f"vr_scale {scale}" + (", centered" if centered else ""))
-        base = [r.score for r in results if r.run.task == task and r.run.algo == "gail"]
-        if base:
-            ax.axhline(stats.iqm(base), color=_color("gail"), linestyle="--", label="gail")
+        # Without the term: gail beside gail_vr, and the swept algorithm's runs outside the sweep
+        # (dac's, merged in) beside an off-policy sweep.
+        for base_algo in sorted({"gail" if r.run.algo == "gail_vr" else r.run.algo for r in rs}):
+            base = [r.score for r in results if r.run.task == task and r.run.algo == base_algo and r not in sel]
+            if base:
+                ax.axhline(stats.iqm(base), color=_color(base_algo), linestyle="--", label=f"{base_algo}, no term")
         ax.set_xscale("log")
         ax.set_title(task)
         ax.set_xlabel("vr_lambda")

@@ -83,6 +83,23 @@ def test_offpolicy_diagnostics_are_drawn_for_runs_with_a_discriminator_and_a_cri
     assert written == [str(tmp_path / "d.png")] and (tmp_path / "d.png").stat().st_size > 10000
 
 
+def test_the_lambda_sweep_draws_the_swept_algorithm_without_the_term_as_its_baseline(tmp_path, monkeypatch):
+    def result(algo, variant, lam, score):
+        params = {} if lam is None else {"vr_lambda": lam}
+        run = type("Run", (), {"task": "hopper", "variant": variant, "algo": algo, "params": params})
+        return type("Result", (), {"run": run, "score": score})
+
+    variants = {"raw_obs": {}, "lam0.01": {"params": {"vr_lambda": 0.01}}, "lam0.1": {"params": {"vr_lambda": 0.1}}}
+    sweep = [result("dac", "lam0.01", 0.01, 0.9), result("dac", "lam0.1", 0.1, 0.5)]
+    plain = [result("dac", "raw_obs", None, s) for s in (0.95, 0.94, 0.93)]
+    lines = []
+    monkeypatch.setattr(figures.plt.Axes, "axhline", lambda ax, y, **kw: lines.append((kw["label"], y)))
+    figures.lambda_sweep(sweep + plain + [result("gail", "raw_obs", None, 0.2)], variants,
+                         str(tmp_path / "lambda.png"), [])
+    assert lines == [("dac, no term", pytest.approx(0.94))]
+    assert (tmp_path / "lambda.png").stat().st_size > 10000
+
+
 def test_bad_study_files_are_refused_naming_the_problem(tmp_path):
     bad = tmp_path / "bad.yaml"
     bad.write_text("tasks: [hopper]\nalgorithms: [gail]\nseeds: [1]\nlamda: 0.1\n")
