@@ -6,6 +6,7 @@
     demos: 4                 # demonstration episodes per run (the bag's first ones); 0: all
     demos_bag: build/demos_sampled/{task}.bag   # optional, relative to the package; default data/demos/{task}.bag
     budget: 1.0              # total_env_steps = budget x the task's own (config/tasks/<task>.yaml)
+    steps: 1000000           # or none (the budget decides), or per task: {inverted_pendulum: 200000, default: 1000000}
     params: {}               # trainer parameters for every run (any of the YAML configs' keys)
     variants:                # optional; each overrides demos, demos_bag, budget, steps, params, tasks, algorithms
       few: {demos: 1}
@@ -81,16 +82,16 @@ def read_option(key, value, source, package_dir):
             raise StudyError(f"{source}: algorithms: a study compares imitation algorithms; ppo has no "
                              "demonstrations to score against (train experts with train_expert)")
         return names
+    if key in ("seeds", "steps") and isinstance(value, dict):  # per task, with 'default' for the others
+        tasks = known(package_dir, "tasks")
+        for task, per_task in value.items():
+            if task != "default" and task not in tasks:
+                raise StudyError(f"{source}: {key}: '{task}' is neither a task nor 'default'")
+            if isinstance(per_task, dict):
+                bad("a value per task, not a nested mapping")
+        return {task: read_option(key, per_task, f"{source}: {key} of '{task}'", package_dir)
+                for task, per_task in value.items()}
     if key == "seeds":
-        if isinstance(value, dict):  # per task, with 'default' for the others
-            tasks = known(package_dir, "tasks")
-            for task, seeds in value.items():
-                if task != "default" and task not in tasks:
-                    raise StudyError(f"{source}: seeds: '{task}' is neither a task nor 'default'")
-                if isinstance(seeds, dict):
-                    bad("a list of seeds per task, not a nested mapping")
-            return {task: read_option(key, seeds, f"{source}: seeds of '{task}'", package_dir)
-                    for task, seeds in value.items()}
         seeds = value if isinstance(value, list) else [value]
         if not seeds or not all(_is_int(s, 0) for s in seeds):
             bad("a non-negative integer, a non-empty list of them or a mapping of tasks to such lists")
@@ -135,6 +136,15 @@ def _task_budget(package_dir, task):
     return int(steps)
 
 
+def _of_task(value, task, key, source):
+    """A per-task option's value for `task` (its own, else 'default'), or the option itself."""
+    if not isinstance(value, dict):
+        return value
+    if task not in value and "default" not in value:
+        raise StudyError(f"{source}: {key} names neither '{task}' nor 'default'")
+    return value.get(task, value.get("default"))
+
+
 def load(path, package_dir):
     """The study's name and its runs, in a fixed order (task, variant, algorithm, seed)."""
     try:
@@ -165,16 +175,12 @@ def load(path, package_dir):
         opt["params"] = dict(top["params"], **opt["params"])
         for task in opt["tasks"]:
             bag = os.path.join(package_dir, opt["demos_bag"].replace("{task}", task)) if opt["demos_bag"] else None
-            steps = opt["steps"]
+            steps = _of_task(opt["steps"], task, "steps", source)
             if steps is None:
                 steps = int(round(opt["budget"] * _task_budget(package_dir, task)))
                 if steps < 1:
                     raise StudyError(f"{source}: budget {opt['budget']!r} leaves {task} no env step")
-            seeds = opt["seeds"]
-            if isinstance(seeds, dict):
-                if task not in seeds and "default" not in seeds:
-                    raise StudyError(f"{source}: seeds names neither '{task}' nor 'default'")
-                seeds = seeds.get(task, seeds.get("default"))
+            seeds = _of_task(opt["seeds"], task, "seeds", source)
             for algo in opt["algorithms"]:
                 for seed in seeds:
                     runs.append(Run(name, task, str(vname), algo, seed, opt["demos"], steps, opt["params"],

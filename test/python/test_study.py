@@ -126,6 +126,24 @@ def test_variants_expand_with_their_overrides():
     assert long and all(r.steps == 3 * 1000000 for r in long if r.task == "hopper")
 
 
+def test_steps_may_be_given_per_task_with_a_default(tmp_path):
+    study = tmp_path / "steps.yaml"
+    study.write_text("tasks: [hopper, inverted_pendulum, reacher]\nalgorithms: [dac]\nseeds: [1]\n"
+                     "steps: {inverted_pendulum: 200000, default: 1000000}\n")
+    _, runs, _ = spec.load(str(study), package_dir)
+    assert [(r.task, r.steps) for r in runs] == [("hopper", 1000000), ("inverted_pendulum", 200000),
+                                                 ("reacher", 1000000)]
+    study.write_text("tasks: [hopper, reacher]\nalgorithms: [dac]\nseeds: [1]\nsteps: {hopper: 1000}\n")
+    with pytest.raises(spec.StudyError, match="steps names neither 'reacher' nor 'default'"):
+        spec.load(str(study), package_dir)
+    study.write_text("tasks: [hopper]\nalgorithms: [dac]\nseeds: [1]\nsteps: {hoper: 1000, default: 5}\n")
+    with pytest.raises(spec.StudyError, match="steps: 'hoper' is neither a task nor 'default'"):
+        spec.load(str(study), package_dir)
+    study.write_text("tasks: [hopper]\nalgorithms: [dac]\nseeds: [1]\nsteps: {default: 0}\n")
+    with pytest.raises(spec.StudyError, match="steps of 'default': steps must be an integer >= 1, got 0"):
+        spec.load(str(study), package_dir)
+
+
 def test_the_settings_list_as_every_runs_only_the_parameters_all_runs_share(tmp_path):
     study = tmp_path / "mixed.yaml"
     study.write_text("tasks: [hopper]\nalgorithms: [dac]\nseeds: [1]\nparams: {gp_coef: 5}\n"
