@@ -340,7 +340,8 @@ def _settings(runs, variants, results):
              f"seeds {', '.join(str(s) for s in sorted({r.seed for r in runs}))}.",
              "- env steps per run: " + "; ".join(f"{t} {', '.join(f'{s:,}' for s in steps[t])}" for t in tasks) + ".",
              f"- {first.demos or 'all'} demonstration episodes, every {first.subsample}th pair, "
-             f"{first.num_envs} envs per run (in-process train.launch, the shipped configs)."]
+             f"{' or '.join(str(n) for n in sorted({r.num_envs for r in runs}))} envs per run (in-process "
+             "train.launch, the shipped configs)."]
     for name, v in variants.items():
         if v:
             lines.append(f"- variant `{name}`: {v}")

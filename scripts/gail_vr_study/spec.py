@@ -8,7 +8,7 @@
     budget: 1.0              # total_env_steps = budget x the task's own (config/tasks/<task>.yaml)
     steps: 1000000           # or none (the budget decides), or per task: {inverted_pendulum: 200000, default: 1000000}
     params: {}               # trainer parameters for every run (any of the YAML configs' keys)
-    variants:                # optional; each overrides demos, demos_bag, budget, steps, params, tasks, algorithms
+    variants:                # optional; each overrides any of these but variants and subsample
       few: {demos: 1}
       lam: {params: {vr_lambda: 0.01, vr_scale: paper}, algorithms: [gail_vr]}
 
@@ -24,7 +24,7 @@ import yaml
 
 KEYS = {"tasks", "algorithms", "seeds", "demos", "demos_bag", "budget", "steps", "params", "variants", "subsample",
         "num_envs"}
-VARIANT_KEYS = {"demos", "demos_bag", "budget", "steps", "params", "tasks", "algorithms", "seeds"}
+VARIANT_KEYS = {"demos", "demos_bag", "budget", "steps", "params", "tasks", "algorithms", "seeds", "num_envs"}
 DEFAULTS = {"demos": 4, "budget": 1.0, "demos_bag": None, "steps": None, "params": {}, "subsample": 20, "num_envs": 8}
 
 

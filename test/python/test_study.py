@@ -133,6 +133,12 @@ def test_steps_may_be_given_per_task_with_a_default(tmp_path):
     _, runs, _ = spec.load(str(study), package_dir)
     assert [(r.task, r.steps) for r in runs] == [("hopper", 1000000), ("inverted_pendulum", 200000),
                                                  ("reacher", 1000000)]
+    # An on-policy variant beside them: its own env count, and each task's own budget.
+    study.write_text("tasks: [hopper, reacher]\nalgorithms: [dac]\nseeds: [1]\nnum_envs: 1\nsteps: {default: 1000}\n"
+                     "variants:\n  replay: {}\n  rollout: {algorithms: [gail_gp], num_envs: 8, steps: null}\n")
+    _, runs, _ = spec.load(str(study), package_dir)
+    assert [(r.variant, r.algo, r.num_envs, r.steps) for r in runs if r.task == "hopper"] == [
+        ("replay", "dac", 1, 1000), ("rollout", "gail_gp", 8, spec._task_budget(package_dir, "hopper"))]
     study.write_text("tasks: [hopper, reacher]\nalgorithms: [dac]\nseeds: [1]\nsteps: {hopper: 1000}\n")
     with pytest.raises(spec.StudyError, match="steps names neither 'reacher' nor 'default'"):
         spec.load(str(study), package_dir)

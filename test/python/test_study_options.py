@@ -52,8 +52,9 @@ def test_the_study_command_refuses_a_bad_option_before_any_run(tmp_path, text, m
                                   "to score against (train experts with train_expert)"),
     ("{algorithms: []}", "algorithms must be one algorithm name or a non-empty list of them, got []"),
     ("{demos_bag: 3}", "demos_bag must be a .bag path (with {task} for the task), got 3"),
-    ("{num_envs: 4}", "unknown key(s) ['num_envs'] (expected some of ['algorithms', 'budget', 'demos', 'demos_bag', "
-                      "'params', 'seeds', 'steps', 'tasks'])"),
+    ("{subsample: 4}", "unknown key(s) ['subsample'] (expected some of ['algorithms', 'budget', 'demos', 'demos_bag', "
+                       "'num_envs', 'params', 'seeds', 'steps', 'tasks'])"),
+    ("{num_envs: 0}", "num_envs must be an integer >= 1, got 0"),
 ])
 def test_an_option_inside_a_variant_is_refused_naming_the_variant(tmp_path, overrides, message):
     study = tmp_path / "v.yaml"
