@@ -18,15 +18,17 @@ PACKAGE_DIR = os.path.dirname(os.path.dirname(os.path.dirname(os.path.realpath(_
 THRESHOLD = 0.9
 # The state a run ends in, for finding why it failed (a saturated discriminator: D-loss near 0,
 # both accuracies near 1, the advantage variance gone): medians over its last FINAL_WINDOW
-# iterations, in runs.csv as final_<name>.
+# iterations, in runs.csv as final_<name>. Off policy, critic_loss / 2 is the critics' Bellman error f
+# that GAIL-VR's term is vr_lambda times (docs/OFF_POLICY_VR.md), read off runs without the term too.
 FINAL_WINDOW = 50
-FINAL_COLUMNS = ["d_loss", "disc_expert_accuracy", "disc_policy_accuracy", "advantage_variance", "vr_term", "entropy"]
+FINAL_COLUMNS = ["d_loss", "disc_expert_accuracy", "disc_policy_accuracy", "advantage_variance", "vr_term", "entropy",
+                 "critic_loss"]
 # runs.csv: one row per run, written by write_tables and read back by recorded_rows (--merge).
 RUNS_COLUMNS = (["task", "variant", "algorithm", "seed", "env_steps", "policy_return", "random_return",
                  "expert_return", "score", "steps_to_0.9", "late_drop", "final_training_score"] +
                 ["final_" + c for c in FINAL_COLUMNS] + ["wall_seconds"])
-# Columns a runs.csv may lack: it was written before they were (its runs' wall time is unknown).
-LATER_COLUMNS = {"wall_seconds"}
+# Columns a runs.csv may lack: it was written before they were (its runs' values are unknown).
+LATER_COLUMNS = {"wall_seconds", "final_critic_loss"}
 # curves.csv, beside runs.csv: each run's normalized training curve at about CURVE_POINTS of its
 # iterations, log-spaced in env steps, so that a later aggregate (--merge) still draws the curves
 # of runs whose directories are gone.
@@ -60,7 +62,9 @@ class RunResult:
         self.steps_to_threshold = stats.steps_to_threshold(self.steps, self.curve, THRESHOLD)
         self.late_drop = stats.late_drop(self.curve)
         self.final_training = float(self.curve[-1])
-        self.final = {c: float(np.median(self.columns[c][-FINAL_WINDOW:])) for c in FINAL_COLUMNS}
+        # A progress.csv from before the off-policy learner has no critic_loss.
+        self.final = {c: float(np.median(self.columns[c][-FINAL_WINDOW:])) if c in self.columns else math.nan
+                      for c in FINAL_COLUMNS}
         try:
             with open(os.path.join(directory, "run.json")) as f:
                 self.wall_seconds = float(json.load(f)["wall_seconds"])
@@ -90,7 +94,7 @@ class RecordedRun:
         self.steps_to_threshold = int(row["steps_to_0.9"]) if row["steps_to_0.9"] else None
         self.late_drop = float(row["late_drop"])
         self.final_training = float(row["final_training_score"])
-        self.final = {c: float(row["final_" + c]) for c in FINAL_COLUMNS}
+        self.final = {c: float(row.get("final_" + c) or math.nan) for c in FINAL_COLUMNS}
         self.wall_seconds = float(row.get("wall_seconds") or math.nan)
 
     def kept_curve_indices(self):
@@ -266,7 +270,7 @@ def write_tables(results, rows, out):
             w.writerow([r.run.task, r.run.variant, r.run.algo, r.run.seed, r.env_steps, r.policy, r.random,
                         r.expert, f"{r.score:.6f}", "" if r.steps_to_threshold is None else int(r.steps_to_threshold),
                         f"{r.late_drop:.6f}", f"{r.final_training:.6f}"] +
-                       [f"{r.final[c]:.6g}" for c in FINAL_COLUMNS] +
+                       ["" if math.isnan(r.final[c]) else f"{r.final[c]:.6g}" for c in FINAL_COLUMNS] +
                        ["" if math.isnan(r.wall_seconds) else f"{r.wall_seconds:.0f}"])
     with open(os.path.join(out, CURVES), "w", newline="") as f:
         w = csv.writer(f)

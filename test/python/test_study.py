@@ -259,6 +259,7 @@ def test_tiny_study_runs_resumes_prints_commands_aggregates_and_merges(tmp_path)
     d_loss = [float(r["d_loss"]) for r in csv.DictReader(open(runs / "gail" / "1" / "progress.csv"))][-50:]
     assert float(row["final_d_loss"]) == pytest.approx(statistics.median(d_loss), rel=1e-5)
     assert 0 <= float(row["final_disc_expert_accuracy"]) <= 1
+    assert row["final_critic_loss"] == "0"  # on policy: no replay critic
     wall = json.load(open(runs / "gail" / "1" / "run.json"))["wall_seconds"]
     assert row["wall_seconds"] == f"{wall:.0f}" and wall > 0
     # curves.csv: each run's training curve at its (here: both) iterations, as normalized scores.
@@ -302,19 +303,20 @@ def test_tiny_study_runs_resumes_prints_commands_aggregates_and_merges(tmp_path)
     without = run_study(tmp_path, "--aggregate", "--out", str(tmp_path / "without"))
     assert without.returncode == 0 and "3 runs aggregated" in without.stdout
 
-    # A runs.csv from before wall_seconds was kept merges, its runs' wall time unknown.
+    # A runs.csv from before wall_seconds and final_critic_loss were kept merges, its runs' values unknown.
     old = tmp_path / "old"
     old.mkdir()
     with open(out / "runs.csv") as f, open(old / "runs.csv", "w", newline="") as g:
         rows = list(csv.DictReader(f))
-        w = csv.DictWriter(g, fieldnames=[c for c in rows[0] if c != "wall_seconds"], extrasaction="ignore")
+        w = csv.DictWriter(g, fieldnames=[c for c in rows[0] if c not in ("wall_seconds", "final_critic_loss")],
+                           extrasaction="ignore")
         w.writeheader()
         w.writerows(rows)
     m = run_study(tmp_path, "--aggregate", "--merge", str(old / "runs.csv"), "--out", str(tmp_path / "from_old"))
     assert m.returncode == 0, m.stdout + m.stderr
     redone = next(r for r in csv.DictReader(open(tmp_path / "from_old" / "runs.csv")) if r["algorithm"] == "gail_vr"
                   and r["seed"] == "2")
-    assert redone["wall_seconds"] == ""
+    assert redone["wall_seconds"] == "" and redone["final_critic_loss"] == ""
     (old / "curves.csv").write_text("task,seed,score\n")
     refused = run_study(tmp_path, "--aggregate", "--merge", str(old / "runs.csv"))
     assert refused.returncode == 2 and "curves.csv: not a study's curves.csv" in refused.stderr
