@@ -1,8 +1,8 @@
 """The study's PNG figures (matplotlib, no display): learning curves with confidence bands, every
 algorithm and variant's curve on one axis per task (log-scaled env steps), the IQM curve over
 tasks, GAIL vs GAIL-VR reward distributions, D-loss and policy-gradient norm, the off-policy
-critic's diagnostics, score against demonstration episodes and the lambda sweep. Each is drawn only when the study
-holds what it compares; draw_all returns the files written."""
+critic's diagnostics, score against demonstration episodes and the lambda sweep. Each is drawn
+only when the study holds what it compares; draw_all returns the files written."""
 
 import math
 import os
@@ -226,8 +226,8 @@ def offpolicy_diagnostics(results, path, written):
             n = min(len(r.steps) for r in rs)
             for ax, (_, value, _) in zip(row, panels):
                 with np.errstate(divide="ignore", invalid="ignore"):  # before learning_starts: 0 / 0
-                        ax.plot(rs[0].steps[:n], np.mean([value(r.columns)[:n] for r in rs], axis=0),
-                            label=f"{algo}, {variant} ({len(rs)})")
+                    mean = np.mean([value(r.columns)[:n] for r in rs], axis=0)
+                ax.plot(rs[0].steps[:n], mean, label=f"{algo}, {variant} ({len(rs)})")
         row[0].axhline(2 * math.log(2), color="k", linestyle=":", linewidth=0.8)
         for ax, (title, _, scale) in zip(row, panels):
             ax.set_yscale(scale)
