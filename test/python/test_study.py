@@ -126,7 +126,7 @@ def test_variants_expand_with_their_overrides():
     assert long and all(r.steps == 3 * 1000000 for r in long if r.task == "hopper")
 
 
-def test_steps_may_be_given_per_task_with_a_default(tmp_path):
+def test_steps_may_be_given_per_task_with_a_default(tmp_path):  # its refusals: test_study_options.py
     study = tmp_path / "steps.yaml"
     study.write_text("tasks: [hopper, inverted_pendulum, reacher]\nalgorithms: [dac]\nseeds: [1]\n"
                      "steps: {inverted_pendulum: 200000, default: 1000000}\n")
@@ -139,15 +139,6 @@ def test_steps_may_be_given_per_task_with_a_default(tmp_path):
     _, runs, _ = spec.load(str(study), package_dir)
     assert [(r.variant, r.algo, r.num_envs, r.steps) for r in runs if r.task == "hopper"] == [
         ("replay", "dac", 1, 1000), ("rollout", "gail_gp", 8, spec._task_budget(package_dir, "hopper"))]
-    study.write_text("tasks: [hopper, reacher]\nalgorithms: [dac]\nseeds: [1]\nsteps: {hopper: 1000}\n")
-    with pytest.raises(spec.StudyError, match="steps names neither 'reacher' nor 'default'"):
-        spec.load(str(study), package_dir)
-    study.write_text("tasks: [hopper]\nalgorithms: [dac]\nseeds: [1]\nsteps: {hoper: 1000, default: 5}\n")
-    with pytest.raises(spec.StudyError, match="steps: 'hoper' is neither a task nor 'default'"):
-        spec.load(str(study), package_dir)
-    study.write_text("tasks: [hopper]\nalgorithms: [dac]\nseeds: [1]\nsteps: {default: 0}\n")
-    with pytest.raises(spec.StudyError, match="steps of 'default': steps must be an integer >= 1, got 0"):
-        spec.load(str(study), package_dir)
 
 
 def test_the_settings_list_as_every_runs_only_the_parameters_all_runs_share(tmp_path):

@@ -25,10 +25,15 @@ REFUSED = [
     ("tasks: [inverted_pendulum]\nalgorithms: [gail]\nseeds: [true]\n",
      "seeds must be a non-negative integer, a non-empty list of them or a mapping of tasks to such lists, "
      "got [True]"),
+    (BASE + "steps: {hopper: 1000}\n", "steps names neither 'inverted_pendulum' nor 'default'"),
+    (BASE + "steps: {hoper: 1000, default: 5}\n", "steps: 'hoper' is neither a task nor 'default'"),
+    (BASE + "steps: {default: 0}\n", "steps of 'default': steps must be an integer >= 1, got 0"),
 ]
 
 
-@pytest.mark.parametrize("text,message", REFUSED, ids=["demos", "params", "steps", "task", "num_envs", "seeds"])
+@pytest.mark.parametrize("text,message", REFUSED, ids=["demos", "params", "steps", "task", "num_envs", "seeds",
+                                                        "steps_of_no_task", "steps_of_unknown_task",
+                                                        "steps_per_task"])
 def test_the_study_command_refuses_a_bad_option_before_any_run(tmp_path, text, message):
     study = tmp_path / "bad.yaml"
     study.write_text(text)
