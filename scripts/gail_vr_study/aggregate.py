@@ -76,6 +76,16 @@ class RunResult:
         return curve_indices(self.steps)
 
 
+def _number_or_nan(row, column):
+    """A runs.csv cell, NaN where it is empty or the column is one a runs.csv may lack."""
+    return float(row.get(column) or math.nan)
+
+
+def _cell(value, spec):
+    """A runs.csv cell: empty for an unknown (NaN) value, the inverse of _number_or_nan."""
+    return "" if math.isnan(value) else format(value, spec)
+
+
 class RecordedRun:
     """A run known by its rows in an earlier aggregate's runs.csv and curves.csv alone (its
     directory was on another machine or another day's): it counts in the tables and score
@@ -94,8 +104,8 @@ class RecordedRun:
         self.steps_to_threshold = int(row["steps_to_0.9"]) if row["steps_to_0.9"] else None
         self.late_drop = float(row["late_drop"])
         self.final_training = float(row["final_training_score"])
-        self.final = {c: float(row.get("final_" + c) or math.nan) for c in FINAL_COLUMNS}
-        self.wall_seconds = float(row.get("wall_seconds") or math.nan)
+        self.final = {c: _number_or_nan(row, "final_" + c) for c in FINAL_COLUMNS}
+        self.wall_seconds = _number_or_nan(row, "wall_seconds")
 
     def kept_curve_indices(self):
         """Every point of its curve: curves.csv kept only these already."""
@@ -270,8 +280,7 @@ def write_tables(results, rows, out):
             w.writerow([r.run.task, r.run.variant, r.run.algo, r.run.seed, r.env_steps, r.policy, r.random,
                         r.expert, f"{r.score:.6f}", "" if r.steps_to_threshold is None else int(r.steps_to_threshold),
                         f"{r.late_drop:.6f}", f"{r.final_training:.6f}"] +
-                       ["" if math.isnan(r.final[c]) else f"{r.final[c]:.6g}" for c in FINAL_COLUMNS] +
-                       ["" if math.isnan(r.wall_seconds) else f"{r.wall_seconds:.0f}"])
+                       [_cell(r.final[c], ".6g") for c in FINAL_COLUMNS] + [_cell(r.wall_seconds, ".0f")])
     with open(os.path.join(out, CURVES), "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(CURVE_COLUMNS)

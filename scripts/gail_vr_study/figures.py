@@ -201,7 +201,7 @@ def dloss_gradnorm(results, variant, path, written):
 def _is_offpolicy_adversarial(r):
     """A run whose discriminator rewards a replay-batch critic (dac, with or without GAIL-VR's
     term): its progress.csv has both a D-loss and a critic loss."""
-    return r.columns is not None and all(np.any(r.columns.get(c, [0]) != 0) for c in ("d_loss", "critic_loss"))
+    return r.columns is not None and all(c in r.columns and np.any(r.columns[c] != 0) for c in ("d_loss", "critic_loss"))
 
 
 def offpolicy_diagnostics(results, path, written):
@@ -214,20 +214,20 @@ def offpolicy_diagnostics(results, path, written):
         return
     groups = group_by(runs, "task", "variant", "algo")
     tasks = list(dict.fromkeys(r.run.task for r in runs))
-    panels = [("D-loss (dotted: chance, ln 4)", lambda c: c["d_loss"], "linear"),
-              ("policy accuracy", lambda c: c["disc_policy_accuracy"], "linear"),
-              ("Q - V variance", lambda c: c["advantage_variance"], "log"),
-              ("f / D-loss (the term is vr_lambda x this)", lambda c: c["critic_loss"] / 2 / c["d_loss"], "log")]
+    panels = [("D-loss (dotted: chance, ln 4)", lambda c: c("d_loss"), "linear"),
+              ("policy accuracy", lambda c: c("disc_policy_accuracy"), "linear"),
+              ("Q - V variance", lambda c: c("advantage_variance"), "log"),
+              ("f / D-loss (the term is vr_lambda x this)", lambda c: c("critic_loss") / 2 / c("d_loss"), "log")]
     fig, axes = plt.subplots(len(tasks), len(panels), figsize=(4.2 * len(panels), 3 * len(tasks)), squeeze=False)
     for row, task in zip(axes, tasks):
         for (t, variant, algo), rs in groups.items():
             if t != task:
                 continue
-            n = min(len(r.steps) for r in rs)
+            steps, _ = _aligned(rs, "d_loss")
             for ax, (_, value, _) in zip(row, panels):
                 with np.errstate(divide="ignore", invalid="ignore"):  # before learning_starts: 0 / 0
-                    mean = np.mean([value(r.columns)[:n] for r in rs], axis=0)
-                ax.plot(rs[0].steps[:n], mean, label=f"{algo}, {variant} ({len(rs)})")
+                    mean = value(lambda name: _aligned(rs, name)[1]).mean(axis=0)
+                ax.plot(steps, mean, label=f"{algo}, {variant} ({len(rs)})")
         row[0].axhline(2 * math.log(2), color="k", linestyle=":", linewidth=0.8)
         for ax, (title, _, scale) in zip(row, panels):
             ax.set_yscale(scale)
