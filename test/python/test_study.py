@@ -291,6 +291,13 @@ def test_tiny_study_runs_resumes_prints_commands_aggregates_and_merges(tmp_path)
     assert ([{k: r[k] for k in scores} for r in csv.DictReader(open(merged / "summary.csv"))] ==
             [{k: r[k] for k in scores} for r in csv.DictReader(open(out / "summary.csv"))])
     assert (merged / "curves_default.png").stat().st_size > 10000
+    # ...and is not run again: with --merge the study has nothing left to run.
+    not_again = run_study(tmp_path, "--merge", str(out / "runs.csv"))
+    assert not_again.returncode == 0, not_again.stdout + not_again.stderr
+    assert f"4 runs, 3 done, 1 from {out / 'runs.csv'}, 0 to run" in not_again.stdout
+    assert "ok in" not in not_again.stdout and not redo.exists()
+    assert run_study(tmp_path, "--print-commands", "--merge", str(out / "runs.csv")).stdout == ""
+    assert run_study(tmp_path, "--print-commands").stdout.strip().endswith("--run inverted_pendulum/default/gail_vr/2")
     without = run_study(tmp_path, "--aggregate", "--out", str(tmp_path / "without"))
     assert without.returncode == 0 and "3 runs aggregated" in without.stdout
 
