@@ -22,3 +22,4 @@ variants:
   lambda_0.01: {params: {vr_lambda: 0.01}}
   lambda_0.03: {params: {vr_lambda: 0.03}}
   lambda_0.1: {params: {vr_lambda: 0.1}}
+compare: [[lambda_0.01/dac, raw_obs/dac], [lambda_0.03/dac, raw_obs/dac], [lambda_0.1/dac, raw_obs/dac]]

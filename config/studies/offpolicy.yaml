@@ -10,6 +10,7 @@
 #     --out docs/results/offpolicy --images docs/images/study_offpolicy
 # Machine time: 27.2M env steps of dac at ~7.2 ms a step beside another run, about 54 hours of one
 # core (27 on 2 cores); the runs go in task order, hopper, half_cheetah, walker2d and ant first.
+# compare: the issue's step ratio to 0.9, dac against the first study's best, gail_gp.
 tasks: [hopper, half_cheetah, walker2d, ant, swimmer, reacher, inverted_pendulum, inverted_double_pendulum]
 algorithms: [bc, gail, gail_gp, gail_vr]
 seeds: {hopper: [1, 2, 3, 4, 5], half_cheetah: [1, 2, 3, 4, 5], walker2d: [1, 2, 3, 4, 5], default: [1, 2, 3]}
@@ -22,3 +23,4 @@ variants:
             ant: [1, 2, 3, 4, 5], default: [1, 2, 3]}
     num_envs: 1
     steps: {inverted_pendulum: 200000, inverted_double_pendulum: 200000, default: 1000000}
+compare: [[dac/dac, main/gail_gp]]

@@ -271,7 +271,7 @@ def _hours(v):
     return "-" if not math.isfinite(v) else f"{v:.2f} h"
 
 
-def write_tables(results, rows, out):
+def write_tables(results, rows, out, compare):
     os.makedirs(out, exist_ok=True)
     with open(os.path.join(out, "runs.csv"), "w", newline="") as f:
         w = csv.writer(f)
@@ -303,28 +303,33 @@ def write_tables(results, rows, out):
                      f"{_steps(r['steps_to_0.9_mean'])} [{_steps(r['steps_to_0.9_ci_low'])}, "
                      f"{_steps(r['steps_to_0.9_ci_high'])}] | {_fmt(r['late_drop_mean'])} | "
                      f"{_hours(r['wall_hours_median'])} |")
-    lines += ["", *speedup_lines(rows)]
+    lines += ["", *speedup_lines(rows, compare)]
     with open(os.path.join(out, "summary.md"), "w") as f:
         f.write("\n".join(lines) + "\n")
 
 
-def speedup_lines(rows, fast="gail_vr", slow="gail"):
-    """Per task and variant: how many fewer env steps `fast` needs than `slow` to reach 0.9 (over
-    the seeds that reach it)."""
+def speedup_lines(rows, compare):
+    """Per task and (fast, slow) pair of (variant, algo): how many fewer env steps the fast one
+    needs than the slow one to reach 0.9 (over the seeds that reach it)."""
     index = {(r["task"], r["variant"], r["algorithm"]): r for r in rows}
+    tasks = list(dict.fromkeys(r["task"] for r in rows if r["task"] != "all"))
     out = []
-    for (task, variant, algo), r in index.items():
-        other = index.get((task, variant, slow))
-        if algo != fast or other is None or task == "all":
-            continue
-        a, b = r["steps_to_0.9_mean"], other["steps_to_0.9_mean"]
-        if math.isfinite(a) and math.isfinite(b):
-            change = f"{100 * (1 - a / b):.0f}% fewer" if a <= b else f"{100 * (a / b - 1):.0f}% more"
-            out.append(f"- {task} ({variant}): {fast} reaches 0.9 in {_steps(a)} env steps, {slow} in {_steps(b)}: "
-                       f"{change} ({r['reached_0.9']} vs {other['reached_0.9']} seeds reach it)")
-        else:
-            out.append(f"- {task} ({variant}): 0.9 reached by {r['reached_0.9']} {fast} and "
-                       f"{other['reached_0.9']} {slow} seeds: no step ratio")
+    for fast, slow in compare:
+        # Within one variant the algorithms name the pair, as "gail_vr ... gail (main)".
+        names = (fast[1], slow[1], f" ({fast[0]})") if fast[0] == slow[0] else ("/".join(fast), "/".join(slow), "")
+        for task in tasks:
+            r, other = index.get((task, *fast)), index.get((task, *slow))
+            if r is None or other is None:
+                continue
+            a, b = r["steps_to_0.9_mean"], other["steps_to_0.9_mean"]
+            if math.isfinite(a) and math.isfinite(b):
+                change = f"{100 * (1 - a / b):.0f}% fewer" if a <= b else f"{100 * (a / b - 1):.0f}% more"
+                out.append(f"- {task}{names[2]}: {names[0]} reaches 0.9 in {_steps(a)} env steps, {names[1]} in "
+                           f"{_steps(b)}: {change}, a ratio of {b / a:.2f} ({r['reached_0.9']} vs "
+                           f"{other['reached_0.9']} seeds reach it)")
+            else:
+                out.append(f"- {task}{names[2]}: 0.9 reached by {r['reached_0.9']} {names[0]} and "
+                           f"{other['reached_0.9']} {names[1]} seeds: no step ratio")
     return out
 
 

@@ -8,9 +8,11 @@
     budget: 1.0              # total_env_steps = budget x the task's own (config/tasks/<task>.yaml)
     steps: 1000000           # or none (the budget decides), or per task: {inverted_pendulum: 200000, default: 1000000}
     params: {}               # trainer parameters for every run (any of the YAML configs' keys)
-    variants:                # optional; each overrides any of these but variants and subsample
+    variants:                # optional; each overrides any of these but variants, subsample and compare
       few: {demos: 1}
       lam: {params: {vr_lambda: 0.01, vr_scale: paper}, algorithms: [gail_vr]}
+    compare: [[lam/gail_vr, few/gail]]   # optional: FAST against SLOW (VARIANT/ALGO), steps to 0.9 per
+                             # task in summary.md; default gail_vr against gail in every variant with both
 
 A run is (task, variant, algorithm, seed); its directory is <root>/<study>/<task>/<variant>/<algo>/<seed>.
 Every option is checked (read_option) before any run is made, so a bad value is refused naming the
@@ -23,7 +25,7 @@ import os
 import yaml
 
 KEYS = {"tasks", "algorithms", "seeds", "demos", "demos_bag", "budget", "steps", "params", "variants", "subsample",
-        "num_envs"}
+        "num_envs", "compare"}
 VARIANT_KEYS = {"demos", "demos_bag", "budget", "steps", "params", "tasks", "algorithms", "seeds", "num_envs"}
 DEFAULTS = {"demos": 4, "budget": 1.0, "demos_bag": None, "steps": None, "params": {}, "subsample": 20, "num_envs": 8}
 
@@ -117,6 +119,12 @@ def read_option(key, value, source, package_dir):
         if not isinstance(value, dict) or not all(isinstance(k, str) for k in value):
             bad("a mapping of trainer parameter names to values")
         return value
+    if key == "compare":
+        pairs = value if isinstance(value, list) else [None]
+        if not all(isinstance(p, list) and len(p) == 2 and all(isinstance(x, str) and x.count("/") == 1 for x in p)
+                   for p in pairs):
+            bad("a list of [FAST, SLOW] pairs, each VARIANT/ALGO")
+        return [tuple(tuple(x.split("/")) for x in p) for p in pairs]
     raise StudyError(f"{source}: unknown key '{key}'")
 
 
@@ -146,7 +154,8 @@ def _of_task(value, task, key, source):
 
 
 def load(path, package_dir):
-    """The study's name and its runs, in a fixed order (task, variant, algorithm, seed)."""
+    """The study's name, its runs in a fixed order (task, variant, algorithm, seed), its variants'
+    overrides, and the (variant, algo) pairs whose steps to 0.9 it compares, fast against slow."""
     try:
         with open(path) as f:
             doc = yaml.safe_load(f)
@@ -185,4 +194,12 @@ def load(path, package_dir):
                 for seed in seeds:
                     runs.append(Run(name, task, str(vname), algo, seed, opt["demos"], steps, opt["params"],
                                     opt["subsample"], opt["num_envs"], bag))
-    return name, runs, variants
+    have = {(r.variant, r.algo) for r in runs}
+    if "compare" not in top:
+        return name, runs, variants, [((v, "gail_vr"), (v, "gail")) for v in map(str, variants)
+                                      if {(v, "gail_vr"), (v, "gail")} <= have]
+    for side in (x for pair in top["compare"] for x in pair):
+        if side not in have:
+            raise StudyError(f"{path}: compare: no run is {'/'.join(side)} (runs are VARIANT/ALGO: "
+                             f"{', '.join(sorted('/'.join(h) for h in have))})")
+    return name, runs, variants, top["compare"]

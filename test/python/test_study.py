@@ -116,7 +116,7 @@ def test_bad_study_files_are_refused_naming_the_problem(tmp_path):
 
 
 def test_variants_expand_with_their_overrides():
-    name, runs, _ = spec.load(os.path.join(package_dir, "config", "studies", "paper.yaml"), package_dir)
+    name, runs, _, _ = spec.load(os.path.join(package_dir, "config", "studies", "paper.yaml"), package_dir)
     assert name == "paper"
     keys = {r.key: r for r in runs}
     assert len(keys) == len(runs)
@@ -130,22 +130,46 @@ def test_steps_may_be_given_per_task_with_a_default(tmp_path):  # its refusals: 
     study = tmp_path / "steps.yaml"
     study.write_text("tasks: [hopper, inverted_pendulum, reacher]\nalgorithms: [dac]\nseeds: [1]\n"
                      "steps: {inverted_pendulum: 200000, default: 1000000}\n")
-    _, runs, _ = spec.load(str(study), package_dir)
+    _, runs, _, _ = spec.load(str(study), package_dir)
     assert [(r.task, r.steps) for r in runs] == [("hopper", 1000000), ("inverted_pendulum", 200000),
                                                  ("reacher", 1000000)]
     # An on-policy variant beside them: its own env count, and each task's own budget.
     study.write_text("tasks: [hopper, reacher]\nalgorithms: [dac]\nseeds: [1]\nnum_envs: 1\nsteps: {default: 1000}\n"
                      "variants:\n  replay: {}\n  rollout: {algorithms: [gail_gp], num_envs: 8, steps: null}\n")
-    _, runs, _ = spec.load(str(study), package_dir)
+    _, runs, _, _ = spec.load(str(study), package_dir)
     assert [(r.variant, r.algo, r.num_envs, r.steps) for r in runs if r.task == "hopper"] == [
         ("replay", "dac", 1, 1000), ("rollout", "gail_gp", 8, spec._task_budget(package_dir, "hopper"))]
+
+
+def test_a_study_compares_the_pairs_it_names_across_variants_by_their_steps_to_0_9(tmp_path):
+    study = tmp_path / "compare.yaml"
+    study.write_text("tasks: [hopper, reacher]\nalgorithms: [gail_gp]\nseeds: [1]\n"
+                     "variants:\n  main: {}\n  replay: {algorithms: [dac]}\n"
+                     "compare: [[replay/dac, main/gail_gp]]\n")
+    _, _, _, compare = spec.load(str(study), package_dir)
+    assert compare == [(("replay", "dac"), ("main", "gail_gp"))]
+
+    def row(task, variant, algo, steps, reached):
+        return {"task": task, "variant": variant, "algorithm": algo, "steps_to_0.9_mean": steps, "reached_0.9": reached}
+    rows = [row("hopper", "main", "gail_gp", 561000.0, "5/5"), row("hopper", "replay", "dac", 110000.0, "3/3"),
+            row("reacher", "main", "gail_gp", math.nan, "0/3"), row("reacher", "replay", "dac", 90000.0, "2/3"),
+            row("all", "replay", "dac", 100000.0, "5/6")]
+    assert aggregate.speedup_lines(rows, compare) == [
+        "- hopper: replay/dac reaches 0.9 in 0.11M env steps, main/gail_gp in 0.56M: 80% fewer, a ratio of 5.10 "
+        "(3/3 vs 5/5 seeds reach it)",
+        "- reacher: 0.9 reached by 2/3 replay/dac and 0/3 main/gail_gp seeds: no step ratio"]
+    # Within one variant the pair is named by its algorithms, and slower is "more".
+    rows = [row("hopper", "main", "gail", 100000.0, "3/3"), row("hopper", "main", "gail_vr", 120000.0, "3/3")]
+    assert aggregate.speedup_lines(rows, [(("main", "gail_vr"), ("main", "gail"))]) == [
+        "- hopper (main): gail_vr reaches 0.9 in 0.12M env steps, gail in 0.10M: 20% more, a ratio of 0.83 "
+        "(3/3 vs 3/3 seeds reach it)"]
 
 
 def test_the_settings_list_as_every_runs_only_the_parameters_all_runs_share(tmp_path):
     study = tmp_path / "mixed.yaml"
     study.write_text("tasks: [hopper]\nalgorithms: [dac]\nseeds: [1]\nparams: {gp_coef: 5}\n"
                      "variants:\n  a: {params: {absorbing: false}}\n  b: {}\n")
-    _, runs, variants = spec.load(str(study), package_dir)
+    _, runs, variants, _ = spec.load(str(study), package_dir)
     assert sorted(r.params.get("absorbing", True) for r in runs) == [False, True]
     lines = aggregate._settings(runs, variants, [])
     assert [l for l in lines if l.startswith("- parameters of every run")] == ["- parameters of every run: `gp_coef: 5`"]
@@ -155,7 +179,7 @@ def test_demos_bag_names_each_tasks_bag_and_a_missing_one_fails_its_run(tmp_path
     study = tmp_path / "bags.yaml"
     study.write_text("tasks: [hopper, reacher]\nalgorithms: [gail]\nseeds: [1]\n"
                      "variants:\n  shipped: {}\n  other: {demos_bag: \"build/none/{task}.bag\"}\n")
-    _, runs, _ = spec.load(str(study), package_dir)
+    _, runs, _, _ = spec.load(str(study), package_dir)
     bags = {r.key: r.demos_bag for r in runs}
     assert bags["hopper/shipped/gail/1"] is None
     assert bags["reacher/other/gail/1"] == os.path.join(package_dir, "build", "none", "reacher.bag")
@@ -173,7 +197,7 @@ def test_demos_bag_names_each_tasks_bag_and_a_missing_one_fails_its_run(tmp_path
 def test_a_result_counts_only_for_the_run_it_names(tmp_path):
     study = tmp_path / "one.yaml"
     study.write_text("tasks: [hopper]\nalgorithms: [gail, gail_vr]\nseeds: [1, 2]\nsteps: 4096\n")
-    _, runs, _ = spec.load(str(study), package_dir)
+    _, runs, _, _ = spec.load(str(study), package_dir)
     run = next(r for r in runs if r.key == "hopper/default/gail/1")
     root = str(tmp_path / "root")
     os.makedirs(run.directory(root))
@@ -351,7 +375,7 @@ def test_a_learner_on_the_true_reward_is_scored_against_the_demonstrations_the_o
 def test_only_an_interrupted_run_of_the_same_identity_with_a_checkpoint_is_resumable(tmp_path):
     study = tmp_path / "one.yaml"
     study.write_text("tasks: [hopper]\nalgorithms: [dac]\nseeds: [1]\nsteps: 4096\n")
-    _, (run,), _ = spec.load(str(study), package_dir)
+    _, (run,), _, _ = spec.load(str(study), package_dir)
     out = str(tmp_path / "run")
     assert runner.resumable_attempts(run, out) is None  # no directory
     os.makedirs(out)

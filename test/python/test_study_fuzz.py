@@ -53,7 +53,7 @@ def test_mutated_study_files_load_or_are_refused_with_a_study_error(tmp_path):
             mutate(doc, rng)
         path.write_text(yaml.safe_dump(doc))
         try:
-            _, runs, _ = spec.load(str(path), package_dir)
+            _, runs, _, _ = spec.load(str(path), package_dir)
             outcomes["loaded"] += 1
             for r in runs:  # what a loaded file expands into is a valid run
                 assert isinstance(r.seed, int) and not isinstance(r.seed, bool) and r.seed >= 0, doc

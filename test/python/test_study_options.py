@@ -28,12 +28,16 @@ REFUSED = [
     (BASE + "steps: {hopper: 1000}\n", "steps names neither 'inverted_pendulum' nor 'default'"),
     (BASE + "steps: {hoper: 1000, default: 5}\n", "steps: 'hoper' is neither a task nor 'default'"),
     (BASE + "steps: {default: 0}\n", "steps of 'default': steps must be an integer >= 1, got 0"),
+    (BASE + "compare: [[default/gail]]\n", "compare must be a list of [FAST, SLOW] pairs, each VARIANT/ALGO, "
+                                           "got [['default/gail']]"),
+    (BASE + "compare: [[default/gail_vr, default/gail]]\n",
+     "compare: no run is default/gail_vr (runs are VARIANT/ALGO: default/gail)"),
 ]
 
 
 @pytest.mark.parametrize("text,message", REFUSED, ids=["demos", "params", "steps", "task", "num_envs", "seeds",
                                                         "steps_of_no_task", "steps_of_unknown_task",
-                                                        "steps_per_task"])
+                                                        "steps_per_task", "compare_pair", "compare_no_run"])
 def test_the_study_command_refuses_a_bad_option_before_any_run(tmp_path, text, message):
     study = tmp_path / "bad.yaml"
     study.write_text(text)
@@ -88,9 +92,10 @@ def test_good_values_still_expand(tmp_path):
     study.write_text("tasks: inverted_pendulum\nalgorithms: [gail, gail_vr]\nseeds: {default: [0, 2]}\n"
                      "demos: 0\nsubsample: 1\nnum_envs: 2\nbudget: 2\nparams:\n"
                      "variants:\n  a: {steps: 4096, params: {vr_lambda: 1}}\n  b:\n")
-    _, runs, _ = spec.load(str(study), package_dir)
+    _, runs, _, compare = spec.load(str(study), package_dir)
     assert [r.key for r in runs] == [f"inverted_pendulum/{v}/{a}/{s}" for v in "ab" for a in ("gail", "gail_vr")
                                      for s in (0, 2)]
+    assert compare == [(("a", "gail_vr"), ("a", "gail")), (("b", "gail_vr"), ("b", "gail"))]  # within each variant
     a, b = runs[0], runs[-1]
     assert (a.steps, a.params, a.demos, a.subsample, a.num_envs) == (4096, {"vr_lambda": 1}, 0, 1, 2)
     assert (b.steps, b.params) == (2 * 200000, {})
