@@ -250,25 +250,37 @@ def _variant_signature(spec, without):
 
 
 def score_vs_demos(results, variants, path, written):
-    """Paper Fig. 4: final score IQM (95% CI) against demonstration episodes, for variants that
-    differ in demos alone."""
+    """Paper Fig. 4: final score IQM (95% CI) against demonstration episodes. Variants that differ
+    in demos alone make one line per algorithm, labelled with their parameters (dac beside
+    dac + GAIL-VR, an on-policy algorithm on its own envs and budget beside them)."""
     groups = {}
     for name, spec in variants.items():
-        groups.setdefault(_variant_signature(spec, {"demos", "tasks", "algorithms", "seeds"}), []).append(name)
-    names = max(groups.values(), key=len)
-    demos_of = {r.run.variant: r.run.demos for r in results if r.run.variant in names}
-    if len(set(demos_of.values())) < 2:
+        groups.setdefault(_variant_signature(spec, {"demos", "tasks", "algorithms", "seeds"}), []).append(str(name))
+    lines = []  # (label, algo, the runs of its variants)
+    for names in groups.values():
+        rs = [r for r in results if r.run.variant in names]
+        for (algo,), ra in group_by(rs, "algo").items():
+            if len({r.run.demos for r in ra}) >= 2:
+                params = (variants.get(ra[0].run.variant) or {}).get("params") or {}
+                label = algo + (f" ({', '.join(f'{k} {v}' for k, v in params.items())})" if params else "")
+                lines.append((label, algo, ra))
+    if not lines:
         return
-    sel = [r for r in results if r.run.variant in demos_of]
-    tasks = list(dict.fromkeys(r.run.task for r in sel))
+    demos = sorted({r.run.demos for _, _, ra in lines for r in ra})
+    tasks = list(dict.fromkeys(r.run.task for _, _, ra in lines for r in ra))
     fig, axes = _grid(len(tasks))
     for ax, task in zip(axes, tasks):
-        for (algo,), rs in group_by([r for r in sel if r.run.task == task], "algo").items():
-            xs = sorted({r.run.demos for r in rs})
-            _iqm_errorbar(ax, xs, [[r.score for r in rs if r.run.demos == x] for x in xs], color=_color(algo),
-                          label=algo)
+        for line in lines:
+            label, algo, ra = line
+            rt = [r for r in ra if r.run.task == task]
+            xs = sorted({r.run.demos for r in rt})
+            if xs:
+                # An algorithm's first line takes its colour, its others (with parameters) the cycle's.
+                first = next(other for other in lines if other[1] == algo) is line
+                _iqm_errorbar(ax, xs, [[r.score for r in rt if r.run.demos == x] for x in xs],
+                              color=_color(algo) if first else None, label=label)
         ax.set_xscale("log")
-        ax.set_xticks(sorted(set(demos_of.values())), [str(x) for x in sorted(set(demos_of.values()))])
+        ax.set_xticks(demos, [str(x) for x in demos])
         ax.set_title(task)
         ax.set_xlabel("demonstration episodes")
         ax.set_ylabel("final normalized score (IQM)")

@@ -100,6 +100,28 @@ def test_the_lambda_sweep_draws_the_swept_algorithm_without_the_term_as_its_base
     assert (tmp_path / "lambda.png").stat().st_size > 10000
 
 
+def test_score_against_demonstrations_draws_a_line_per_algorithm_and_form_of_its_variants(tmp_path, monkeypatch):
+    def result(algo, variant, demos, score):
+        run = type("Run", (), {"task": "hopper", "variant": variant, "algo": algo, "demos": demos})
+        return type("Result", (), {"run": run, "score": score})
+
+    on_policy = {"algorithms": ["gail_gp"], "num_envs": 8, "steps": None}
+    variants = {"dac": {}, "demos_1": {"demos": 1}, "demos_10": {"demos": 10},
+                "vr": {"params": {"vr_lambda": 0.03}}, "demos_1_vr": {"demos": 1, "params": {"vr_lambda": 0.03}},
+                "main": on_policy, "demos_1_on_policy": dict(on_policy, demos=1),
+                "lonely": {"demos": 2, "params": {"gp_coef": 5}}}
+    results = [result("dac", "dac", 4, 0.9), result("dac", "demos_1", 1, 0.5), result("dac", "demos_10", 10, 0.95),
+               result("dac", "vr", 4, 0.8), result("dac", "demos_1_vr", 1, 0.6), result("gail_gp", "main", 4, 0.7),
+               result("gail_gp", "demos_1_on_policy", 1, 0.3), result("dac", "lonely", 2, 0.1)]
+    drawn = []
+    monkeypatch.setattr(figures, "_iqm_errorbar", lambda ax, xs, scores, **style: drawn.append(
+        (style["label"], xs, scores, style["color"])))
+    figures.score_vs_demos(results, variants, str(tmp_path / "demos.png"), [])
+    assert drawn == [("dac", [1, 4, 10], [[0.5], [0.9], [0.95]], "tab:cyan"),
+                     ("dac (vr_lambda 0.03)", [1, 4], [[0.6], [0.8]], None),
+                     ("gail_gp", [1, 4], [[0.3], [0.7]], "tab:green")]
+
+
 def test_bad_study_files_are_refused_naming_the_problem(tmp_path):
     bad = tmp_path / "bad.yaml"
     bad.write_text("tasks: [hopper]\nalgorithms: [gail]\nseeds: [1]\nlamda: 0.1\n")
