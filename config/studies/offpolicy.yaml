@@ -3,24 +3,31 @@
 # observations, absorbing states, DAC's logit reward; one env, one update an env step), 1M env
 # steps (200k on the two pendulums), seeds 1-5 on hopper, half_cheetah, walker2d and ant, 1-3 on
 # the others. The `main` rows are the first study's (bc, gail, gail_gp, gail_vr at its budgets),
-# taken from its runs.csv and not run again. dac + GAIL-VR joins as a variant at the λ that
-# dac_lambda.yaml's sweep supports.
-#   rosrun gail_vr study config/studies/offpolicy.yaml --merge docs/results/paper_main/runs.csv --jobs 2
+# taken from its runs.csv and not run again. `absorbing` is gail_gp with absorbing states on the
+# five tasks whose episodes terminate, where they change it (absorbing_on_policy: ant 0.046 ->
+# 0.720, walker2d 0.751 -> 0.937); its seeds 1-3 on hopper, walker2d and ant are that study's runs.
+# dac + GAIL-VR joins as a variant at the λ that dac_lambda.yaml's sweep supports.
+#   rosrun gail_vr study config/studies/offpolicy.yaml --merge docs/results/paper_main/runs.csv \
+#     --merge docs/results/absorbing_on_policy/runs.csv --jobs 2
 #   rosrun gail_vr study config/studies/offpolicy.yaml --aggregate --merge docs/results/paper_main/runs.csv \
-#     --out docs/results/offpolicy --images docs/images/study_offpolicy
+#     --merge docs/results/absorbing_on_policy/runs.csv --out docs/results/offpolicy --images docs/images/study_offpolicy
 # Machine time: 27.2M env steps of dac at ~7.2 ms a step beside another run, about 54 hours of one
 # core (27 on 2 cores); the runs go in task order, hopper, half_cheetah, walker2d and ant first.
-# compare: the issue's step ratio to 0.9, dac against the first study's best, gail_gp.
+# gail_gp's 10 absorbing runs to make take about 20 minutes.
+# compare: the issue's step ratio to 0.9, dac against the first study's best, gail_gp, as it was
+# and with absorbing states.
 tasks: [hopper, half_cheetah, walker2d, ant, swimmer, reacher, inverted_pendulum, inverted_double_pendulum]
 algorithms: [bc, gail, gail_gp, gail_vr]
 seeds: {hopper: [1, 2, 3, 4, 5], half_cheetah: [1, 2, 3, 4, 5], walker2d: [1, 2, 3, 4, 5], default: [1, 2, 3]}
 demos: 4
 variants:
   main: {}
+  absorbing: {algorithms: [gail_gp], params: {absorbing: true},
+              tasks: [hopper, walker2d, ant, inverted_pendulum, inverted_double_pendulum]}
   dac:
     algorithms: [dac]
     seeds: {hopper: [1, 2, 3, 4, 5], half_cheetah: [1, 2, 3, 4, 5], walker2d: [1, 2, 3, 4, 5],
             ant: [1, 2, 3, 4, 5], default: [1, 2, 3]}
     num_envs: 1
     steps: {inverted_pendulum: 200000, inverted_double_pendulum: 200000, default: 1000000}
-compare: [[dac/dac, main/gail_gp]]
+compare: [[dac/dac, main/gail_gp], [dac/dac, absorbing/gail_gp]]
