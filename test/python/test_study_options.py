@@ -96,6 +96,8 @@ def test_good_values_still_expand(tmp_path):
     assert [r.key for r in runs] == [f"inverted_pendulum/{v}/{a}/{s}" for v in "ab" for a in ("gail", "gail_vr")
                                      for s in (0, 2)]
     assert compare == [(("a", "gail_vr"), ("a", "gail")), (("b", "gail_vr"), ("b", "gail"))]  # within each variant
+    study.write_text(study.read_text() + "compare: [[a/gail_vr, b/gail]]\n")
+    assert spec.load(str(study), package_dir)[3] == [(("a", "gail_vr"), ("b", "gail"))]
     a, b = runs[0], runs[-1]
     assert (a.steps, a.params, a.demos, a.subsample, a.num_envs) == (4096, {"vr_lambda": 1}, 0, 1, 2)
     assert (b.steps, b.params) == (2 * 200000, {})
