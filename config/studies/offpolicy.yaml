@@ -13,7 +13,10 @@
 #     --merge docs/results/absorbing_on_policy/runs.csv --out docs/results/offpolicy --images docs/images/study_offpolicy
 # Machine time: 27.2M env steps of dac at ~7.2 ms a step beside another run, about 54 hours of one
 # core (27 on 2 cores); the runs go in task order, hopper, half_cheetah, walker2d and ant first.
-# gail_gp's 10 absorbing runs to make take about 20 minutes.
+# gail_gp's 10 absorbing runs to make take about 20 minutes. dac's seeds 1-3 go on from dac_small's
+# runs of the same settings where they are in the root (`continues`): ant's 1M runs are those runs,
+# hopper's and walker2d's continue their 500k ones to 1M, bit for bit the 1M run; that saves 6M
+# env steps, about 12 hours of one core.
 # compare: the issue's step ratio to 0.9, dac against the first study's best, gail_gp, as it was
 # and with absorbing states.
 tasks: [hopper, half_cheetah, walker2d, ant, swimmer, reacher, inverted_pendulum, inverted_double_pendulum]
@@ -30,4 +33,5 @@ variants:
             ant: [1, 2, 3, 4, 5], default: [1, 2, 3]}
     num_envs: 1
     steps: {inverted_pendulum: 200000, inverted_double_pendulum: 200000, default: 1000000}
+    continues: {ant: dac_small/absorbing_ant, hopper: dac_small/raw_obs, walker2d: dac_small/raw_obs, default: null}
 compare: [[dac/dac, main/gail_gp], [dac/dac, absorbing/gail_gp]]

@@ -81,6 +81,28 @@ def resumable_attempts(run, out):
     return record["attempts"]
 
 
+def continued_run(run, root):
+    """The directory and sessions of the finished run that this one goes on from (the study file's
+    `continues`): the same task, algorithm, seed, demonstrations and envs at a budget no larger,
+    with its final checkpoint; or None. Its parameters are the trainer's to compare: a resume with
+    other learning parameters is refused, naming them."""
+    if run.continues is None:
+        return None
+    study, variant = run.continues
+    src = os.path.join(root, study, run.task, variant, run.algo, str(run.seed))
+    try:
+        with open(os.path.join(src, ATTEMPTS)) as f:
+            record = json.load(f)
+    except (OSError, ValueError):
+        return None
+    theirs, ours = record.get("identity") or {}, identity(run)
+    same = all(theirs.get(k) == v for k, v in ours.items() if k not in ("variant", "params", "total_env_steps"))
+    finished = os.path.exists(os.path.join(src, "run.json")) and os.path.isfile(os.path.join(src, "checkpoint.ck"))
+    if not (same and finished and isinstance(theirs.get("total_env_steps"), int) and theirs["total_env_steps"] <= run.steps):
+        return None
+    return src, record["attempts"]
+
+
 def write_attempts(run, out, attempts):
     tmp = os.path.join(out, ATTEMPTS + ".tmp")
     with open(tmp, "w") as f:
@@ -97,7 +119,7 @@ def execute(run, root, threads):
     if run.demos_bag and not os.path.isfile(run.demos_bag):
         raise RuntimeError(f"run {run.key}: its demonstrations {run.demos_bag} do not exist")
     attempts = resumable_attempts(run, out)
-    resume = attempts is not None
+    resume, continued = attempts is not None, None
     if resume:
         # The session that was interrupted recorded no end: its time counts to its last checkpoint
         # (what it ran past it is run again).
@@ -114,6 +136,14 @@ def execute(run, root, threads):
         params.setdefault("plots", False)  # the study draws its own figures
         with open(os.path.join(out, "params.yaml"), "w") as f:
             yaml.safe_dump(params, f)
+        source = continued_run(run, root)
+        if source:
+            # Copies, not links: the session appends to progress.csv and train.log in place.
+            continued, their_attempts = source
+            for name in ("checkpoint.ck", "progress.csv", "train.log"):
+                shutil.copy2(os.path.join(continued, name), os.path.join(out, name))
+            attempts = [dict(a, run=continued) for a in their_attempts]  # its sessions are this run's first ones
+            resume = True
     port = free_port()
     env = ros_env(port, os.path.join(out, "ros_log"))
     cmd = launch_command(run, out, threads, port) + (["resume:=true"] if resume else [])
@@ -123,13 +153,15 @@ def execute(run, root, threads):
     log_path = os.path.join(out, "train.log")
     with open(log_path, "a" if resume else "w") as log:
         if resume:
-            log.write(f"\n==== study: session {len(attempts)} of this run, resumed from its checkpoint ====\n")
+            origin = f"the final checkpoint of {continued}" if continued else "its checkpoint"
+            log.write(f"\n==== study: session {len(attempts)} of this run, resumed from {origin} ====\n")
             log.flush()
         code = subprocess.run(cmd, stdout=log, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL, env=env).returncode
     attempts[-1]["wall_seconds"] = time.monotonic() - start
     write_attempts(run, out, attempts)
     if code != 0:
-        hint = f"; delete {out} to start the run afresh" if resume else ""
+        hint = (f"; it went on from {continued} (the study file's continues): the log says what differs" if continued
+                else f"; delete {out} to start the run afresh" if resume else "")
         raise RuntimeError(f"run {run.key} failed: the session exited with status {code} (see {log_path}{hint})")
     if not os.path.exists(os.path.join(out, "result.txt")):
         raise RuntimeError(f"run {run.key} ended without a result (see {log_path})")

@@ -13,6 +13,9 @@
       lam: {params: {vr_lambda: 0.01, vr_scale: paper}, algorithms: [gail_vr]}
     compare: [[lam/gail_vr, few/gail]]   # optional: FAST against SLOW (VARIANT/ALGO), steps to 0.9 per
                              # task in summary.md; default gail_vr against gail in every variant with both
+    continues: small/main    # optional, or per task: a run goes on from the final checkpoint of its
+                             # task, algorithm and seed in STUDY/VARIANT when that run is in the root,
+                             # finished, at no larger a budget (off policy: bit for bit the longer run)
 
 A run is (task, variant, algorithm, seed); its directory is <root>/<study>/<task>/<variant>/<algo>/<seed>.
 Every option is checked (read_option) before any run is made, so a bad value is refused naming the
@@ -25,9 +28,11 @@ import os
 import yaml
 
 KEYS = {"tasks", "algorithms", "seeds", "demos", "demos_bag", "budget", "steps", "params", "variants", "subsample",
-        "num_envs", "compare"}
-VARIANT_KEYS = {"demos", "demos_bag", "budget", "steps", "params", "tasks", "algorithms", "seeds", "num_envs"}
-DEFAULTS = {"demos": 4, "budget": 1.0, "demos_bag": None, "steps": None, "params": {}, "subsample": 20, "num_envs": 8}
+        "num_envs", "compare", "continues"}
+VARIANT_KEYS = {"demos", "demos_bag", "budget", "steps", "params", "tasks", "algorithms", "seeds", "num_envs",
+                "continues"}
+DEFAULTS = {"demos": 4, "budget": 1.0, "demos_bag": None, "steps": None, "params": {}, "subsample": 20, "num_envs": 8,
+            "continues": None}
 
 
 class StudyError(Exception):
@@ -40,11 +45,13 @@ def run_key(task, variant, algo, seed):
 
 
 class Run:
-    def __init__(self, study, task, variant, algo, seed, demos, steps, params, subsample, num_envs, demos_bag=None):
+    def __init__(self, study, task, variant, algo, seed, demos, steps, params, subsample, num_envs, demos_bag=None,
+                 continues=None):
         self.study, self.task, self.variant, self.algo, self.seed = study, task, variant, algo, seed
         self.demos, self.steps, self.params = demos, steps, params
         self.subsample, self.num_envs = subsample, num_envs
         self.demos_bag = demos_bag  # an absolute path, or None: train.launch's default bag
+        self.continues = continues  # (study, variant) of the shorter run this one may go on from, or None
 
     @property
     def key(self):
@@ -84,7 +91,7 @@ def read_option(key, value, source, package_dir):
             raise StudyError(f"{source}: algorithms: a study compares imitation algorithms; ppo has no "
                              "demonstrations to score against (train experts with train_expert)")
         return names
-    if key in ("seeds", "steps") and isinstance(value, dict):  # per task, with 'default' for the others
+    if key in ("seeds", "steps", "continues") and isinstance(value, dict):  # per task, 'default' for the others
         tasks = known(package_dir, "tasks")
         for task, per_task in value.items():
             if task != "default" and task not in tasks:
@@ -119,6 +126,11 @@ def read_option(key, value, source, package_dir):
         if not isinstance(value, dict) or not all(isinstance(k, str) for k in value):
             bad("a mapping of trainer parameter names to values")
         return value
+    if key == "continues":
+        parts = value.split("/") if isinstance(value, str) else []
+        if value is not None and (len(parts) != 2 or not all(parts) or any(p in (".", "..") for p in parts)):
+            bad("STUDY/VARIANT, or a mapping of tasks to such names")
+        return tuple(parts) if value is not None else None
     if key == "compare":
         pairs = value if isinstance(value, list) else [None]
         if not all(isinstance(p, list) and len(p) == 2 and all(isinstance(x, str) and x.count("/") == 1 for x in p)
@@ -190,10 +202,11 @@ def load(path, package_dir):
                 if steps < 1:
                     raise StudyError(f"{source}: budget {opt['budget']!r} leaves {task} no env step")
             seeds = _of_task(opt["seeds"], task, "seeds", source)
+            continues = _of_task(opt["continues"], task, "continues", source)
             for algo in opt["algorithms"]:
                 for seed in seeds:
                     runs.append(Run(name, task, str(vname), algo, seed, opt["demos"], steps, opt["params"],
-                                    opt["subsample"], opt["num_envs"], bag))
+                                    opt["subsample"], opt["num_envs"], bag, continues))
     have = {(r.variant, r.algo) for r in runs}
     if "compare" not in top:
         return name, runs, variants, [((v, "gail_vr"), (v, "gail")) for v in map(str, variants)

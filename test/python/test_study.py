@@ -155,6 +155,10 @@ def test_steps_may_be_given_per_task_with_a_default(tmp_path):  # its refusals: 
     _, runs, _, _ = spec.load(str(study), package_dir)
     assert [(r.task, r.steps) for r in runs] == [("hopper", 1000000), ("inverted_pendulum", 200000),
                                                  ("reacher", 1000000)]
+    # continues too: each task's shorter run, or none.
+    study.write_text(study.read_text() + "continues: {hopper: small/raw_obs, reacher: null, default: small/main}\n")
+    assert [r.continues for r in spec.load(str(study), package_dir)[1]] == [("small", "raw_obs"), ("small", "main"),
+                                                                           None]
     # An on-policy variant beside them: its own env count, and each task's own budget.
     study.write_text("tasks: [hopper, reacher]\nalgorithms: [dac]\nseeds: [1]\nnum_envs: 1\nsteps: {default: 1000}\n"
                      "variants:\n  replay: {}\n  rollout: {algorithms: [gail_gp], num_envs: 8, steps: null}\n")
@@ -387,6 +391,45 @@ def test_a_learner_on_the_true_reward_is_scored_against_the_demonstrations_the_o
         aggregate.demonstrations_return(bag, 100000, "run")
     with pytest.raises(ValueError, match=r"run/result.txt has no expert return, and /nonexistent.bag cannot be read"):
         aggregate.demonstrations_return("/nonexistent.bag", 2, "run")
+
+
+def test_a_run_continues_a_shorter_finished_one_bit_for_bit_the_longer_run(tmp_path):
+    study = tmp_path / "cont.yaml"
+    study.write_text("tasks: [inverted_pendulum]\nalgorithms: [dac]\nseeds: [1]\ndemos: 2\nnum_envs: 1\n"
+                     "params: {num_steps: 256, eval_episodes: 2, sac: {hidden: [16, 16]}, "
+                     "discriminator: {hidden: [16, 16]}, replay: {learning_starts: 256, batch_size: 32}}\n"
+                     "variants:\n  short: {steps: 512}\n  long: {steps: 1024, continues: cont/short}\n"
+                     "  fresh: {steps: 1024}\n  same: {steps: 512, continues: cont/short}\n"
+                     "  other: {steps: 1024, continues: cont/short, params: {vr_lambda: 0.01}}\n"
+                     "  after_longer: {steps: 512, continues: cont/long}\n")
+    p = subprocess.run([sys.executable, STUDY, str(study), "--root", str(tmp_path), "--jobs", "1"],
+                       capture_output=True, text=True, timeout=600)
+    runs = tmp_path / "cont" / "inverted_pendulum"
+    d = {v: runs / v / "dac" / "1" for v in ("short", "long", "fresh", "same", "other", "after_longer")}
+    # The other learning parameters are the trainer's to refuse, and the study says where the run came from.
+    assert p.returncode == 1, p.stdout + p.stderr
+    assert f"inverted_pendulum/other/dac/1 FAILED: run inverted_pendulum/other/dac/1 failed: the session exited " \
+           f"with status 2 (see {d['other'] / 'train.log'}; it went on from {d['short']} (the study file's " \
+           f"continues): the log says what differs)" in p.stdout
+    assert "other learning parameters (vr_lambda: 0 -> 0.01)" in (d["other"] / "train.log").read_text()
+
+    def result(v):  # without the lines naming the run's own files
+        return [l for l in (d[v] / "result.txt").read_text().splitlines() if ": /" not in l]
+    assert without_wall_clock(d["long"] / "progress.csv") == without_wall_clock(d["fresh"] / "progress.csv")
+    assert len(without_wall_clock(d["long"] / "progress.csv")) == 4 and result("long") == result("fresh")
+    assert without_wall_clock(d["same"] / "progress.csv") == without_wall_clock(d["short"] / "progress.csv")
+    assert result("same") == result("short")  # at its source's budget: only the evaluation runs again
+    assert "resumed from the final checkpoint of " + str(d["short"]) in (d["long"] / "train.log").read_text()
+    attempts = json.load(open(d["long"] / "attempts.json"))["attempts"]
+    short = json.load(open(d["short"] / "attempts.json"))["attempts"]
+    assert [(a["resumed"], a.get("run")) for a in attempts] == [(False, str(d["short"])), (True, None)]
+    assert attempts[0]["wall_seconds"] == short[0]["wall_seconds"]  # the whole run's cost: both sessions
+    assert json.load(open(d["long"] / "run.json"))["sessions"] == 2
+    # A longer run is not this one's beginning: this one starts afresh.
+    assert json.load(open(d["after_longer"] / "run.json"))["sessions"] == 1
+    assert without_wall_clock(d["after_longer"] / "progress.csv") == without_wall_clock(d["short"] / "progress.csv")
+    assert not runner.continued_run(next(r for r in spec.load(str(study), package_dir)[1] if r.variant == "fresh"),
+                                    str(tmp_path))
 
 
 def test_only_an_interrupted_run_of_the_same_identity_with_a_checkpoint_is_resumable(tmp_path):

@@ -28,6 +28,8 @@ REFUSED = [
     (BASE + "steps: {hopper: 1000}\n", "steps names neither 'inverted_pendulum' nor 'default'"),
     (BASE + "steps: {hoper: 1000, default: 5}\n", "steps: 'hoper' is neither a task nor 'default'"),
     (BASE + "steps: {default: 0}\n", "steps of 'default': steps must be an integer >= 1, got 0"),
+    (BASE + "continues: dac_small\n", "continues must be STUDY/VARIANT, or a mapping of tasks to such names, "
+                                      "got 'dac_small'"),
     (BASE + "compare: [[default/gail]]\n", "compare must be a list of [FAST, SLOW] pairs, each VARIANT/ALGO, "
                                            "got [['default/gail']]"),
     (BASE + "compare: [[default/gail_vr, default/gail]]\n",
@@ -37,7 +39,7 @@ REFUSED = [
 
 @pytest.mark.parametrize("text,message", REFUSED, ids=["demos", "params", "steps", "task", "num_envs", "seeds",
                                                         "steps_of_no_task", "steps_of_unknown_task",
-                                                        "steps_per_task", "compare_pair", "compare_no_run"])
+                                                        "steps_per_task", "continues", "compare_pair", "compare_no_run"])
 def test_the_study_command_refuses_a_bad_option_before_any_run(tmp_path, text, message):
     study = tmp_path / "bad.yaml"
     study.write_text(text)
@@ -61,8 +63,8 @@ def test_the_study_command_refuses_a_bad_option_before_any_run(tmp_path, text, m
                                   "to score against (train experts with train_expert)"),
     ("{algorithms: []}", "algorithms must be one algorithm name or a non-empty list of them, got []"),
     ("{demos_bag: 3}", "demos_bag must be a .bag path (with {task} for the task), got 3"),
-    ("{subsample: 4}", "unknown key(s) ['subsample'] (expected some of ['algorithms', 'budget', 'demos', 'demos_bag', "
-                       "'num_envs', 'params', 'seeds', 'steps', 'tasks'])"),
+    ("{subsample: 4}", "unknown key(s) ['subsample'] (expected some of ['algorithms', 'budget', 'continues', 'demos', "
+                       "'demos_bag', 'num_envs', 'params', 'seeds', 'steps', 'tasks'])"),
     ("{num_envs: 0}", "num_envs must be an integer >= 1, got 0"),
 ])
 def test_an_option_inside_a_variant_is_refused_naming_the_variant(tmp_path, overrides, message):
