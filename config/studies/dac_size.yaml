@@ -6,7 +6,10 @@
 # GAIL-VR on eight tasks at 27.2M env steps each, would cost 51, 25, 17, 25 or 8.5 hours of one core
 # per algorithm. This sweep runs hopper at 128x128, 64x64 and 64x64 with half the updates, 3 seeds,
 # 500k env steps (3 hours of one core); the 256x256 rows are dac_small's raw_obs runs, merged:
-#   rosrun gail_vr study config/studies/dac_size.yaml --jobs 2
+# 128x128 on hopper came within the seeds of 256x256 (IQM 0.925 [0.911, 0.951] against 0.945
+# [0.936, 0.950]) at half the cost, so it runs on walker2d too (3 seeds, 500k, 1.5 hours of one
+# core), the task whose target dac missed at 256x256 (0.822), before the second study's size is fixed.
+#   rosrun gail_vr study config/studies/dac_size.yaml --merge docs/results/dac_small/runs.csv --jobs 2
 #   rosrun gail_vr study config/studies/dac_size.yaml --aggregate --merge docs/results/dac_small/runs.csv \
 #     --out docs/results/dac_size --images docs/images/study_dac_size
 tasks: [hopper]
@@ -17,7 +20,7 @@ num_envs: 1
 steps: 500000
 params: {disc_obs_normalizer: none}
 variants:
-  raw_obs: {}
-  h128: {params: {sac: {hidden: [128, 128]}}}
+  raw_obs: {tasks: [hopper, walker2d]}
+  h128: {tasks: [hopper, walker2d], params: {sac: {hidden: [128, 128]}}}
   h64: {params: {sac: {hidden: [64, 64]}}}
   h64_half_updates: {params: {sac: {hidden: [64, 64]}, replay: {update_every: 2}}}
