@@ -156,6 +156,17 @@ def _task_budget(package_dir, task):
     return int(steps)
 
 
+def replay_algorithms(package_dir):
+    """The algorithms of the replay loop (a `replay` section in config/algorithms/<algo>.yaml): no
+    schedule over their budget, so a shorter run of one is the beginning of a longer one."""
+    names = []
+    for algo in known(package_dir, "algorithms"):
+        with open(os.path.join(package_dir, "config", "algorithms", f"{algo}.yaml")) as f:
+            if "replay" in (yaml.safe_load(f) or {}):
+                names.append(algo)
+    return names
+
+
 def _of_task(value, task, key, source):
     """A per-task option's value for `task` (its own, else 'default'), or the option itself."""
     if not isinstance(value, dict):
@@ -203,6 +214,13 @@ def load(path, package_dir):
                     raise StudyError(f"{source}: budget {opt['budget']!r} leaves {task} no env step")
             seeds = _of_task(opt["seeds"], task, "seeds", source)
             continues = _of_task(opt["continues"], task, "continues", source)
+            if continues:
+                on_policy = [a for a in opt["algorithms"] if a not in replay_algorithms(package_dir)]
+                if on_policy:
+                    raise StudyError(f"{source}: continues: not for {', '.join(on_policy)} (on policy, the learning "
+                                     f"rates anneal over the budget: a shorter run is not the beginning of a longer "
+                                     f"one); the replay loop's algorithms continue: "
+                                     f"{', '.join(replay_algorithms(package_dir))}")
             for algo in opt["algorithms"]:
                 for seed in seeds:
                     runs.append(Run(name, task, str(vname), algo, seed, opt["demos"], steps, opt["params"],

@@ -30,6 +30,9 @@ REFUSED = [
     (BASE + "steps: {default: 0}\n", "steps of 'default': steps must be an integer >= 1, got 0"),
     (BASE + "continues: dac_small\n", "continues must be STUDY/VARIANT, or a mapping of tasks to such names, "
                                       "got 'dac_small'"),
+    (BASE + "continues: small/main\n", "continues: not for gail (on policy, the learning rates anneal over the "
+                                       "budget: a shorter run is not the beginning of a longer one); the replay "
+                                       "loop's algorithms continue: dac, mgail_replay, sac, td3"),
     (BASE + "compare: [[default/gail]]\n", "compare must be a list of [FAST, SLOW] pairs, each VARIANT/ALGO, "
                                            "got [['default/gail']]"),
     (BASE + "compare: [[default/gail_vr, default/gail]]\n",
@@ -39,7 +42,7 @@ REFUSED = [
 
 @pytest.mark.parametrize("text,message", REFUSED, ids=["demos", "params", "steps", "task", "num_envs", "seeds",
                                                         "steps_of_no_task", "steps_of_unknown_task",
-                                                        "steps_per_task", "continues", "compare_pair", "compare_no_run"])
+                                                        "steps_per_task", "continues", "continues_on_policy", "compare_pair", "compare_no_run"])
 def test_the_study_command_refuses_a_bad_option_before_any_run(tmp_path, text, message):
     study = tmp_path / "bad.yaml"
     study.write_text(text)
