@@ -303,14 +303,20 @@ def write_tables(results, rows, out, compare):
                      f"{_steps(r['steps_to_0.9_mean'])} [{_steps(r['steps_to_0.9_ci_low'])}, "
                      f"{_steps(r['steps_to_0.9_ci_high'])}] | {_fmt(r['late_drop_mean'])} | "
                      f"{_hours(r['wall_hours_median'])} |")
-    lines += ["", *speedup_lines(rows, compare)]
+    budgets = {}
+    for r in results:
+        key = (r.run.task, r.run.variant, r.run.algo)
+        budgets[key] = max(budgets.get(key, 0), r.env_steps)
+    lines += ["", *speedup_lines(rows, compare, budgets)]
     with open(os.path.join(out, "summary.md"), "w") as f:
         f.write("\n".join(lines) + "\n")
 
 
-def speedup_lines(rows, compare):
+def speedup_lines(rows, compare, budgets):
     """Per task and (fast, slow) pair of (variant, algo): how many fewer env steps the fast one
-    needs than the slow one to reach 0.9 (over the seeds that reach it)."""
+    needs than the slow one to reach 0.9 (over the seeds that reach it); where the slow one reaches
+    it on no seed, the ratio's lower bound, its budget (`budgets`: env steps per task, variant and
+    algo) over the fast one's steps."""
     index = {(r["task"], r["variant"], r["algorithm"]): r for r in rows}
     tasks = list(dict.fromkeys(r["task"] for r in rows if r["task"] != "all"))
     out = []
@@ -322,11 +328,14 @@ def speedup_lines(rows, compare):
             if r is None or other is None:
                 continue
             a, b = r["steps_to_0.9_mean"], other["steps_to_0.9_mean"]
+            seeds = f"({r['reached_0.9']} vs {other['reached_0.9']} seeds reach it)"
+            head = f"- {task}{names[2]}: {names[0]} reaches 0.9 in {_steps(a)} env steps, {names[1]}"
             if math.isfinite(a) and math.isfinite(b):
                 change = f"{100 * (1 - a / b):.0f}% fewer" if a <= b else f"{100 * (a / b - 1):.0f}% more"
-                out.append(f"- {task}{names[2]}: {names[0]} reaches 0.9 in {_steps(a)} env steps, {names[1]} in "
-                           f"{_steps(b)}: {change}, a ratio of {b / a:.2f} ({r['reached_0.9']} vs "
-                           f"{other['reached_0.9']} seeds reach it)")
+                out.append(f"{head} in {_steps(b)}: {change}, a ratio of {b / a:.2f} {seeds}")
+            elif math.isfinite(a):
+                budget = budgets[(task, *slow)]
+                out.append(f"{head} on no seed in its {_steps(budget)}: a ratio above {budget / a:.1f} {seeds}")
             else:
                 out.append(f"- {task}{names[2]}: 0.9 reached by {r['reached_0.9']} {names[0]} and "
                            f"{other['reached_0.9']} {names[1]} seeds: no step ratio")

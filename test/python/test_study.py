@@ -175,13 +175,18 @@ def test_a_study_compares_the_pairs_it_names_across_variants_by_their_steps_to_0
     rows = [row("hopper", "main", "gail_gp", 561000.0, "5/5"), row("hopper", "replay", "dac", 110000.0, "3/3"),
             row("reacher", "main", "gail_gp", math.nan, "0/3"), row("reacher", "replay", "dac", 90000.0, "2/3"),
             row("all", "replay", "dac", 100000.0, "5/6")]
-    assert aggregate.speedup_lines(rows, compare) == [
+    rows.append(row("ant", "replay", "dac", math.nan, "0/3"))
+    rows.append(row("ant", "main", "gail_gp", 2500000.0, "1/3"))
+    budgets = {("reacher", "main", "gail_gp"): 1000000}
+    assert aggregate.speedup_lines(rows, compare, budgets) == [
         "- hopper: replay/dac reaches 0.9 in 0.11M env steps, main/gail_gp in 0.56M: 80% fewer, a ratio of 5.10 "
         "(3/3 vs 5/5 seeds reach it)",
-        "- reacher: 0.9 reached by 2/3 replay/dac and 0/3 main/gail_gp seeds: no step ratio"]
+        "- reacher: replay/dac reaches 0.9 in 0.09M env steps, main/gail_gp on no seed in its 1.00M: a ratio above "
+        "11.1 (2/3 vs 0/3 seeds reach it)",
+        "- ant: 0.9 reached by 0/3 replay/dac and 1/3 main/gail_gp seeds: no step ratio"]
     # Within one variant the pair is named by its algorithms, and slower is "more".
     rows = [row("hopper", "main", "gail", 100000.0, "3/3"), row("hopper", "main", "gail_vr", 120000.0, "3/3")]
-    assert aggregate.speedup_lines(rows, [(("main", "gail_vr"), ("main", "gail"))]) == [
+    assert aggregate.speedup_lines(rows, [(("main", "gail_vr"), ("main", "gail"))], {}) == [
         "- hopper (main): gail_vr reaches 0.9 in 0.12M env steps, gail in 0.10M: 20% more, a ratio of 0.83 "
         "(3/3 vs 3/3 seeds reach it)"]
 
