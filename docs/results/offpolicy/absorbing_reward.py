@@ -1,0 +1,62 @@
+#!/usr/bin/env python3
+"""The absorbing state's reward against the demonstrations', from an on-policy run's final
+checkpoint (its discriminator and the shared observation statistics): the figures of the
+verdict's inverted_pendulum paragraph.
+  python3 absorbing_reward.py <run dir>/checkpoint.ck data/demos/<task>.bag
+For a tanh discriminator with `absorbing: true` and `disc_obs_normalizer: shared` (gail_gp's)."""
+import struct
+import sys
+
+import numpy as np
+import rosbag
+
+
+def read_checkpoint(path):
+    """name -> bytes, or doubles (the layout of src/core/checkpoint.cpp)."""
+    data = open(path, "rb").read()
+    count, at, out = struct.unpack_from("<I", data, 12)[0], 16, {}
+    for _ in range(count):
+        (n,) = struct.unpack_from("<I", data, at)
+        name, is_bytes = data[at + 4:at + 4 + n].decode(), data[at + 4 + n]
+        (length,) = struct.unpack_from("<Q", data, at + 5 + n)
+        start = at + 13 + n
+        out[name] = data[start:start + length] if is_bytes else np.frombuffer(data[start:start + 8 * length], "<f8")
+        at = start + length * (1 if is_bytes else 8)
+    return out
+
+
+def main(ck_path, bag_path):
+    ck = read_checkpoint(ck_path)
+    obs_dim, act_dim = (struct.unpack("<q", ck[k])[0] for k in ("obs_dim", "act_dim"))
+    params = ck["session.learning_params"].decode()
+    hidden = [int(h) for h in params.split("discriminator/hidden: {")[1].split("}")[0].split(",")]
+    sizes, p, layers, at = [obs_dim + 1 + act_dim, *hidden, 1], ck["disc"], [], 0
+    for fan_in, fan_out in zip(sizes, sizes[1:]):  # each layer: weights (out x in, column-major), biases
+        layers.append((p[at:at + fan_in * fan_out].reshape(fan_in, fan_out).T, p[at + fan_in * fan_out:][:fan_out]))
+        at += fan_in * fan_out + fan_out
+
+    def logit(x):
+        for i, (w, b) in enumerate(layers):
+            x = w @ x + b[:, None]
+            x = np.tanh(x) if i < len(layers) - 1 else x
+        return x[0]
+
+    mean, var = ck["obs_norm.mean"], ck["obs_norm.m2"] / ck["obs_norm.count"][0]
+    clip = ck["obs_norm.clip"][0]
+    norm = lambda o: np.clip((o - mean[:, None]) / np.sqrt(var[:, None] + 1e-8), -clip, clip)  # noqa: E731
+    obs, act = [], []
+    for _, m, _ in rosbag.Bag(bag_path).read_messages(topics=["/expert/transition"]):
+        obs.append(m.observation)
+        act.append(m.action)
+    obs, act = np.array(obs).T, np.array(act).T
+    expert = logit(np.vstack([norm(obs), np.zeros((1, obs.shape[1])), act]))
+    absorbing = logit(np.vstack([norm(np.zeros((obs_dim, 1))), np.ones((1, 1)), np.zeros((act_dim, 1))]))[0]
+    reward = lambda z: np.logaddexp(0.0, z)  # gail's -log(1 - D)  # noqa: E731
+    gamma = float(params.split("gamma: ")[1].split("\n")[0])
+    print(f"expert pairs: logit median {np.median(expert):.2f}, reward median {np.median(reward(expert)):.2f}")
+    print(f"absorbing state: logit {absorbing:.2f}, reward {reward(absorbing):.2f} a step, "
+          f"{reward(absorbing) / (1 - gamma):.1f} in all (gamma {gamma})")
+
+
+if __name__ == "__main__":
+    main(*sys.argv[1:3])
