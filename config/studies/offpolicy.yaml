@@ -10,7 +10,8 @@
 #   rosrun gail_vr study config/studies/offpolicy.yaml --merge docs/results/paper_main/runs.csv \
 #     --merge docs/results/absorbing_on_policy/runs.csv --jobs 2
 #   rosrun gail_vr study config/studies/offpolicy.yaml --aggregate --merge docs/results/paper_main/runs.csv \
-#     --merge docs/results/absorbing_on_policy/runs.csv --out docs/results/offpolicy --images docs/images/study_offpolicy
+#     --merge docs/results/absorbing_on_policy/runs.csv --out docs/results/offpolicy \
+#     --images docs/images/study_offpolicy
 # Machine time: 27.2M env steps of dac at ~7.2 ms a step beside another run, about 54 hours of one
 # core (27 on 2 cores); the runs go in task order, hopper, half_cheetah, walker2d and ant first.
 # gail_gp's 10 absorbing runs to make take about 20 minutes. dac's seeds 1-3 go on from dac_small's

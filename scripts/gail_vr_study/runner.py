@@ -98,7 +98,8 @@ def continued_run(run, root):
     theirs, ours = record.get("identity") or {}, identity(run)
     same = all(theirs.get(k) == v for k, v in ours.items() if k not in ("variant", "params", "total_env_steps"))
     finished = os.path.exists(os.path.join(src, "run.json")) and os.path.isfile(os.path.join(src, "checkpoint.ck"))
-    if not (same and finished and isinstance(theirs.get("total_env_steps"), int) and theirs["total_env_steps"] <= run.steps):
+    shorter = isinstance(theirs.get("total_env_steps"), int) and theirs["total_env_steps"] <= run.steps
+    if not (same and finished and shorter):
         return None
     return src, record["attempts"]
 

@@ -174,9 +174,8 @@ def test_a_study_compares_the_pairs_it_names_across_variants_by_their_steps_to_0
         return {"task": task, "variant": variant, "algorithm": algo, "steps_to_0.9_mean": steps, "reached_0.9": reached}
     rows = [row("hopper", "main", "gail_gp", 561000.0, "5/5"), row("hopper", "replay", "dac", 110000.0, "3/3"),
             row("reacher", "main", "gail_gp", math.nan, "0/3"), row("reacher", "replay", "dac", 90000.0, "2/3"),
-            row("all", "replay", "dac", 100000.0, "5/6")]
-    rows.append(row("ant", "replay", "dac", math.nan, "0/3"))
-    rows.append(row("ant", "main", "gail_gp", 2500000.0, "1/3"))
+            row("all", "replay", "dac", 100000.0, "5/6"), row("ant", "replay", "dac", math.nan, "0/3"),
+            row("ant", "main", "gail_gp", 2500000.0, "1/3")]
     budgets = {("reacher", "main", "gail_gp"): 1000000}
     assert aggregate.speedup_lines(rows, compare, budgets) == [
         "- hopper: replay/dac reaches 0.9 in 0.11M env steps, main/gail_gp in 0.56M: 80% fewer, a ratio of 5.10 "

@@ -42,7 +42,8 @@ REFUSED = [
 
 @pytest.mark.parametrize("text,message", REFUSED, ids=["demos", "params", "steps", "task", "num_envs", "seeds",
                                                         "steps_of_no_task", "steps_of_unknown_task",
-                                                        "steps_per_task", "continues", "continues_on_policy", "compare_pair", "compare_no_run"])
+                                                        "steps_per_task", "continues", "continues_on_policy",
+                                                        "compare_pair", "compare_no_run"])
 def test_the_study_command_refuses_a_bad_option_before_any_run(tmp_path, text, message):
     study = tmp_path / "bad.yaml"
     study.write_text(text)
