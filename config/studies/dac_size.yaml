@@ -8,9 +8,10 @@
 # 500k env steps (3 hours of one core); the 256x256 rows are dac_small's raw_obs runs, merged:
 # 128x128 on hopper came within the seeds of 256x256 (IQM 0.925 [0.911, 0.951] against 0.945
 # [0.936, 0.950]) at half the cost, so it runs on walker2d too (3 seeds, 500k, 1.5 hours of one
-# core), the task whose target dac missed at 256x256 (0.822), and on ant (seed 1, 1M), before the
-# second study's size is fixed. Ant's 256x256 rows are dac_small's absorbing_ant runs, taken over
-# (`continues`: the same runs, evaluated again).
+# core), the task whose target dac missed at 256x256 (0.822), before the second study's size is
+# fixed (docs/RESULTS.md sets the rule). Seeds 1-2 decided it (0.650 and 0.710: a third seed would
+# need 1.004 to bring the mean to 256x256's 0.788, above every walker2d dac run so far), so seed 3
+# and the ant run the rule also asked for were stopped and not run.
 #   rosrun gail_vr study config/studies/dac_size.yaml --merge docs/results/dac_small/runs.csv --jobs 2
 #   rosrun gail_vr study config/studies/dac_size.yaml --aggregate --merge docs/results/dac_small/runs.csv \
 #     --out docs/results/dac_size --images docs/images/study_dac_size
@@ -22,9 +23,7 @@ num_envs: 1
 steps: 500000
 params: {disc_obs_normalizer: none}
 variants:
-  raw_obs: {tasks: [hopper, walker2d, ant], steps: {ant: 1000000, default: 500000},
-            continues: {ant: dac_small/absorbing_ant, default: null}}
-  h128: {tasks: [hopper, walker2d, ant], steps: {ant: 1000000, default: 500000}, seeds: {ant: [1], default: [1, 2, 3]},
-         params: {sac: {hidden: [128, 128]}}}
+  raw_obs: {tasks: [hopper, walker2d]}
+  h128: {tasks: [hopper, walker2d], seeds: {walker2d: [1, 2], default: [1, 2, 3]}, params: {sac: {hidden: [128, 128]}}}
   h64: {params: {sac: {hidden: [64, 64]}}}
   h64_half_updates: {params: {sac: {hidden: [64, 64]}, replay: {update_every: 2}}}
