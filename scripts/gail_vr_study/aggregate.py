@@ -303,10 +303,7 @@ def write_tables(results, rows, out, compare):
                      f"{_steps(r['steps_to_0.9_mean'])} [{_steps(r['steps_to_0.9_ci_low'])}, "
                      f"{_steps(r['steps_to_0.9_ci_high'])}] | {_fmt(r['late_drop_mean'])} | "
                      f"{_hours(r['wall_hours_median'])} |")
-    budgets = {}
-    for r in results:
-        key = (r.run.task, r.run.variant, r.run.algo)
-        budgets[key] = max(budgets.get(key, 0), r.env_steps)
+    budgets = {key: max(r.env_steps for r in rs) for key, rs in group_by(results, "task", "variant", "algo").items()}
     lines += ["", *speedup_lines(rows, compare, budgets)]
     with open(os.path.join(out, "summary.md"), "w") as f:
         f.write("\n".join(lines) + "\n")
@@ -322,14 +319,17 @@ def speedup_lines(rows, compare, budgets):
     out = []
     for fast, slow in compare:
         # Within one variant the algorithms name the pair, as "gail_vr ... gail (main)".
-        names = (fast[1], slow[1], f" ({fast[0]})") if fast[0] == slow[0] else ("/".join(fast), "/".join(slow), "")
+        if fast[0] == slow[0]:
+            fast_name, slow_name, where = fast[1], slow[1], f" ({fast[0]})"
+        else:
+            fast_name, slow_name, where = "/".join(fast), "/".join(slow), ""
         for task in tasks:
             r, other = index.get((task, *fast)), index.get((task, *slow))
             if r is None or other is None:
                 continue
             a, b = r["steps_to_0.9_mean"], other["steps_to_0.9_mean"]
             seeds = f"({r['reached_0.9']} vs {other['reached_0.9']} seeds reach it)"
-            head = f"- {task}{names[2]}: {names[0]} reaches 0.9 in {_steps(a)} env steps, {names[1]}"
+            head = f"- {task}{where}: {fast_name} reaches 0.9 in {_steps(a)} env steps, {slow_name}"
             if math.isfinite(a) and math.isfinite(b):
                 change = f"{100 * (1 - a / b):.0f}% fewer" if a <= b else f"{100 * (a / b - 1):.0f}% more"
                 out.append(f"{head} in {_steps(b)}: {change}, a ratio of {b / a:.2f} {seeds}")
@@ -337,8 +337,8 @@ def speedup_lines(rows, compare, budgets):
                 budget = budgets[(task, *slow)]
                 out.append(f"{head} on no seed in its {_steps(budget)}: a ratio above {budget / a:.1f} {seeds}")
             else:
-                out.append(f"- {task}{names[2]}: 0.9 reached by {r['reached_0.9']} {names[0]} and "
-                           f"{other['reached_0.9']} {names[1]} seeds: no step ratio")
+                out.append(f"- {task}{where}: 0.9 reached by {r['reached_0.9']} {fast_name} and "
+                           f"{other['reached_0.9']} {slow_name} seeds: no step ratio")
     return out
 
 

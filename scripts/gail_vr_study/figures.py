@@ -214,19 +214,21 @@ def offpolicy_diagnostics(results, path, written):
         return
     groups = group_by(runs, "task", "variant", "algo")
     tasks = list(dict.fromkeys(r.run.task for r in runs))
-    panels = [("D-loss (dotted: chance, ln 4)", lambda c: c("d_loss"), "linear"),
-              ("policy accuracy", lambda c: c("disc_policy_accuracy"), "linear"),
-              ("Q - V variance", lambda c: c("advantage_variance"), "log"),
-              ("f / D-loss (the term is vr_lambda x this)", lambda c: c("critic_loss") / 2 / c("d_loss"), "log")]
+    columns = ("d_loss", "disc_policy_accuracy", "advantage_variance", "critic_loss")
+    panels = [("D-loss (dotted: chance, ln 4)", lambda c: c["d_loss"], "linear"),
+              ("policy accuracy", lambda c: c["disc_policy_accuracy"], "linear"),
+              ("Q - V variance", lambda c: c["advantage_variance"], "log"),
+              ("f / D-loss (the term is vr_lambda x this)", lambda c: c["critic_loss"] / 2 / c["d_loss"], "log")]
     fig, axes = plt.subplots(len(tasks), len(panels), figsize=(4.2 * len(panels), 3 * len(tasks)), squeeze=False)
     for row, task in zip(axes, tasks):
         for (t, variant, algo), rs in groups.items():
             if t != task:
                 continue
-            steps, _ = _aligned(rs, "d_loss")
+            aligned = {c: _aligned(rs, c) for c in columns}  # each (steps, the runs' rows)
+            steps, values = aligned["d_loss"][0], {c: rows for c, (_, rows) in aligned.items()}
             for ax, (_, value, _) in zip(row, panels):
                 with np.errstate(divide="ignore", invalid="ignore"):  # before learning_starts: 0 / 0
-                    mean = value(lambda name: _aligned(rs, name)[1]).mean(axis=0)
+                    mean = value(values).mean(axis=0)
                 ax.plot(steps, mean, label=f"{algo}, {variant} ({len(rs)})")
         row[0].axhline(2 * math.log(2), color="k", linestyle=":", linewidth=0.8)
         for ax, (title, _, scale) in zip(row, panels):
@@ -256,29 +258,28 @@ def score_vs_demos(results, variants, path, written):
     groups = {}
     for name, spec in variants.items():
         groups.setdefault(_variant_signature(spec, {"demos", "tasks", "algorithms", "seeds"}), []).append(str(name))
-    lines = []  # (label, algo, the runs of its variants)
+    lines, coloured = [], set()  # (label, colour, the runs of its variants); the algorithms with a line
     for names in groups.values():
         rs = [r for r in results if r.run.variant in names]
         for (algo,), ra in group_by(rs, "algo").items():
             if len({r.run.demos for r in ra}) >= 2:
                 params = (variants.get(ra[0].run.variant) or {}).get("params") or {}
                 label = algo + (f" ({', '.join(f'{k} {v}' for k, v in params.items())})" if params else "")
-                lines.append((label, algo, ra))
+                # An algorithm's first line takes its colour, its others (with parameters) the cycle's.
+                lines.append((label, None if algo in coloured else _color(algo), ra))
+                coloured.add(algo)
     if not lines:
         return
-    demos = sorted({r.run.demos for _, _, ra in lines for r in ra})
-    tasks = list(dict.fromkeys(r.run.task for _, _, ra in lines for r in ra))
+    demos = sorted({r.run.demos for *_, ra in lines for r in ra})
+    tasks = list(dict.fromkeys(r.run.task for *_, ra in lines for r in ra))
     fig, axes = _grid(len(tasks))
     for ax, task in zip(axes, tasks):
-        for line in lines:
-            label, algo, ra = line
+        for label, color, ra in lines:
             rt = [r for r in ra if r.run.task == task]
             xs = sorted({r.run.demos for r in rt})
             if xs:
-                # An algorithm's first line takes its colour, its others (with parameters) the cycle's.
-                first = next(other for other in lines if other[1] == algo) is line
-                _iqm_errorbar(ax, xs, [[r.score for r in rt if r.run.demos == x] for x in xs],
-                              color=_color(algo) if first else None, label=label)
+                _iqm_errorbar(ax, xs, [[r.score for r in rt if r.run.demos == x] for x in xs], color=color,
+                              label=label)
         ax.set_xscale("log")
         ax.set_xticks(demos, [str(x) for x in demos])
         ax.set_title(task)

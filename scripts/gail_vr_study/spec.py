@@ -194,7 +194,7 @@ def load(path, package_dir):
     variants = doc.get("variants") or {"default": {}}
     if not isinstance(variants, dict):
         raise StudyError(f"{path}: variants must map variant names to overrides, got {variants!r}")
-    runs = []
+    runs, replay = [], None
     for vname, v in variants.items():
         v = v or {}
         source = f"{path}: variant '{vname}'" if "variants" in doc else path
@@ -215,12 +215,12 @@ def load(path, package_dir):
             seeds = _of_task(opt["seeds"], task, "seeds", source)
             continues = _of_task(opt["continues"], task, "continues", source)
             if continues:
-                on_policy = [a for a in opt["algorithms"] if a not in replay_algorithms(package_dir)]
+                replay = replay or replay_algorithms(package_dir)  # read once, where a variant continues
+                on_policy = [a for a in opt["algorithms"] if a not in replay]
                 if on_policy:
                     raise StudyError(f"{source}: continues: not for {', '.join(on_policy)} (on policy, the learning "
                                      f"rates anneal over the budget: a shorter run is not the beginning of a longer "
-                                     f"one); the replay loop's algorithms continue: "
-                                     f"{', '.join(replay_algorithms(package_dir))}")
+                                     f"one); the replay loop's algorithms continue: {', '.join(replay)}")
             for algo in opt["algorithms"]:
                 for seed in seeds:
                     runs.append(Run(name, task, str(vname), algo, seed, opt["demos"], steps, opt["params"],
