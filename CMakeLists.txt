@@ -146,6 +146,7 @@ include(cmake/demo.cmake)
 # gail_vr_ros: the ROS wrappers (docs/ARCHITECTURE.md §2); only these targets see the catkin include dirs.
 add_library(gail_vr_ros
   src/ros/demo_ros.cpp
+  src/ros/get_loggers.cpp
   src/ros/param_table.cpp
   src/ros/params.cpp
   src/ros/ros_expert.cpp

@@ -1,5 +1,7 @@
 #include "gail_vr/ros/param_table.h"
 
+#include "gail_vr/ros/get_loggers.h"
+
 #include <ros/console.h>
 #include <ros/this_node.h>
 
@@ -115,6 +117,7 @@ int printListing(const ParamListing& listing) {
 
 int runNode(const std::function<int()>& body) {
   try {
+    replaceGetLoggersService();
     return body();
   } catch (const ParamListing& listing) {
     return printListing(listing);

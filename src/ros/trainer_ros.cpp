@@ -69,6 +69,7 @@ bool TrainerRos::onSaveCheckpoint(std_srvs::Trigger::Request&, std_srvs::Trigger
   }
   res.success = true;
   res.message = last_save_;
+  ROS_INFO("~save_checkpoint: %s", last_save_.c_str());
   return true;
 }
 

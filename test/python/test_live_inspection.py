@@ -42,8 +42,9 @@ ROS_TOOLS = ("/rostopic_", "/rosservice_", "/test_live_inspection")
 
 
 def start(cmd, env, log=subprocess.PIPE):
-    return subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL, env=env, text=True,
-                            start_new_session=True)
+    # Unbuffered: a tool killed at the deadline still shows what it had printed.
+    return subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
+                            env={**env, "PYTHONUNBUFFERED": "1"}, text=True, start_new_session=True)
 
 
 def finish(procs, timeout=120):
@@ -59,6 +60,11 @@ def finish(procs, timeout=120):
             out = p.communicate()[0] + "\n(timed out)"
         results[key] = (p.returncode, out)
     return results
+
+
+def check_echo(topic, code, text):
+    assert code == 0 and text.rstrip().endswith("---"), f"rostopic echo {topic}: exit {code}\n{text[-2000:]}"
+    assert SHOWS.get(topic, "") in text, f"rostopic echo {topic}:\n{text[-2000:]}"
 
 
 def wait_for(condition, what, seconds, session=None, log=None):
@@ -117,26 +123,35 @@ def test_every_topic_and_service_of_a_session_answers(tmp_path):
 
         echo = {t: start(["rostopic", "echo", "-n", "1", t], env) for t in sorted(topics - set(early))}
         info = {s: start(["rosservice", "info", s], env) for s in sorted(served)}
-        echoed = finish({**early, **echo})
+        echoed = finish(echo)
         informed = finish(info)
         for topic, (code, text) in echoed.items():
-            assert code == 0 and text.rstrip().endswith("---"), f"rostopic echo {topic}: exit {code}\n{text[-2000:]}"
-            assert SHOWS.get(topic, "") in text, f"rostopic echo {topic}:\n{text[-2000:]}"
-        for topic in early:  # a start-up line of a session's node, relayed by rosout to /rosout_agg
-            assert re.search(r'^name: "/(sim|demo|trainer)"$', echoed[topic][1], re.M), echoed[topic][1]
+            check_echo(topic, code, text)
         for service, (code, text) in informed.items():
             kind = SERVICE_TYPES.get(service) or NODE_SERVICE_TYPES.get(service.rsplit("/", 1)[1], "")
             assert code == 0 and f"Type: {kind}" in text and "Args:" in text, \
                 f"rosservice info {service}: exit {code}\n{text}"
 
-        # Real calls on the services that change nothing a session depends on.
-        calls = {"/trainer/save_checkpoint": "success: True\nmessage: \"wrote " + str(out / "checkpoint.ck"),
-                 "/sim/get_task_info": 'task: "inverted_pendulum"', "/demo/get_demonstrations": "ok: True"}
-        calls.update({f"{n}/get_loggers": "loggers:" for n in sorted(nodes)})
-        answered = finish({s: start(["rosservice", "call", s], env) for s in calls})
-        for service, (code, text) in answered.items():
-            assert code == 0 and calls[service] in text, f"rosservice call {service}: exit {code}\n{text[-2000:]}"
+        # Real calls on the services that change nothing a session depends on. ~get_loggers first:
+        # Debian's frees a node's loggers (get_loggers.h), and the trainer's log of the checkpoint
+        # call is a new log statement, which would then crash it. Not the rosout node's: it is
+        # roscore's own, with Debian's service.
+        def call(expected):
+            answered = finish({s: start(["rosservice", "call", s], env) for s in expected})
+            for service, (code, text) in answered.items():
+                assert code == 0 and expected[service] in text, \
+                    f"rosservice call {service}: exit {code}\n{text[-2000:]}"
+
+        call({f"{n}/get_loggers": 'name: "ros.gail_vr"' for n in sorted(nodes - {"/rosout"})})
+        call({"/trainer/save_checkpoint": "success: True\nmessage: \"wrote " + str(out / "checkpoint.ck"),
+              "/sim/get_task_info": 'task: "inverted_pendulum"', "/demo/get_demonstrations": "ok: True"})
         assert (out / "checkpoint.ck").exists()
+        # The early echoes have a session node's line: a start-up one or the trainer's log of the
+        # ~save_checkpoint call above, made after every connection to and from rosout was up.
+        for topic, (code, text) in finish(early, timeout=60).items():
+            check_echo(topic, code, text)
+            assert re.search(r'^name: "/(sim|demo|trainer)"$', text, re.M), text
+        assert session.poll() is None, f"the session ended: exit {session.returncode}\n{session_log.read_text()[-3000:]}"
     finally:
         if session is not None and session.poll() is None:
             session.send_signal(signal.SIGINT)  # roslaunch stops the session's nodes

@@ -33,6 +33,7 @@ bool printNodeHelp(int argc, char** argv, const std::string& usage, const std::f
 int printListing(const ParamListing& listing);
 // Every node's exit status (docs/ARCHITECTURE.md §6): body's own status; 0 after a ~describe
 // listing; 2 for a ConfigError (a bad parameter) and 1 for another exception, each logged as fatal.
+// It first replaces the node's ~get_loggers (get_loggers.h: Debian's crashes the node).
 int runNode(const std::function<int()>& body);
 
 class ParamTable {
