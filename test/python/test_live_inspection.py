@@ -67,6 +67,13 @@ def check_echo(topic, code, text):
     assert SHOWS.get(topic, "") in text, f"rostopic echo {topic}:\n{text[-2000:]}"
 
 
+def check_calls(expected, env):
+    """`rosservice call` of each service at once; its answer must hold the expected text."""
+    answered = finish({s: start(["rosservice", "call", s], env) for s in expected})
+    for service, (code, text) in answered.items():
+        assert code == 0 and expected[service] in text, f"rosservice call {service}: exit {code}\n{text[-2000:]}"
+
+
 def wait_for(condition, what, seconds, session=None, log=None):
     deadline = time.monotonic() + seconds
     while not condition():
@@ -96,7 +103,7 @@ def test_every_topic_and_service_of_a_session_answers(tmp_path):
         return any(link[2] == "o" and link[4] == "/rosout_agg" and link[5] for link in links)
 
     try:
-        # The nodes log at start only, so /rosout and /rosout_agg are subscribed before they start;
+        # The nodes log mostly at start, so /rosout and /rosout_agg are subscribed before they start;
         # rostopic echo waits for a topic's type, which /rosout has once the first echo (a node) runs.
         wait_for(lambda: subscribed("/rosout"), "rosout node", 30)
         early["/rosout_agg"] = start(["rostopic", "echo", "-n", "1", "/rosout_agg"], env)
@@ -136,15 +143,9 @@ def test_every_topic_and_service_of_a_session_answers(tmp_path):
         # Debian's frees a node's loggers (get_loggers.h), and the trainer's log of the checkpoint
         # call is a new log statement, which would then crash it. Not the rosout node's: it is
         # roscore's own, with Debian's service.
-        def call(expected):
-            answered = finish({s: start(["rosservice", "call", s], env) for s in expected})
-            for service, (code, text) in answered.items():
-                assert code == 0 and expected[service] in text, \
-                    f"rosservice call {service}: exit {code}\n{text[-2000:]}"
-
-        call({f"{n}/get_loggers": 'name: "ros.gail_vr"' for n in sorted(nodes - {"/rosout"})})
-        call({"/trainer/save_checkpoint": "success: True\nmessage: \"wrote " + str(out / "checkpoint.ck"),
-              "/sim/get_task_info": 'task: "inverted_pendulum"', "/demo/get_demonstrations": "ok: True"})
+        check_calls({f"{n}/get_loggers": 'name: "ros.gail_vr"' for n in sorted(nodes - {"/rosout"})}, env)
+        check_calls({"/trainer/save_checkpoint": "success: True\nmessage: \"wrote " + str(out / "checkpoint.ck"),
+                     "/sim/get_task_info": 'task: "inverted_pendulum"', "/demo/get_demonstrations": "ok: True"}, env)
         assert (out / "checkpoint.ck").exists()
         # The early echoes have a session node's line: a start-up one or the trainer's log of the
         # ~save_checkpoint call above, made after every connection to and from rosout was up.
