@@ -29,12 +29,16 @@ RUNS_COLUMNS = (["task", "variant", "algorithm", "seed", "env_steps", "policy_re
                 ["final_" + c for c in FINAL_COLUMNS] + ["wall_seconds"])
 # Columns a runs.csv may lack: it was written before they were (its runs' values are unknown).
 LATER_COLUMNS = {"wall_seconds", "final_critic_loss"}
-# curves.csv, beside runs.csv: each run's normalized training curve at about CURVE_POINTS of its
-# iterations, log-spaced in env steps, so that a later aggregate (--merge) still draws the curves
-# of runs whose directories are gone.
+# curves.csv, beside runs.csv: each run's normalized training curve and the off-policy diagnostics'
+# columns at about CURVE_POINTS of its iterations, log-spaced in env steps, so that a later
+# aggregate (--merge) still draws the curves and diagnostics of runs whose directories are gone (a
+# study that spans sessions on machines that keep no build/).
 CURVES = "curves.csv"
 CURVE_POINTS = 60
-CURVE_COLUMNS = ["task", "variant", "algorithm", "seed", "env_steps", "training_score"]
+DIAGNOSTIC_COLUMNS = ["d_loss", "disc_policy_accuracy", "advantage_variance", "critic_loss"]
+CURVE_COLUMNS = ["task", "variant", "algorithm", "seed", "env_steps", "training_score"] + DIAGNOSTIC_COLUMNS
+# A curves.csv from before the diagnostics were kept: its runs' diagnostics are unknown.
+CURVE_COLUMNS_BEFORE_DIAGNOSTICS = CURVE_COLUMNS[:6]
 
 
 class RunResult:
@@ -65,6 +69,8 @@ class RunResult:
         # A progress.csv from before the off-policy learner has no critic_loss.
         self.final = {c: float(np.median(self.columns[c][-FINAL_WINDOW:])) if c in self.columns else math.nan
                       for c in FINAL_COLUMNS}
+        self.diagnostics = ({c: self.columns[c] for c in DIAGNOSTIC_COLUMNS}
+                            if all(c in self.columns for c in DIAGNOSTIC_COLUMNS) else None)  # at self.steps
         try:
             with open(os.path.join(directory, "run.json")) as f:
                 self.wall_seconds = float(json.load(f)["wall_seconds"])
@@ -89,14 +95,14 @@ def _cell(value, spec):
 class RecordedRun:
     """A run known by its rows in an earlier aggregate's runs.csv and curves.csv alone (its
     directory was on another machine or another day's): it counts in the tables and score
-    figures, and in the curve figures when curves.csv holds its curve; the other columns of its
-    progress.csv are gone."""
+    figures, and in the curve and diagnostics figures when curves.csv holds its curve; the other
+    columns of its progress.csv are gone."""
 
     columns = None
 
     def __init__(self, run, row, curve=None):
         self.run = run
-        self.steps, self.curve = curve if curve else (None, None)
+        self.steps, self.curve, self.diagnostics = curve if curve else (None, None, None)
         self.policy, self.random, self.expert = (float(row[k]) for k in ("policy_return", "random_return",
                                                                          "expert_return"))
         self.score = float(stats.normalize(self.policy, self.random, self.expert))
@@ -147,18 +153,26 @@ def curve_indices(steps, points=CURVE_POINTS):
 
 
 def _read_curves(path):
-    """Run key -> (env steps, training score) from a curves.csv; {} when there is none."""
+    """Run key -> (env steps, training score, {diagnostic column: values} or None where curves.csv
+    has none of them) from a curves.csv; {} when there is none."""
     if not os.path.exists(path):
         return {}
     points = {}
     with open(path, newline="") as f:
         reader = csv.DictReader(f)
-        if reader.fieldnames != CURVE_COLUMNS:
+        if reader.fieldnames not in (CURVE_COLUMNS, CURVE_COLUMNS_BEFORE_DIAGNOSTICS):
             raise ValueError(f"{path}: not a study's curves.csv, its columns are not {', '.join(CURVE_COLUMNS)}")
         for row in reader:
             key = run_key(row["task"], row["variant"], row["algorithm"], row["seed"])
-            points.setdefault(key, []).append((float(row["env_steps"]), float(row["training_score"])))
-    return {k: (np.array([s for s, _ in p]), np.array([c for _, c in p])) for k, p in points.items()}
+            points.setdefault(key, []).append([float(row["env_steps"]), float(row["training_score"])] +
+                                              [_number_or_nan(row, c) for c in DIAGNOSTIC_COLUMNS])
+    curves = {}
+    for key, p in points.items():
+        table = np.array(p)
+        diagnostics = table[:, 2:]
+        curves[key] = (table[:, 0], table[:, 1], None if np.all(np.isnan(diagnostics)) else
+                       {c: diagnostics[:, i] for i, c in enumerate(DIAGNOSTIC_COLUMNS)})
+    return curves
 
 
 def recorded_rows(paths):
@@ -286,7 +300,8 @@ def write_tables(results, rows, out, compare):
         w.writerow(CURVE_COLUMNS)
         for r in results:
             if r.curve is not None:
-                w.writerows([r.run.task, r.run.variant, r.run.algo, r.run.seed, int(r.steps[i]), f"{r.curve[i]:.6g}"]
+                w.writerows([r.run.task, r.run.variant, r.run.algo, r.run.seed, int(r.steps[i]), f"{r.curve[i]:.6g}"] +
+                            [_cell(r.diagnostics[c][i], ".6g") if r.diagnostics else "" for c in DIAGNOSTIC_COLUMNS]
                             for i in r.kept_curve_indices())
     with open(os.path.join(out, "summary.csv"), "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=SUMMARY_FIELDS)

@@ -14,7 +14,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from . import stats  # noqa: E402
-from .aggregate import group_by  # noqa: E402
+from .aggregate import DIAGNOSTIC_COLUMNS, group_by  # noqa: E402
 
 COLORS = {"gail_vr": "tab:red", "gail": "tab:blue", "gail_gp": "tab:green", "wgail": "tab:purple",
           "airl": "tab:orange", "mgail": "tab:olive", "dagger": "tab:brown", "bc": "tab:gray", "ppo": "black",
@@ -42,24 +42,28 @@ def _save(fig, path, written):
     written.append(path)
 
 
-def _aligned(results, column=None):
-    """Equal-length rows (the shortest run's length) of the runs' curves and their env steps."""
+def _aligned(results, column):
+    """Equal-length rows (the shortest run's length) of the runs' progress column and their env steps."""
     n = min(len(r.steps) for r in results)
-    rows = [(r.curve if column is None else r.columns[column])[:n] for r in results]
-    return results[0].steps[:n], np.array(rows)
+    return results[0].steps[:n], np.array([r.columns[column][:n] for r in results])
+
+
+def _on_common_steps(series):
+    """(env steps, values) series on common env steps: their own steps when they share them (the
+    runs of one study), else the sparsest's, the others interpolated onto them (runs merged from a
+    curves.csv keep only some of their iterations)."""
+    n = min(len(steps) for steps, _ in series)
+    first = series[0][0][:n]
+    if all(np.array_equal(steps[:n], first) for steps, _ in series):
+        return first, np.array([values[:n] for _, values in series])
+    last = min(steps[-1] for steps, _ in series)
+    common = min((steps for steps, _ in series), key=len)
+    common = common[common <= last]
+    return common, np.array([np.interp(common, steps, _filled(values)) for steps, values in series])
 
 
 def _curves_on_common_steps(results):
-    """The runs' training curves on common env steps: their own steps when the runs share them
-    (the runs of one study), else the sparsest run's, the others interpolated onto them (runs
-    merged from a curves.csv keep only some of their iterations)."""
-    n = min(len(r.steps) for r in results)
-    if all(np.array_equal(r.steps[:n], results[0].steps[:n]) for r in results):
-        return _aligned(results)
-    last = min(r.steps[-1] for r in results)
-    steps = min((r.steps for r in results), key=len)
-    steps = steps[steps <= last]
-    return steps, np.array([np.interp(steps, r.steps, _filled(r.curve)) for r in results])
+    return _on_common_steps([(r.steps, r.curve) for r in results])
 
 
 def _band(ax, rs, label, color=None, linestyle="-"):
@@ -200,8 +204,8 @@ def dloss_gradnorm(results, variant, path, written):
 
 def _is_offpolicy_adversarial(r):
     """A run whose discriminator rewards a replay-batch critic (dac, with or without GAIL-VR's
-    term): its progress.csv has both a D-loss and a critic loss."""
-    return r.columns is not None and all(c in r.columns and np.any(r.columns[c] != 0) for c in ("d_loss", "critic_loss"))
+    term): its progress.csv (or curves.csv) has both a D-loss and a critic loss."""
+    return r.diagnostics is not None and all(np.any(r.diagnostics[c] != 0) for c in ("d_loss", "critic_loss"))
 
 
 def offpolicy_diagnostics(results, path, written):
@@ -214,7 +218,6 @@ def offpolicy_diagnostics(results, path, written):
         return
     groups = group_by(runs, "task", "variant", "algo")
     tasks = list(dict.fromkeys(r.run.task for r in runs))
-    columns = ("d_loss", "disc_policy_accuracy", "advantage_variance", "critic_loss")
     panels = [("D-loss (dotted: chance, ln 4)", lambda c: c["d_loss"], "linear"),
               ("policy accuracy", lambda c: c["disc_policy_accuracy"], "linear"),
               ("Q - V variance", lambda c: c["advantage_variance"], "log"),
@@ -224,7 +227,7 @@ def offpolicy_diagnostics(results, path, written):
         for (t, variant, algo), rs in groups.items():
             if t != task:
                 continue
-            aligned = {c: _aligned(rs, c) for c in columns}  # each (steps, the runs' rows)
+            aligned = {c: _on_common_steps([(r.steps, r.diagnostics[c]) for r in rs]) for c in DIAGNOSTIC_COLUMNS}
             steps, values = aligned["d_loss"][0], {c: rows for c, (_, rows) in aligned.items()}
             for ax, (_, value, _) in zip(row, panels):
                 with np.errstate(divide="ignore", invalid="ignore"):  # before learning_starts: 0 / 0
@@ -323,7 +326,8 @@ def draw_all(results, variants, out):
     os.makedirs(out, exist_ok=True)
     written = []
     tasks = {r.run.task for r in results}
-    # A run recorded in a runs.csv has no curve without its curves.csv, and no other progress column.
+    # A run recorded in a runs.csv has no curve without its curves.csv, and no progress column but
+    # the diagnostics curves.csv keeps.
     with_curves = [r for r in results if r.curve is not None]
     for (variant,), rs in group_by(with_curves, "variant").items():
         learning_curves(rs, variant, os.path.join(out, f"curves_{variant}.png"), written)

@@ -66,21 +66,28 @@ def test_curve_points_are_log_spaced_iterations_with_the_first_and_the_last():
 def test_offpolicy_diagnostics_are_drawn_for_runs_with_a_discriminator_and_a_critic_only(tmp_path):
     steps = np.arange(1, 6) * 1000.0
 
-    def result(algo, variant, d_loss, critic_loss):
-        run = type("Run", (), {"task": "hopper", "variant": variant, "algo": algo, "seed": 1})
-        columns = {"env_steps": steps, "d_loss": np.full(5, d_loss), "critic_loss": np.full(5, critic_loss),
-                   "disc_policy_accuracy": np.full(5, 0.9), "advantage_variance": np.full(5, 10.0)}
-        columns["d_loss"][0] = columns["critic_loss"][0] = 0.0  # before learning_starts
-        return type("Result", (), {"run": run, "columns": columns, "steps": steps})
+    def result(algo, variant, d_loss, critic_loss, seed=1, at=steps):
+        run = type("Run", (), {"task": "hopper", "variant": variant, "algo": algo, "seed": seed})
+        n = len(at)
+        diagnostics = {"d_loss": np.full(n, d_loss), "critic_loss": np.full(n, critic_loss),
+                       "disc_policy_accuracy": np.full(n, 0.9), "advantage_variance": np.full(n, 10.0)}
+        diagnostics["d_loss"][0] = diagnostics["critic_loss"][0] = 0.0  # before learning_starts
+        return type("Result", (), {"run": run, "diagnostics": diagnostics, "steps": at})
 
     dac, dac_vr = result("dac", "default", 0.5, 8.0), result("dac", "vr", 0.4, 6.0)
     gail, sac = result("gail", "default", 1.2, 0.0), result("sac", "default", 0.0, 3.0)
-    assert [figures._is_offpolicy_adversarial(r) for r in (dac, dac_vr, gail, sac)] == [True, True, False, False]
+    recorded = result("dac", "default", 0.3, 4.0, seed=2, at=steps[[0, 2, 4]])  # from a curves.csv: some iterations
+    none = type("Result", (), {"run": gail.run, "diagnostics": None, "steps": steps})  # an old curves.csv's run
+    assert ([figures._is_offpolicy_adversarial(r) for r in (dac, dac_vr, gail, sac, recorded, none)] ==
+            [True, True, False, False, True, False])
     written = []
-    figures.offpolicy_diagnostics([gail, sac], str(tmp_path / "none.png"), written)
+    figures.offpolicy_diagnostics([gail, sac, none], str(tmp_path / "none.png"), written)
     assert written == [] and not (tmp_path / "none.png").exists()
-    figures.offpolicy_diagnostics([gail, dac, sac, dac_vr], str(tmp_path / "d.png"), written)
+    figures.offpolicy_diagnostics([gail, dac, sac, dac_vr, recorded], str(tmp_path / "d.png"), written)
     assert written == [str(tmp_path / "d.png")] and (tmp_path / "d.png").stat().st_size > 10000
+    # A run of one study beside one merged from a curves.csv: on the sparser one's steps, the other interpolated.
+    common, rows = figures._on_common_steps([(dac.steps, np.arange(5.0)), (recorded.steps, np.array([0.0, 4.0, 8.0]))])
+    assert list(common) == [1000.0, 3000.0, 5000.0] and rows.tolist() == [[0.0, 2.0, 4.0], [0.0, 4.0, 8.0]]
 
 
 def test_the_lambda_sweep_draws_the_swept_algorithm_without_the_term_as_its_baseline(tmp_path, monkeypatch):
@@ -305,6 +312,7 @@ def test_tiny_study_runs_resumes_prints_commands_aggregates_and_merges(tmp_path)
     # curves.csv: each run's training curve at its (here: both) iterations, as normalized scores.
     curve = [r for r in csv.DictReader(open(out / "curves.csv")) if r["algorithm"] == "gail" and r["seed"] == "1"]
     assert [int(r["env_steps"]) for r in curve] == [2048, 4096]
+    assert float(curve[-1]["d_loss"]) == pytest.approx(d_loss[-1], rel=1e-5)  # and the diagnostics beside it
     expert, random_ = float(row["expert_return"]), float(row["random_return"])
     true_return = float(list(csv.DictReader(open(runs / "gail" / "1" / "progress.csv")))[-1]["true_return"])
     assert float(curve[-1]["training_score"]) == pytest.approx((true_return - random_) / (expert - random_), rel=1e-5)
@@ -364,6 +372,17 @@ def test_tiny_study_runs_resumes_prints_commands_aggregates_and_merges(tmp_path)
     redone = next(r for r in csv.DictReader(open(tmp_path / "from_old" / "runs.csv")) if r["algorithm"] == "gail_vr"
                   and r["seed"] == "2")
     assert redone["wall_seconds"] == "" and redone["final_critic_loss"] == ""
+    # A curves.csv from before the diagnostics were kept merges too: its runs' curves drawn, their
+    # diagnostics unknown (empty cells).
+    with open(out / "curves.csv") as f, open(old / "curves.csv", "w", newline="") as g:
+        w = csv.DictWriter(g, fieldnames=aggregate.CURVE_COLUMNS_BEFORE_DIAGNOSTICS, extrasaction="ignore")
+        w.writeheader()
+        w.writerows(csv.DictReader(f))
+    m = run_study(tmp_path, "--aggregate", "--merge", str(old / "runs.csv"), "--out", str(tmp_path / "from_old"))
+    assert m.returncode == 0, m.stdout + m.stderr
+    redone = [r for r in csv.DictReader(open(tmp_path / "from_old" / "curves.csv")) if r["algorithm"] == "gail_vr"
+              and r["seed"] == "2"]
+    assert [r["env_steps"] for r in redone] == ["2048", "4096"] and all(r["d_loss"] == "" for r in redone)
     (old / "curves.csv").write_text("task,seed,score\n")
     refused = run_study(tmp_path, "--aggregate", "--merge", str(old / "runs.csv"))
     assert refused.returncode == 2 and "curves.csv: not a study's curves.csv" in refused.stderr
