@@ -42,12 +42,6 @@ def _save(fig, path, written):
     written.append(path)
 
 
-def _aligned(results, column):
-    """Equal-length rows (the shortest run's length) of the runs' progress column and their env steps."""
-    n = min(len(r.steps) for r in results)
-    return results[0].steps[:n], np.array([r.columns[column][:n] for r in results])
-
-
 def _on_common_steps(series):
     """(env steps, values) series on common env steps: their own steps when they share them (the
     runs of one study), else the sparsest's, the others interpolated onto them (runs merged from a
@@ -188,8 +182,8 @@ def dloss_gradnorm(results, variant, path, written):
     fig, axes = plt.subplots(len(tasks), 2, figsize=(9, 3 * len(tasks)), squeeze=False)
     for (ax_d, ax_g), task in zip(axes, tasks):
         for (algo,), rs in group_by([r for r in pair if r.run.task == task], "algo").items():
-            steps, d = _aligned(rs, "d_loss")
-            _, g = _aligned(rs, "policy_grad_norm")
+            steps, d = _on_common_steps([(r.steps, r.columns["d_loss"]) for r in rs])
+            _, g = _on_common_steps([(r.steps, r.columns["policy_grad_norm"]) for r in rs])
             ax_d.plot(steps, d.mean(axis=0), color=_color(algo), label=algo)
             ax_g.plot(steps, g.mean(axis=0), color=_color(algo), label=algo)
         ax_d.axhline(2 * math.log(2), color="k", linestyle=":", linewidth=0.8)  # chance: ln 4
