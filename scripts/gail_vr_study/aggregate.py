@@ -34,6 +34,8 @@ LATER_COLUMNS = {"wall_seconds", "final_critic_loss"}
 # aggregate (--merge) still draws the curves and diagnostics of runs whose directories are gone (a
 # study that spans sessions on machines that keep no build/).
 CURVES = "curves.csv"
+# diagnostics.md, beside summary.md: the final_ columns' medians over seeds per row of the table.
+DIAGNOSTICS = "diagnostics.md"
 CURVE_POINTS = 60
 DIAGNOSTIC_COLUMNS = ["d_loss", "disc_policy_accuracy", "advantage_variance", "critic_loss"]
 CURVE_COLUMNS = ["task", "variant", "algorithm", "seed", "env_steps", "training_score"] + DIAGNOSTIC_COLUMNS
@@ -322,6 +324,40 @@ def write_tables(results, rows, out, compare):
     lines += ["", *speedup_lines(rows, compare, budgets)]
     with open(os.path.join(out, "summary.md"), "w") as f:
         f.write("\n".join(lines) + "\n")
+    with open(os.path.join(out, DIAGNOSTICS), "w") as f:
+        f.write("\n".join(diagnostics_lines(results)) + "\n")
+
+
+def _term_ratios(r):
+    """A run's f / D-loss and vr_lambda * f / D-loss at its end (NaN where it has no replay critic
+    and discriminator, or no vr_lambda of its own), f = critic_loss / 2 the critics' Bellman error."""
+    d_loss, critic_loss = r.final["d_loss"], r.final["critic_loss"]
+    if not (d_loss > 0 and critic_loss > 0):  # NaN too: an on-policy run, sac, or a run before critic_loss
+        return math.nan, math.nan
+    ratio = critic_loss / 2 / d_loss
+    return ratio, getattr(r.run, "params", {}).get("vr_lambda", math.nan) * ratio
+
+
+def diagnostics_lines(results):
+    """The state the adversarial runs end in, per task, variant and algorithm, medians over seeds of
+    runs.csv's final_ columns: the discriminator's saturation (D-loss, accuracies), the critic's
+    advantage variance, and off policy the size of GAIL-VR's term beside the D-loss it is added to
+    (docs/OFF_POLICY_VR.md). No rows, no table: a study without a discriminator."""
+    lines = []
+    for (task, variant, algo), rs in group_by(results, "task", "variant", "algo").items():
+        if not any(r.final["d_loss"] > 0 for r in rs):
+            continue
+        med = {c: _nanmedian([r.final[c] for r in rs]) for c in
+               ("d_loss", "disc_expert_accuracy", "disc_policy_accuracy", "advantage_variance")}
+        ratio, term = (_nanmedian(column) for column in zip(*(_term_ratios(r) for r in rs)))
+        lines.append(f"| {task} | {variant} | {algo} | {len(rs)} | {_fmt(med['d_loss'])} | "
+                     f"{_fmt(med['disc_expert_accuracy'])} | {_fmt(med['disc_policy_accuracy'])} | "
+                     f"{_fmt(med['advantage_variance'], 2)} | {_fmt(ratio, 2)} | {_fmt(term)} |")
+    if not lines:
+        return ["(no run with a discriminator)"]
+    return ["| task | variant | algorithm | seeds | D-loss | expert accuracy | policy accuracy | "
+            "advantage variance (off policy: Q - V) | f / D-loss | vr_lambda · f / D-loss |",
+            "|---|---|---|---:|---:|---:|---:|---:|---:|---:|", *lines]
 
 
 def speedup_lines(rows, compare, budgets):
@@ -411,7 +447,11 @@ def write_page(out, name, study_file, command, runs, variants, results, figures,
             "## Command", "", "```", command, "```", "", "## Settings and binaries", "",
             *_settings(runs, variants, results), f"- binaries: gail_vr {commit}.", "",
             "## Results", "", "Files: [summary.md](summary.md), [summary.csv](summary.csv), [runs.csv](runs.csv).", "",
-            summary, "", "## Figures", ""]
+            summary, "", "## Diagnostics at the end", "",
+            f"Medians over seeds of each run's medians over its last {FINAL_WINDOW} iterations "
+            "([diagnostics.md](diagnostics.md), from runs.csv's final_ columns). f = critic_loss / 2 is the "
+            "critics' Bellman error, which GAIL-VR's term off policy is vr_lambda times.", "",
+            open(os.path.join(out, DIAGNOSTICS)).read().rstrip("\n"), "", "## Figures", ""]
     body += [f"![{os.path.basename(p)}]({os.path.relpath(p, out)})" for p in figures] or ["(none drawn)"]
     with open(path, "w") as f:
         f.write("\n".join(body + ["", END, "", verdict]))

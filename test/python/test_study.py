@@ -90,6 +90,27 @@ def test_offpolicy_diagnostics_are_drawn_for_runs_with_a_discriminator_and_a_cri
     assert list(common) == [1000.0, 3000.0, 5000.0] and rows.tolist() == [[0.0, 2.0, 4.0], [0.0, 4.0, 8.0]]
 
 
+def test_the_diagnostics_table_gives_medians_over_seeds_and_the_terms_size_off_policy_only():
+    def result(algo, variant, seed, d_loss, critic_loss, policy_accuracy, params=None):
+        run = type("Run", (), {"task": "hopper", "variant": variant, "algo": algo, "seed": seed,
+                               "params": params or {}})
+        final = {"d_loss": d_loss, "disc_expert_accuracy": 0.9, "disc_policy_accuracy": policy_accuracy,
+                 "advantage_variance": 10.0 * seed, "critic_loss": critic_loss}
+        return type("Result", (), {"run": run, "final": final})
+
+    vr = {"vr_lambda": 0.1}
+    results = [result("dac", "vr", 1, 1.0, 4.0, 0.8, vr), result("dac", "vr", 2, 0.5, 4.0, 0.6, vr),
+               result("dac", "vr", 3, 0.8, 8.0, 0.7, vr), result("dac", "plain", 1, 0.4, 2.0, 0.9),
+               result("gail", "main", 1, 1.2, 0.0, 0.5), result("gail", "main", 2, 1.3, math.nan, 0.6),
+               result("bc", "main", 1, 0.0, 0.0, 0.0)]
+    lines = aggregate.diagnostics_lines(results)
+    # f / D-loss per run: 2, 4, 5 (median 4), times vr_lambda 0.1; plain dac has no vr_lambda of its own.
+    assert lines[2:] == ["| hopper | vr | dac | 3 | 0.800 | 0.900 | 0.700 | 20.00 | 4.00 | 0.400 |",
+                         "| hopper | plain | dac | 1 | 0.400 | 0.900 | 0.900 | 10.00 | 2.50 | - |",
+                         "| hopper | main | gail | 2 | 1.250 | 0.900 | 0.550 | 15.00 | - | - |"]
+    assert aggregate.diagnostics_lines(results[-1:]) == ["(no run with a discriminator)"]
+
+
 def test_the_lambda_sweep_draws_the_swept_algorithm_without_the_term_as_its_baseline(tmp_path, monkeypatch):
     def result(algo, variant, lam, score):
         params = {} if lam is None else {"vr_lambda": lam}
@@ -307,6 +328,10 @@ def test_tiny_study_runs_resumes_prints_commands_aggregates_and_merges(tmp_path)
     assert float(row["final_d_loss"]) == pytest.approx(statistics.median(d_loss), rel=1e-5)
     assert 0 <= float(row["final_disc_expert_accuracy"]) <= 1
     assert row["final_critic_loss"] == "0"  # on policy: no replay critic
+    # The page carries the end states' table: gail's row, no f / D-loss on policy.
+    gail_rows = [l for l in (out / "README.md").read_text().splitlines() if l.startswith("| inverted_pendulum | ")
+                 and "| gail | 2 | " in l and l.endswith("| - | - |")]
+    assert len(gail_rows) == 1 and (out / "diagnostics.md").read_text().count("| gail |") == 1
     wall = json.load(open(runs / "gail" / "1" / "run.json"))["wall_seconds"]
     assert row["wall_seconds"] == f"{wall:.0f}" and wall > 0
     # curves.csv: each run's training curve at its (here: both) iterations, as normalized scores.
