@@ -1,14 +1,18 @@
 #!/usr/bin/env python3
-"""The absorbing state's reward against the demonstrations', from an on-policy run's final
-checkpoint (its discriminator and the shared observation statistics): the figures of the
-verdict's inverted_pendulum paragraph.
+"""The absorbing state's reward against the demonstrations', from a run's final checkpoint (its
+discriminator and the observation statistics it sees): the figures of the verdict's
+inverted_pendulum and inverted_double_pendulum paragraphs.
   python3 absorbing_reward.py <run dir>/checkpoint.ck data/demos/<task>.bag
-For a tanh discriminator with `absorbing: true` and `disc_obs_normalizer: shared` (gail_gp's)."""
+For a tanh discriminator with `absorbing: true`: gail_gp's (`disc_obs_normalizer: shared`,
+gail's reward -log(1 - D)) or dac's (`disc_obs_normalizer: none`, the logit as reward), whose
+checkpoint also holds the replay buffer: the policy's last REPLAY_PAIRS pairs are judged too."""
 import struct
 import sys
 
 import numpy as np
 import rosbag
+
+REPLAY_PAIRS = 20000
 
 
 def read_checkpoint(path):
@@ -41,9 +45,13 @@ def main(ck_path, bag_path):
             x = np.tanh(x) if i < len(layers) - 1 else x
         return x[0]
 
-    mean, var = ck["obs_norm.mean"], ck["obs_norm.m2"] / ck["obs_norm.count"][0]
-    clip = ck["obs_norm.clip"][0]
-    norm = lambda o: np.clip((o - mean[:, None]) / np.sqrt(var[:, None] + 1e-8), -clip, clip)  # noqa: E731
+    raw = "disc_obs_normalizer: none" in params  # dac's default: the raw observations
+    if raw:
+        norm = lambda o: o  # noqa: E731
+    else:
+        mean, var = ck["obs_norm.mean"], ck["obs_norm.m2"] / ck["obs_norm.count"][0]
+        clip = ck["obs_norm.clip"][0]
+        norm = lambda o: np.clip((o - mean[:, None]) / np.sqrt(var[:, None] + 1e-8), -clip, clip)  # noqa: E731
     obs, act = [], []
     for _, m, _ in rosbag.Bag(bag_path).read_messages(topics=["/expert/transition"]):
         obs.append(m.observation)
@@ -51,9 +59,16 @@ def main(ck_path, bag_path):
     obs, act = np.array(obs).T, np.array(act).T
     expert = logit(np.vstack([norm(obs), np.zeros((1, obs.shape[1])), act]))
     absorbing = logit(np.vstack([norm(np.zeros((obs_dim, 1))), np.ones((1, 1)), np.zeros((act_dim, 1))]))[0]
-    reward = lambda z: np.logaddexp(0.0, z)  # gail's -log(1 - D)  # noqa: E731
+    # dac's reward is the logit; gail's -log(1 - D).
+    reward = (lambda z: z) if ck["algorithm"] == b"dac" else (lambda z: np.logaddexp(0.0, z))  # noqa: E731
     gamma = float(params.split("gamma: ")[1].split("\n")[0])
     print(f"expert pairs: logit median {np.median(expert):.2f}, reward median {np.median(reward(expert)):.2f}")
+    if "replay.size" in ck:  # stored as [observation; indicator] columns, the indicator already in
+        n = struct.unpack("<q", ck["replay.size"])[0]
+        pairs = np.vstack([ck["replay.obs"].reshape(n, obs_dim + 1).T, ck["replay.actions"].reshape(n, act_dim).T])
+        policy = reward(logit(pairs[:, -REPLAY_PAIRS:]))
+        print(f"policy's last {min(n, REPLAY_PAIRS)} replay pairs: reward median {np.median(policy):.2f}, "
+              f"mean {policy.mean():.2f}")
     print(f"absorbing state: logit {absorbing:.2f}, reward {reward(absorbing):.2f} a step, "
           f"{reward(absorbing) / (1 - gamma):.1f} in all (gamma {gamma})")
 
