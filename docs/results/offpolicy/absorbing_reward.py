@@ -45,8 +45,7 @@ def main(ck_path, bag_path):
             x = np.tanh(x) if i < len(layers) - 1 else x
         return x[0]
 
-    raw = "disc_obs_normalizer: none" in params  # dac's default: the raw observations
-    if raw:
+    if "disc_obs_normalizer: none" in params:  # dac's default: the raw observations
         norm = lambda o: o  # noqa: E731
     else:
         mean, var = ck["obs_norm.mean"], ck["obs_norm.m2"] / ck["obs_norm.count"][0]
@@ -60,12 +59,13 @@ def main(ck_path, bag_path):
     expert = logit(np.vstack([norm(obs), np.zeros((1, obs.shape[1])), act]))
     absorbing = logit(np.vstack([norm(np.zeros((obs_dim, 1))), np.ones((1, 1)), np.zeros((act_dim, 1))]))[0]
     # dac's reward is the logit; gail's -log(1 - D).
-    reward = (lambda z: z) if ck["algorithm"] == b"dac" else (lambda z: np.logaddexp(0.0, z))  # noqa: E731
+    reward = (lambda z: z) if ck.get("algorithm") == b"dac" else (lambda z: np.logaddexp(0.0, z))  # noqa: E731
     gamma = float(params.split("gamma: ")[1].split("\n")[0])
     print(f"expert pairs: logit median {np.median(expert):.2f}, reward median {np.median(reward(expert)):.2f}")
     if "replay.size" in ck:  # stored as [observation; indicator] columns, the indicator already in
-        n = struct.unpack("<q", ck["replay.size"])[0]
+        n, newest = (struct.unpack("<q", ck[k])[0] for k in ("replay.size", "replay.next"))
         pairs = np.vstack([ck["replay.obs"].reshape(n, obs_dim + 1).T, ck["replay.actions"].reshape(n, act_dim).T])
+        pairs = np.roll(pairs, -newest % n, axis=1)  # oldest first, once the ring has wrapped
         policy = reward(logit(pairs[:, -REPLAY_PAIRS:]))
         print(f"policy's last {min(n, REPLAY_PAIRS)} replay pairs: reward median {np.median(policy):.2f}, "
               f"mean {policy.mean():.2f}")
