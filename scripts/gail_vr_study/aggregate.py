@@ -328,14 +328,20 @@ def write_tables(results, rows, out, compare):
         f.write("\n".join(diagnostics_lines(results)) + "\n")
 
 
+def bellman_error_over_d_loss(d_loss, critic_loss):
+    """f / D-loss, f = critic_loss / 2 the critics' Bellman error, which GAIL-VR's term off policy is
+    vr_lambda times (docs/OFF_POLICY_VR.md); of numbers or arrays."""
+    return critic_loss / 2 / d_loss
+
+
 def _term_ratios(r):
     """A run's f / D-loss and vr_lambda * f / D-loss at its end (NaN where it has no replay critic
-    and discriminator, or no vr_lambda of its own), f = critic_loss / 2 the critics' Bellman error."""
+    and discriminator, or no vr_lambda of its own)."""
     d_loss, critic_loss = r.final["d_loss"], r.final["critic_loss"]
     if not (d_loss > 0 and critic_loss > 0):  # NaN too: an on-policy run, sac, or a run before critic_loss
         return math.nan, math.nan
-    ratio = critic_loss / 2 / d_loss
-    return ratio, getattr(r.run, "params", {}).get("vr_lambda", math.nan) * ratio
+    ratio = bellman_error_over_d_loss(d_loss, critic_loss)
+    return ratio, r.run.params.get("vr_lambda", math.nan) * ratio
 
 
 def diagnostics_lines(results):

@@ -14,7 +14,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from . import stats  # noqa: E402
-from .aggregate import DIAGNOSTIC_COLUMNS, group_by  # noqa: E402
+from .aggregate import DIAGNOSTIC_COLUMNS, bellman_error_over_d_loss, group_by  # noqa: E402
 
 COLORS = {"gail_vr": "tab:red", "gail": "tab:blue", "gail_gp": "tab:green", "wgail": "tab:purple",
           "airl": "tab:orange", "mgail": "tab:olive", "dagger": "tab:brown", "bc": "tab:gray", "ppo": "black",
@@ -215,7 +215,8 @@ def offpolicy_diagnostics(results, path, written):
     panels = [("D-loss (dotted: chance, ln 4)", lambda c: c["d_loss"], "linear"),
               ("policy accuracy", lambda c: c["disc_policy_accuracy"], "linear"),
               ("Q - V variance", lambda c: c["advantage_variance"], "log"),
-              ("f / D-loss (the term is vr_lambda x this)", lambda c: c["critic_loss"] / 2 / c["d_loss"], "log")]
+              ("f / D-loss (the term is vr_lambda x this)",
+               lambda c: bellman_error_over_d_loss(c["d_loss"], c["critic_loss"]), "log")]
     fig, axes = plt.subplots(len(tasks), len(panels), figsize=(4.2 * len(panels), 3 * len(tasks)), squeeze=False)
     for row, task in zip(axes, tasks):
         for (t, variant, algo), rs in groups.items():
