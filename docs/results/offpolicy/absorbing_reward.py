@@ -29,8 +29,9 @@ def read_checkpoint(path):
     return out
 
 
-def main(ck_path, bag_path):
-    ck = read_checkpoint(ck_path)
+def load_discriminator(ck):
+    """(logit, norm, params) of a checkpoint's discriminator: logit of stacked [observation;
+    indicator; action] columns, and the observation transform it sees."""
     obs_dim, act_dim = (struct.unpack("<q", ck[k])[0] for k in ("obs_dim", "act_dim"))
     params = ck["session.learning_params"].decode()
     hidden = [int(h) for h in params.split("discriminator/hidden: {")[1].split("}")[0].split(",")]
@@ -51,6 +52,13 @@ def main(ck_path, bag_path):
         mean, var = ck["obs_norm.mean"], ck["obs_norm.m2"] / ck["obs_norm.count"][0]
         clip = ck["obs_norm.clip"][0]
         norm = lambda o: np.clip((o - mean[:, None]) / np.sqrt(var[:, None] + 1e-8), -clip, clip)  # noqa: E731
+    return logit, norm, params
+
+
+def main(ck_path, bag_path):
+    ck = read_checkpoint(ck_path)
+    obs_dim, act_dim = (struct.unpack("<q", ck[k])[0] for k in ("obs_dim", "act_dim"))
+    logit, norm, params = load_discriminator(ck)
     obs, act = [], []
     for _, m, _ in rosbag.Bag(bag_path).read_messages(topics=["/expert/transition"]):
         obs.append(m.observation)
