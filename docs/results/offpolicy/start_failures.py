@@ -8,8 +8,10 @@ Both bags must start from the same resets (the same --seed, mean actions). Print
 the run's policy ends before the expert does, their rank among the starts by the size of the
 expert's first action, a least-squares linear fit of each one's actions on the observation over
 the first FIRST_STEPS steps, and, along each failed episode, the run's discriminator logit (dac's
-reward) of the policy's action against the expert's linear fit at the same state. The fit stands
-for the expert only where its R^2 is 1 (a linear, LQR expert)."""
+reward) of the policy's action against the expert's linear fit at the same state. Last, at steps
+PROBE_STEPS of every episode, the action the discriminator pays most for (on a grid over the
+action range) against the expert's and the policy's. The fit stands for the expert only where its
+R^2 is 1 (a linear, LQR expert)."""
 import sys
 
 import numpy as np
@@ -18,6 +20,8 @@ import rosbag
 from absorbing_reward import load_discriminator, read_checkpoint
 
 FIRST_STEPS = 10
+PROBE_STEPS = (0, 2, 5, 200)
+GRID = 401
 
 
 def episodes(bag_path):
@@ -53,14 +57,29 @@ def main(expert_bag, ck_path, run_bag):
     print(f"  expert {w_expert}  R^2 {r2:.3f}")
     w, r2 = linear_fit(run, columns)
     print(f"  run    {w}  R^2 {r2:.3f}")
-    logit, norm, _ = load_discriminator(read_checkpoint(ck_path))
+    ck = read_checkpoint(ck_path)
+    logit, norm, _ = load_discriminator(ck)
+    judge = lambda obs, a: logit(np.vstack([norm(obs.T), np.zeros((1, len(obs))), a[None, :]]))  # noqa: E731
     for k in failed:
         obs, act = run[k]
         expert_act = np.c_[obs[:, columns], np.ones(len(obs))] @ w_expert
-        judged = [logit(np.vstack([norm(obs.T), np.zeros((1, len(obs))), a[None, :]])) for a in (act[:, 0], expert_act)]
+        judged = [judge(obs, a) for a in (act[:, 0], expert_act)]
         print(f"episode {k} ({len(obs)} steps), the discriminator's logit step by step")
         print(f"  of the policy's action                {judged[0]}")
         print(f"  of the expert's fit at the same state {judged[1]}")
+
+    grid = np.linspace(ck["policy.squash_low"][0], ck["policy.squash_high"][0], GRID)
+    print(f"the discriminator's best action a* (grid of {GRID}) at each episode's step t:")
+    for t in PROBE_STEPS:
+        states = [run[k][0][t] for k in sorted(run) if t < len(run[k][0])]
+        best = np.array([grid[judge(np.repeat(o[None, :], GRID, 0), grid).argmax()] for o in states])
+        spread = np.median([np.ptp(judge(np.repeat(o[None, :], GRID, 0), grid)) for o in states])
+        expert_act = np.c_[np.array(states)[:, columns], np.ones(len(states))] @ w_expert
+        policy_act = np.array([run[k][1][t, 0] for k in sorted(run) if t < len(run[k][0])])
+        corr = np.corrcoef(best, expert_act)[0, 1] if best.std() > 0 and expert_act.std() > 0 else float("nan")
+        print(f"  t {t:3d} ({len(states)} states): median |a*| {np.median(abs(best)):.3f}, |expert's| "
+              f"{np.median(abs(expert_act)):.3f}, |policy's| {np.median(abs(policy_act)):.3f}; "
+              f"corr(a*, expert's) {corr:.2f}; logit's range over the grid {spread:.2f}")
 
 
 if __name__ == "__main__":
