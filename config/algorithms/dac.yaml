@@ -12,6 +12,8 @@ disc_obs_normalizer: none  # raw, as DAC's: hopper IQM 0.945 (expert: 0.835), da
 vr_lambda: 0.0
 dac:
   learner: sac
+  # disc_actions: sampled  (or mean: the discriminator learns from the actor's mean actions at the
+  # batch's states; not written here, so that checkpoints from before it resume unchanged)
 discriminator:
   hidden: [100, 100]
   activation: tanh

@@ -59,7 +59,8 @@ void TrainerConfig::validate() const {
           "absorbing must be false for " + algorithm +
               " (absorbing states are judged by a discriminator of pairs: gail, gail_vr, gail_gp, wgail and dac)");
   require(!absorbing || gamma < 1, "gamma must be < 1 with absorbing (the absorbing state's value is r / (1 - gamma))");
-  require(algorithm == "dac" || dac.learner == "sac", "dac.learner is dac's");
+  require(algorithm == "dac" || (dac.learner == "sac" && dac.disc_actions == "sampled"),
+          "dac.learner and dac.disc_actions are dac's");
   require(algorithm == "dac" || disc_obs_normalizer != DiscObsNormalizer::None,
           "disc_obs_normalizer none is dac's (the on-policy discriminators see the policy's normalized inputs)");
   require(reward_histogram_bins > 0, "reward_histogram_bins must be > 0");

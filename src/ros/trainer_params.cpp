@@ -133,6 +133,8 @@ TrainerRosConfig readTrainerTable(ParamTable& t, const ros::NodeHandle* pnh) {
   t.add("replay/save", c.replay.save, L,
         "sac, td3, dac, mgail_replay: checkpoints hold the buffer (false: a resume restarts it empty)");
   t.add("dac/learner", c.dac.learner, L, "dac: the off-policy learner under the discriminator, sac | td3");
+  t.add("dac/disc_actions", c.dac.disc_actions, L,
+        "dac: the policy pairs' actions the discriminator learns from, sampled (the replay's) | mean (the actor's)");
   t.add("absorbing", c.absorbing, L,
         "gail, gail_vr, gail_gp, wgail, dac: terminated episodes go on in an absorbing state the discriminator judges");
   t.add("sac/hidden", c.sac.hidden, 1, kMaxLayer, L, "sac: actor's and critics' hidden layer sizes");

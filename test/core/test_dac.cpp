@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "gail_vr/core/absorbing.h"
 #include "gail_vr/core/algorithm.h"
@@ -395,27 +396,33 @@ TEST(OffPolicyVr, TdErrorsDependOnTheRewardsOnlyOneForOne) {
 }
 
 // DAC learns the point mass from 10 PD-expert episodes (expert about 47, random about 14), with
-// sac and with td3 under it, with and without GAIL-VR's term, and under the demonstrations' statistics.
+// sac and with td3 under it, with and without GAIL-VR's term, under the demonstrations' statistics,
+// and judging the actor's mean actions.
 TEST(Dac, LearnsThePointMassFromTheExpert) {
   const Demonstrations demos = expertDemos(10, 5);
   struct Case {
     std::string learner;
     double vr_lambda;
     DiscObsNormalizer obs = DiscObsNormalizer::None;
+    std::string disc_actions = "sampled";
   };
   for (const Case& k :
-       {Case{"sac", 0.0}, Case{"td3", 0.0}, Case{"sac", 0.1}, Case{"sac", 0.0, DiscObsNormalizer::Expert}}) {
+       {Case{"sac", 0.0}, Case{"td3", 0.0}, Case{"sac", 0.1}, Case{"sac", 0.0, DiscObsNormalizer::Expert},
+        Case{"sac", 0.0, DiscObsNormalizer::None, "mean"}}) {
     TrainerConfig c = smallDac(10000);
     c.dac.learner = k.learner;
     c.vr_lambda = k.vr_lambda;
     c.disc_obs_normalizer = k.obs;
+    c.dac.disc_actions = k.disc_actions;
     IterationStats last;
     const double ret = trainedPointMassReturn(c, demos, last);
     std::printf(
-        "dac/%s vr %.1f obs %s point mass: return %.2f (expert %.2f), d_loss %.3f, accuracies %.2f %.2f, "
+        "dac/%s vr %.1f obs %s disc_actions %s point mass: return %.2f (expert %.2f), d_loss %.3f, accuracies %.2f "
+        "%.2f, "
         "vr_term %.4f, adv var %.4f\n",
-        k.learner.c_str(), k.vr_lambda, discObsNormalizerName(k.obs).c_str(), ret, demos.meanReturn(), last.d_loss,
-        last.disc_expert_accuracy, last.disc_policy_accuracy, last.vr_term, last.advantage_variance);
+        k.learner.c_str(), k.vr_lambda, discObsNormalizerName(k.obs).c_str(), k.disc_actions.c_str(), ret,
+        demos.meanReturn(), last.d_loss, last.disc_expert_accuracy, last.disc_policy_accuracy, last.vr_term,
+        last.advantage_variance);
     EXPECT_GT(ret, 40.0) << k.learner;
     EXPECT_GT(last.d_loss, 0.0);
     EXPECT_TRUE(std::isfinite(last.advantage_variance) && last.advantage_variance > 0);
@@ -439,6 +446,68 @@ TEST(Dac, ResumeContinuesBitForBit) {
   }
 }
 
+// With dac.disc_actions mean the discriminator's step takes the actor's mean actions where the
+// batch holds other ones, and keeps the absorbing state's loop at its zero action: after one
+// update its weights are those of a sampled-actions learner handed that batch, and not those of
+// one handed the stored batch. The reward still judges the stored pairs.
+TEST(Dac, MeanDiscActionsJudgeTheActorsMeanActionsAndRewardTheStoredPairs) {
+  const Demonstrations demos = expertDemos(2, 5);
+  const int od = int(demos.obsDim()), ad = int(demos.actDim()), B = 8;
+  const Eigen::VectorXd low = Eigen::VectorXd::Constant(ad, -1), high = Eigen::VectorXd::Constant(ad, 1);
+  ReplayBatch b;
+  b.obs = b.next_obs = Eigen::MatrixXf::Zero(od + 1, B);
+  b.actions = Eigen::MatrixXf::Zero(ad, B);
+  b.rewards = b.terminated = b.truncated = Eigen::VectorXf::Zero(B);
+  Rng data(5);
+  for (int j = 0; j < B - 1; ++j) {
+    for (int i = 0; i < od; ++i) b.obs(i, j) = float(data.normal()), b.next_obs(i, j) = float(data.normal());
+    for (int i = 0; i < ad; ++i) b.actions(i, j) = float(data.uniform(-1, 1));
+  }
+  b.obs.col(B - 1) = b.next_obs.col(B - 1) = absorbingState(od).cast<float>();  // its loop, action 0
+  auto learner = [&](const std::string& disc_actions) {
+    TrainerConfig c = smallDac(1000);
+    c.dac.disc_actions = disc_actions;
+    Rng init(7);
+    return findAlgorithm("dac").learner({c, od + 1, od, low, high, &demos, init});
+  };
+  auto disc = [](OffPolicyLearner& l) {
+    Checkpoint ck;
+    l.save(ck);
+    return ck.get("disc", -1);
+  };
+  auto updated = [&](OffPolicyLearner& l, const ReplayBatch& batch) {
+    Rng rng(9);
+    OffPolicyStats sums;
+    l.update(batch, rng, sums);
+    IterationStats stats;
+    l.report(stats);
+    return stats;
+  };
+  auto mean = learner("mean"), given = learner("sampled"), stored = learner("sampled");
+  ReplayBatch at_means = b;
+  at_means.actions = mean->meanActions(b.obs);
+  EXPECT_GT(at_means.actions.col(B - 1).cwiseAbs().maxCoeff(), 1e-4);  // the actor would act there
+  EXPECT_GT((at_means.actions - b.actions).leftCols(B - 1).cwiseAbs().minCoeff(), 1e-4);
+  at_means.actions.col(B - 1).setZero();
+  const IterationStats mean_stats = updated(*mean, b);
+  updated(*given, at_means);
+  updated(*stored, b);
+  EXPECT_EQ(disc(*mean), disc(*given));
+  EXPECT_NE(disc(*mean), disc(*stored));
+
+  TrainerConfig c = smallDac(1000);
+  Rng init(1);
+  Discriminator judge(od + 1 + ad, c.discriminator, init);
+  judge.net().params() = disc(*mean);
+  RunningNormalizer raw(od, std::numeric_limits<double>::infinity(), 0.0);
+  raw.setFrozen(true);
+  const Eigen::VectorXd rewards = judge.reward(absorbingInputs(b.obs.cast<double>(), b.actions.cast<double>(), raw));
+  EXPECT_NEAR(mean_stats.reward_mean, rewards.mean(), 1e-5);
+  EXPECT_GT(std::abs(mean_stats.reward_mean -
+                     judge.reward(absorbingInputs(b.obs.cast<double>(), at_means.actions.cast<double>(), raw)).mean()),
+            1e-4);
+}
+
 // dac's defaults are the ones docs/results/dac_small measured: absorbing states, DAC's logit reward,
 // a gradient penalty of 10 and the discriminator on raw observations.
 TEST(Dac, DefaultsAreTheMeasuredOnes) {
@@ -456,6 +525,12 @@ TEST(Dac, BadSettingsAreRefusedByName) {
   c.dac.learner = "ddpg";
   expectRefusal(c, &demos, "dac.learner must be sac or td3 (it is 'ddpg')");
   c = smallDac(1000);
+  c.dac.disc_actions = "noisy";
+  expectRefusal(c, &demos, "dac.disc_actions must be sampled or mean (it is 'noisy')");
+  TrainerConfig sac = defaultConfig("sac");
+  sac.dac.disc_actions = "mean";
+  expectRefusal(sac, nullptr, "dac.learner and dac.disc_actions are dac's");
+  c = smallDac(1000);
   c.vr_lambda = -0.1;
   expectRefusal(c, &demos, "vr_lambda must be >= 0");
   c = smallDac(1000);
@@ -469,7 +544,7 @@ TEST(Dac, BadSettingsAreRefusedByName) {
   c = smallDac(1000);
   c.vr_scale = VrScale::Log;
   expectRefusal(c, &demos, "vr_scale must be per_step");
-  TrainerConfig sac = defaultConfig("sac");
+  sac = defaultConfig("sac");
   sac.absorbing = true;
   expectRefusal(sac, nullptr, "absorbing must be false for sac");
   for (const std::string algo : {"airl", "mgail", "ppo", "bc"}) {

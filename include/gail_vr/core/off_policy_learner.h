@@ -50,6 +50,8 @@ public:
   // The loop's replay buffer, whose N envs' transitions are interleaved `stride` (N) columns apart,
   // for a learner that samples more than the loop's single-step batches (mgail_replay's chunks).
   virtual void attach(const ReplayBuffer&, int /*stride*/) {}
+  // The deterministic actor's env actions (act x N) at observations (obs x N).
+  virtual Eigen::MatrixXf meanActions(const Eigen::MatrixXf& obs) = 0;
   // The deterministic actor as a squashed policy (policy_io.h's file format).
   virtual GaussianPolicy exportPolicy() const = 0;
   virtual bool finite() const = 0;               // every weight is finite

@@ -87,6 +87,10 @@ struct ReplayConfig {
 // dac (Kostrikov et al. 2019): the off-policy learner its discriminator's reward trains.
 struct DacConfig {
   std::string learner = "sac";  // sac | td3 (as DAC published it), with the sac/ or td3/ settings
+  // The actions of the policy's pairs the discriminator learns from: sampled (the replay's, as
+  // DAC does) or mean (the actor's current mean action at the replay's states, so that the
+  // exploration noise is no cue). The reward is always the stored pair's.
+  std::string disc_actions = "sampled";
 };
 
 struct TrainerConfig {

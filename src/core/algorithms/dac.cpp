@@ -6,7 +6,9 @@
 // expert's terminated episodes add their absorbing pair. With vr_lambda > 0, GAIL-VR's term on
 // the critics (docs/OFF_POLICY_VR.md): the discriminator's loss less vr_lambda * f, f the twin
 // critics' squared Bellman error on the batch, the critics held, so each policy pair's reward is
-// pushed by vr_lambda * g_i / B, g_i = sum_j delta_ij.
+// pushed by vr_lambda * g_i / B, g_i = sum_j delta_ij. With dac.disc_actions mean the
+// discriminator learns the policy's side at the actor's mean actions (the absorbing state's loop
+// keeps its zero action), while the reward still judges the stored pairs.
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -34,6 +36,7 @@ class DacLearner : public OffPolicyLearner {
 public:
   explicit DacLearner(const LearnerParts& p)
       : absorbing_(p.config.absorbing),
+        judge_mean_actions_(p.config.dac.disc_actions == "mean"),
         vr_lambda_(p.config.vr_lambda),
         histogram_bins_(p.config.reward_histogram_bins),
         expert_(*p.demos, absorbing_),
@@ -50,6 +53,8 @@ public:
   void update(const ReplayBatch& batch, Rng& rng, OffPolicyStats& sums) override {
     const Eigen::Index B = batch.rewards.size();
     policy_x_ = inputs(batch.obs.cast<double>(), batch.actions.cast<double>());
+    if (judge_mean_actions_) judged_x_ = inputs(batch.obs.cast<double>(), judgedActions(batch).cast<double>());
+    const Eigen::MatrixXd& judged = judge_mean_actions_ ? judged_x_ : policy_x_;
     expert_.sampleColumns(expert_x_, int(B), rng, expert_batch_);
     relabeled_ = batch;
     const bool regularized = vr_lambda_ > 0;
@@ -59,7 +64,7 @@ public:
       vr_weights_ = std::move(term.weights);
       sum_vr_term_ += term.f;
     }
-    const DiscriminatorStepStats s = disc_.step(expert_batch_, policy_x_, regularized ? &vr_weights_ : nullptr, rng);
+    const DiscriminatorStepStats s = disc_.step(expert_batch_, judged, regularized ? &vr_weights_ : nullptr, rng);
     relabeled_.rewards = disc_.reward(policy_x_).cast<float>();
     inner_->update(relabeled_, rng, sums);
     sum_ += s;
@@ -67,6 +72,7 @@ public:
   }
 
   Eigen::MatrixXf tdErrors(const ReplayBatch& batch, Rng& rng) override { return inner_->tdErrors(batch, rng); }
+  Eigen::MatrixXf meanActions(const Eigen::MatrixXf& obs) override { return inner_->meanActions(obs); }
   double advantageVariance(const ReplayBatch& batch) override { return inner_->advantageVariance(batch); }
 
   // The discriminator's means over the iteration's updates; the training rewards' statistics are
@@ -104,14 +110,26 @@ private:
     return x;
   }
 
+  // The actor's mean actions at the batch's states; the stored zero action in the absorbing state,
+  // where no policy acts (the indicator is the last observation row).
+  Eigen::MatrixXf judgedActions(const ReplayBatch& batch) {
+    Eigen::MatrixXf actions = inner_->meanActions(batch.obs);
+    if (!absorbing_) return actions;
+    const Eigen::VectorXf real = realStates(batch.obs, int(batch.obs.rows()) - 1);
+    for (Eigen::Index j = 0; j < actions.cols(); ++j)
+      if (real[j] == 0) actions.col(j) = batch.actions.col(j);
+    return actions;
+  }
+
   bool absorbing_;
+  bool judge_mean_actions_;
   double vr_lambda_;
   int histogram_bins_;
   ExpertPairs expert_;
   RunningNormalizer norm_;
   std::unique_ptr<OffPolicyLearner> inner_;  // drawn before the discriminator
   Discriminator disc_;
-  Eigen::MatrixXd expert_x_, expert_batch_, policy_x_;
+  Eigen::MatrixXd expert_x_, expert_batch_, policy_x_, judged_x_;
   Eigen::VectorXd vr_weights_;
   ReplayBatch relabeled_;
   DiscriminatorStepStats sum_;
@@ -142,6 +160,8 @@ AlgorithmRecipe dacRecipe() {
     };
     require(c.dac.learner == "sac" || c.dac.learner == "td3",
             "dac.learner must be sac or td3 (it is '" + c.dac.learner + "')");
+    require(c.dac.disc_actions == "sampled" || c.dac.disc_actions == "mean",
+            "dac.disc_actions must be sampled or mean (it is '" + c.dac.disc_actions + "')");
     require(c.discriminator.loss == DiscriminatorLoss::Bce, "discriminator.loss must be bce");
     require(c.vr_scale == VrScale::PerStep && !c.vr_center,
             "vr_scale must be per_step and vr_center false (the off-policy term is the critics' one-step error, in "

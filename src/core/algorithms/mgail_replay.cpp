@@ -82,6 +82,9 @@ public:
     return Eigen::MatrixXf::Zero(batch.rewards.size(), 2);
   }
   double advantageVariance(const ReplayBatch&) override { return 0.0; }
+  Eigen::MatrixXf meanActions(const Eigen::MatrixXf& obs) override {
+    return policy_.mean(obs.cast<double>()).cast<float>();
+  }
 
   void report(IterationStats& stats) override {
     if (updates_ == 0) return;

@@ -29,8 +29,9 @@ public:
     return gail_vr::tdErrors(sac_.critics(), batch, sac_.tdTargets(batch, rng));
   }
   double advantageVariance(const ReplayBatch& batch) override {
-    return gail_vr::advantageVariance(sac_.critics(), batch, sac_.actor().mean(batch.obs));
+    return gail_vr::advantageVariance(sac_.critics(), batch, meanActions(batch.obs));
   }
+  Eigen::MatrixXf meanActions(const Eigen::MatrixXf& obs) override { return sac_.actor().mean(obs); }
   // Sampled actions of the saved policy draw around the mean with std 0.1 (before the squashing):
   // SAC's spread depends on the state, the file's is one per action.
   GaussianPolicy exportPolicy() const override {

@@ -36,8 +36,9 @@ public:
     return gail_vr::tdErrors(td3_.critics(), batch, td3_.tdTargets(batch, rng));
   }
   double advantageVariance(const ReplayBatch& batch) override {
-    return gail_vr::advantageVariance(td3_.critics(), batch, td3_.act(batch.obs));
+    return gail_vr::advantageVariance(td3_.critics(), batch, meanActions(batch.obs));
   }
+  Eigen::MatrixXf meanActions(const Eigen::MatrixXf& obs) override { return td3_.act(obs); }
   // Sampled actions of the saved policy: the exploration noise's std, before the squashing.
   GaussianPolicy exportPolicy() const override {
     return squashedPolicy(td3_.actor(), policy_obs_dim_, int(low_.size()), low_, high_,

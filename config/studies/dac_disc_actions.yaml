@@ -1,0 +1,21 @@
+# The second study's inverted_double_pendulum shortfall (docs/results/offpolicy, verdict): the
+# final discriminators pay most for an action near 0 at every state, the expert's action at the
+# upright states, where the policy's sampled actions carry SAC's exploration noise (about 0.09)
+# and the expert's stay below 0.002: the noise is the cue, and the policies act too little at the
+# starts that need the strongest recovery. Here the discriminator judges the policy's pairs at the
+# actor's mean actions (dac/disc_actions: mean), the reward still the stored pairs'. The rows
+# without it are offpolicy's dac runs, merged:
+#   rosrun gail_vr study config/studies/dac_disc_actions.yaml --merge docs/results/offpolicy/runs.csv --jobs 2
+#   rosrun gail_vr study config/studies/dac_disc_actions.yaml --aggregate --merge docs/results/offpolicy/runs.csv \
+#     --out docs/results/dac_disc_actions --images docs/images/study_dac_disc_actions
+# Machine time: 3 runs of 200k env steps, about 22 minutes each beside another run.
+tasks: [inverted_double_pendulum]
+algorithms: [dac]
+seeds: [1, 2, 3]
+demos: 4
+num_envs: 1
+steps: 200000
+variants:
+  dac: {}
+  mean_actions: {params: {dac: {disc_actions: mean}}}
+compare: [[mean_actions/dac, dac/dac]]
