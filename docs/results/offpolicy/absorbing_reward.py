@@ -30,12 +30,15 @@ def read_checkpoint(path):
 
 
 def load_discriminator(ck):
-    """(logit, norm, params) of a checkpoint's discriminator: logit of stacked [observation;
-    indicator; action] columns, and the observation transform it sees."""
+    """(logit, norm, params, indicator) of a checkpoint's discriminator: logit of stacked
+    [observation; indicator; action] columns (without the indicator's row where indicator is
+    False: a run without absorbing states), and the observation transform it sees."""
     obs_dim, act_dim = (struct.unpack("<q", ck[k])[0] for k in ("obs_dim", "act_dim"))
     params = ck["session.learning_params"].decode()
     hidden = [int(h) for h in params.split("discriminator/hidden: {")[1].split("}")[0].split(",")]
-    sizes, p, layers, at = [obs_dim + 1 + act_dim, *hidden, 1], ck["disc"], [], 0
+    count = lambda sizes: sum((a + 1) * b for a, b in zip(sizes, sizes[1:]))  # noqa: E731
+    indicator = count([obs_dim + 1 + act_dim, *hidden, 1]) == len(ck["disc"])
+    sizes, p, layers, at = [obs_dim + indicator + act_dim, *hidden, 1], ck["disc"], [], 0
     for fan_in, fan_out in zip(sizes, sizes[1:]):  # each layer: weights (out x in, column-major), biases
         layers.append((p[at:at + fan_in * fan_out].reshape(fan_in, fan_out).T, p[at + fan_in * fan_out:][:fan_out]))
         at += fan_in * fan_out + fan_out
@@ -52,13 +55,15 @@ def load_discriminator(ck):
         mean, var = ck["obs_norm.mean"], ck["obs_norm.m2"] / ck["obs_norm.count"][0]
         clip = ck["obs_norm.clip"][0]
         norm = lambda o: np.clip((o - mean[:, None]) / np.sqrt(var[:, None] + 1e-8), -clip, clip)  # noqa: E731
-    return logit, norm, params
+    return logit, norm, params, indicator
 
 
 def main(ck_path, bag_path):
     ck = read_checkpoint(ck_path)
     obs_dim, act_dim = (struct.unpack("<q", ck[k])[0] for k in ("obs_dim", "act_dim"))
-    logit, norm, params = load_discriminator(ck)
+    logit, norm, params, indicator = load_discriminator(ck)
+    if not indicator:
+        sys.exit(f"{ck_path}: its discriminator has no absorbing indicator (a run without absorbing states)")
     obs, act = [], []
     for _, m, _ in rosbag.Bag(bag_path).read_messages(topics=["/expert/transition"]):
         obs.append(m.observation)

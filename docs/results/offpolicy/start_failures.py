@@ -10,8 +10,9 @@ expert's first action, a least-squares linear fit of each one's actions on the o
 the first FIRST_STEPS steps, and, along each failed episode, the run's discriminator logit (dac's
 reward) of the policy's action against the expert's linear fit at the same state. Last, at steps
 PROBE_STEPS of every episode, the action the discriminator pays most for (on a grid over the
-action range) against the expert's and the policy's. The fit stands for the expert only where its
-R^2 is 1 (a linear, LQR expert)."""
+action range; [-1, 1] for a policy that is not squashed) against the expert's and the policy's. The
+fit stands for the expert only where its R^2 is 1 (a linear, LQR expert). Any run's checkpoint:
+dac's, or an on-policy one's (its discriminator on the normalized observations)."""
 import sys
 
 import numpy as np
@@ -58,8 +59,8 @@ def main(expert_bag, ck_path, run_bag):
     w, r2 = linear_fit(run, columns)
     print(f"  run    {w}  R^2 {r2:.3f}")
     ck = read_checkpoint(ck_path)
-    logit, norm, _ = load_discriminator(ck)
-    judge = lambda obs, a: logit(np.vstack([norm(obs.T), np.zeros((1, len(obs))), a[None, :]]))  # noqa: E731
+    logit, norm, _, indicator = load_discriminator(ck)
+    judge = lambda obs, a: logit(np.vstack([norm(obs.T), np.zeros((int(indicator), len(obs))), a[None, :]]))  # noqa: E731
     for k in failed:
         obs, act = run[k]
         expert_act = np.c_[obs[:, columns], np.ones(len(obs))] @ w_expert
@@ -68,7 +69,8 @@ def main(expert_bag, ck_path, run_bag):
         print(f"  of the policy's action                {judged[0]}")
         print(f"  of the expert's fit at the same state {judged[1]}")
 
-    grid = np.linspace(ck["policy.squash_low"][0], ck["policy.squash_high"][0], GRID)
+    low, high = (ck["policy.squash_low"][0], ck["policy.squash_high"][0]) if "policy.squash_low" in ck else (-1, 1)
+    grid = np.linspace(low, high, GRID)
     print(f"the discriminator's best action a* (grid of {GRID}) at each episode's step t:")
     for t in PROBE_STEPS:
         states = [run[k][0][t] for k in sorted(run) if t < len(run[k][0])]
