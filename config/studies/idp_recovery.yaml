@@ -7,7 +7,8 @@
 #   rosrun gail_vr study config/studies/idp_recovery.yaml --jobs 2
 #   rosrun gail_vr study config/studies/idp_recovery.yaml --aggregate --out docs/results/idp_recovery \
 #     --images docs/images/study_idp_recovery
-# Machine time: 3 runs of 200k env steps, about 22 minutes each beside another run.
+# Machine time: 3 runs of 200k env steps, about 22 minutes each beside another run. Seed 2
+# refuted it (docs/results/idp_recovery), and seeds 1 and 3 were not run.
 tasks: [inverted_double_pendulum]
 algorithms: [dac]
 seeds: [1, 2, 3]

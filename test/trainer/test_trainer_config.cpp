@@ -343,6 +343,7 @@ TEST(TrainerConfig, BadParameterIsRefusedNamingIt) {
       {{"_algorithm:=sac", "_dac/learner:=td3"}, "~dac/learner is dac's, and this session runs sac"},
       {{"_algorithm:=gail", "_sac/tau:=0.01"}, "~sac/tau is sac's, and this session runs gail"},
       {{"_algorithm:=dac", "_dac/learner:=ddpg"}, "dac.learner must be sac or td3 (it is 'ddpg')"},
+      {{"_algorithm:=dac", "_dac/disc_actions:=noisy"}, "dac.disc_actions must be sampled or mean (it is 'noisy')"},
       {{"_algorithm:=sac", "_absorbing:=true"}, "absorbing must be false for sac"},
       // Unknown keys at any depth, before anything is trained or written.
       {{"_ppo/epochz:=3"}, "unknown parameter ~ppo/epochz (a typo?"},
