@@ -8,8 +8,8 @@
 #   rosrun gail_vr study config/studies/dac_disc_actions.yaml --merge docs/results/offpolicy/runs.csv --jobs 2
 #   rosrun gail_vr study config/studies/dac_disc_actions.yaml --aggregate --merge docs/results/offpolicy/runs.csv \
 #     --out docs/results/dac_disc_actions --images docs/images/study_dac_disc_actions
-# Machine time: 3 runs of 200k env steps, about 22 minutes each beside another run. Seeds 1-2
-# refuted it (docs/results/dac_disc_actions): 1.000 and 0.801, as without it.
+# Machine time: 3 runs of 200k env steps, about 22 minutes each beside another run. Seeds 1-3:
+# 1.000, 0.801, 1.000, the same starts failing (docs/results/dac_disc_actions): not shown.
 tasks: [inverted_double_pendulum]
 algorithms: [dac]
 seeds: [1, 2, 3]
