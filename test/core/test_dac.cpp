@@ -417,9 +417,8 @@ TEST(Dac, LearnsThePointMassFromTheExpert) {
     IterationStats last;
     const double ret = trainedPointMassReturn(c, demos, last);
     std::printf(
-        "dac/%s vr %.1f obs %s disc_actions %s point mass: return %.2f (expert %.2f), d_loss %.3f, accuracies %.2f "
-        "%.2f, "
-        "vr_term %.4f, adv var %.4f\n",
+        "dac/%s vr %.1f obs %s disc_actions %s point mass: return %.2f (expert %.2f), d_loss %.3f, "
+        "accuracies %.2f %.2f, vr_term %.4f, adv var %.4f\n",
         k.learner.c_str(), k.vr_lambda, discObsNormalizerName(k.obs).c_str(), k.disc_actions.c_str(), ret,
         demos.meanReturn(), last.d_loss, last.disc_expert_accuracy, last.disc_policy_accuracy, last.vr_term,
         last.advantage_variance);

@@ -74,8 +74,9 @@ def main(expert_bag, ck_path, run_bag):
     print(f"the discriminator's best action a* (grid of {GRID}) at each episode's step t:")
     for t in PROBE_STEPS:
         states = [run[k][0][t] for k in sorted(run) if t < len(run[k][0])]
-        best = np.array([grid[judge(np.repeat(o[None, :], GRID, 0), grid).argmax()] for o in states])
-        spread = np.median([np.ptp(judge(np.repeat(o[None, :], GRID, 0), grid)) for o in states])
+        logits = [judge(np.repeat(o[None, :], GRID, 0), grid) for o in states]  # one row of the grid a state
+        best = np.array([grid[z.argmax()] for z in logits])
+        spread = np.median([np.ptp(z) for z in logits])
         expert_act = np.c_[np.array(states)[:, columns], np.ones(len(states))] @ w_expert
         policy_act = np.array([run[k][1][t, 0] for k in sorted(run) if t < len(run[k][0])])
         corr = np.corrcoef(best, expert_act)[0, 1] if best.std() > 0 and expert_act.std() > 0 else float("nan")

@@ -53,7 +53,10 @@ public:
   void update(const ReplayBatch& batch, Rng& rng, OffPolicyStats& sums) override {
     const Eigen::Index B = batch.rewards.size();
     policy_x_ = inputs(batch.obs.cast<double>(), batch.actions.cast<double>());
-    if (judge_mean_actions_) judged_x_ = inputs(batch.obs.cast<double>(), judgedActions(batch).cast<double>());
+    if (judge_mean_actions_) {  // the same inputs but for the actions, their last rows
+      judged_x_ = policy_x_;
+      judged_x_.bottomRows(batch.actions.rows()) = judgedActions(batch).cast<double>();
+    }
     const Eigen::MatrixXd& judged = judge_mean_actions_ ? judged_x_ : policy_x_;
     expert_.sampleColumns(expert_x_, int(B), rng, expert_batch_);
     relabeled_ = batch;
