@@ -14,6 +14,8 @@ void SacConfig::validate() const {
   require(init_alpha > 0 && std::isfinite(init_alpha), "init_alpha must be > 0");
   require(!hidden.empty(), "hidden must name at least one layer");
   for (int h : hidden) require(h > 0, "hidden sizes must be > 0");
+  require(absorbing_entropy == "zero" || absorbing_entropy == "target",
+          "absorbing_entropy must be zero or target (it is '" + absorbing_entropy + "')");
 }
 
 template <typename Scalar>
@@ -34,10 +36,11 @@ SacT<Scalar>::SacT(int obs_dim, const Eigen::VectorXd& low, const Eigen::VectorX
 template <typename Scalar>
 typename SacT<Scalar>::Vector SacT<Scalar>::tdTargets(const Batch& batch, Rng& rng) {
   actor_.sample(batch.next_obs, rng, next_actions_, next_log_probs_);
-  if (config_.absorbing_row >= 0) {  // the absorbing state's one action, zero, and no entropy
+  if (config_.absorbing_row >= 0) {  // the absorbing state's one action, zero, and its entropy
     const Vector real = realStates(batch.next_obs, config_.absorbing_row);
+    const Scalar log_prob = config_.absorbing_entropy == "target" ? Scalar(-target_entropy_) : Scalar(0);
     for (Eigen::Index j = 0; j < real.size(); ++j)
-      if (real[j] == Scalar(0)) next_actions_.col(j).setZero(), next_log_probs_[j] = Scalar(0);
+      if (real[j] == Scalar(0)) next_actions_.col(j).setZero(), next_log_probs_[j] = log_prob;
   }
   const Scalar alpha = Scalar(this->alpha()), gamma = Scalar(config_.gamma);
   const Vector soft = critics_.targetMin(batch.next_obs, next_actions_) - alpha * next_log_probs_;

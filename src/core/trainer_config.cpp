@@ -61,6 +61,9 @@ void TrainerConfig::validate() const {
   require(!absorbing || gamma < 1, "gamma must be < 1 with absorbing (the absorbing state's value is r / (1 - gamma))");
   require(algorithm == "dac" || (dac.learner == "sac" && dac.disc_actions == "sampled"),
           "dac.learner and dac.disc_actions are dac's");
+  require(
+      sac.absorbing_entropy != "target" || (algorithm == "dac" && absorbing && dac.learner == "sac"),
+      "sac.absorbing_entropy target is dac's with absorbing and dac.learner sac (the one sac with absorbing states)");
   require(algorithm == "dac" || disc_obs_normalizer != DiscObsNormalizer::None,
           "disc_obs_normalizer none is dac's (the on-policy discriminators see the policy's normalized inputs)");
   require(reward_histogram_bins > 0, "reward_histogram_bins must be > 0");

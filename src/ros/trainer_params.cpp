@@ -147,6 +147,8 @@ TrainerRosConfig readTrainerTable(ParamTable& t, const ros::NodeHandle* pnh) {
   t.add("sac/init_alpha", c.sac.init_alpha, 1e-8, 1e6, L, "sac: the initial (or fixed) temperature");
   t.add("sac/learn_alpha", c.sac.learn_alpha, L, "sac: tune the temperature to keep target_entropy");
   t.add("sac/target_entropy", c.sac.target_entropy, -1e6, 1e6, L, "sac: the entropy alpha keeps (unset: -act_dim)");
+  t.add("sac/absorbing_entropy", c.sac.absorbing_entropy, L,
+        "dac with absorbing: what the absorbing state pays in sac's entropy term, zero | target (target_entropy)");
   t.add("td3/hidden", c.td3.hidden, 1, kMaxLayer, L, "td3: actor's and critics' hidden layer sizes");
   t.addChoice("td3/activation", c.td3.activation, parseActivation, activationName, "tanh | relu", L,
               "td3: the networks' activation");

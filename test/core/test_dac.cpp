@@ -256,8 +256,9 @@ TEST(Absorbing, AnOnPolicySessionResumesBitForBit) {
 }
 
 // At the absorbing state the only action is zero and nothing is decided: SAC's and TD3's targets
-// into it bootstrap from min_j Qbar_j(s_abs, 0), with no entropy and no smoothing noise, and
-// their actors learn nothing there (an absorbing column added to the batch leaves the actor's
+// into it bootstrap from min_j Qbar_j(s_abs, 0), with no entropy and no smoothing noise (SAC's
+// absorbing_entropy target: alpha * target_entropy, and the live columns' targets unchanged),
+// and their actors learn nothing there (an absorbing column added to the batch leaves the actor's
 // gradient as it was).
 TEST(Absorbing, LearnersBootstrapTheAbsorbingStateAtItsZeroActionAndDoNotActThere) {
   const Eigen::VectorXd low = Eigen::VectorXd::Constant(1, -2), high = Eigen::VectorXd::Constant(1, 2);
@@ -278,20 +279,29 @@ TEST(Absorbing, LearnersBootstrapTheAbsorbingStateAtItsZeroActionAndDoNotActTher
   b.obs.col(5) = b.next_obs.col(5) = absorbingState(2);  // the absorbing state's loop
   b.actions(0, 5) = 0;
   const Eigen::MatrixXd zero = Eigen::MatrixXd::Zero(1, 1);
-  auto expectAbsorbingTargets = [&](auto& learner, TwinCriticT<double>& critics, double gamma, const char* name) {
+  auto expectAbsorbingTargets = [&](auto& learner, TwinCriticT<double>& critics, double gamma, const char* name,
+                                    double entropy = 0) {
     Rng rng(3);
     const Eigen::VectorXd y = learner.tdTargets(b, rng);
     for (const int j : {2, 5}) {
       const double q = critics.targetMin(Eigen::MatrixXd(b.next_obs.col(j)), zero)[0];
-      EXPECT_NEAR(y[j], b.rewards[j] + gamma * q, 1e-12) << name << " column " << j;
+      EXPECT_NEAR(y[j], b.rewards[j] + gamma * (q + entropy), 1e-12) << name << " column " << j;
     }
+    return y;
   };
   SacConfig sc;
   sc.hidden = {8};
   sc.absorbing_row = 2;
+  sc.init_alpha = 0.7;
   Rng init(1);
   SacT<double> sac(3, low, high, sc, init);
-  expectAbsorbingTargets(sac, sac.critics(), sc.gamma, "sac");
+  const Eigen::VectorXd y_zero = expectAbsorbingTargets(sac, sac.critics(), sc.gamma, "sac");
+  sc.absorbing_entropy = "target";
+  Rng same_init(1);
+  SacT<double> sac_target(3, low, high, sc, same_init);
+  const Eigen::VectorXd y_target =
+      expectAbsorbingTargets(sac_target, sac_target.critics(), sc.gamma, "sac target", 0.7 * -1.0);
+  for (const int j : {0, 1, 3, 4}) EXPECT_EQ(y_target[j], y_zero[j]) << "live column " << j;
   Td3Config tc;
   tc.hidden = {8};
   tc.absorbing_row = 2;
@@ -529,6 +539,16 @@ TEST(Dac, BadSettingsAreRefusedByName) {
   TrainerConfig sac = defaultConfig("sac");
   sac.dac.disc_actions = "mean";
   expectRefusal(sac, nullptr, "dac.learner and dac.disc_actions are dac's");
+  c = smallDac(1000);
+  c.absorbing = true;
+  c.sac.absorbing_entropy = "half";
+  expectRefusal(c, &demos, "absorbing_entropy must be zero or target (it is 'half')");
+  for (const bool td3 : {false, true}) {
+    TrainerConfig other = td3 ? smallDac(1000) : defaultConfig("sac");
+    if (td3) other.dac.learner = "td3", other.absorbing = true;
+    other.sac.absorbing_entropy = "target";
+    expectRefusal(other, td3 ? &demos : nullptr, "sac.absorbing_entropy target is dac's with absorbing");
+  }
   c = smallDac(1000);
   c.vr_lambda = -0.1;
   expectRefusal(c, &demos, "vr_lambda must be >= 0");

@@ -344,6 +344,8 @@ TEST(TrainerConfig, BadParameterIsRefusedNamingIt) {
       {{"_algorithm:=gail", "_sac/tau:=0.01"}, "~sac/tau is sac's, and this session runs gail"},
       {{"_algorithm:=dac", "_dac/learner:=ddpg"}, "dac.learner must be sac or td3 (it is 'ddpg')"},
       {{"_algorithm:=dac", "_dac/disc_actions:=noisy"}, "dac.disc_actions must be sampled or mean (it is 'noisy')"},
+      {{"_algorithm:=dac", "_sac/absorbing_entropy:=half"}, "absorbing_entropy must be zero or target (it is 'half')"},
+      {{"_algorithm:=sac", "_sac/absorbing_entropy:=target"}, "sac.absorbing_entropy target is dac's with absorbing"},
       {{"_algorithm:=sac", "_absorbing:=true"}, "absorbing must be false for sac"},
       // Unknown keys at any depth, before anything is trained or written.
       {{"_ppo/epochz:=3"}, "unknown parameter ~ppo/epochz (a typo?"},

@@ -5,7 +5,9 @@ inverted_pendulum and inverted_double_pendulum paragraphs.
   python3 absorbing_reward.py <run dir>/checkpoint.ck data/demos/<task>.bag
 For a tanh discriminator with `absorbing: true`: gail_gp's (`disc_obs_normalizer: shared`,
 gail's reward -log(1 - D)) or dac's (`disc_obs_normalizer: none`, the logit as reward), whose
-checkpoint also holds the replay buffer: the policy's last REPLAY_PAIRS pairs are judged too."""
+checkpoint also holds the replay buffer: the policy's last REPLAY_PAIRS pairs are judged too,
+and under SAC the entropy term each side of a fall pays (alpha times the target entropy on a live
+step; on the absorbing state that too with sac/absorbing_entropy target, else nothing)."""
 import struct
 import sys
 
@@ -29,6 +31,36 @@ def read_checkpoint(path):
     return out
 
 
+def mlp(p, sizes, activation):
+    """The network of src/core/mlp.cpp's parameter vector p: columns in, rows out."""
+    layers, at = [], 0
+    for fan_in, fan_out in zip(sizes, sizes[1:]):  # each layer: weights (out x in, column-major), biases
+        layers.append((p[at:at + fan_in * fan_out].reshape(fan_in, fan_out).T, p[at + fan_in * fan_out:][:fan_out]))
+        at += fan_in * fan_out + fan_out
+    if at != len(p):
+        sys.exit(f"a network of sizes {sizes} has {at} parameters, the checkpoint {len(p)}")
+
+    def forward(x):
+        for i, (w, b) in enumerate(layers):
+            x = w @ x + b[:, None]
+            x = activation(x) if i < len(layers) - 1 else x
+        return x
+    return forward
+
+
+def load_critic(ck):
+    """SAC's min_j Q_j(observation, action) of a dac checkpoint (its learner sac), on raw
+    observations (the off-policy loop does not normalize them) at live states, or None."""
+    if "sac.critic1" not in ck:
+        return None
+    obs_dim, act_dim = (struct.unpack("<q", ck[k])[0] for k in ("obs_dim", "act_dim"))
+    params = ck["session.learning_params"].decode()
+    hidden = [int(h) for h in params.split("sac/hidden: {")[1].split("}")[0].split(",")]
+    activation = np.tanh if "sac/activation: tanh" in params else (lambda x: np.maximum(x, 0))
+    nets = [mlp(ck[f"sac.critic{j}"], [obs_dim + 1 + act_dim, *hidden, 1], activation) for j in (1, 2)]
+    return lambda obs, a: np.minimum(*(q(np.vstack([obs, np.zeros((1, obs.shape[1])), a])) for q in nets))[0]  # noqa: E731
+
+
 def load_discriminator(ck):
     """(logit, norm, params, indicator) of a checkpoint's discriminator: logit of stacked
     [observation; indicator; action] columns (without the indicator's row where indicator is
@@ -38,16 +70,8 @@ def load_discriminator(ck):
     hidden = [int(h) for h in params.split("discriminator/hidden: {")[1].split("}")[0].split(",")]
     count = lambda sizes: sum((a + 1) * b for a, b in zip(sizes, sizes[1:]))  # noqa: E731
     indicator = count([obs_dim + 1 + act_dim, *hidden, 1]) == len(ck["disc"])
-    sizes, p, layers, at = [obs_dim + indicator + act_dim, *hidden, 1], ck["disc"], [], 0
-    for fan_in, fan_out in zip(sizes, sizes[1:]):  # each layer: weights (out x in, column-major), biases
-        layers.append((p[at:at + fan_in * fan_out].reshape(fan_in, fan_out).T, p[at + fan_in * fan_out:][:fan_out]))
-        at += fan_in * fan_out + fan_out
-
-    def logit(x):
-        for i, (w, b) in enumerate(layers):
-            x = w @ x + b[:, None]
-            x = np.tanh(x) if i < len(layers) - 1 else x
-        return x[0]
+    net = mlp(ck["disc"], [obs_dim + indicator + act_dim, *hidden, 1], np.tanh)
+    logit = lambda x: net(x)[0]  # noqa: E731
 
     if "disc_obs_normalizer: none" in params:  # dac's default: the raw observations
         norm = lambda o: o  # noqa: E731
@@ -84,6 +108,16 @@ def main(ck_path, bag_path):
               f"mean {policy.mean():.2f}")
     print(f"absorbing state: logit {absorbing:.2f}, reward {reward(absorbing):.2f} a step, "
           f"{reward(absorbing) / (1 - gamma):.1f} in all (gamma {gamma})")
+    if "sac.log_alpha" in ck and "replay.size" in ck:  # SAC's soft reward: a live step adds alpha * entropy
+        alpha = np.exp(ck["sac.log_alpha"][0])
+        target = float(params.split("sac/target_entropy: ")[1].split("\n")[0]) if "sac/target_entropy" in params \
+            else -act_dim
+        term = alpha * target  # the entropy alpha keeps
+        absorbing_term = term if "sac/absorbing_entropy: target" in params else 0.0
+        live, dead = policy.mean() + term, reward(absorbing) + absorbing_term
+        print(f"SAC (alpha {alpha:.3f}, target entropy {target:g}): a live step earns {policy.mean():.2f} "
+              f"{term:+.2f} = {live:.2f}, the absorbing state {reward(absorbing):.2f} {absorbing_term:+.2f} = "
+              f"{dead:.2f}; living forever beats falling by {(live - dead) / (1 - gamma):.1f}")
 
 
 if __name__ == "__main__":

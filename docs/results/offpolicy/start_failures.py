@@ -8,7 +8,8 @@ Both bags must start from the same resets (the same --seed, mean actions). Print
 the run's policy ends before the expert does, their rank among the starts by the size of the
 expert's first action, a least-squares linear fit of each one's actions on the observation over
 the first FIRST_STEPS steps, and, along each failed episode, the run's discriminator logit (dac's
-reward) of the policy's action against the expert's linear fit at the same state. Last, at steps
+reward) of the policy's action against the expert's linear fit at the same state, and for a SAC
+learner its critics' min Q of both (what the actor climbs). Last, at steps
 PROBE_STEPS of every episode, the action the discriminator pays most for (on a grid over the
 action range; [-1, 1] for a policy that is not squashed) against the expert's and the policy's. The
 fit stands for the expert only where its R^2 is 1 (a linear, LQR expert). Any run's checkpoint:
@@ -18,7 +19,7 @@ import sys
 import numpy as np
 import rosbag
 
-from absorbing_reward import load_discriminator, read_checkpoint
+from absorbing_reward import load_critic, load_discriminator, read_checkpoint
 
 FIRST_STEPS = 10
 PROBE_STEPS = (0, 2, 5, 200)
@@ -60,6 +61,8 @@ def main(expert_bag, ck_path, run_bag):
     print(f"  run    {w}  R^2 {r2:.3f}")
     ck = read_checkpoint(ck_path)
     logit, norm, _, indicator = load_discriminator(ck)
+    critic = load_critic(ck)
+    low, high = (ck["policy.squash_low"][0], ck["policy.squash_high"][0]) if "policy.squash_low" in ck else (-1, 1)
     judge = lambda obs, a: logit(np.vstack([norm(obs.T), np.zeros((int(indicator), len(obs))), a[None, :]]))  # noqa: E731
     for k in failed:
         obs, act = run[k]
@@ -68,8 +71,11 @@ def main(expert_bag, ck_path, run_bag):
         print(f"episode {k} ({len(obs)} steps), the discriminator's logit step by step")
         print(f"  of the policy's action                {judged[0]}")
         print(f"  of the expert's fit at the same state {judged[1]}")
+        if critic:
+            valued = [critic(obs.T, a[None, :]) for a in (act[:, 0], np.clip(expert_act, low, high))]
+            print(f"  SAC's min Q of the policy's action    {valued[0]}")
+            print(f"  of the expert's fit (clipped)         {valued[1]}")
 
-    low, high = (ck["policy.squash_low"][0], ck["policy.squash_high"][0]) if "policy.squash_low" in ck else (-1, 1)
     grid = np.linspace(low, high, GRID)
     print(f"the discriminator's best action a* (grid of {GRID}) at each episode's step t:")
     for t in PROBE_STEPS:

@@ -1,13 +1,15 @@
 #pragma once
 // Soft actor-critic (Haarnoja et al. 2018) as the off-policy learner's update, on a replay batch:
 //   targets   y = r + gamma (1 - terminated) (min_j Qbar_j(s', a') - alpha log pi(a'|s')), a' ~ pi(s')
-//             (a truncated transition bootstraps: s' is the true final observation)
+//             (a truncated transition bootstraps: s' is the true final observation; an absorbing
+//             s' takes a' = 0 and log pi = 0, or -target_entropy with absorbing_entropy target)
 //   critics   twin Q_j(s, a), each on mean (Q_j - y)^2
 //   actor     mean(alpha log pi(a|s) - min_j Q_j(s, a)), a ~ pi(s) reparameterized (squashed_gaussian.h)
 //   alpha     log alpha on mean(-log alpha (log pi + target_entropy)) when learned, else fixed
 //   targets   Qbar_j <- (1 - tau) Qbar_j + tau Q_j after every update
 // Templated on the scalar: float for training, double for the finite-difference tests.
 #include <Eigen/Dense>
+#include <string>
 #include <vector>
 
 #include "gail_vr/core/checkpoint.h"
@@ -34,6 +36,10 @@ struct SacConfig {
   // The observations' absorbing indicator row (replay_buffer.h's realStates), or -1: set by the
   // learner when the loop runs with absorbing states.
   int absorbing_row = -1;
+  // What the absorbing state's one action pays in the targets' entropy term: zero (none), or
+  // target (target_entropy, what a live state pays on average once alpha has tuned it: the
+  // temperature then gives no reason to live or to fall, and the reward alone decides).
+  std::string absorbing_entropy = "zero";
   void validate() const;  // throws std::invalid_argument naming the field
 };
 
