@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The discriminator over training on walker2d, seed 1, with and without GAIL-VR's term: per 100k
+"""The discriminator over training on walker2d, seed 1 (and λ 0.03's seed 2), with and without GAIL-VR's term: per 100k
 env steps, the medians of the iterations' D-loss, policy accuracy and training return, from each
 run's progress.csv (the verdict's walker2d table).
   python3 saturation_over_training.py <study root>      (rosrun gail_vr study's --root)
@@ -12,7 +12,8 @@ import sys
 import numpy as np
 
 RUNS = {"0 (offpolicy dac/1)": "offpolicy/walker2d/dac/dac/1",
-        **{f"{lam}": f"dac_lambda/walker2d/lambda_{lam}/dac/1" for lam in ("0.01", "0.03", "0.1")}}
+        **{f"{lam}": f"dac_lambda/walker2d/lambda_{lam}/dac/1" for lam in ("0.01", "0.03", "0.1")},
+        "0.03 (seed 2)": "dac_lambda/walker2d/lambda_0.03/dac/2"}
 WINDOWS = [(10_000, 100_000), (100_000, 200_000), (200_000, 300_000), (300_000, 400_000), (400_000, 500_000)]
 
 
