@@ -14,7 +14,8 @@
 #   rosrun gail_vr study config/studies/dac_entropy.yaml --aggregate --merge docs/results/offpolicy/runs.csv \
 #     --merge docs/results/dac_small/runs.csv --out docs/results/dac_entropy --images docs/images/study_dac_entropy
 # Machine time: 200k env steps a run on inverted_double_pendulum, about 22 minutes each beside
-# another run; 500k on hopper and walker2d, about 75 minutes each.
+# another run; 500k on hopper and walker2d, about 75 minutes each. inverted_double_pendulum with
+# the option: 1.000 on seeds 1-3, no falls in 50 episodes (docs/results/dac_entropy); td3: 0.016.
 tasks: [inverted_double_pendulum, hopper, walker2d]
 algorithms: [dac]
 seeds: {inverted_double_pendulum: [1, 2, 3], default: [1, 2, 3]}

@@ -11,7 +11,8 @@ the first FIRST_STEPS steps, and, along each failed episode, the run's discrimin
 reward) of the policy's action against the expert's linear fit at the same state, and for a SAC
 learner its critics' min Q of both (what the actor climbs). Last, at steps
 PROBE_STEPS of every episode, the action the discriminator pays most for (on a grid over the
-action range; [-1, 1] for a policy that is not squashed) against the expert's and the policy's. The
+action range; [-1, 1] for a policy that is not squashed) against the expert's and the policy's, and
+for a SAC learner the range of its critics' min Q over that grid. The
 fit stands for the expert only where its R^2 is 1 (a linear, LQR expert). Any run's checkpoint:
 dac's, or an on-policy one's (its discriminator on the normalized observations)."""
 import sys
@@ -89,6 +90,9 @@ def main(expert_bag, ck_path, run_bag):
         print(f"  t {t:3d} ({len(states)} states): median |a*| {np.median(abs(best)):.3f}, |expert's| "
               f"{np.median(abs(expert_act)):.3f}, |policy's| {np.median(abs(policy_act)):.3f}; "
               f"corr(a*, expert's) {corr:.2f}; logit's range over the grid {spread:.2f}")
+        if critic:  # how much the critics care which action is taken there
+            q_range = np.median([np.ptp(critic(np.repeat(o[None, :], GRID, 0).T, grid[None, :])) for o in states])
+            print(f"          SAC's min Q: its range over the grid {q_range:.2f}")
 
 
 if __name__ == "__main__":
