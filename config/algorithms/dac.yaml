@@ -34,3 +34,6 @@ sac:
   tau: 0.005
   init_alpha: 1.0
   learn_alpha: true
+  # absorbing_entropy: zero  (or target: the absorbing state pays the target entropy too, so the
+  # temperature gives no reason to live or to fall; inverted_double_pendulum 1.000 on 3 seeds
+  # against 0.901, study dac_entropy; not written here, so that checkpoints from before resume)
