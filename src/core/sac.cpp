@@ -23,6 +23,7 @@ SacT<Scalar>::SacT(int obs_dim, const Eigen::VectorXd& low, const Eigen::VectorX
                    Rng& rng)
     : config_((config.validate(), config)),  // validated before any part is built
       target_entropy_(std::isnan(config.target_entropy) ? -double(low.size()) : config.target_entropy),
+      absorbing_log_prob_(config.absorbing_entropy == "target" ? -target_entropy_ : 0.0),
       actor_(obs_dim, config.hidden, config.activation, low, high) {
   // Weights drawn in this order: actor, critic 1, critic 2.
   actor_.net().initOrthogonal(rng, std::sqrt(2.0), 0.01);
@@ -38,9 +39,8 @@ typename SacT<Scalar>::Vector SacT<Scalar>::tdTargets(const Batch& batch, Rng& r
   actor_.sample(batch.next_obs, rng, next_actions_, next_log_probs_);
   if (config_.absorbing_row >= 0) {  // the absorbing state's one action, zero, and its entropy
     const Vector real = realStates(batch.next_obs, config_.absorbing_row);
-    const Scalar log_prob = config_.absorbing_entropy == "target" ? Scalar(-target_entropy_) : Scalar(0);
     for (Eigen::Index j = 0; j < real.size(); ++j)
-      if (real[j] == Scalar(0)) next_actions_.col(j).setZero(), next_log_probs_[j] = log_prob;
+      if (real[j] == Scalar(0)) next_actions_.col(j).setZero(), next_log_probs_[j] = Scalar(absorbing_log_prob_);
   }
   const Scalar alpha = Scalar(this->alpha()), gamma = Scalar(config_.gamma);
   const Vector soft = critics_.targetMin(batch.next_obs, next_actions_) - alpha * next_log_probs_;

@@ -31,6 +31,22 @@ def read_checkpoint(path):
     return out
 
 
+def dims(ck):
+    """(obs_dim, act_dim) of a checkpoint."""
+    return tuple(struct.unpack("<q", ck[k])[0] for k in ("obs_dim", "act_dim"))
+
+
+def learning_params(ck):
+    """key -> value (as text) of the session's learning-parameter record, one `key: value` a line;
+    a key left unset is absent."""
+    return dict(line.split(": ", 1) for line in ck["session.learning_params"].decode().splitlines())
+
+
+def layer_sizes(text):
+    """A recorded list of layer sizes, e.g. {100,100}."""
+    return [int(h) for h in text.strip("{}").split(",")]
+
+
 def mlp(p, sizes, activation):
     """The network of src/core/mlp.cpp's parameter vector p: columns in, rows out."""
     layers, at = [], 0
@@ -53,27 +69,28 @@ def load_critic(ck):
     observations (the off-policy loop does not normalize them) at live states, or None."""
     if "sac.critic1" not in ck:
         return None
-    obs_dim, act_dim = (struct.unpack("<q", ck[k])[0] for k in ("obs_dim", "act_dim"))
-    params = ck["session.learning_params"].decode()
-    hidden = [int(h) for h in params.split("sac/hidden: {")[1].split("}")[0].split(",")]
-    activation = np.tanh if "sac/activation: tanh" in params else (lambda x: np.maximum(x, 0))
-    nets = [mlp(ck[f"sac.critic{j}"], [obs_dim + 1 + act_dim, *hidden, 1], activation) for j in (1, 2)]
+    obs_dim, act_dim = dims(ck)
+    params = learning_params(ck)
+    activation = np.tanh if params["sac/activation"] == "tanh" else (lambda x: np.maximum(x, 0))
+    sizes = [obs_dim + 1 + act_dim, *layer_sizes(params["sac/hidden"]), 1]
+    nets = [mlp(ck[f"sac.critic{j}"], sizes, activation) for j in (1, 2)]
     return lambda obs, a: np.minimum(*(q(np.vstack([obs, np.zeros((1, obs.shape[1])), a])) for q in nets))[0]  # noqa: E731
 
 
 def load_discriminator(ck):
     """(logit, norm, params, indicator) of a checkpoint's discriminator: logit of stacked
     [observation; indicator; action] columns (without the indicator's row where indicator is
-    False: a run without absorbing states), and the observation transform it sees."""
-    obs_dim, act_dim = (struct.unpack("<q", ck[k])[0] for k in ("obs_dim", "act_dim"))
-    params = ck["session.learning_params"].decode()
-    hidden = [int(h) for h in params.split("discriminator/hidden: {")[1].split("}")[0].split(",")]
+    False: a run without absorbing states), the observation transform it sees, and the session's
+    learning_params."""
+    obs_dim, act_dim = dims(ck)
+    params = learning_params(ck)
+    hidden = layer_sizes(params["discriminator/hidden"])
     count = lambda sizes: sum((a + 1) * b for a, b in zip(sizes, sizes[1:]))  # noqa: E731
     indicator = count([obs_dim + 1 + act_dim, *hidden, 1]) == len(ck["disc"])
     net = mlp(ck["disc"], [obs_dim + indicator + act_dim, *hidden, 1], np.tanh)
     logit = lambda x: net(x)[0]  # noqa: E731
 
-    if "disc_obs_normalizer: none" in params:  # dac's default: the raw observations
+    if params.get("disc_obs_normalizer") == "none":  # dac's default: the raw observations
         norm = lambda o: o  # noqa: E731
     else:
         mean, var = ck["obs_norm.mean"], ck["obs_norm.m2"] / ck["obs_norm.count"][0]
@@ -84,7 +101,7 @@ def load_discriminator(ck):
 
 def main(ck_path, bag_path):
     ck = read_checkpoint(ck_path)
-    obs_dim, act_dim = (struct.unpack("<q", ck[k])[0] for k in ("obs_dim", "act_dim"))
+    obs_dim, act_dim = dims(ck)
     logit, norm, params, indicator = load_discriminator(ck)
     if not indicator:
         sys.exit(f"{ck_path}: its discriminator has no absorbing indicator (a run without absorbing states)")
@@ -97,7 +114,7 @@ def main(ck_path, bag_path):
     absorbing = logit(np.vstack([norm(np.zeros((obs_dim, 1))), np.ones((1, 1)), np.zeros((act_dim, 1))]))[0]
     # dac's reward is the logit; gail's -log(1 - D).
     reward = (lambda z: z) if ck.get("algorithm") == b"dac" else (lambda z: np.logaddexp(0.0, z))  # noqa: E731
-    gamma = float(params.split("gamma: ")[1].split("\n")[0])
+    gamma = float(params["gamma"])
     print(f"expert pairs: logit median {np.median(expert):.2f}, reward median {np.median(reward(expert)):.2f}")
     if "replay.size" in ck:  # stored as [observation; indicator] columns, the indicator already in
         n, newest = (struct.unpack("<q", ck[k])[0] for k in ("replay.size", "replay.next"))
@@ -110,10 +127,9 @@ def main(ck_path, bag_path):
           f"{reward(absorbing) / (1 - gamma):.1f} in all (gamma {gamma})")
     if "sac.log_alpha" in ck and "replay.size" in ck:  # SAC's soft reward: a live step adds alpha * entropy
         alpha = np.exp(ck["sac.log_alpha"][0])
-        target = float(params.split("sac/target_entropy: ")[1].split("\n")[0]) if "sac/target_entropy" in params \
-            else -act_dim
+        target = float(params.get("sac/target_entropy", -act_dim))
         term = alpha * target  # the entropy alpha keeps
-        absorbing_term = term if "sac/absorbing_entropy: target" in params else 0.0
+        absorbing_term = term if params.get("sac/absorbing_entropy") == "target" else 0.0
         live, dead = policy.mean() + term, reward(absorbing) + absorbing_term
         print(f"SAC (alpha {alpha:.3f}, target entropy {target:g}): a live step earns {policy.mean():.2f} "
               f"{term:+.2f} = {live:.2f}, the absorbing state {reward(absorbing):.2f} {absorbing_term:+.2f} = "

@@ -81,7 +81,8 @@ def main(expert_bag, ck_path, run_bag):
     print(f"the discriminator's best action a* (grid of {GRID}) at each episode's step t:")
     for t in PROBE_STEPS:
         states = [run[k][0][t] for k in sorted(run) if t < len(run[k][0])]
-        logits = [judge(np.repeat(o[None, :], GRID, 0), grid) for o in states]  # one row of the grid a state
+        tiled = [np.repeat(o[None, :], GRID, 0) for o in states]  # each state once a grid action
+        logits = [judge(x, grid) for x in tiled]
         best = np.array([grid[z.argmax()] for z in logits])
         spread = np.median([np.ptp(z) for z in logits])
         expert_act = np.c_[np.array(states)[:, columns], np.ones(len(states))] @ w_expert
@@ -91,7 +92,7 @@ def main(expert_bag, ck_path, run_bag):
               f"{np.median(abs(expert_act)):.3f}, |policy's| {np.median(abs(policy_act)):.3f}; "
               f"corr(a*, expert's) {corr:.2f}; logit's range over the grid {spread:.2f}")
         if critic:  # how much the critics care which action is taken there
-            q_range = np.median([np.ptp(critic(np.repeat(o[None, :], GRID, 0).T, grid[None, :])) for o in states])
+            q_range = np.median([np.ptp(critic(x.T, grid[None, :])) for x in tiled])
             print(f"          SAC's min Q: its range over the grid {q_range:.2f}")
 
 

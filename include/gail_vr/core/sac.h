@@ -83,6 +83,7 @@ public:
 private:
   SacConfig config_;
   double target_entropy_;
+  double absorbing_log_prob_;  // log pi of the absorbing state's one action in the targets
   SquashedGaussianT<Scalar> actor_;
   TwinCriticT<Scalar> critics_;
   Vector log_alpha_;
