@@ -36,4 +36,5 @@ sac:
   learn_alpha: true
   # absorbing_entropy: zero  (or target: the absorbing state pays the target entropy too, so the
   # temperature gives no reason to live or to fall; inverted_double_pendulum 1.000 on 3 seeds
-  # against 0.901, study dac_entropy; not written here, so that checkpoints from before resume)
+  # against 0.901, but walker2d 0.697 against 0.822, study dac_entropy; not written here, so
+  # that checkpoints from before resume)

@@ -16,6 +16,8 @@
 # Machine time: 200k env steps a run on inverted_double_pendulum, about 22 minutes each beside
 # another run; 500k on hopper and walker2d, about 75 minutes each. inverted_double_pendulum with
 # the option: 1.000 on seeds 1-3, no falls in 50 episodes (docs/results/dac_entropy); td3: 0.016.
+# With it hopper scores IQM 0.953 (0.945 without) and walker2d 0.697 (0.822 without, each seed
+# below plain dac's lowest): it is not dac's default.
 tasks: [inverted_double_pendulum, hopper, walker2d]
 algorithms: [dac]
 seeds: {inverted_double_pendulum: [1, 2, 3], default: [1, 2, 3]}
