@@ -7,7 +7,8 @@
     demos_bag: build/demos_sampled/{task}.bag   # optional, relative to the package; default data/demos/{task}.bag
     budget: 1.0              # total_env_steps = budget x the task's own (config/tasks/<task>.yaml)
     steps: 1000000           # or none (the budget decides), or per task: {inverted_pendulum: 200000, default: 1000000}
-    params: {}               # trainer parameters for every run (any of the YAML configs' keys)
+    params: {}               # trainer parameters for every run (any of the YAML configs' keys); a
+                             # variant's params merge into them section by section
     variants:                # optional; each overrides any of these but variants, subsample and compare
       few: {demos: 1}
       lam: {params: {vr_lambda: 0.01, vr_scale: paper}, algorithms: [gail_vr]}
@@ -26,6 +27,16 @@ import glob
 import math
 import os
 import yaml
+
+def merged_params(common, own):
+    """A variant's trainer parameters over the study's: sections (sac: {...}) merge key by key, so
+    that a variant's sac: {hidden: ...} keeps the study's sac: {absorbing_entropy: ...}."""
+    out = dict(common)
+    for key, value in own.items():
+        both = isinstance(value, dict) and isinstance(out.get(key), dict)
+        out[key] = merged_params(out[key], value) if both else value
+    return out
+
 
 KEYS = {"tasks", "algorithms", "seeds", "demos", "demos_bag", "budget", "steps", "params", "variants", "subsample",
         "num_envs", "compare", "continues"}
@@ -204,7 +215,7 @@ def load(path, package_dir):
                 str(vname) in ("", ".", ".."):
             raise StudyError(f"{source}: a variant name must be a plain directory name")
         opt = dict(top, **_read_options(v, VARIANT_KEYS, source, package_dir))
-        opt["params"] = dict(top["params"], **opt["params"])
+        opt["params"] = merged_params(top["params"], opt["params"])
         for task in opt["tasks"]:
             bag = os.path.join(package_dir, opt["demos_bag"].replace("{task}", task)) if opt["demos_bag"] else None
             steps = _of_task(opt["steps"], task, "steps", source)

@@ -107,3 +107,12 @@ def test_good_values_still_expand(tmp_path):
     a, b = runs[0], runs[-1]
     assert (a.steps, a.params, a.demos, a.subsample, a.num_envs) == (4096, {"vr_lambda": 1}, 0, 1, 2)
     assert (b.steps, b.params) == (2 * 200000, {})
+
+
+def test_variant_params_merge_into_the_studys_section_by_section(tmp_path):
+    study = tmp_path / "sections.yaml"
+    study.write_text(BASE + "params: {vr_lambda: 0.1, sac: {absorbing_entropy: zero, tau: 0.01}}\n"
+                     "variants:\n  small: {params: {sac: {hidden: [64, 64], tau: 0.02}}}\n  plain:\n")
+    small, plain = spec.load(str(study), package_dir)[1]
+    assert small.params == {"vr_lambda": 0.1, "sac": {"absorbing_entropy": "zero", "tau": 0.02, "hidden": [64, 64]}}
+    assert plain.params == {"vr_lambda": 0.1, "sac": {"absorbing_entropy": "zero", "tau": 0.01}}
