@@ -28,6 +28,7 @@ import math
 import os
 import yaml
 
+
 def merged_params(common, own):
     """A variant's trainer parameters over the study's: sections (sac: {...}) merge key by key, so
     that a variant's sac: {hidden: ...} keeps the study's sac: {absorbing_entropy: ...}."""
