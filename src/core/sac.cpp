@@ -1,5 +1,6 @@
 #include "gail_vr/core/sac.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -12,6 +13,7 @@ void SacConfig::validate() const {
   require(gamma > 0 && gamma <= 1, "gamma must be in (0, 1]");
   require(tau > 0 && tau <= 1, "tau must be in (0, 1]");
   require(init_alpha > 0 && std::isfinite(init_alpha), "init_alpha must be > 0");
+  require(max_alpha >= init_alpha, "max_alpha must be >= init_alpha");
   require(!hidden.empty(), "hidden must name at least one layer");
   for (int h : hidden) require(h > 0, "hidden sizes must be > 0");
   require(absorbing_entropy == "zero" || absorbing_entropy == "target",
@@ -85,6 +87,7 @@ SacStats SacT<Scalar>::update(const Batch& batch, Rng& rng) {
   if (config_.learn_alpha) {  // d/d log alpha of mean(-log alpha (log pi + target entropy))
     const Vector grad = Vector::Constant(1, Scalar(-(realMean(log_probs) + target_entropy_)));
     alpha_opt_.step(log_alpha_, grad);
+    log_alpha_[0] = std::min(log_alpha_[0], Scalar(std::log(config_.max_alpha)));  // infinity: unchanged
   }
   s.alpha = alpha();
   critics_.polyak(config_.tau);

@@ -146,6 +146,8 @@ TrainerRosConfig readTrainerTable(ParamTable& t, const ros::NodeHandle* pnh) {
   t.add("sac/tau", c.sac.tau, 1e-6, 1, L, "sac: Polyak rate of the target critics");
   t.add("sac/init_alpha", c.sac.init_alpha, 1e-8, 1e6, L, "sac: the initial (or fixed) temperature");
   t.add("sac/learn_alpha", c.sac.learn_alpha, L, "sac: tune the temperature to keep target_entropy");
+  t.add("sac/max_alpha", c.sac.max_alpha, 1e-8, std::numeric_limits<double>::infinity(), L,
+        "sac: a ceiling on the learned temperature, >= init_alpha (unset: none)");
   t.add("sac/target_entropy", c.sac.target_entropy, -1e6, 1e6, L, "sac: the entropy alpha keeps (unset: -act_dim)");
   t.add("sac/absorbing_entropy", c.sac.absorbing_entropy, L,
         "dac with absorbing: what the absorbing state pays in sac's entropy term, zero | target (target_entropy)");

@@ -116,3 +116,39 @@ TEST(Sac, ACheckpointResumesBitForBit) {
   EXPECT_EQ(a.target(0).params(), back.target(0).params());
   EXPECT_EQ(a.alpha(), back.alpha());
 }
+
+// max_alpha: where the target entropy is out of reach (a squashed Gaussian on [-1, 1] has at most
+// log 2), alpha climbs every update; the ceiling holds it there, and the same learner without one
+// passes it. Below the ceiling nothing changes, bit for bit.
+TEST(Sac, MaxAlphaHoldsTheClimbingTemperatureAndChangesNothingBelowIt) {
+  SacConfig c = smallConfig(0.25, true);
+  c.target_entropy = 5.0;
+  SacConfig capped = c;
+  capped.max_alpha = 0.3;
+  Rng init1(6), init2(6);
+  Sac free(2, kLow, kHigh, c, init1), held(2, kLow, kHigh, capped, init2);
+  const ReplayBatch b = randomFloatBatch(32, 0.9f);
+  Rng r1(8), r2(8);
+  free.update(b, r1);
+  held.update(b, r2);
+  EXPECT_GT(free.alpha(), 0.25);
+  EXPECT_EQ(free.alpha(), held.alpha()) << "below the ceiling the update is the uncapped one";
+  EXPECT_EQ(free.actor().net().params(), held.actor().net().params());
+  for (int k = 0; k < 400; ++k) {
+    free.update(b, r1);
+    held.update(b, r2);
+  }
+  EXPECT_GT(free.alpha(), 0.35);
+  EXPECT_EQ(held.alpha(), std::exp(double(float(std::log(0.3)))));
+}
+
+TEST(Sac, AMaxAlphaBelowTheInitialOneIsRefused) {
+  SacConfig c = smallConfig(1.0, true);
+  c.max_alpha = 0.2;
+  try {
+    c.validate();
+    FAIL() << "max_alpha 0.2 below init_alpha 1.0 was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "invalid sac config: max_alpha must be >= init_alpha");
+  }
+}

@@ -347,6 +347,7 @@ TEST(TrainerConfig, BadParameterIsRefusedNamingIt) {
       {{"_algorithm:=dac", "_sac/absorbing_entropy:=half"}, "absorbing_entropy must be zero or target (it is 'half')"},
       {{"_algorithm:=sac", "_sac/absorbing_entropy:=target"}, "sac.absorbing_entropy target is dac's with absorbing"},
       {{"_algorithm:=sac", "_absorbing:=true"}, "absorbing must be false for sac"},
+      {{"_algorithm:=dac", "_sac/max_alpha:=0.2"}, "max_alpha must be >= init_alpha"},
       // Unknown keys at any depth, before anything is trained or written.
       {{"_ppo/epochz:=3"}, "unknown parameter ~ppo/epochz (a typo?"},
       {{"_discriminator/hiden:=[8]"}, "unknown parameter ~discriminator/hiden"},

@@ -5,10 +5,12 @@
 //             s' takes a' = 0 and log pi = 0, or -target_entropy with absorbing_entropy target)
 //   critics   twin Q_j(s, a), each on mean (Q_j - y)^2
 //   actor     mean(alpha log pi(a|s) - min_j Q_j(s, a)), a ~ pi(s) reparameterized (squashed_gaussian.h)
-//   alpha     log alpha on mean(-log alpha (log pi + target_entropy)) when learned, else fixed
+//   alpha     log alpha on mean(-log alpha (log pi + target_entropy)) when learned, else fixed;
+//             held at or below max_alpha
 //   targets   Qbar_j <- (1 - tau) Qbar_j + tau Q_j after every update
 // Templated on the scalar: float for training, double for the finite-difference tests.
 #include <Eigen/Dense>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -31,6 +33,9 @@ struct SacConfig {
   double gamma = 0.99, tau = 0.005;
   double init_alpha = 1.0;
   bool learn_alpha = true;
+  // A ceiling on the learned alpha (infinity: none). Where the policy wants less entropy than the
+  // target, alpha climbs, and the entropy term then outweighs the reward.
+  double max_alpha = std::numeric_limits<double>::infinity();
   // The entropy alpha is tuned to keep; NaN: -act_dim.
   double target_entropy = std::numeric_limits<double>::quiet_NaN();
   // The observations' absorbing indicator row (replay_buffer.h's realStates), or -1: set by the
