@@ -6,8 +6,12 @@ inverted_pendulum and inverted_double_pendulum paragraphs.
 For a tanh discriminator with `absorbing: true`: gail_gp's (`disc_obs_normalizer: shared`,
 gail's reward -log(1 - D)) or dac's (`disc_obs_normalizer: none`, the logit as reward), whose
 checkpoint also holds the replay buffer: the policy's last REPLAY_PAIRS pairs are judged too,
-and under SAC the entropy term each side of a fall pays (alpha times the target entropy on a live
-step; on the absorbing state that too with sac/absorbing_entropy target, else nothing)."""
+and under SAC the entropy term each side of a fall pays (alpha times the policy's entropy on a live
+step: the median of progress.csv's sac_entropy over the run's last 50 iterations, beside the
+checkpoint, else the target it is tuned to; on the absorbing state the target entropy with
+sac/absorbing_entropy target, else nothing)."""
+import csv
+import os
 import struct
 import sys
 
@@ -99,6 +103,16 @@ def load_discriminator(ck):
     return logit, norm, params, indicator
 
 
+def final_entropy(ck_path):
+    """The median of sac_entropy over the last 50 rows of the run's progress.csv, or None."""
+    path = os.path.join(os.path.dirname(ck_path), "progress.csv")
+    if not os.path.exists(path):
+        return None
+    with open(path, newline="") as f:
+        values = [float(r["sac_entropy"]) for r in csv.DictReader(f) if r.get("sac_entropy")]
+    return float(np.median(values[-50:])) if values else None
+
+
 def main(ck_path, bag_path):
     ck = read_checkpoint(ck_path)
     obs_dim, act_dim = dims(ck)
@@ -128,10 +142,13 @@ def main(ck_path, bag_path):
     if "sac.log_alpha" in ck and "replay.size" in ck:  # SAC's soft reward: a live step adds alpha * entropy
         alpha = np.exp(ck["sac.log_alpha"][0])
         target = float(params.get("sac/target_entropy", -act_dim))
-        term = alpha * target  # the entropy alpha keeps
-        absorbing_term = term if params.get("sac/absorbing_entropy") == "target" else 0.0
+        entropy = final_entropy(ck_path)  # below the target where sac/max_alpha holds alpha
+        entropy = target if entropy is None else entropy
+        term = alpha * entropy
+        absorbing_term = alpha * target if params.get("sac/absorbing_entropy") == "target" else 0.0
         live, dead = policy.mean() + term, reward(absorbing) + absorbing_term
-        print(f"SAC (alpha {alpha:.3f}, target entropy {target:g}): a live step earns {policy.mean():.2f} "
+        print(f"SAC (alpha {alpha:.3f}, entropy {entropy:.2f}, target {target:g}): a live step earns "
+              f"{policy.mean():.2f} "
               f"{term:+.2f} = {live:.2f}, the absorbing state {reward(absorbing):.2f} {absorbing_term:+.2f} = "
               f"{dead:.2f}; living forever beats falling by {(live - dead) / (1 - gamma):.1f}")
 
