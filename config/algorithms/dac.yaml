@@ -38,3 +38,6 @@ sac:
   # temperature gives no reason to live or to fall; inverted_double_pendulum 1.000 on 3 seeds
   # against 0.901, but walker2d 0.697 against 0.822, study dac_entropy; not written here, so
   # that checkpoints from before resume)
+  # max_alpha: (unset: none) a ceiling on alpha, with init_alpha at or below it; 0.2 gives
+  # inverted_double_pendulum 1.000 on 3 seeds with no falls (study dac_max_alpha, hopper and
+  # walker2d still to judge)
