@@ -5,9 +5,10 @@
 # the temperature at 0.2: above every alpha the other tasks' dac runs reach after their first 10k
 # updates (hopper 0.102, walker2d 0.122, inverted_pendulum 0.177, ant 0.099 at most), so that it
 # binds on inverted_double_pendulum alone; init_alpha must be at or below it, so every task starts
-# from 0.2 instead of 1.0. inverted_double_pendulum goes first (3 runs of 200k); hopper and walker2d
-# follow only if it reaches 0.95 there, judged by the rule of docs/RESULTS.md's budget paragraph
-# against dac_small's 500k runs of dac's settings (raw_obs). The rows without it are merged:
+# from 0.2 instead of 1.0. hopper and walker2d count only if inverted_double_pendulum reaches 0.95
+# (it does: 1.000 on 3 seeds, no falls in 50 episodes; docs/results/dac_max_alpha), judged by the
+# rule of docs/RESULTS.md's budget paragraph against dac_small's 500k runs of dac's settings
+# (raw_obs). The rows without it are merged:
 #   rosrun gail_vr study config/studies/dac_max_alpha.yaml --merge docs/results/offpolicy/runs.csv \
 #     --merge docs/results/dac_small/runs.csv --jobs 2
 #   rosrun gail_vr study config/studies/dac_max_alpha.yaml --aggregate --merge docs/results/offpolicy/runs.csv \

@@ -1,6 +1,7 @@
 // The trainer node's parameters (config/algorithms/*.yaml and config/tasks/*.yaml are loaded
 // into its private namespace by train.launch). Every one is read once and validated here.
 #include <algorithm>
+#include <limits>
 #include <map>
 #include <set>
 #include <sstream>

@@ -126,19 +126,19 @@ TEST(Sac, MaxAlphaHoldsTheClimbingTemperatureAndChangesNothingBelowIt) {
   SacConfig capped = c;
   capped.max_alpha = 0.3;
   Rng init1(6), init2(6);
-  Sac free(2, kLow, kHigh, c, init1), held(2, kLow, kHigh, capped, init2);
+  Sac uncapped(2, kLow, kHigh, c, init1), held(2, kLow, kHigh, capped, init2);
   const ReplayBatch b = randomFloatBatch(32, 0.9f);
   Rng r1(8), r2(8);
-  free.update(b, r1);
+  uncapped.update(b, r1);
   held.update(b, r2);
-  EXPECT_GT(free.alpha(), 0.25);
-  EXPECT_EQ(free.alpha(), held.alpha()) << "below the ceiling the update is the uncapped one";
-  EXPECT_EQ(free.actor().net().params(), held.actor().net().params());
+  EXPECT_GT(uncapped.alpha(), 0.25);
+  EXPECT_EQ(uncapped.alpha(), held.alpha()) << "below the ceiling the update is the uncapped one";
+  EXPECT_EQ(uncapped.actor().net().params(), held.actor().net().params());
   for (int k = 0; k < 400; ++k) {
-    free.update(b, r1);
+    uncapped.update(b, r1);
     held.update(b, r2);
   }
-  EXPECT_GT(free.alpha(), 0.35);
+  EXPECT_GT(uncapped.alpha(), 0.35);
   EXPECT_EQ(held.alpha(), std::exp(double(float(std::log(0.3)))));
 }
 
