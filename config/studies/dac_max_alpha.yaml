@@ -3,12 +3,12 @@
 # less entropy than the target -act_dim; a live state then pays alpha times that entropy, about
 # the absorbing state's price, and a fall costs the critics almost nothing. `max_alpha: 0.2` holds
 # the temperature at 0.2: above every alpha the other tasks' dac runs reach after their first 10k
-# updates (hopper 0.102, walker2d 0.122, inverted_pendulum 0.177, ant 0.099 at most), so that it
-# binds on inverted_double_pendulum alone; init_alpha must be at or below it, so every task starts
-# from 0.2 instead of 1.0. hopper and walker2d count only if inverted_double_pendulum reaches 0.95
-# (it does: 1.000 on 3 seeds, no falls in 50 episodes; docs/results/dac_max_alpha), judged by the
-# rule of docs/RESULTS.md's budget paragraph against dac_small's 500k runs of dac's settings
-# (raw_obs). The rows without it are merged:
+# updates (hopper 0.102, walker2d 0.122, inverted_pendulum 0.177 at most; ant 0.099 without
+# absorbing states), so that it binds on inverted_double_pendulum alone; init_alpha must be at or
+# below it, so every task starts from 0.2 instead of 1.0. hopper and walker2d count only if
+# inverted_double_pendulum reaches 0.95 (it does: 1.000 on 3 seeds, no falls in 50 episodes;
+# docs/results/dac_max_alpha), judged by the rule of docs/RESULTS.md's budget paragraph against
+# dac_small's 500k runs of dac's settings (raw_obs). The rows without it are merged:
 #   rosrun gail_vr study config/studies/dac_max_alpha.yaml --merge docs/results/offpolicy/runs.csv \
 #     --merge docs/results/dac_small/runs.csv --jobs 2
 #   rosrun gail_vr study config/studies/dac_max_alpha.yaml --aggregate --merge docs/results/offpolicy/runs.csv \
