@@ -26,6 +26,7 @@ SacT<Scalar>::SacT(int obs_dim, const Eigen::VectorXd& low, const Eigen::VectorX
     : config_((config.validate(), config)),  // validated before any part is built
       target_entropy_(std::isnan(config.target_entropy) ? -double(low.size()) : config.target_entropy),
       absorbing_log_prob_(config.absorbing_entropy == "target" ? -target_entropy_ : 0.0),
+      log_max_alpha_(Scalar(std::log(config.max_alpha))),
       actor_(obs_dim, config.hidden, config.activation, low, high) {
   // Weights drawn in this order: actor, critic 1, critic 2.
   actor_.net().initOrthogonal(rng, std::sqrt(2.0), 0.01);
@@ -87,7 +88,7 @@ SacStats SacT<Scalar>::update(const Batch& batch, Rng& rng) {
   if (config_.learn_alpha) {  // d/d log alpha of mean(-log alpha (log pi + target entropy))
     const Vector grad = Vector::Constant(1, Scalar(-(realMean(log_probs) + target_entropy_)));
     alpha_opt_.step(log_alpha_, grad);
-    log_alpha_[0] = std::min(log_alpha_[0], Scalar(std::log(config_.max_alpha)));  // infinity: unchanged
+    log_alpha_[0] = std::min(log_alpha_[0], log_max_alpha_);  // infinity: unchanged
   }
   s.alpha = alpha();
   critics_.polyak(config_.tau);

@@ -103,14 +103,14 @@ def load_discriminator(ck):
     return logit, norm, params, indicator
 
 
-def final_entropy(ck_path):
-    """The median of sac_entropy over the last 50 rows of the run's progress.csv, or None."""
+def final_entropy(ck_path, default):
+    """The median of sac_entropy over the last 50 rows of the run's progress.csv, else default."""
     path = os.path.join(os.path.dirname(ck_path), "progress.csv")
     if not os.path.exists(path):
-        return None
+        return default
     with open(path, newline="") as f:
         values = [float(r["sac_entropy"]) for r in csv.DictReader(f) if r.get("sac_entropy")]
-    return float(np.median(values[-50:])) if values else None
+    return float(np.median(values[-50:])) if values else default
 
 
 def main(ck_path, bag_path):
@@ -142,14 +142,12 @@ def main(ck_path, bag_path):
     if "sac.log_alpha" in ck and "replay.size" in ck:  # SAC's soft reward: a live step adds alpha * entropy
         alpha = np.exp(ck["sac.log_alpha"][0])
         target = float(params.get("sac/target_entropy", -act_dim))
-        entropy = final_entropy(ck_path)  # below the target where sac/max_alpha holds alpha
-        entropy = target if entropy is None else entropy
+        entropy = final_entropy(ck_path, target)  # below the target where sac/max_alpha holds alpha
         term = alpha * entropy
         absorbing_term = alpha * target if params.get("sac/absorbing_entropy") == "target" else 0.0
         live, dead = policy.mean() + term, reward(absorbing) + absorbing_term
         print(f"SAC (alpha {alpha:.3f}, entropy {entropy:.2f}, target {target:g}): a live step earns "
-              f"{policy.mean():.2f} "
-              f"{term:+.2f} = {live:.2f}, the absorbing state {reward(absorbing):.2f} {absorbing_term:+.2f} = "
+              f"{policy.mean():.2f} {term:+.2f} = {live:.2f}, the absorbing state {reward(absorbing):.2f} {absorbing_term:+.2f} = "
               f"{dead:.2f}; living forever beats falling by {(live - dead) / (1 - gamma):.1f}")
 
 

@@ -89,6 +89,7 @@ private:
   SacConfig config_;
   double target_entropy_;
   double absorbing_log_prob_;  // log pi of the absorbing state's one action in the targets
+  Scalar log_max_alpha_;       // the ceiling on log alpha (infinity: none)
   SquashedGaussianT<Scalar> actor_;
   TwinCriticT<Scalar> critics_;
   Vector log_alpha_;
